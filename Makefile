@@ -1,0 +1,37 @@
+# strider: `make test` and `make demo` install the system packages the build needs, then run cargo.
+# highs-sys compiles the bundled HiGHS with cmake and generates its bindings with bindgen (libclang).
+SHELL := /bin/bash
+CARGO ?= cargo
+PACKAGES := cmake libclang-dev g++
+
+.PHONY: test demo deps lint bench
+
+deps:
+	@missing=""; \
+	command -v cmake >/dev/null 2>&1 || missing="$$missing cmake"; \
+	command -v g++ >/dev/null 2>&1 || missing="$$missing g++"; \
+	ls /usr/lib/llvm-*/lib/libclang*.so* /usr/lib/x86_64-linux-gnu/libclang*.so* >/dev/null 2>&1 || missing="$$missing libclang-dev"; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = "0" ] && command -v apt-get >/dev/null 2>&1; then \
+	    echo "installing:$$missing"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	  else \
+	    echo "missing system packages:$$missing"; \
+	    echo "run: sudo apt-get install -y$$missing"; \
+	    exit 1; \
+	  fi; \
+	fi
+
+test: deps
+	$(CARGO) test --workspace --release
+
+demo: deps
+	$(CARGO) run --release -- plan scenarios/steps.json --out out/steps
+	@echo "plots and plan.json are in out/steps/"
+
+lint:
+	$(CARGO) fmt --all -- --check
+	$(CARGO) clippy --workspace --all-targets --release -- -D warnings
+
+bench: deps
+	$(CARGO) bench --workspace

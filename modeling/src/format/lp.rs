@@ -1,0 +1,151 @@
+//! CPLEX LP writer.
+//!
+//! Objective `cᵀx + ½xᵀQx + offset` is written as `obj: c·x + [ Q_ii x_i ^ 2 + 2 Q_ij x_i * x_j ] / 2
+//! + offset`; ranges as `lo <= a·x <= hi`; bounds explicitly unless `[0, +∞)`; integer columns
+//! under `General`, binaries under `Binary`.
+
+use crate::dump::num;
+use crate::lower::MilpForm;
+use crate::model::Model;
+use std::fmt::Write;
+
+fn lp_num(v: f64) -> String {
+    if v == f64::INFINITY {
+        "+inf".into()
+    } else if v == f64::NEG_INFINITY {
+        "-inf".into()
+    } else {
+        num(v)
+    }
+}
+
+fn linear(names: &[String], coeffs: &[(usize, f64)]) -> String {
+    if coeffs.is_empty() {
+        return "0 ".to_string() + names.first().map(String::as_str).unwrap_or("");
+    }
+    let mut s = String::new();
+    for (k, &(j, a)) in coeffs.iter().enumerate() {
+        let sign = if a < 0.0 { "-" } else { "+" };
+        if k > 0 || a < 0.0 {
+            let _ = write!(s, "{sign} ");
+        }
+        let _ = write!(s, "{} {} ", num(a.abs()), names[j]);
+    }
+    s.trim_end().to_string()
+}
+
+/// Writes `form` as CPLEX LP text.
+pub fn write_lp(form: &MilpForm) -> String {
+    let names = &form.col_names;
+    let mut s = String::new();
+    let _ = writeln!(s, "\\ strider model {}", form.name);
+    if form.negated {
+        let _ = writeln!(
+            s,
+            "\\ the model maximises; this file minimises the negated objective"
+        );
+    }
+    let _ = writeln!(s, "Minimize");
+    let lin: Vec<(usize, f64)> = form
+        .c
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| **v != 0.0)
+        .map(|(j, v)| (j, *v))
+        .collect();
+    let mut obj = if lin.is_empty() {
+        String::new()
+    } else {
+        linear(names, &lin)
+    };
+    if !form.q.is_empty() {
+        let mut q = String::new();
+        for (k, &(i, j, v)) in form.q.iter().enumerate() {
+            let coef = if i == j { v } else { 2.0 * v };
+            let sign = if coef < 0.0 { "-" } else { "+" };
+            if k > 0 || coef < 0.0 {
+                let _ = write!(q, "{sign} ");
+            }
+            if i == j {
+                let _ = write!(q, "{} {} ^ 2 ", num(coef.abs()), names[i]);
+            } else {
+                let _ = write!(q, "{} {} * {} ", num(coef.abs()), names[i], names[j]);
+            }
+        }
+        if !obj.is_empty() {
+            obj.push_str(" + ");
+        }
+        let _ = write!(obj, "[ {}] / 2", q);
+    }
+    if form.offset != 0.0 {
+        let sign = if form.offset < 0.0 { "-" } else { "+" };
+        if obj.is_empty() {
+            let _ = write!(
+                obj,
+                "{}{}",
+                if form.offset < 0.0 { "-" } else { "" },
+                num(form.offset.abs())
+            );
+        } else {
+            let _ = write!(obj, " {sign} {}", num(form.offset.abs()));
+        }
+    }
+    if obj.is_empty() {
+        obj = format!("0 {}", names.first().map(String::as_str).unwrap_or(""));
+    }
+    let _ = writeln!(s, " obj: {obj}");
+    let _ = writeln!(s, "Subject To");
+    let rows = crate::dump::row_coeffs(&form.a);
+    for i in 0..form.num_rows() {
+        let body = linear(names, &rows[i]);
+        let (lo, hi) = (form.row_lo[i], form.row_hi[i]);
+        let n = &form.row_names[i];
+        let line = if lo == hi {
+            format!("{body} = {}", lp_num(hi))
+        } else if lo == f64::NEG_INFINITY && hi == f64::INFINITY {
+            format!("{body} >= -inf")
+        } else if lo == f64::NEG_INFINITY {
+            format!("{body} <= {}", lp_num(hi))
+        } else if hi == f64::INFINITY {
+            format!("{body} >= {}", lp_num(lo))
+        } else {
+            format!("{} <= {body} <= {}", lp_num(lo), lp_num(hi))
+        };
+        let _ = writeln!(s, " {n}: {line}");
+    }
+    let _ = writeln!(s, "Bounds");
+    for j in 0..form.num_cols() {
+        let (lo, hi) = (form.col_lo[j], form.col_hi[j]);
+        let n = &names[j];
+        if lo == hi {
+            let _ = writeln!(s, " {n} = {}", lp_num(lo));
+        } else if lo == f64::NEG_INFINITY && hi == f64::INFINITY {
+            let _ = writeln!(s, " {n} free");
+        } else if lo != 0.0 || hi != f64::INFINITY {
+            let _ = writeln!(s, " {} <= {n} <= {}", lp_num(lo), lp_num(hi));
+        }
+    }
+    let ints: Vec<&str> = (0..form.num_cols())
+        .filter(|&j| form.integrality[j] && !(form.col_lo[j] == 0.0 && form.col_hi[j] == 1.0))
+        .map(|j| names[j].as_str())
+        .collect();
+    let bins: Vec<&str> = (0..form.num_cols())
+        .filter(|&j| form.integrality[j] && form.col_lo[j] == 0.0 && form.col_hi[j] == 1.0)
+        .map(|j| names[j].as_str())
+        .collect();
+    if !ints.is_empty() {
+        let _ = writeln!(s, "General\n {}", ints.join(" "));
+    }
+    if !bins.is_empty() {
+        let _ = writeln!(s, "Binary\n {}", bins.join(" "));
+    }
+    let _ = writeln!(s, "End");
+    s
+}
+
+impl Model {
+    /// The model as CPLEX LP text (fails for models with cones).
+    pub fn to_lp(&self) -> crate::Result<String> {
+        Ok(write_lp(&MilpForm::from_model(self)?))
+    }
+}

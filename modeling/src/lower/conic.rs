@@ -1,0 +1,235 @@
+//! [`ConicForm`]: Clarabel's convention.
+//!
+//! ```text
+//! minimise   ½ xᵀPx + qᵀx + offset
+//! subject to A x + s = b,   s ∈ K = {0}^{n_eq} × ℝ₊^{n_ineq} × SOC(d₁) × SOC(d₂) × …
+//! ```
+//!
+//! `P` is upper triangular CSC. Rows are ordered: all equalities (zero cone), then inequalities
+//! (linear rows first, then finite variable bounds, one row per finite side), then one block per
+//! second-order cone (`s = (t, e₁..e_k)`, `‖e‖ ≤ t`). A linear row `lo ≤ a·x ≤ hi` becomes
+//! `a·x + s = hi` and `−a·x + s = −lo`; a bound `x_j ≤ u` becomes `x_j + s = u`. A cone row for the
+//! affine function `f(x) = g·x + c` is `−g·x + s = c`. Integrality is kept for branch-and-bound,
+//! which branches by changing the `b` entries of the bound rows listed in `bound_rows`.
+
+use super::{lower, CscMatrix, Lowered, Pass, Provenance};
+use crate::error::Result;
+use crate::model::Model;
+
+/// One cone of `K`, in row order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ConeSpec {
+    /// `s = 0` on this many rows.
+    Zero(usize),
+    /// `s ≥ 0` on this many rows.
+    Nonnegative(usize),
+    /// `s₀ ≥ ‖s₁..s_{d−1}‖` on `d` rows.
+    SecondOrder(usize),
+}
+
+impl ConeSpec {
+    /// Number of rows of this cone.
+    pub fn dim(self) -> usize {
+        match self {
+            ConeSpec::Zero(d) | ConeSpec::Nonnegative(d) | ConeSpec::SecondOrder(d) => d,
+        }
+    }
+}
+
+/// A model in Clarabel's `Ax + s = b, s ∈ K` form.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConicForm {
+    /// Model name.
+    pub name: String,
+    /// Upper-triangular `P` (`n × n`).
+    pub p: CscMatrix,
+    /// Linear objective.
+    pub q: Vec<f64>,
+    /// Objective constant.
+    pub offset: f64,
+    /// True when the model maximises and `P`, `q`, `offset` are negated.
+    pub negated: bool,
+    /// Constraint matrix.
+    pub a: CscMatrix,
+    /// Right-hand side.
+    pub b: Vec<f64>,
+    /// The cones, in row order.
+    pub cones: Vec<ConeSpec>,
+    /// Provenance of each row of `A`.
+    pub row_origin: Vec<Provenance>,
+    /// Integer (or binary) columns.
+    pub integrality: Vec<bool>,
+    /// Column names.
+    pub col_names: Vec<String>,
+    /// Column lower bounds (also present as rows).
+    pub col_lo: Vec<f64>,
+    /// Column upper bounds (also present as rows).
+    pub col_hi: Vec<f64>,
+    /// Per column: the rows holding its lower bound (`−x_j + s = −lo`) and upper bound
+    /// (`x_j + s = hi`), when finite; a fixed column (`lo = hi`) has one zero-cone row in both.
+    pub bound_rows: Vec<(Option<usize>, Option<usize>)>,
+}
+
+impl ConicForm {
+    /// Lowers `model`.
+    pub fn from_model(model: &Model) -> Result<Self> {
+        Ok(Self::from_lowered(&lower(model)?))
+    }
+
+    /// Builds the form from an already lowered model.
+    pub fn from_lowered(l: &Lowered) -> Self {
+        let n = l.columns.len();
+        // (coeffs, b, provenance) per row, in three classes.
+        type R = (Vec<(usize, f64)>, f64, Provenance);
+        let mut eq: Vec<R> = Vec::new();
+        let mut ineq: Vec<R> = Vec::new();
+        let neg = |c: &[(usize, f64)]| c.iter().map(|&(j, a)| (j, -a)).collect::<Vec<_>>();
+        for r in &l.rows {
+            if r.lo == r.hi {
+                eq.push((r.coeffs.clone(), r.hi, r.origin.clone()));
+                continue;
+            }
+            if r.hi.is_finite() {
+                let mut o = r.origin.clone();
+                if r.lo.is_finite() {
+                    o.role = format!("{}:upper", o.role);
+                }
+                ineq.push((r.coeffs.clone(), r.hi, o));
+            }
+            if r.lo.is_finite() {
+                let mut o = r.origin.clone();
+                if r.hi.is_finite() {
+                    o.role = format!("{}:lower", o.role);
+                }
+                ineq.push((neg(&r.coeffs), -r.lo, o));
+            }
+        }
+        // Bounds: record which class-local index each bound row gets; resolve to global rows below.
+        enum Slot {
+            Eq(usize),
+            Ineq(usize),
+        }
+        let mut slots: Vec<(Option<Slot>, Option<Slot>)> = Vec::with_capacity(n);
+        for (j, c) in l.columns.iter().enumerate() {
+            if c.lo == c.hi {
+                eq.push((
+                    vec![(j, 1.0)],
+                    c.hi,
+                    Provenance::new(&c.name, Pass::Bound, "fixed"),
+                ));
+                slots.push((Some(Slot::Eq(eq.len() - 1)), Some(Slot::Eq(eq.len() - 1))));
+                continue;
+            }
+            let lo = if c.lo.is_finite() {
+                ineq.push((
+                    vec![(j, -1.0)],
+                    -c.lo,
+                    Provenance::new(&c.name, Pass::Bound, "lower"),
+                ));
+                Some(Slot::Ineq(ineq.len() - 1))
+            } else {
+                None
+            };
+            let hi = if c.hi.is_finite() {
+                ineq.push((
+                    vec![(j, 1.0)],
+                    c.hi,
+                    Provenance::new(&c.name, Pass::Bound, "upper"),
+                ));
+                Some(Slot::Ineq(ineq.len() - 1))
+            } else {
+                None
+            };
+            slots.push((lo, hi));
+        }
+        let n_eq = eq.len();
+        let resolve = |s: &Option<Slot>| match s {
+            Some(Slot::Eq(k)) => Some(*k),
+            Some(Slot::Ineq(k)) => Some(n_eq + *k),
+            None => None,
+        };
+        let bound_rows = slots
+            .iter()
+            .map(|(a, b)| (resolve(a), resolve(b)))
+            .collect();
+
+        let mut trip = Vec::new();
+        let mut b = Vec::new();
+        let mut row_origin = Vec::new();
+        let mut cones = Vec::new();
+        let mut push = |coeffs: &[(usize, f64)],
+                        rhs: f64,
+                        o: Provenance,
+                        trip: &mut Vec<(usize, usize, f64)>| {
+            let i = b.len();
+            for &(j, a) in coeffs {
+                trip.push((i, j, a));
+            }
+            b.push(rhs);
+            row_origin.push(o);
+        };
+        if !eq.is_empty() {
+            cones.push(ConeSpec::Zero(eq.len()));
+        }
+        for (c, rhs, o) in eq {
+            push(&c, rhs, o, &mut trip);
+        }
+        if !ineq.is_empty() {
+            cones.push(ConeSpec::Nonnegative(ineq.len()));
+        }
+        for (c, rhs, o) in ineq {
+            push(&c, rhs, o, &mut trip);
+        }
+        for cone in &l.cones {
+            cones.push(ConeSpec::SecondOrder(cone.rows.len()));
+            for (k, f) in cone.rows.iter().enumerate() {
+                let mut o = cone.origin.clone();
+                o.role = format!("{}[{k}]", o.role);
+                push(&neg(&f.coeffs), f.constant, o, &mut trip);
+            }
+        }
+        let m = b.len();
+        ConicForm {
+            name: l.name.clone(),
+            p: CscMatrix::from_triplets(n, n, &l.objective.q, false),
+            q: l.objective.c.clone(),
+            offset: l.objective.offset,
+            negated: l.objective.negated,
+            a: CscMatrix::from_triplets(m, n, &trip, false),
+            b,
+            cones,
+            row_origin,
+            integrality: l.columns.iter().map(|c| c.kind.is_integral()).collect(),
+            col_names: l.columns.iter().map(|c| c.name.clone()).collect(),
+            col_lo: l.columns.iter().map(|c| c.lo).collect(),
+            col_hi: l.columns.iter().map(|c| c.hi).collect(),
+            bound_rows,
+        }
+    }
+
+    /// Number of columns.
+    pub fn num_cols(&self) -> usize {
+        self.q.len()
+    }
+    /// Number of rows of `A`.
+    pub fn num_rows(&self) -> usize {
+        self.b.len()
+    }
+    /// The stored (minimisation) objective at `x`.
+    pub fn min_objective(&self, x: &[f64]) -> f64 {
+        let lin: f64 = self.q.iter().zip(x).map(|(c, x)| c * x).sum();
+        let quad: f64 = self
+            .p
+            .triplets()
+            .iter()
+            .map(|&(i, j, v)| {
+                if i == j {
+                    0.5 * v * x[i] * x[i]
+                } else {
+                    v * x[i] * x[j]
+                }
+            })
+            .sum();
+        lin + quad + self.offset
+    }
+}

@@ -1,0 +1,246 @@
+//! The backend contract: [`Solver`], its [`Options`], and the [`Solution`] it returns.
+//!
+//! A backend is anything that turns a [`Model`] into a [`Solution`]; swapping one for another is
+//! one line because callers hold a `&dyn Solver`. Capabilities are answered per problem class.
+
+use crate::model::{Model, ProblemClass};
+use crate::variable::Var;
+use std::time::Duration;
+use thiserror::Error;
+
+/// Settings every backend accepts. Defaults: no time limit, relative gap 1e-4, absolute gap
+/// 1e-6, one thread, silent, no node limit, seed 0 (deterministic).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Options {
+    /// Wall-clock limit.
+    pub time_limit: Option<Duration>,
+    /// Relative optimality gap for mixed-integer solves.
+    pub rel_gap: f64,
+    /// Absolute optimality gap for mixed-integer solves.
+    pub abs_gap: f64,
+    /// Threads (1 = deterministic).
+    pub threads: usize,
+    /// Print solver progress.
+    pub verbose: bool,
+    /// Limit on branch-and-bound nodes (or master iterations).
+    pub node_limit: Option<u64>,
+    /// Random seed.
+    pub seed: u64,
+    /// Solve the continuous relaxation (integrality dropped) instead of refusing integers.
+    pub relax_integrality: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            time_limit: None,
+            rel_gap: 1e-4,
+            abs_gap: 1e-6,
+            threads: 1,
+            verbose: false,
+            node_limit: None,
+            seed: 0,
+            relax_integrality: false,
+        }
+    }
+}
+
+impl Options {
+    /// Sets the time limit in seconds.
+    pub fn time_limit(mut self, seconds: f64) -> Self {
+        self.time_limit = Some(Duration::from_secs_f64(seconds.max(0.0)));
+        self
+    }
+    /// Sets the relative gap.
+    pub fn rel_gap(mut self, g: f64) -> Self {
+        self.rel_gap = g;
+        self
+    }
+    /// Sets the absolute gap.
+    pub fn abs_gap(mut self, g: f64) -> Self {
+        self.abs_gap = g;
+        self
+    }
+    /// Sets the thread count.
+    pub fn threads(mut self, n: usize) -> Self {
+        self.threads = n.max(1);
+        self
+    }
+    /// Turns progress output on or off.
+    pub fn verbose(mut self, v: bool) -> Self {
+        self.verbose = v;
+        self
+    }
+    /// Sets the node limit.
+    pub fn node_limit(mut self, n: u64) -> Self {
+        self.node_limit = Some(n);
+        self
+    }
+    /// Asks for the continuous relaxation.
+    pub fn relax_integrality(mut self, r: bool) -> Self {
+        self.relax_integrality = r;
+        self
+    }
+}
+
+/// How a solve ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Status {
+    /// Proven optimal (within the gap for mixed-integer problems).
+    Optimal,
+    /// Optimal to reduced accuracy (Clarabel's `Almost*`); the point is usable but not certified.
+    AlmostOptimal,
+    /// Proven infeasible.
+    Infeasible,
+    /// Proven unbounded.
+    Unbounded,
+    /// Infeasible or unbounded, not told apart.
+    InfeasibleOrUnbounded,
+    /// Stopped by the time limit (a solution is present if an incumbent was found).
+    TimeLimit,
+    /// Stopped by the node or iteration limit.
+    NodeLimit,
+    /// Stopped for numerical reasons.
+    NumericalError,
+    /// Anything else the backend reported.
+    Other,
+}
+
+impl Status {
+    /// Lower-case name used in plan files (`optimal`, `time-limit`, …).
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Optimal => "optimal",
+            Status::AlmostOptimal => "almost-optimal",
+            Status::Infeasible => "infeasible",
+            Status::Unbounded => "unbounded",
+            Status::InfeasibleOrUnbounded => "infeasible-or-unbounded",
+            Status::TimeLimit => "time-limit",
+            Status::NodeLimit => "node-limit",
+            Status::NumericalError => "numerical-error",
+            Status::Other => "other",
+        }
+    }
+}
+
+impl std::fmt::Display for Status {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Statistics of a solve. Fields a backend does not track stay at their defaults.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Stats {
+    /// Wall-clock seconds.
+    pub seconds: f64,
+    /// Branch-and-bound nodes.
+    pub nodes: u64,
+    /// Relaxations (or subproblems) solved.
+    pub relaxations: u64,
+    /// Simplex / interior-point / master iterations.
+    pub iterations: u64,
+    /// Root relaxation bound before presolve.
+    pub root_bound: Option<f64>,
+    /// Root relaxation bound after presolve.
+    pub root_bound_presolved: Option<f64>,
+    /// Cuts added (outer approximation).
+    pub cuts: u64,
+}
+
+/// The answer of a backend.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Solution {
+    /// How the solve ended.
+    pub status: Status,
+    /// Primal values by variable index (empty when no point is available).
+    pub values: Vec<f64>,
+    /// Objective value of `values` in the model's sense (NaN when no point).
+    pub objective: f64,
+    /// Best proven bound (in the model's sense); equals `objective` for continuous optima.
+    pub best_bound: f64,
+    /// Statistics.
+    pub stats: Stats,
+    /// Which backend produced it.
+    pub backend: String,
+}
+
+impl Solution {
+    /// A solution without a point (infeasible, unbounded, limit without incumbent).
+    pub fn without_point(status: Status, backend: &str) -> Self {
+        Solution {
+            status,
+            values: Vec::new(),
+            objective: f64::NAN,
+            best_bound: f64::NAN,
+            stats: Stats::default(),
+            backend: backend.to_string(),
+        }
+    }
+    /// True when a primal point is present.
+    pub fn has_point(&self) -> bool {
+        !self.values.is_empty()
+    }
+    /// The value of `v` (NaN when no point or out of range).
+    pub fn value(&self, v: Var) -> f64 {
+        self.values.get(v.index()).copied().unwrap_or(f64::NAN)
+    }
+    /// Values of several variables.
+    pub fn values_of(&self, vars: &[Var]) -> Vec<f64> {
+        vars.iter().map(|&v| self.value(v)).collect()
+    }
+    /// Relative gap `|objective − best_bound| / max(1, |objective|)` (NaN if either is missing).
+    pub fn gap(&self) -> f64 {
+        (self.objective - self.best_bound).abs() / self.objective.abs().max(1.0)
+    }
+}
+
+/// What a backend can solve.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Capabilities {
+    /// The classes it accepts.
+    pub classes: Vec<ProblemClass>,
+}
+
+impl Capabilities {
+    /// True if `class` is accepted.
+    pub fn supports(&self, class: ProblemClass) -> bool {
+        self.classes.contains(&class)
+    }
+}
+
+/// Why a solve could not even start or finish (an infeasible model is a [`Status`], not an error).
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SolveError {
+    /// The backend does not handle this problem class.
+    #[error("{backend} cannot solve {class} problems{hint}")]
+    Unsupported {
+        /// Backend name.
+        backend: String,
+        /// The model's class.
+        class: ProblemClass,
+        /// Alternatives, e.g. ": use BranchAndBound or OuterApproximation".
+        hint: String,
+    },
+    /// The model could not be lowered.
+    #[error(transparent)]
+    Model(#[from] crate::error::ModelError),
+    /// The backend failed.
+    #[error("{backend}: {message}")]
+    Backend {
+        /// Backend name.
+        backend: String,
+        /// What it said.
+        message: String,
+    },
+}
+
+/// A backend: answers a capability query and turns a model into a solution.
+pub trait Solver {
+    /// Display name (`highs`, `clarabel`, `branch-and-bound`, …).
+    fn name(&self) -> &str;
+    /// The problem classes it solves.
+    fn capabilities(&self) -> Capabilities;
+    /// Solves `model`.
+    fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError>;
+}
