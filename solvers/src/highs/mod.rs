@@ -1,0 +1,3 @@
+//! placeholder (in progress)
+/// placeholder
+pub struct Highs;
