@@ -80,6 +80,7 @@ impl Model {
                 ConstraintKind::Implication(i) => (i.violation(x), 1.0),
                 ConstraintKind::Segment(s) => (s.violation(x), 1.0),
                 ConstraintKind::Product(p) => (p.violation(x), 1.0),
+                ConstraintKind::IntegerSquare(s) => (s.violation(x), 1.0),
             };
             if amount > tol * scale {
                 out.push(Violation {

@@ -209,6 +209,9 @@ impl Model {
                     }
                     b
                 }
+                ConstraintKind::IntegerSquare(sq) => {
+                    format!("{} = ({})^2 for integer values in [{}, {}]", self.var_name(sq.tau), lin_expr(self, &sq.expr), sq.lo, sq.hi)
+                }
                 ConstraintKind::Product(p) => {
                     let how = match p.b_bounds {
                         None => "binary x binary".to_string(),

@@ -62,6 +62,7 @@ pub use model::{
     ProblemClass,
 };
 pub use reform::implication::{Activation, BigM, Implication};
+pub use reform::integer_square::IntegerSquare;
 pub use reform::product::Product;
 pub use reform::segment::{Segment, SegmentFormulation, SegmentSelection};
 pub use solver::{Capabilities, Options, Solution, SolveError, Solver, Stats, Status};

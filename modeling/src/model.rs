@@ -6,6 +6,7 @@ use crate::constraint::{Cone, LinearConstraint};
 use crate::error::{ModelError, Result};
 use crate::expr::{LinExpr, QuadExpr};
 use crate::reform::implication::{Activation, Implication};
+use crate::reform::integer_square::IntegerSquare;
 use crate::reform::product::Product;
 use crate::reform::segment::{Segment, SegmentFormulation, SegmentSelection};
 use crate::variable::{Var, VarData, VarKind};
@@ -57,6 +58,8 @@ pub enum ConstraintKind {
     Segment(SegmentSelection),
     /// `w = a·b` for a binary `a`, linearised exactly.
     Product(Product),
+    /// `τ = e²` for an integer-valued `e`, by exact secant rows.
+    IntegerSquare(IntegerSquare),
 }
 
 impl ConstraintKind {
@@ -68,6 +71,7 @@ impl ConstraintKind {
             ConstraintKind::Implication(_) => "implication",
             ConstraintKind::Segment(_) => "segment",
             ConstraintKind::Product(_) => "product",
+            ConstraintKind::IntegerSquare(_) => "integer-square",
         }
     }
 }
@@ -531,6 +535,18 @@ impl Model {
         let w = p.w;
         self.push_constraint(name, None, ConstraintKind::Product(p))?;
         Ok(w)
+    }
+
+    /// A new variable `τ` equal to `e²` at every point where `e` takes an integer value in
+    /// `[lo, hi]`, by exact linear secant rows (see `reform::integer_square`). Use `τ` in a
+    /// minimised objective in place of `square(e)`.
+    pub fn add_integer_square(&mut self, name: impl Into<String>, e: impl Into<LinExpr>, lo: f64, hi: f64) -> Result<Var> {
+        let name = name.into();
+        self.reserve_name(&name)?;
+        let sq = IntegerSquare::new(self, &name, e.into(), lo, hi)?;
+        let tau = sq.tau;
+        self.push_constraint(name, None, ConstraintKind::IntegerSquare(sq))?;
+        Ok(tau)
     }
 
     /// Number of constraints (as declared, before lowering).

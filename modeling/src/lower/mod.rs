@@ -35,6 +35,8 @@ pub enum Pass {
     Segment,
     /// Exact product.
     Product,
+    /// Exact square of an integer-valued expression.
+    IntegerSquare,
     /// A variable bound turned into a row (conic form only).
     Bound,
     /// A cone constraint.
@@ -49,6 +51,7 @@ impl Pass {
             Pass::Implication => "implication",
             Pass::Segment => "segment",
             Pass::Product => "product",
+            Pass::IntegerSquare => "integer-square",
             Pass::Bound => "bound",
             Pass::Cone => "cone",
         }
@@ -263,6 +266,7 @@ pub fn lower(model: &Model) -> Result<Lowered> {
             ConstraintKind::Implication(imp) => rows.extend(imp.lower(model, name)?),
             ConstraintKind::Segment(sel) => rows.extend(sel.lower(model, name)?),
             ConstraintKind::Product(p) => rows.extend(p.lower(model, name)?),
+            ConstraintKind::IntegerSquare(sq) => rows.extend(sq.lower(name)),
             ConstraintKind::Cone(cone) => {
                 let lowered = match cone {
                     Cone::SecondOrder { t, entries } => std::iter::once(affine(t, 1.0))

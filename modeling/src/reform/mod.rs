@@ -5,6 +5,7 @@
 //! pass is the identity on the model's variables.
 
 pub mod implication;
+pub mod integer_square;
 pub mod product;
 pub mod segment;
 
