@@ -8,8 +8,9 @@ use crate::model::{ConstraintKind, Model, ObjectiveSense};
 use crate::reform::implication::Activation;
 use std::fmt::Write;
 
-/// A number in the dumps' fixed format: integers without a fraction, `inf`/`-inf`, shortest
-/// round-trip decimal otherwise, scientific outside `[1e-4, 1e15)`.
+/// A number in the dumps' fixed format: rounded to 12 significant digits, integers without a
+/// fraction, `inf`/`-inf`, shortest decimal otherwise, scientific outside `[1e-4, 1e15)`.
+/// (LP/MPS writers use the exact value.)
 pub fn num(v: f64) -> String {
     if v == 0.0 {
         return "0".into();
@@ -23,11 +24,33 @@ pub fn num(v: f64) -> String {
     if v.is_nan() {
         return "NaN".into();
     }
+    // 12 significant digits: hides round-off noise (0.30000000000000004 → 0.3) and stays stable.
+    let v: f64 = format!("{v:.11e}").parse().unwrap_or(v);
     let a = v.abs();
     if (1e-4..1e15).contains(&a) {
         format!("{v}")
     } else {
         format!("{v:e}")
+    }
+}
+
+/// A number written exactly (shortest decimal that round-trips), for LP/MPS files.
+pub fn exact_num(v: f64) -> String {
+    if v == 0.0 {
+        "0".into()
+    } else if v.is_infinite() {
+        if v > 0.0 {
+            "inf".into()
+        } else {
+            "-inf".into()
+        }
+    } else {
+        let a = v.abs();
+        if (1e-4..1e15).contains(&a) {
+            format!("{v}")
+        } else {
+            format!("{v:e}")
+        }
     }
 }
 
@@ -210,7 +233,13 @@ impl Model {
                     b
                 }
                 ConstraintKind::IntegerSquare(sq) => {
-                    format!("{} = ({})^2 for integer values in [{}, {}]", self.var_name(sq.tau), lin_expr(self, &sq.expr), sq.lo, sq.hi)
+                    format!(
+                        "{} = ({})^2 for integer values in [{}, {}]",
+                        self.var_name(sq.tau),
+                        lin_expr(self, &sq.expr),
+                        sq.lo,
+                        sq.hi
+                    )
                 }
                 ConstraintKind::Product(p) => {
                     let how = match p.b_bounds {

@@ -540,7 +540,13 @@ impl Model {
     /// A new variable `τ` equal to `e²` at every point where `e` takes an integer value in
     /// `[lo, hi]`, by exact linear secant rows (see `reform::integer_square`). Use `τ` in a
     /// minimised objective in place of `square(e)`.
-    pub fn add_integer_square(&mut self, name: impl Into<String>, e: impl Into<LinExpr>, lo: f64, hi: f64) -> Result<Var> {
+    pub fn add_integer_square(
+        &mut self,
+        name: impl Into<String>,
+        e: impl Into<LinExpr>,
+        lo: f64,
+        hi: f64,
+    ) -> Result<Var> {
         let name = name.into();
         self.reserve_name(&name)?;
         let sq = IntegerSquare::new(self, &name, e.into(), lo, hi)?;

@@ -4,7 +4,7 @@
 //! + offset`; ranges as `lo <= a·x <= hi`; bounds explicitly unless `[0, +∞)`; integer columns
 //! under `General`, binaries under `Binary`.
 
-use crate::dump::num;
+use crate::dump::exact_num as num;
 use crate::lower::MilpForm;
 use crate::model::Model;
 use std::fmt::Write;

@@ -6,7 +6,7 @@
 //! every column that is not `[0, +∞)` and for every integer column), `QUADOBJ` (one triangle,
 //! `½xᵀQx`). Infinite values are written as `1e30`; the reader treats `|v| ≥ 1e30` as infinite.
 
-use crate::dump::num;
+use crate::dump::exact_num as num;
 use crate::error::{ModelError, Result};
 use crate::lower::{CscMatrix, MilpForm, Pass, Provenance};
 use crate::model::Model;

@@ -40,20 +40,48 @@ pub struct IntegerSquare {
 const MAX_SPAN: i64 = 1000;
 
 impl IntegerSquare {
-    pub(crate) fn new(model: &mut Model, name: &str, expr: LinExpr, lo: f64, hi: f64) -> Result<Self> {
+    pub(crate) fn new(
+        model: &mut Model,
+        name: &str,
+        expr: LinExpr,
+        lo: f64,
+        hi: f64,
+    ) -> Result<Self> {
         model.validate_lin(name, &expr)?;
-        let bad = |m: String| ModelError::InvalidSegments { context: name.to_string(), message: m };
+        let bad = |m: String| ModelError::InvalidSegments {
+            context: name.to_string(),
+            message: m,
+        };
         if !lo.is_finite() || !hi.is_finite() || lo > hi {
-            return Err(bad(format!("integer square needs a finite range, got [{lo}, {hi}]")));
+            return Err(bad(format!(
+                "integer square needs a finite range, got [{lo}, {hi}]"
+            )));
         }
         let (l, h) = (lo.ceil() as i64, hi.floor() as i64);
         if l > h || h - l > MAX_SPAN {
-            return Err(bad(format!("integer range [{l}, {h}] is empty or longer than {MAX_SPAN}")));
+            return Err(bad(format!(
+                "integer range [{l}, {h}] is empty or longer than {MAX_SPAN}"
+            )));
         }
-        let tau_lo = if l <= 0 && 0 <= h { 0.0 } else { (l * l).min(h * h) as f64 };
+        let tau_lo = if l <= 0 && 0 <= h {
+            0.0
+        } else {
+            (l * l).min(h * h) as f64
+        };
         let tau_hi = (l * l).max(h * h) as f64;
-        let tau = model.add_var_with_origin(name.to_string(), VarKind::Continuous, tau_lo, tau_hi, Some(name.to_string()))?;
-        Ok(IntegerSquare { tau, expr, lo: l, hi: h })
+        let tau = model.add_var_with_origin(
+            name.to_string(),
+            VarKind::Continuous,
+            tau_lo,
+            tau_hi,
+            Some(name.to_string()),
+        )?;
+        Ok(IntegerSquare {
+            tau,
+            expr,
+            lo: l,
+            hi: h,
+        })
     }
 
     /// The secant rows.
@@ -62,10 +90,19 @@ impl IntegerSquare {
             .map(|k| {
                 // τ − (2k+1)·(a·x + c) ≥ −k(k+1)  ⇔  τ − (2k+1)·a·x ≥ (2k+1)·c − k(k+1)
                 let s = (2 * k + 1) as f64;
-                let mut coeffs: Vec<(usize, f64)> = self.expr.terms().map(|(v, a)| (v.index(), -s * a)).collect();
+                let mut coeffs: Vec<(usize, f64)> = self
+                    .expr
+                    .terms()
+                    .map(|(v, a)| (v.index(), -s * a))
+                    .collect();
                 coeffs.push((self.tau.index(), 1.0));
                 let rhs = s * self.expr.constant_term() - (k * (k + 1)) as f64;
-                Row::new(coeffs, rhs, f64::INFINITY, Provenance::new(name, Pass::IntegerSquare, &format!("secant[{k}]")))
+                Row::new(
+                    coeffs,
+                    rhs,
+                    f64::INFINITY,
+                    Provenance::new(name, Pass::IntegerSquare, &format!("secant[{k}]")),
+                )
             })
             .collect()
     }

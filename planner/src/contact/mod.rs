@@ -1,0 +1,243 @@
+//! Stage 1: the contact-and-gait MICP (FORMULATION.md §2) and its receding-horizon planner (§2.6).
+//!
+//! [`ContactPlanner`] declares one [`ContactModel`] per receding plan in the `modeling` DSL, solves
+//! it through the `&dyn modeling::Solver` it was given (so any backend can run it), verifies the
+//! answer with `Model::check` in the original model, and merges the plans into a [`ContactPlan`]:
+//! each later plan starts from the last stance of the one before, with its yaw.
+
+mod model;
+mod plan;
+mod yaw;
+
+pub use model::{ContactFormulation, ContactModel, PlanInput};
+pub use plan::{ContactPlan, ContactSolve, Footstep, Phase};
+pub use yaw::YawGrid;
+
+use crate::error::PlannerError;
+use crate::scenario::Scenario;
+use modeling::{Options, Solution, Solver, Status};
+
+/// Tolerance of the independent check of every stage-1 solution.
+pub const CHECK_TOLERANCE: f64 = 1e-5;
+
+/// Plans footsteps, gait and yaw for a scenario (stage 1).
+pub struct ContactPlanner<'s> {
+    solver: &'s dyn Solver,
+    options: Options,
+    formulation: ContactFormulation,
+}
+
+impl<'s> ContactPlanner<'s> {
+    /// A planner solving through `solver` with default options (gap from the scenario's
+    /// `contact.mip_gap`) and the default (strong) formulation.
+    pub fn new(solver: &'s dyn Solver) -> Self {
+        ContactPlanner {
+            solver,
+            options: Options::default(),
+            formulation: ContactFormulation::default(),
+        }
+    }
+    /// Uses these solver options (time limit, threads, verbosity; the relative gap is taken from here).
+    pub fn with_options(mut self, options: Options) -> Self {
+        self.options = options;
+        self
+    }
+    /// Uses this formulation.
+    pub fn with_formulation(mut self, formulation: ContactFormulation) -> Self {
+        self.formulation = formulation;
+        self
+    }
+
+    /// The input of the first receding plan of `scenario`.
+    pub fn first_input<'a>(&self, scenario: &'a Scenario) -> PlanInput<'a> {
+        PlanInput {
+            robot: scenario.robot(),
+            regions: scenario.regions(),
+            start: scenario.start_stance(),
+            start_yaw: scenario.start().pose.yaw,
+            goal: scenario.goal_stance(),
+            goal_yaw: scenario.goal().yaw,
+            steps: scenario.horizon().steps,
+            settings: scenario.contact(),
+            formulation: self.formulation,
+        }
+    }
+
+    /// The declared model of the first receding plan (for export, dumps and benchmarks).
+    pub fn first_model(&self, scenario: &Scenario) -> Result<ContactModel, PlannerError> {
+        ContactModel::build(&self.first_input(scenario))
+    }
+
+    /// The model of receding plan `k` (solving plans `0..k` first, since each starts where the
+    /// previous one ended).
+    pub fn model_of_plan(
+        &self,
+        scenario: &Scenario,
+        k: usize,
+    ) -> Result<ContactModel, PlannerError> {
+        let mut input = self.first_input(scenario);
+        for p in 0..k {
+            let (cm, sol) = self.solve_one(&input, p)?;
+            let (stance, yaw) = last_stance(&cm, &sol);
+            input.start = stance;
+            input.start_yaw = yaw;
+        }
+        ContactModel::build(&input)
+    }
+
+    fn solve_one(
+        &self,
+        input: &PlanInput,
+        plan: usize,
+    ) -> Result<(ContactModel, Solution), PlannerError> {
+        let cm = ContactModel::build(input)?;
+        let sol = self.solver.solve(&cm.model, &self.options)?;
+        let usable = matches!(sol.status, Status::Optimal | Status::AlmostOptimal)
+            || (matches!(sol.status, Status::TimeLimit | Status::NodeLimit) && sol.has_point());
+        if !usable || !sol.has_point() {
+            let hint = match sol.status {
+                Status::Infeasible => "the goal or the next region may be out of reach: check the regions' gaps against the reach box, and `horizon.steps`".to_string(),
+                Status::TimeLimit | Status::NodeLimit => "no incumbent before the limit: raise the time limit or shorten `horizon.steps`".to_string(),
+                _ => format!("the {} backend could not solve the model", sol.backend),
+            };
+            return Err(PlannerError::NoPlan {
+                stage: "contact",
+                plan,
+                status: sol.status.to_string(),
+                hint,
+            });
+        }
+        let violations = cm.model.check(&sol, CHECK_TOLERANCE);
+        if !violations.is_empty() {
+            let text: Vec<String> = violations.iter().take(5).map(ToString::to_string).collect();
+            return Err(PlannerError::Unverified {
+                stage: "contact",
+                plan,
+                violations: text.join("; "),
+            });
+        }
+        Ok((cm, sol))
+    }
+
+    /// Plans every receding plan of `scenario` and merges them.
+    pub fn plan(&self, scenario: &Scenario) -> Result<ContactPlan, PlannerError> {
+        let robot = scenario.robot();
+        let n = robot.legs.len();
+        let legs: Vec<String> = robot.legs.iter().map(|l| l.name.clone()).collect();
+        let regions = scenario.regions();
+        let mut footsteps: Vec<Footstep> = scenario
+            .start_stance()
+            .iter()
+            .enumerate()
+            .map(|(l, p)| Footstep {
+                index: l,
+                leg: legs[l].clone(),
+                leg_index: l,
+                position: *p,
+                yaw: scenario.start().pose.yaw,
+                region: scenario
+                    .start_regions()
+                    .get(l)
+                    .map(|&r| regions[r].name().to_string())
+                    .unwrap_or_default(),
+                phase: 0,
+                plan: 0,
+            })
+            .collect();
+        let mut phases: Vec<Phase> = Vec::new();
+        let mut solves = Vec::new();
+        let mut input = self.first_input(scenario);
+        for plan in 0..scenario.horizon().plans {
+            let (cm, sol) = self.solve_one(&input, plan)?;
+            // Local phase of every movable step, then compress empty phases (§2.6).
+            let local: Vec<usize> = (0..cm.steps)
+                .map(|i| {
+                    cm.gait[i]
+                        .iter()
+                        .enumerate()
+                        .filter_map(|(k, v)| v.map(|v| (k, sol.value(v))))
+                        .max_by(|a, b| a.1.total_cmp(&b.1))
+                        .map(|(k, _)| k + 1)
+                        .unwrap_or(0)
+                })
+                .collect();
+            let mut used: Vec<usize> = local.clone();
+            used.sort_unstable();
+            used.dedup();
+            let offset = phases.len();
+            for &p in &used {
+                let swing: Vec<String> = (0..cm.steps)
+                    .filter(|&i| local[i] == p)
+                    .map(|i| legs[i % n].clone())
+                    .collect();
+                let mut swing_sorted: Vec<(usize, String)> = swing
+                    .into_iter()
+                    .map(|s| (legs.iter().position(|l| *l == s).unwrap_or(0), s))
+                    .collect();
+                swing_sorted.sort();
+                phases.push(Phase {
+                    index: phases.len() + 1,
+                    swing: swing_sorted.into_iter().map(|(_, s)| s).collect(),
+                });
+            }
+            for i in 0..cm.steps {
+                let [x, y, z] = cm.feet[i];
+                let r = cm.region[i]
+                    .iter()
+                    .enumerate()
+                    .max_by(|a, b| sol.value(*a.1).total_cmp(&sol.value(*b.1)))
+                    .map(|(r, _)| r)
+                    .unwrap_or(0);
+                let global = offset + used.iter().position(|&p| p == local[i]).unwrap_or(0) + 1;
+                footsteps.push(Footstep {
+                    index: footsteps.len(),
+                    leg: legs[i % n].clone(),
+                    leg_index: i % n,
+                    position: [sol.value(x), sol.value(y), sol.value(z)],
+                    yaw: sol.value(cm.yaw[i / n]),
+                    region: regions[r].name().to_string(),
+                    phase: global,
+                    plan,
+                });
+            }
+            let integers = cm
+                .model
+                .vars()
+                .filter(|&v| cm.model.var_data(v).is_some_and(|d| d.kind.is_integral()))
+                .count();
+            solves.push(ContactSolve {
+                plan,
+                backend: sol.backend.clone(),
+                status: sol.status.to_string(),
+                objective: sol.objective,
+                best_bound: sol.best_bound,
+                gap: sol.gap(),
+                seconds: sol.stats.seconds,
+                nodes: sol.stats.nodes,
+                variables: cm.model.num_vars(),
+                integers,
+                constraints: cm.model.num_constraints(),
+            });
+            let (stance, yaw) = last_stance(&cm, &sol);
+            input.start = stance;
+            input.start_yaw = yaw;
+        }
+        Ok(ContactPlan {
+            legs,
+            footsteps,
+            phases,
+            solves,
+        })
+    }
+}
+
+/// The last stance (positions) and yaw of a solved plan.
+fn last_stance(cm: &ContactModel, sol: &Solution) -> (Vec<[f64; 3]>, f64) {
+    let n = cm.legs;
+    let first = cm.steps - n;
+    let stance = (first..cm.steps)
+        .map(|i| cm.feet[i].map(|v| sol.value(v)))
+        .collect();
+    let yaw = cm.yaw.last().map(|&v| sol.value(v)).unwrap_or(0.0);
+    (stance, yaw)
+}

@@ -1,0 +1,499 @@
+//! The stage-1 MICP of one plan, declared in the `modeling` DSL (FORMULATION.md §2.3–§2.4 with the
+//! Decisions at its top). Nothing here writes a big-M row by hand: region assignment and the
+//! height indicators are `modeling` implications, the sin/cos are segment selections, β = T·δ is
+//! an exact product and the terrain cost σ² an exact integer square.
+//!
+//! Indexing: `n` legs; step `j = 0..n−1` is the fixed initial stance (data, not variables);
+//! movable steps `j = n..n+N_f−1`; leg `ℓ(j) = j mod n`; block `b(j) = j / n`; phases
+//! `k = 1..N_t` with `N_t = N_f`.
+//!
+//! | label | constraint | here |
+//! |---|---|---|
+//! | S1 | initial stance | constants |
+//! | S2 | one yaw per block | one `yaw[b]`, `cos[b]`, `sin[b]` per block |
+//! | S3 | piecewise-linear sin/cos | `cos_sel[b]`, `sin_sel[b]` segment selections ([`YawGrid`]) |
+//! | S4 | sector consistency | `sector[b].cos[q]`, `sector[b].sin[q]` (by interval overlap) |
+//! | S5 | sector transitions | omitted: implied by S11 (every segment is wider than the yaw step) |
+//! | S6 | octagon | `octagon[b,k]` |
+//! | S7 | trunk = block centroid | affine expressions `p_b` |
+//! | S8 | nominal foot | affine expressions `r_nom_j` |
+//! | S9 | shape box | `shape[j].x/.y` |
+//! | S10 | reach box | `reach[j].x/.y` |
+//! | S11 | yaw rate | `yaw_rate[b]` |
+//! | S12 | step height | bounds of `dz[j]` with `height[j]: dz = z_j − z_{j−n}` |
+//! | S13 | safe regions | `region[j,r].e[h]`, `region[j,r].plane` implications, `region_one[j]` |
+//! | S14 | gait assignment | `gait_one[j]`, `first` (`T[n,1] = 1`), `t_j = Σ k T[j,k]` |
+//! | S15 | ordering | `order[j,j']`, `gap[j]` |
+//! | S16 | simultaneous swings | `swing[j,j',k]` for every pair of legs that may not swing together |
+//! | S17 | terrain indicators | `up_on[j]`, `up_off[j]`, `down_on[j]`, `down_off[j]`, `delta[j]` |
+//! | S18 | β = T·δ | products `beta[j,k]`; valid equality `beta_sum[j]: Σ_k β = δ` (Decision 8) |
+//! | J₁ | objective | goal, relative, `q_t Σ t`, `q_d Σ τ_k` with `tau[k] = σ_k²` exact (Decision 8) |
+//!
+//! Phase windows (cheap, exact): a step of movable block β can only swing in phases
+//! `[(β−1)·m + 1, N_t − (B−β)·m]`, `m = ⌈n / largest swing group⌉`; `T` outside is fixed to 0 by bounds.
+
+use super::yaw::YawGrid;
+use crate::error::PlannerError;
+use crate::robot::Robot;
+use crate::scenario::{ContactSettings, Region};
+use modeling::{square, sum, Activation, LinExpr, Model, QuadExpr, SegmentFormulation, Var};
+
+/// Switches between equivalent formulations of the stage-1 model (same feasible plans, same optimum).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ContactFormulation {
+    /// Write `q_d σ_k²` as `q_d τ_k` with exact secant rows (Decision 8) instead of a quadratic term.
+    pub exact_terrain_square: bool,
+    /// Add the valid equality `Σ_k β_jk = δ_j` (Decision 8).
+    pub beta_sum_equality: bool,
+    /// Fix `T` to 0 outside each block's phase window.
+    pub phase_windows: bool,
+    /// Formulation of the sin/cos segment selections.
+    pub segments: SegmentFormulation,
+}
+
+impl Default for ContactFormulation {
+    fn default() -> Self {
+        ContactFormulation {
+            exact_terrain_square: true,
+            beta_sum_equality: true,
+            phase_windows: true,
+            segments: SegmentFormulation::BigM,
+        }
+    }
+}
+
+impl ContactFormulation {
+    /// The formulation exactly as FORMULATION.md §2 writes it (quadratic σ², no valid equality,
+    /// no phase windows): the baseline for comparisons.
+    pub fn plain() -> Self {
+        ContactFormulation {
+            exact_terrain_square: false,
+            beta_sum_equality: false,
+            phase_windows: false,
+            segments: SegmentFormulation::BigM,
+        }
+    }
+}
+
+/// Inputs of one stage-1 plan.
+#[derive(Clone, Debug)]
+pub struct PlanInput<'a> {
+    /// The robot.
+    pub robot: &'a Robot,
+    /// The safe regions.
+    pub regions: &'a [Region],
+    /// The fixed initial stance, one `[x, y, z]` per leg.
+    pub start: Vec<[f64; 3]>,
+    /// Trunk yaw of the initial stance.
+    pub start_yaw: f64,
+    /// Goal stance, one `[x, y, z]` per leg.
+    pub goal: Vec<[f64; 3]>,
+    /// Goal yaw.
+    pub goal_yaw: f64,
+    /// Movable steps `N_f` (a multiple of the number of legs).
+    pub steps: usize,
+    /// Weights and thresholds.
+    pub settings: &'a ContactSettings,
+    /// Formulation switches.
+    pub formulation: ContactFormulation,
+}
+
+/// The declared model of one plan and the handles needed to read a solution.
+#[derive(Clone, Debug)]
+pub struct ContactModel {
+    /// The model.
+    pub model: Model,
+    /// Number of legs.
+    pub legs: usize,
+    /// Movable steps.
+    pub steps: usize,
+    /// Phases `N_t`.
+    pub phases: usize,
+    /// Foot position variables `[x, y, z]` of movable step `i` (global step `n + i`).
+    pub feet: Vec<[Var; 3]>,
+    /// Yaw of movable block `b` (index 0 = first movable block).
+    pub yaw: Vec<Var>,
+    /// Region binaries `H[i][r]` of movable step `i`.
+    pub region: Vec<Vec<Var>>,
+    /// Gait binaries `T[i][k−1]` (`None` outside the phase window).
+    pub gait: Vec<Vec<Option<Var>>>,
+    /// Height-change indicator `δ_i`.
+    pub delta: Vec<Var>,
+    /// The yaw grid used.
+    pub yaw_grid: YawGrid,
+}
+
+impl ContactModel {
+    /// Declares the MICP of one plan.
+    pub fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
+        build(input)
+    }
+}
+
+fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
+    let robot = input.robot;
+    let n = robot.legs.len();
+    let nf = input.steps;
+    if n == 0
+        || nf == 0
+        || nf % n != 0
+        || input.start.len() != n
+        || input.goal.len() != n
+        || input.regions.is_empty()
+    {
+        return Err(PlannerError::InvalidField {
+            field: "horizon.steps".into(),
+            message: format!("{nf} movable steps for {n} legs: must be a positive multiple of the number of legs"),
+        });
+    }
+    let blocks = nf / n;
+    let nt = nf;
+    let s = input.settings;
+    let fm = input.formulation;
+    let mut m = Model::new(format!("contact_n{n}_nf{nf}"));
+
+    // Honest bounds: every foot lies in some region, so in the regions' bounding box.
+    let (mut xl, mut xh, mut yl, mut yh, mut zl, mut zh) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for r in input.regions {
+        for v in r.vertices() {
+            xl = xl.min(v[0]);
+            xh = xh.max(v[0]);
+            yl = yl.min(v[1]);
+            yh = yh.max(v[1]);
+            zl = zl.min(v[2]);
+            zh = zh.max(v[2]);
+        }
+    }
+
+    // ---- yaw per block (S2, S3) ----
+    let grid = YawGrid::new(input.start_yaw, blocks, robot.max_yaw_change);
+    let mut yaw: Vec<Var> = Vec::with_capacity(blocks);
+    let mut cosv: Vec<LinExpr> = vec![LinExpr::constant(input.start_yaw.cos())];
+    let mut sinv: Vec<LinExpr> = vec![LinExpr::constant(input.start_yaw.sin())];
+    let mut yaw_e: Vec<LinExpr> = vec![LinExpr::constant(input.start_yaw)];
+    for b in 1..=blocks {
+        let th = m.continuous(format!("yaw[{b}]"), grid.lo, grid.hi)?;
+        let c = m.continuous(format!("cos[{b}]"), -1.0, 1.0)?;
+        let sn = m.continuous(format!("sin[{b}]"), -1.0, 1.0)?;
+        let cs = m.add_segment_selection(format!("cos_sel[{b}]"), th, c, &grid.cos, fm.segments)?;
+        let ss =
+            m.add_segment_selection(format!("sin_sel[{b}]"), th, sn, &grid.sin, fm.segments)?;
+        // S4: a cos segment needs an overlapping sin segment and vice versa.
+        let pairs = grid.overlapping();
+        for (q, &cq) in cs.selectors.iter().enumerate() {
+            let partners = sum(pairs
+                .iter()
+                .filter(|(a, _)| *a == q)
+                .map(|&(_, p)| ss.selectors[p]));
+            m.add_constraint(
+                format!("sector[{b}].cos[{q}]"),
+                LinExpr::from(cq).leq(partners),
+            )?;
+        }
+        for (p, &sp) in ss.selectors.iter().enumerate() {
+            let partners = sum(pairs
+                .iter()
+                .filter(|(_, b2)| *b2 == p)
+                .map(|&(q, _)| cs.selectors[q]));
+            m.add_constraint(
+                format!("sector[{b}].sin[{p}]"),
+                LinExpr::from(sp).leq(partners),
+            )?;
+        }
+        // S6: octagon.
+        let sides = s.octagon_sides;
+        for k in 0..sides {
+            let a = 2.0 * std::f64::consts::PI * k as f64 / sides as f64;
+            m.add_constraint(
+                format!("octagon[{b},{k}]"),
+                (a.cos() * c + a.sin() * sn).leq(s.octagon_radius),
+            )?;
+        }
+        // S11: yaw rate.
+        m.add_constraint(
+            format!("yaw_rate[{b}]"),
+            (th - yaw_e[b - 1].clone()).in_range(-robot.max_yaw_change, robot.max_yaw_change),
+        )?;
+        yaw.push(th);
+        yaw_e.push(th.into());
+        cosv.push(c.into());
+        sinv.push(sn.into());
+    }
+
+    // ---- footsteps (S1, S7, S8) ----
+    let mut feet: Vec<[Var; 3]> = Vec::with_capacity(nf);
+    // Position expressions of every step (initial ones are constants).
+    let mut pos: Vec<[LinExpr; 3]> = input
+        .start
+        .iter()
+        .map(|p| p.map(LinExpr::constant))
+        .collect();
+    for i in 0..nf {
+        let j = n + i;
+        let x = m.continuous(format!("f[{j}].x"), xl, xh)?;
+        let y = m.continuous(format!("f[{j}].y"), yl, yh)?;
+        let z = m.continuous(format!("f[{j}].z"), zl, zh)?;
+        feet.push([x, y, z]);
+        pos.push([x.into(), y.into(), z.into()]);
+    }
+    let centroid = |b: usize, axis: usize| -> LinExpr {
+        sum((0..n).map(|l| pos[b * n + l][axis].clone())) * (1.0 / n as f64)
+    };
+    let r_nom = |b: usize, l: usize| -> [LinExpr; 2] {
+        let leg = &robot.legs[l];
+        let (cp, sp) = (leg.hip_angle.cos(), leg.hip_angle.sin());
+        let rad = leg.hip_radius;
+        [
+            centroid(b, 0) + rad * cp * cosv[b].clone() - rad * sp * sinv[b].clone(),
+            centroid(b, 1) + rad * sp * cosv[b].clone() + rad * cp * sinv[b].clone(),
+        ]
+    };
+
+    for i in 0..nf {
+        let j = n + i;
+        let (b, l) = (j / n, j % n);
+        let own = r_nom(b, l);
+        let prev = r_nom(b - 1, l);
+        for (axis, tag) in [(0, "x"), (1, "y")] {
+            // S9: shape box about the own block's nominal point.
+            m.add_constraint(
+                format!("shape[{j}].{tag}"),
+                (pos[j][axis].clone() - own[axis].clone())
+                    .in_range(-robot.shape_half_side, robot.shape_half_side),
+            )?;
+            // S10: reach box about the previous block's nominal point.
+            m.add_constraint(
+                format!("reach[{j}].{tag}"),
+                (pos[j][axis].clone() - prev[axis].clone())
+                    .in_range(-robot.reach_half_side, robot.reach_half_side),
+            )?;
+        }
+    }
+
+    // ---- safe regions (S13) ----
+    let mut region: Vec<Vec<Var>> = Vec::with_capacity(nf);
+    for i in 0..nf {
+        let j = n + i;
+        let h = (0..input.regions.len())
+            .map(|r| m.binary(format!("H[{j},{r}]")))
+            .collect::<Result<Vec<_>, _>>()?;
+        m.add_constraint(
+            format!("region_one[{j}]"),
+            sum(h.iter().copied()).equals(1.0),
+        )?;
+        let [x, y, z] = feet[i];
+        for (r, reg) in input.regions.iter().enumerate() {
+            for (e, hs) in reg.halfspaces().iter().enumerate() {
+                m.add_implication(
+                    format!("region[{j},{r}].e[{e}]"),
+                    h[r],
+                    Activation::OnOne,
+                    (hs.a[0] * x + hs.a[1] * y).leq(hs.b),
+                )?;
+            }
+            let nrm = reg.normal();
+            m.add_implication(
+                format!("region[{j},{r}].plane"),
+                h[r],
+                Activation::OnOne,
+                (nrm[0] * x + nrm[1] * y + nrm[2] * z).equals(reg.plane_offset()),
+            )?;
+        }
+        region.push(h);
+    }
+
+    // ---- gait (S14, S15, S16) ----
+    let max_group = robot
+        .swing_groups()
+        .iter()
+        .map(Vec::len)
+        .max()
+        .unwrap_or(1)
+        .max(1);
+    let per_block = n.div_ceil(max_group);
+    let mut gait: Vec<Vec<Option<Var>>> = Vec::with_capacity(nf);
+    for i in 0..nf {
+        let j = n + i;
+        let beta = i / n + 1; // movable block, 1-based
+        let (first, last) = if fm.phase_windows {
+            (
+                (beta - 1) * per_block + 1,
+                nt.saturating_sub((blocks - beta) * per_block),
+            )
+        } else {
+            (1, nt)
+        };
+        let row: Vec<Option<Var>> = (1..=nt)
+            .map(|k| {
+                if k >= first && k <= last {
+                    m.binary(format!("T[{j},{k}]")).map(Some)
+                } else {
+                    Ok(None)
+                }
+            })
+            .collect::<Result<_, modeling::ModelError>>()?;
+        m.add_constraint(
+            format!("gait_one[{j}]"),
+            sum(row.iter().flatten().copied()).equals(1.0),
+        )?;
+        gait.push(row);
+    }
+    if let Some(Some(t11)) = gait.first().and_then(|r| r.first()) {
+        m.add_constraint("first", LinExpr::from(*t11).equals(1.0))?;
+    }
+    let phase_of = |i: usize| -> LinExpr {
+        sum(gait[i]
+            .iter()
+            .enumerate()
+            .filter_map(|(k, v)| v.map(|v| (k as f64 + 1.0) * v)))
+    };
+    for i in n..nf {
+        let j = n + i;
+        let block_start = (i / n - 1) * n;
+        for ip in block_start..block_start + n {
+            m.add_constraint(
+                format!("order[{j},{}]", n + ip),
+                (phase_of(i) - phase_of(ip)).geq(1.0),
+            )?;
+        }
+        m.add_constraint(
+            format!("gap[{j}]"),
+            (phase_of(i) - phase_of(i - n)).geq(2.0),
+        )?;
+    }
+    let forbidden = robot.forbidden_pairs();
+    for blk in 0..blocks {
+        for &(a, bb) in &forbidden {
+            let (ia, ib) = (blk * n + a, blk * n + bb);
+            for k in 0..nt {
+                if let (Some(ta), Some(tb)) = (gait[ia][k], gait[ib][k]) {
+                    m.add_constraint(
+                        format!("swing[{},{},{}]", n + ia, n + ib, k + 1),
+                        (ta + tb).leq(1.0),
+                    )?;
+                }
+            }
+        }
+    }
+
+    // ---- terrain heuristic (S12, S17, S18) ----
+    let dz_lo = (-robot.max_step_height_change).max(zl - zh);
+    let dz_hi = robot.max_step_height_change.min(zh - zl);
+    let (kappa, gz) = (s.height_scale, s.height_threshold);
+    let mut delta: Vec<Var> = Vec::with_capacity(nf);
+    let mut beta_by_phase: Vec<Vec<Var>> = vec![Vec::new(); nt];
+    for i in 0..nf {
+        let j = n + i;
+        let dz = m.continuous(format!("dz[{j}]"), dz_lo, dz_hi)?;
+        m.add_constraint(
+            format!("height[{j}]"),
+            (LinExpr::from(dz) - pos[j][2].clone() + pos[j - n][2].clone()).equals(0.0),
+        )?;
+        let up = m.binary(format!("up[{j}]"))?;
+        let down = m.binary(format!("down[{j}]"))?;
+        let u = kappa * dz;
+        m.add_implication(
+            format!("up_on[{j}]"),
+            up,
+            Activation::OnOne,
+            u.clone().geq(gz),
+        )?;
+        m.add_implication(
+            format!("up_off[{j}]"),
+            up,
+            Activation::OnZero,
+            u.clone().leq(gz),
+        )?;
+        m.add_implication(
+            format!("down_on[{j}]"),
+            down,
+            Activation::OnOne,
+            u.clone().leq(-gz),
+        )?;
+        m.add_implication(
+            format!("down_off[{j}]"),
+            down,
+            Activation::OnZero,
+            u.geq(-gz),
+        )?;
+        let d = m.continuous(format!("delta[{j}]"), 0.0, 1.0)?;
+        m.add_constraint(
+            format!("delta[{j}]"),
+            (LinExpr::from(d) - up - down).equals(0.0),
+        )?;
+        let mut betas = Vec::new();
+        for k in 0..nt {
+            if let Some(t) = gait[i][k] {
+                let b = m.add_product(format!("beta[{j},{}]", k + 1), t, d)?;
+                beta_by_phase[k].push(b);
+                betas.push(b);
+            }
+        }
+        if fm.beta_sum_equality {
+            m.add_constraint(
+                format!("beta_sum[{j}]"),
+                (sum(betas.iter().copied()) - d).equals(0.0),
+            )?;
+        }
+        delta.push(d);
+    }
+
+    // ---- objective J₁ (§2.4) ----
+    let w = s.goal_weights;
+    let mut obj = QuadExpr::new();
+    let last = blocks;
+    for l in 0..n {
+        let j = last * n + l;
+        let g = input.goal[l];
+        obj += w[0] * square(pos[j][0].clone() - g[0])
+            + w[1] * square(pos[j][1].clone() - g[1])
+            + w[2] * square(pos[j][2].clone() - g[2]);
+        obj += w[3] * square(yaw_e[last].clone() - input.goal_yaw);
+    }
+    let qr = s.relative_weight;
+    for i in 0..nf {
+        let j = n + i;
+        let (b, l) = (j / n, j % n);
+        let own = r_nom(b, l);
+        obj += qr * square(centroid(b, 0) - centroid(b - 1, 0));
+        obj += qr * square(centroid(b, 1) - centroid(b - 1, 1));
+        // Decision 1: the same r_nom index for x and y.
+        obj += qr * square(pos[j][0].clone() - own[0].clone());
+        obj += qr * square(pos[j][1].clone() - own[1].clone());
+        obj += qr * square(yaw_e[b].clone() - yaw_e[b - 1].clone());
+    }
+    obj += s.time_weight * sum((0..nf).map(phase_of));
+    for (k, betas) in beta_by_phase.iter().enumerate() {
+        if betas.is_empty() {
+            continue;
+        }
+        let sigma = sum(betas.iter().copied());
+        if fm.exact_terrain_square {
+            let tau =
+                m.add_integer_square(format!("tau[{}]", k + 1), sigma, 0.0, max_group as f64)?;
+            obj += s.terrain_weight * tau;
+        } else {
+            obj += s.terrain_weight * square(sigma);
+        }
+    }
+    m.minimize(obj)?;
+    Ok(ContactModel {
+        model: m,
+        legs: n,
+        steps: nf,
+        phases: nt,
+        feet,
+        yaw,
+        region,
+        gait,
+        delta,
+        yaw_grid: grid,
+    })
+}

@@ -1,0 +1,20 @@
+//! # planner — the IROS 2017 two-stage legged-locomotion planner
+//!
+//! Aceituno-Cabezas et al., "A Mixed-Integer Convex Optimization Framework for Robust Multilegged
+//! Robot Locomotion Planning over Challenging Terrain", IROS 2017. The mathematics, constants and
+//! project decisions are in `shared/FORMULATION.md`; section numbers (§2, S13, §4.2, …) in the
+//! module docs refer to it.
+//!
+//! Modules:
+//! - [`robot`]: robot description (legs, hip offsets, reach/shape boxes, swing sets); LittleDog built in.
+//! - [`scenario`]: the scenario JSON format, validated on load; safe regions as polygons on planes.
+//! - [`contact`]: stage 1, the contact-and-gait MICP (§2) and its receding-horizon planner.
+//! - [`cwc`]: contact wrench cones (friction-cone rays, double description, margin of §4.1–4.2).
+
+pub mod contact;
+pub mod cwc;
+pub mod error;
+pub mod robot;
+pub mod scenario;
+
+pub use error::PlannerError;
