@@ -7,7 +7,11 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "strider", version, about = "Mixed-integer convex legged-locomotion planning (IROS 2017)")]
+#[command(
+    name = "strider",
+    version,
+    about = "Mixed-integer convex legged-locomotion planning (IROS 2017)"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -18,6 +22,12 @@ enum Format {
     Lp,
     Mps,
     Text,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Gait {
+    Matrix,
+    Patterns,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -40,6 +50,9 @@ enum Command {
         /// Override `horizon.steps`.
         #[arg(long)]
         steps: Option<usize>,
+        /// Gait encoding of the contact model.
+        #[arg(long, value_enum, default_value = "matrix")]
+        gait_encoding: Gait,
         /// Output file.
         #[arg(short, long)]
         output: PathBuf,
@@ -49,14 +62,31 @@ enum Command {
 /// Exit code 2: bad input; 1: no plan or a failed stage.
 fn run(cli: Cli) -> Result<(), (u8, String)> {
     match cli.command {
-        Command::Export { scenario, stage: Stage::Contact, format, steps, output } => {
+        Command::Export {
+            scenario,
+            stage: Stage::Contact,
+            format,
+            steps,
+            gait_encoding,
+            output,
+        } => {
             let mut sc = Scenario::from_file(&scenario).map_err(|e| (2, e.to_string()))?;
             if let Some(steps) = steps {
                 let h = planner::scenario::Horizon { steps, plans: 1 };
                 sc.set_horizon(h).map_err(|e| (2, e.to_string()))?;
             }
             let solver = solvers::Clarabel::new();
-            let cm = ContactPlanner::new(&solver).first_model(&sc).map_err(|e| (1, e.to_string()))?;
+            let formulation = planner::contact::ContactFormulation {
+                gait: match gait_encoding {
+                    Gait::Matrix => planner::contact::GaitEncoding::Matrix,
+                    Gait::Patterns => planner::contact::GaitEncoding::Patterns,
+                },
+                ..Default::default()
+            };
+            let cm = ContactPlanner::new(&solver)
+                .with_formulation(formulation)
+                .first_model(&sc)
+                .map_err(|e| (1, e.to_string()))?;
             let text = match format {
                 Format::Lp => cm.model.to_lp(),
                 Format::Mps => cm.model.to_mps(),

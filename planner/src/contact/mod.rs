@@ -9,7 +9,9 @@ mod model;
 mod plan;
 mod yaw;
 
-pub use model::{ContactFormulation, ContactModel, PlanInput};
+pub use model::{
+    swing_patterns, ContactFormulation, ContactModel, GaitEncoding, PlanInput, MAX_PATTERNS,
+};
 pub use plan::{ContactPlan, ContactSolve, Footstep, Phase};
 pub use yaw::YawGrid;
 
@@ -150,16 +152,10 @@ impl<'s> ContactPlanner<'s> {
         for plan in 0..scenario.horizon().plans {
             let (cm, sol) = self.solve_one(&input, plan)?;
             // Local phase of every movable step, then compress empty phases (§2.6).
-            let local: Vec<usize> = (0..cm.steps)
-                .map(|i| {
-                    cm.gait[i]
-                        .iter()
-                        .enumerate()
-                        .filter_map(|(k, v)| v.map(|v| (k, sol.value(v))))
-                        .max_by(|a, b| a.1.total_cmp(&b.1))
-                        .map(|(k, _)| k + 1)
-                        .unwrap_or(0)
-                })
+            let local: Vec<usize> = cm
+                .phase
+                .iter()
+                .map(|e| e.eval(&sol.values).round().max(0.0) as usize)
                 .collect();
             let mut used: Vec<usize> = local.clone();
             used.sort_unstable();

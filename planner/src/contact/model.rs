@@ -49,6 +49,18 @@ pub struct ContactFormulation {
     pub phase_windows: bool,
     /// Formulation of the sin/cos segment selections.
     pub segments: SegmentFormulation,
+    /// Gait encoding: the paper's transition matrix or per-block swing patterns.
+    pub gait: GaitEncoding,
+}
+
+/// How the gait is encoded (both give the same feasible gaits and the same optimum).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum GaitEncoding {
+    /// The paper's `N_f × N_t` transition matrix `T` (S14–S16).
+    #[default]
+    Matrix,
+    /// One binary per movable block and admissible ordered partition of its legs (Decision 8).
+    Patterns,
 }
 
 impl Default for ContactFormulation {
@@ -58,6 +70,7 @@ impl Default for ContactFormulation {
             beta_sum_equality: true,
             phase_windows: true,
             segments: SegmentFormulation::BigM,
+            gait: GaitEncoding::Matrix,
         }
     }
 }
@@ -71,6 +84,7 @@ impl ContactFormulation {
             beta_sum_equality: false,
             phase_windows: false,
             segments: SegmentFormulation::BigM,
+            gait: GaitEncoding::Matrix,
         }
     }
 }
@@ -115,8 +129,8 @@ pub struct ContactModel {
     pub yaw: Vec<Var>,
     /// Region binaries `H[i][r]` of movable step `i`.
     pub region: Vec<Vec<Var>>,
-    /// Gait binaries `T[i][k−1]` (`None` outside the phase window).
-    pub gait: Vec<Vec<Option<Var>>>,
+    /// The phase of each movable step, as an affine expression of the gait variables.
+    pub phase: Vec<LinExpr>,
     /// Height-change indicator `δ_i`.
     pub delta: Vec<Var>,
     /// The yaw grid used.
@@ -147,7 +161,6 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
         });
     }
     let blocks = nf / n;
-    let nt = nf;
     let s = input.settings;
     let fm = input.formulation;
     let mut m = Model::new(format!("contact_n{n}_nf{nf}"));
@@ -309,86 +322,11 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
         region.push(h);
     }
 
-    // ---- gait (S14, S15, S16) ----
-    let max_group = robot
-        .swing_groups()
-        .iter()
-        .map(Vec::len)
-        .max()
-        .unwrap_or(1)
-        .max(1);
-    let per_block = n.div_ceil(max_group);
-    let mut gait: Vec<Vec<Option<Var>>> = Vec::with_capacity(nf);
-    for i in 0..nf {
-        let j = n + i;
-        let beta = i / n + 1; // movable block, 1-based
-        let (first, last) = if fm.phase_windows {
-            (
-                (beta - 1) * per_block + 1,
-                nt.saturating_sub((blocks - beta) * per_block),
-            )
-        } else {
-            (1, nt)
-        };
-        let row: Vec<Option<Var>> = (1..=nt)
-            .map(|k| {
-                if k >= first && k <= last {
-                    m.binary(format!("T[{j},{k}]")).map(Some)
-                } else {
-                    Ok(None)
-                }
-            })
-            .collect::<Result<_, modeling::ModelError>>()?;
-        m.add_constraint(
-            format!("gait_one[{j}]"),
-            sum(row.iter().flatten().copied()).equals(1.0),
-        )?;
-        gait.push(row);
-    }
-    if let Some(Some(t11)) = gait.first().and_then(|r| r.first()) {
-        m.add_constraint("first", LinExpr::from(*t11).equals(1.0))?;
-    }
-    let phase_of = |i: usize| -> LinExpr {
-        sum(gait[i]
-            .iter()
-            .enumerate()
-            .filter_map(|(k, v)| v.map(|v| (k as f64 + 1.0) * v)))
-    };
-    for i in n..nf {
-        let j = n + i;
-        let block_start = (i / n - 1) * n;
-        for ip in block_start..block_start + n {
-            m.add_constraint(
-                format!("order[{j},{}]", n + ip),
-                (phase_of(i) - phase_of(ip)).geq(1.0),
-            )?;
-        }
-        m.add_constraint(
-            format!("gap[{j}]"),
-            (phase_of(i) - phase_of(i - n)).geq(2.0),
-        )?;
-    }
-    let forbidden = robot.forbidden_pairs();
-    for blk in 0..blocks {
-        for &(a, bb) in &forbidden {
-            let (ia, ib) = (blk * n + a, blk * n + bb);
-            for k in 0..nt {
-                if let (Some(ta), Some(tb)) = (gait[ia][k], gait[ib][k]) {
-                    m.add_constraint(
-                        format!("swing[{},{},{}]", n + ia, n + ib, k + 1),
-                        (ta + tb).leq(1.0),
-                    )?;
-                }
-            }
-        }
-    }
-
-    // ---- terrain heuristic (S12, S17, S18) ----
+    // ---- terrain indicators (S12, S17) ----
     let dz_lo = (-robot.max_step_height_change).max(zl - zh);
     let dz_hi = robot.max_step_height_change.min(zh - zl);
     let (kappa, gz) = (s.height_scale, s.height_threshold);
     let mut delta: Vec<Var> = Vec::with_capacity(nf);
-    let mut beta_by_phase: Vec<Vec<Var>> = vec![Vec::new(); nt];
     for i in 0..nf {
         let j = n + i;
         let dz = m.continuous(format!("dz[{j}]"), dz_lo, dz_hi)?;
@@ -428,26 +366,18 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
             format!("delta[{j}]"),
             (LinExpr::from(d) - up - down).equals(0.0),
         )?;
-        let mut betas = Vec::new();
-        for k in 0..nt {
-            if let Some(t) = gait[i][k] {
-                let b = m.add_product(format!("beta[{j},{}]", k + 1), t, d)?;
-                beta_by_phase[k].push(b);
-                betas.push(b);
-            }
-        }
-        if fm.beta_sum_equality {
-            m.add_constraint(
-                format!("beta_sum[{j}]"),
-                (sum(betas.iter().copied()) - d).equals(0.0),
-            )?;
-        }
         delta.push(d);
     }
 
+    // ---- gait (S14, S15, S16, S18) and its terms of J₁ ----
+    let gait = match fm.gait {
+        GaitEncoding::Matrix => matrix_gait(&mut m, robot, nf, &delta, s, fm)?,
+        GaitEncoding::Patterns => pattern_gait(&mut m, robot, nf, &delta, s)?,
+    };
+
     // ---- objective J₁ (§2.4) ----
     let w = s.goal_weights;
-    let mut obj = QuadExpr::new();
+    let mut obj = gait.cost;
     let last = blocks;
     for l in 0..n {
         let j = last * n + l;
@@ -469,7 +399,148 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
         obj += qr * square(pos[j][1].clone() - own[1].clone());
         obj += qr * square(yaw_e[b].clone() - yaw_e[b - 1].clone());
     }
-    obj += s.time_weight * sum((0..nf).map(phase_of));
+    obj += s.time_weight * sum(gait.phase.iter().cloned());
+    m.minimize(obj)?;
+    Ok(ContactModel {
+        model: m,
+        legs: n,
+        steps: nf,
+        phases: nf,
+        feet,
+        yaw,
+        region,
+        phase: gait.phase,
+        delta,
+        yaw_grid: grid,
+    })
+}
+
+/// The gait part of a model: each movable step's phase as an affine expression, and the gait's
+/// terms of J₁ except `q_t Σ t` (i.e. the terrain cost).
+struct GaitPart {
+    phase: Vec<LinExpr>,
+    cost: QuadExpr,
+}
+
+/// The smallest number of phases a block needs: legs / largest swing group.
+fn phases_per_block(robot: &Robot) -> usize {
+    let n = robot.legs.len();
+    let max_group = robot
+        .swing_groups()
+        .iter()
+        .map(Vec::len)
+        .max()
+        .unwrap_or(1)
+        .max(1);
+    n.div_ceil(max_group)
+}
+
+/// The paper's transition matrix `T` (S14–S16, S18, σ² of J₁).
+fn matrix_gait(
+    m: &mut Model,
+    robot: &Robot,
+    nf: usize,
+    delta: &[Var],
+    s: &ContactSettings,
+    fm: ContactFormulation,
+) -> Result<GaitPart, PlannerError> {
+    let n = robot.legs.len();
+    let blocks = nf / n;
+    let nt = nf;
+    let per_block = phases_per_block(robot);
+    let max_group = robot
+        .swing_groups()
+        .iter()
+        .map(Vec::len)
+        .max()
+        .unwrap_or(1)
+        .max(1);
+    let mut gait: Vec<Vec<Option<Var>>> = Vec::with_capacity(nf);
+    for i in 0..nf {
+        let j = n + i;
+        let beta = i / n + 1; // movable block, 1-based
+        let (first, last) = if fm.phase_windows {
+            (
+                (beta - 1) * per_block + 1,
+                nt.saturating_sub((blocks - beta) * per_block),
+            )
+        } else {
+            (1, nt)
+        };
+        let row: Vec<Option<Var>> = (1..=nt)
+            .map(|k| {
+                if k >= first && k <= last {
+                    m.binary(format!("T[{j},{k}]")).map(Some)
+                } else {
+                    Ok(None)
+                }
+            })
+            .collect::<Result<_, modeling::ModelError>>()?;
+        m.add_constraint(
+            format!("gait_one[{j}]"),
+            sum(row.iter().flatten().copied()).equals(1.0),
+        )?;
+        gait.push(row);
+    }
+    if let Some(Some(t11)) = gait.first().and_then(|r| r.first()) {
+        m.add_constraint("first", LinExpr::from(*t11).equals(1.0))?;
+    }
+    let phase: Vec<LinExpr> = gait
+        .iter()
+        .map(|row| {
+            sum(row
+                .iter()
+                .enumerate()
+                .filter_map(|(k, v)| v.map(|v| (k as f64 + 1.0) * v)))
+        })
+        .collect();
+    for i in n..nf {
+        let j = n + i;
+        let block_start = (i / n - 1) * n;
+        for ip in block_start..block_start + n {
+            m.add_constraint(
+                format!("order[{j},{}]", n + ip),
+                (phase[i].clone() - phase[ip].clone()).geq(1.0),
+            )?;
+        }
+        m.add_constraint(
+            format!("gap[{j}]"),
+            (phase[i].clone() - phase[i - n].clone()).geq(2.0),
+        )?;
+    }
+    for blk in 0..blocks {
+        for &(a, bb) in &robot.forbidden_pairs() {
+            let (ia, ib) = (blk * n + a, blk * n + bb);
+            for k in 0..nt {
+                if let (Some(ta), Some(tb)) = (gait[ia][k], gait[ib][k]) {
+                    m.add_constraint(
+                        format!("swing[{},{},{}]", n + ia, n + ib, k + 1),
+                        (ta + tb).leq(1.0),
+                    )?;
+                }
+            }
+        }
+    }
+    // S18: β = T·δ (exact products), σ_k = Σ_i β_ik, and the terrain cost q_d Σ σ_k².
+    let mut beta_by_phase: Vec<Vec<Var>> = vec![Vec::new(); nt];
+    for i in 0..nf {
+        let j = n + i;
+        let mut betas = Vec::new();
+        for k in 0..nt {
+            if let Some(t) = gait[i][k] {
+                let b = m.add_product(format!("beta[{j},{}]", k + 1), t, delta[i])?;
+                beta_by_phase[k].push(b);
+                betas.push(b);
+            }
+        }
+        if fm.beta_sum_equality {
+            m.add_constraint(
+                format!("beta_sum[{j}]"),
+                (sum(betas.iter().copied()) - delta[i]).equals(0.0),
+            )?;
+        }
+    }
+    let mut cost = QuadExpr::new();
     for (k, betas) in beta_by_phase.iter().enumerate() {
         if betas.is_empty() {
             continue;
@@ -478,22 +549,168 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
         if fm.exact_terrain_square {
             let tau =
                 m.add_integer_square(format!("tau[{}]", k + 1), sigma, 0.0, max_group as f64)?;
-            obj += s.terrain_weight * tau;
+            cost += s.terrain_weight * tau;
         } else {
-            obj += s.terrain_weight * square(sigma);
+            cost += s.terrain_weight * square(sigma);
         }
     }
-    m.minimize(obj)?;
-    Ok(ContactModel {
-        model: m,
-        legs: n,
-        steps: nf,
-        phases: nt,
-        feet,
-        yaw,
-        region,
-        gait,
-        delta,
-        yaw_grid: grid,
-    })
+    Ok(GaitPart { phase, cost })
+}
+
+/// Admissible ordered partitions of the legs into swing groups (each group a singleton or allowed
+/// to swing together), at most `limit` of them; `None` when there are more.
+pub fn swing_patterns(robot: &Robot, limit: usize) -> Option<Vec<Vec<Vec<usize>>>> {
+    fn rec(
+        robot: &Robot,
+        left: &mut Vec<usize>,
+        cur: &mut Vec<Vec<usize>>,
+        out: &mut Vec<Vec<Vec<usize>>>,
+        limit: usize,
+    ) -> bool {
+        if left.is_empty() {
+            out.push(cur.clone());
+            return out.len() <= limit;
+        }
+        // Every non-empty subset of the remaining legs that may swing together, as the next group.
+        let k = left.len();
+        for mask in 1u32..(1u32 << k) {
+            let group: Vec<usize> = (0..k)
+                .filter(|b| mask & (1 << b) != 0)
+                .map(|b| left[b])
+                .collect();
+            if group.len() > 1 && !robot.can_swing_together(&group) {
+                continue;
+            }
+            let rest: Vec<usize> = (0..k)
+                .filter(|b| mask & (1 << b) == 0)
+                .map(|b| left[b])
+                .collect();
+            let mut rest = rest;
+            cur.push(group);
+            let ok = rec(robot, &mut rest, cur, out, limit);
+            cur.pop();
+            if !ok {
+                return false;
+            }
+        }
+        true
+    }
+    let n = robot.legs.len();
+    if n > 16 {
+        return None;
+    }
+    let mut out = Vec::new();
+    let ok = rec(
+        robot,
+        &mut (0..n).collect(),
+        &mut Vec::new(),
+        &mut out,
+        limit,
+    );
+    ok.then_some(out)
+}
+
+/// Most patterns per block the pattern encoding accepts.
+pub const MAX_PATTERNS: usize = 2000;
+
+/// The per-block swing-pattern encoding (Decision 8): one binary per movable block and admissible
+/// ordered partition of its legs into swing groups. A step's phase is its block's start phase
+/// `S_β` plus its group's position; consecutive blocks may not swing a leg in adjacent phases; the
+/// terrain cost `q_d Σ_g (Σ_{ℓ∈g} δ_ℓ)² = q_d (Σ_ℓ δ_ℓ + 2 Σ_{a<b same group} δ_a δ_b)` is exact,
+/// with `w_ab ≥ Q_ab + δ_a + δ_b − 2`, `w_ab ≥ 0` for the product of the pair's "same group"
+/// indicator `Q_ab` and the two δ (exact at integer points because `w_ab` is minimised).
+fn pattern_gait(
+    m: &mut Model,
+    robot: &Robot,
+    nf: usize,
+    delta: &[Var],
+    s: &ContactSettings,
+) -> Result<GaitPart, PlannerError> {
+    let n = robot.legs.len();
+    let blocks = nf / n;
+    let patterns =
+        swing_patterns(robot, MAX_PATTERNS).ok_or_else(|| PlannerError::InvalidField {
+            field: "robot.swing_sets".into(),
+            message: format!(
+                "more than {MAX_PATTERNS} swing patterns per block: use the matrix gait encoding"
+            ),
+        })?;
+    let nt = nf as f64;
+    let mut phase: Vec<LinExpr> = vec![LinExpr::new(); nf];
+    let mut cost = QuadExpr::new();
+    let mut prev_end: Option<LinExpr> = None;
+    for blk in 0..blocks {
+        let b1 = blk + 1;
+        let start = m.integer(format!("S[{b1}]"), 1.0, nt)?;
+        let sel: Vec<Option<Var>> = patterns
+            .iter()
+            .enumerate()
+            .map(|(p, pat)| {
+                // T₁₁ = 1: in the first block, leg 0 swings in the first group.
+                if blk == 0 && !pat[0].contains(&0) {
+                    Ok(None)
+                } else {
+                    m.binary(format!("P[{b1},{p}]")).map(Some)
+                }
+            })
+            .collect::<Result<_, modeling::ModelError>>()?;
+        m.add_constraint(
+            format!("pattern_one[{b1}]"),
+            sum(sel.iter().flatten().copied()).equals(1.0),
+        )?;
+        if blk == 0 {
+            m.add_constraint("first", LinExpr::from(start).equals(1.0))?;
+        }
+        for l in 0..n {
+            let i = blk * n + l;
+            let offset = sum(patterns.iter().zip(&sel).filter_map(|(pat, v)| {
+                let g = pat.iter().position(|grp| grp.contains(&l)).unwrap_or(0);
+                v.map(|v| g as f64 * v)
+            }));
+            phase[i] = LinExpr::from(start) + offset;
+        }
+        let length = sum(patterns
+            .iter()
+            .zip(&sel)
+            .filter_map(|(pat, v)| v.map(|v| pat.len() as f64 * v)));
+        if let Some(end) = prev_end.take() {
+            m.add_constraint(
+                format!("order[{b1}]"),
+                (LinExpr::from(start) - end).geq(0.0),
+            )?;
+            for l in 0..n {
+                let i = blk * n + l;
+                m.add_constraint(
+                    format!("gap[{}]", n + i),
+                    (phase[i].clone() - phase[i - n].clone()).geq(2.0),
+                )?;
+            }
+        }
+        prev_end = Some(LinExpr::from(start) + length);
+        // Terrain cost of the block.
+        cost += s.terrain_weight * sum((0..n).map(|l| delta[blk * n + l]));
+        for a in 0..n {
+            for b in a + 1..n {
+                let same = sum(patterns.iter().zip(&sel).filter_map(|(pat, v)| {
+                    let together = pat.iter().any(|g| g.contains(&a) && g.contains(&b));
+                    if together {
+                        *v
+                    } else {
+                        None
+                    }
+                }));
+                if same.is_empty() {
+                    continue;
+                }
+                let (ja, jb) = (n + blk * n + a, n + blk * n + b);
+                let w = m.continuous(format!("pair[{ja},{jb}]"), 0.0, 1.0)?;
+                m.add_constraint(
+                    format!("pair[{ja},{jb}]"),
+                    (LinExpr::from(w) - same - delta[blk * n + a] - delta[blk * n + b]).geq(-2.0),
+                )?;
+                cost += 2.0 * s.terrain_weight * w;
+            }
+        }
+    }
+    Ok(GaitPart { phase, cost })
 }
