@@ -9,12 +9,16 @@
 //! - [`robot`]: robot description (legs, hip offsets, reach/shape boxes, swing sets); LittleDog built in.
 //! - [`scenario`]: the scenario JSON format, validated on load; safe regions as polygons on planes.
 //! - [`contact`]: stage 1, the contact-and-gait MICP (§2) and its receding-horizon planner.
+//! - [`schedule`]: the gait as timed support intervals and samples (§3).
+//! - [`motion`]: stage 2, the CWC-robust CoM / angular-momentum SOCP (§4.4) and the ZMP baseline (§5).
 //! - [`cwc`]: contact wrench cones (friction-cone rays, double description, margin of §4.1–4.2).
 
 pub mod contact;
 pub mod cwc;
 pub mod error;
+pub mod motion;
 pub mod robot;
 pub mod scenario;
+pub mod schedule;
 
 pub use error::PlannerError;
