@@ -55,6 +55,7 @@ pub fn exact_num(v: f64) -> String {
 }
 
 fn terms(pairs: &[(String, f64)], constant: f64) -> String {
+    let pairs: Vec<&(String, f64)> = pairs.iter().filter(|(_, a)| *a != 0.0).collect();
     let mut s = String::new();
     for (k, (name, a)) in pairs.iter().enumerate() {
         let (sign, mag) = if *a < 0.0 { ("-", -a) } else { ("+", *a) };

@@ -86,6 +86,14 @@ pub enum ModelError {
         /// What is wrong.
         message: String,
     },
+    /// A malformed integer square (range empty, infinite or too long).
+    #[error("integer square `{context}`: {message}")]
+    InvalidIntegerSquare {
+        /// The declaration's name.
+        context: String,
+        /// What is wrong.
+        message: String,
+    },
     /// A malformed cone (empty, or a non-finite entry).
     #[error("cone `{context}`: {message}")]
     InvalidCone {

@@ -170,7 +170,9 @@ impl QuadExpr {
     }
     fn scale(mut self, k: f64) -> Self {
         for a in self.quad.values_mut() {
-            *a *= k;
+            if *a != 0.0 {
+                *a *= k;
+            }
         }
         self.linear = self.linear * k;
         self
@@ -229,10 +231,15 @@ impl<T: Into<LinExpr>> SubAssign<T> for LinExpr {
 }
 impl MulAssign<f64> for LinExpr {
     fn mul_assign(&mut self, k: f64) {
+        // 0·∞ stays 0, so scaling by a non-finite factor reports the real culprit.
         for a in self.terms.values_mut() {
-            *a *= k;
+            if *a != 0.0 {
+                *a *= k;
+            }
         }
-        self.constant *= k;
+        if self.constant != 0.0 {
+            self.constant *= k;
+        }
     }
 }
 impl<T: Into<LinExpr>> Add<T> for LinExpr {

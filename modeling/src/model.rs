@@ -329,6 +329,12 @@ impl Model {
             .unwrap_or((f64::NAN, f64::NAN))
     }
 
+    /// Removes the variables created after `mark` (a failed declaration leaves nothing behind).
+    pub(crate) fn rollback_vars(&mut self, mark: usize) {
+        self.vars.truncate(mark);
+        self.var_names.truncate(mark);
+    }
+
     pub(crate) fn own(&self, v: Var, context: &str) -> Result<()> {
         if v.model != self.id || v.index() >= self.vars.len() {
             return Err(ModelError::ForeignVariable {
@@ -362,7 +368,6 @@ impl Model {
     }
 
     pub(crate) fn validate_quad(&self, context: &str, e: &QuadExpr) -> Result<()> {
-        self.validate_lin(context, &e.linear)?;
         for ((a, b), q) in e.quad_terms() {
             self.own(a, context)?;
             self.own(b, context)?;
@@ -374,6 +379,7 @@ impl Model {
                 });
             }
         }
+        self.validate_lin(context, &e.linear)?;
         Ok(())
     }
 
@@ -521,7 +527,8 @@ impl Model {
     ) -> Result<SegmentSelection> {
         let name = name.into();
         self.reserve_name(&name)?;
-        let sel = SegmentSelection::new(self, &name, x, y, segments, formulation)?;
+        let mark = self.vars.len();
+        let sel = SegmentSelection::new(self, &name, x, y, segments, formulation).inspect_err(|_| self.rollback_vars(mark))?;
         self.push_constraint(name, None, ConstraintKind::Segment(sel.clone()))?;
         Ok(sel)
     }
@@ -531,7 +538,8 @@ impl Model {
     pub fn add_product(&mut self, name: impl Into<String>, a: Var, b: Var) -> Result<Var> {
         let name = name.into();
         self.reserve_name(&name)?;
-        let p = Product::new(self, &name, a, b)?;
+        let mark = self.vars.len();
+        let p = Product::new(self, &name, a, b).inspect_err(|_| self.rollback_vars(mark))?;
         let w = p.w;
         self.push_constraint(name, None, ConstraintKind::Product(p))?;
         Ok(w)
@@ -549,7 +557,8 @@ impl Model {
     ) -> Result<Var> {
         let name = name.into();
         self.reserve_name(&name)?;
-        let sq = IntegerSquare::new(self, &name, e.into(), lo, hi)?;
+        let mark = self.vars.len();
+        let sq = IntegerSquare::new(self, &name, e.into(), lo, hi).inspect_err(|_| self.rollback_vars(mark))?;
         let tau = sq.tau;
         self.push_constraint(name, None, ConstraintKind::IntegerSquare(sq))?;
         Ok(tau)

@@ -34,11 +34,49 @@ fn linear(names: &[String], coeffs: &[(usize, f64)]) -> String {
     s.trim_end().to_string()
 }
 
-/// Writes `form` as CPLEX LP text.
+/// Characters LP readers accept in names besides ASCII letters and digits (the intersection of
+/// CPLEX's list and what HiGHS's LP lexer reads as part of an identifier).
+const LP_NAME_CHARS: &str = "_.!\"#$%&()/,;?@'{}|~";
+
+/// LP-safe, unique versions of `names`: every other character becomes `_`, a name that starts
+/// with a digit, `.`, or looks like a number gets a `_` prefix, clashes get `_2`, `_3`, ….
+pub fn lp_names(names: &[String]) -> Vec<String> {
+    let mut given = indexmap::IndexSet::new();
+    names
+        .iter()
+        .map(|n| {
+            let mut base: String =
+                n.chars().map(|c| if c.is_ascii_alphanumeric() || LP_NAME_CHARS.contains(c) { c } else { '_' }).collect();
+            let starts_bad = base.chars().next().is_none_or(|c| c.is_ascii_digit() || c == '.');
+            let looks_numeric = base.starts_with(['e', 'E']) && base[1..].chars().all(|c| c.is_ascii_digit());
+            let reserved = ["free", "inf", "infinity"].contains(&base.to_ascii_lowercase().as_str());
+            if starts_bad || looks_numeric || reserved {
+                base.insert(0, '_');
+            }
+            let mut name = base.clone();
+            let mut k = 1;
+            while given.contains(&name) {
+                k += 1;
+                name = format!("{base}_{k}");
+            }
+            given.insert(name.clone());
+            name
+        })
+        .collect()
+}
+
+/// Writes `form` as CPLEX LP text. Names are made LP-safe with [`lp_names`]; every renamed
+/// column or row is listed in a comment at the top (`\ name LP_NAME = ORIGINAL`).
 pub fn write_lp(form: &MilpForm) -> String {
-    let names = &form.col_names;
+    let names = &lp_names(&form.col_names);
+    let row_names = lp_names(&form.row_names);
     let mut s = String::new();
     let _ = writeln!(s, "\\ strider model {}", form.name);
+    for (safe, orig) in names.iter().zip(&form.col_names).chain(row_names.iter().zip(&form.row_names)) {
+        if safe != orig {
+            let _ = writeln!(s, "\\ name {safe} = {orig}");
+        }
+    }
     if form.negated {
         let _ = writeln!(
             s,
@@ -99,7 +137,7 @@ pub fn write_lp(form: &MilpForm) -> String {
     for i in 0..form.num_rows() {
         let body = linear(names, &rows[i]);
         let (lo, hi) = (form.row_lo[i], form.row_hi[i]);
-        let n = &form.row_names[i];
+        let n = &row_names[i];
         let line = if lo == hi {
             format!("{body} = {}", lp_num(hi))
         } else if lo == f64::NEG_INFINITY && hi == f64::INFINITY {

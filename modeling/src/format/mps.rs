@@ -45,7 +45,12 @@ pub fn write_mps(form: &MilpForm) -> String {
         }
     );
     let _ = writeln!(s, "ROWS");
-    let _ = writeln!(s, " N obj");
+    // The objective row's name must not be a constraint's.
+    let mut obj = String::from("obj");
+    while form.row_names.iter().any(|r| *r == obj) {
+        obj.push('_');
+    }
+    let _ = writeln!(s, " N {obj}");
     let kinds: Vec<char> = (0..form.num_rows())
         .map(|i| {
             let (lo, hi) = (form.row_lo[i], form.row_hi[i]);
@@ -78,7 +83,7 @@ pub fn write_mps(form: &MilpForm) -> String {
         let name = &form.col_names[j];
         let mut wrote = false;
         if form.c[j] != 0.0 {
-            let _ = writeln!(s, " {name} obj {}", num(form.c[j]));
+            let _ = writeln!(s, " {name} {obj} {}", num(form.c[j]));
             wrote = true;
         }
         for k in form.a.col_ptr[j]..form.a.col_ptr[j + 1] {
@@ -91,7 +96,7 @@ pub fn write_mps(form: &MilpForm) -> String {
             wrote = true;
         }
         if !wrote {
-            let _ = writeln!(s, " {name} obj 0");
+            let _ = writeln!(s, " {name} {obj} 0");
         }
     }
     if in_int {
@@ -99,7 +104,7 @@ pub fn write_mps(form: &MilpForm) -> String {
     }
     let _ = writeln!(s, "RHS");
     if form.offset != 0.0 {
-        let _ = writeln!(s, " RHS obj {}", num(-form.offset));
+        let _ = writeln!(s, " RHS {obj} {}", num(-form.offset));
     }
     for i in 0..form.num_rows() {
         let rhs = match kinds[i] {
@@ -275,7 +280,10 @@ pub fn read_mps(text: &str) -> Result<MilpForm> {
                 }
             }
             "COLUMNS" => {
-                if toks.len() >= 3 && toks[1].trim_matches('\'') == "MARKER" {
+                if toks.len() >= 3
+                    && toks[1].trim_matches('\'') == "MARKER"
+                    && (toks[2].contains("INTORG") || toks[2].contains("INTEND"))
+                {
                     in_int = toks[2].contains("INTORG");
                     continue;
                 }

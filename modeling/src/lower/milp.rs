@@ -12,7 +12,7 @@
 use super::{lower, CscMatrix, Lowered, Provenance};
 use crate::error::{ModelError, Result};
 use crate::model::Model;
-use indexmap::IndexMap;
+use indexmap::{IndexMap, IndexSet};
 
 /// A model lowered to `min cᵀx + ½xᵀQx` over linear rows, bounds and integrality.
 #[derive(Clone, Debug, PartialEq)]
@@ -54,7 +54,7 @@ pub(crate) fn row_names(origins: &[&Provenance]) -> Vec<String> {
     for o in origins {
         *per_source.entry(o.source.as_str()).or_insert(0) += 1;
     }
-    let mut used: IndexMap<String, usize> = IndexMap::new();
+    let mut given: IndexSet<String> = IndexSet::new();
     origins
         .iter()
         .map(|o| {
@@ -63,13 +63,14 @@ pub(crate) fn row_names(origins: &[&Provenance]) -> Vec<String> {
             } else {
                 format!("{}#{}", o.source, o.role)
             };
-            let n = used.entry(base.clone()).or_insert(0);
-            *n += 1;
-            if *n == 1 {
-                base
-            } else {
-                format!("{base}#{}", *n)
+            let mut name = base.clone();
+            let mut k = 1;
+            while given.contains(&name) {
+                k += 1;
+                name = format!("{base}#{k}");
             }
+            given.insert(name.clone());
+            name
         })
         .collect()
 }
