@@ -11,14 +11,17 @@
 //! - [`contact`]: stage 1, the contact-and-gait MICP (§2) and its receding-horizon planner.
 //! - [`schedule`]: the gait as timed support intervals and samples (§3).
 //! - [`motion`]: stage 2, the CWC-robust CoM / angular-momentum SOCP (§4.4) and the ZMP baseline (§5).
+//! - [`plan`]: the plan file of PLAN_FORMAT.md and its independent validation.
 //! - [`cwc`]: contact wrench cones (friction-cone rays, double description, margin of §4.1–4.2).
 
 pub mod contact;
 pub mod cwc;
 pub mod error;
 pub mod motion;
+pub mod plan;
 pub mod robot;
 pub mod scenario;
 pub mod schedule;
 
 pub use error::PlannerError;
+pub use plan::Plan;

@@ -1,3 +1,354 @@
-//! placeholder (in progress)
-/// placeholder
+//! The [`Highs`] backend: LP, MILP and convex QP through HiGHS 1.16 (bundled by `highs-sys`).
+//!
+//! A model is lowered with [`MilpForm::from_model`] to
+//!
+//! ```text
+//! minimise   cᵀx + ½ xᵀQx + offset
+//! subject to row_lo ≤ A x ≤ row_hi,   col_lo ≤ x ≤ col_hi,   x_j ∈ ℤ (j integer)
+//! ```
+//!
+//! (a maximised model arrives negated; the sign is restored in [`Solution::objective`] and
+//! [`Solution::best_bound`]) and handed to HiGHS column-wise with the Hessian's lower triangle,
+//! HiGHS's `½xᵀQx` convention, and the model's real row and column names. HiGHS runs dual simplex
+//! or interior point for LPs, its active-set solver for QPs, and branch-and-cut for MILPs.
+//!
+//! HiGHS 1.16 refuses a quadratic objective together with integers ("Cannot solve MIQP problems
+//! with HiGHS") and has no cones: such models get [`SolveError::Unsupported`] naming
+//! `BranchAndBound` and `OuterApproximation` (and `Clarabel` for continuous cones) — unless
+//! [`Options::relax_integrality`] asks for the continuous relaxation, which for an MIQP is a QP
+//! HiGHS solves.
+//!
+//! Options: `threads` (default 1) with `parallel = off` for one thread, `random_seed` from
+//! [`Options::seed`], `time_limit`, `mip_rel_gap`, `mip_abs_gap`, `mip_max_nodes` from the node
+//! limit, `output_flag` from `verbose`. Statistics: wall-clock seconds, MIP nodes, simplex + IPM +
+//! QP iterations. Status mapping: see [`ModelStatus`]; when HiGHS answers
+//! `kUnboundedOrInfeasible`, a feasibility run (zero objective) tells the two apart: a feasible
+//! model whose objective is unbounded or infeasible is unbounded.
+//!
+//! Submodules: `ffi` holds [`HighsModel`], the safe wrapper over the C API (the only `unsafe` of
+//! the crate), public so other engines (outer approximation's MILP master, branch-and-bound
+//! relaxations via [`HighsRelaxations`]) can add rows, change bounds and warm-start re-solves;
+//! `status` maps HiGHS statuses.
+
+mod ffi;
+mod relaxation;
+mod status;
+
+pub use ffi::{CallStatus, HighsError, HighsModel, NewCol, NewRow};
+pub use relaxation::HighsRelaxations;
+pub use status::ModelStatus;
+
+use modeling::{
+    Capabilities, MilpForm, Model, Options, ProblemClass, Solution, SolveError, Solver, Stats,
+    Status,
+};
+use std::path::Path;
+use std::time::Instant;
+
+/// Backend name used in solutions and errors.
+const NAME: &str = "highs";
+
+/// The HiGHS backend (LP, MILP, convex QP). Stateless: every solve creates its own HiGHS
+/// instance, so one `Highs` may serve many threads.
+///
+/// ```
+/// use modeling::{Model, Options, Solver, Status};
+/// # fn main() -> Result<(), Box<dyn std::error::Error>> {
+/// let mut m = Model::new("knap");
+/// let x = m.integer("x", 0.0, 10.0)?;
+/// let y = m.integer("y", 0.0, 10.0)?;
+/// m.add_constraint("w", (6.0 * x + 4.0 * y).leq(24.0))?;
+/// m.add_constraint("v", (x + 2.0 * y).leq(6.0))?;
+/// m.maximize(5.0 * x + 4.0 * y)?;
+/// let s = solvers::Highs.solve(&m, &Options::default())?;
+/// assert_eq!(s.status, Status::Optimal);
+/// assert!((s.objective - 20.0).abs() < 1e-6);
+/// # Ok(()) }
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Highs;
+
+impl Highs {
+    /// The backend (same as the unit value `Highs`).
+    pub fn new() -> Self {
+        Highs
+    }
+
+    /// Applies `options` to a HiGHS instance: `output_flag`, `threads`, `parallel`,
+    /// `random_seed`, `time_limit`, `mip_rel_gap`, `mip_abs_gap`, `mip_max_nodes`.
+    pub fn configure(h: &mut HighsModel, options: &Options) -> Result<(), HighsError> {
+        h.set_bool_option("output_flag", options.verbose)?;
+        let threads = i32::try_from(options.threads.max(1)).unwrap_or(i32::MAX);
+        h.set_int_option("threads", threads)?;
+        h.set_string_option("parallel", if threads == 1 { "off" } else { "choose" })?;
+        let seed = i32::try_from(options.seed % (1u64 << 31)).unwrap_or(0);
+        h.set_int_option("random_seed", seed)?;
+        if let Some(t) = options.time_limit {
+            h.set_double_option("time_limit", t.as_secs_f64())?;
+        }
+        h.set_double_option("mip_rel_gap", options.rel_gap)?;
+        h.set_double_option("mip_abs_gap", options.abs_gap)?;
+        if let Some(n) = options.node_limit {
+            h.set_int_option("mip_max_nodes", i32::try_from(n).unwrap_or(i32::MAX))?;
+        }
+        Ok(())
+    }
+
+    /// Writes `model` through HiGHS's own writers; the extension picks the format (`.mps` free
+    /// MPS, `.lp` CPLEX LP). Column and row names are the model's; a maximised model is written
+    /// as a maximisation. Fails for models with cones (no linear form).
+    ///
+    /// LP files cannot carry every character of a structured name (HiGHS would then replace
+    /// *all* names by `c0, c1, …`), so for `.lp` files `[` and `]` become `(` and `)` and any
+    /// other character HiGHS's LP format forbids becomes `_` (`T[3,2]` → `T(3,2)`,
+    /// `cap#bigM-upper` → `cap#bigM_upper`), with `~k` appended if that makes two names equal.
+    /// MPS files carry the names verbatim.
+    pub fn write_model(model: &Model, path: impl AsRef<Path>) -> Result<(), SolveError> {
+        let path = path.as_ref();
+        let mut form = MilpForm::from_model(model)?;
+        let is_lp = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| e.eq_ignore_ascii_case("lp"));
+        if is_lp {
+            form.col_names = lp_file_names(&form.col_names);
+            form.row_names = lp_file_names(&form.row_names);
+        }
+        let mut h = HighsModel::new()?;
+        h.pass_form_with_sense(&form, true, true)?;
+        h.write_model(path)?;
+        Ok(())
+    }
+
+    /// Reads a model file with HiGHS's readers (`.mps`, `.lp`) and solves it under `options`.
+    /// The solution's values follow the file's column order; its objective and bound are in the
+    /// file's own sense (a file written by `modeling::format::mps::write_mps` for a maximised
+    /// model minimises the negated objective). Unlike [`Solver::solve`], a
+    /// `kUnboundedOrInfeasible` answer is reported as [`Status::InfeasibleOrUnbounded`] as is.
+    pub fn read_and_solve_file(
+        path: impl AsRef<Path>,
+        options: &Options,
+    ) -> Result<Solution, SolveError> {
+        let start = Instant::now();
+        let mut h = HighsModel::new()?;
+        Highs::configure(&mut h, options)?;
+        h.read_model(path.as_ref())?;
+        let mut integral = false;
+        for j in 0..h.num_cols() {
+            integral |= h.is_integer(j)?;
+        }
+        let status = h.run()?;
+        if status == ModelStatus::UnboundedOrInfeasible {
+            return Ok(finish(
+                Solution::without_point(Status::InfeasibleOrUnbounded, NAME),
+                start,
+            ));
+        }
+        extract(&h, status, false, integral, start)
+    }
+}
+
+/// Characters HiGHS accepts in LP-file names (`kLegalLpFileColRowNameChar` of HiGHS 1.16).
+const LP_NAME_CHARS: &str =
+    "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789.!\"#$%&(),;?@_{}~";
+
+/// Names made legal for HiGHS's LP format, kept unique.
+fn lp_file_names(names: &[String]) -> Vec<String> {
+    let mut used = std::collections::HashSet::new();
+    names
+        .iter()
+        .map(|n| {
+            let base: String = n
+                .chars()
+                .map(|c| match c {
+                    '[' => '(',
+                    ']' => ')',
+                    c if LP_NAME_CHARS.contains(c) => c,
+                    _ => '_',
+                })
+                .collect();
+            let mut name = base.clone();
+            let mut k = 1;
+            while !used.insert(name.clone()) {
+                k += 1;
+                name = format!("{base}~{k}");
+            }
+            name
+        })
+        .collect()
+}
+
+/// Why HiGHS cannot take a model of `class` (`None` when it can).
+fn unsupported(class: ProblemClass, relax: bool) -> Option<SolveError> {
+    let hint = match class {
+        ProblemClass::Lp | ProblemClass::Milp | ProblemClass::Qp => return None,
+        ProblemClass::Miqp if relax => return None,
+        ProblemClass::Miqp => {
+            ": HiGHS 1.16 refuses a quadratic objective with integers; use BranchAndBound or \
+             OuterApproximation (or Options::relax_integrality for the QP relaxation)"
+        }
+        ProblemClass::Socp => {
+            ": HiGHS has no cone constraints; use Clarabel (or BranchAndBound / \
+             OuterApproximation for mixed-integer cone programs)"
+        }
+        ProblemClass::Misocp => {
+            ": HiGHS has no cone constraints; use BranchAndBound or OuterApproximation"
+        }
+    };
+    Some(SolveError::Unsupported {
+        backend: NAME.into(),
+        class,
+        hint: hint.into(),
+    })
+}
+
+fn finish(mut s: Solution, start: Instant) -> Solution {
+    s.stats.seconds = start.elapsed().as_secs_f64();
+    s
+}
+
+/// The model's sense of a value of the loaded (minimisation) objective.
+fn restore(v: f64, negated: bool) -> f64 {
+    if negated {
+        -v
+    } else {
+        v
+    }
+}
+
+/// Reads status, point, objective, bound and statistics of the last run of `h`.
+fn extract(
+    h: &HighsModel,
+    status: ModelStatus,
+    negated: bool,
+    integral: bool,
+    start: Instant,
+) -> Result<Solution, SolveError> {
+    let st = status.to_status().map_err(|message| SolveError::Backend {
+        backend: NAME.into(),
+        message,
+    })?;
+    let mut sol = Solution::without_point(st, NAME);
+    let may_have_point = matches!(
+        st,
+        Status::Optimal | Status::TimeLimit | Status::NodeLimit | Status::Other
+    );
+    if may_have_point && h.has_feasible_point() {
+        let (x, _) = h.primal_solution()?;
+        sol.values = x;
+        sol.objective = restore(h.objective_value(), negated);
+    } else if st == Status::Optimal && h.num_cols() > 0 {
+        return Err(SolveError::Backend {
+            backend: NAME.into(),
+            message: format!("status {status} without a feasible primal point"),
+        });
+    }
+    if integral {
+        if sol.has_point() {
+            if let Some(b) = h.mip_dual_bound().filter(|b| b.is_finite()) {
+                sol.best_bound = restore(b, negated);
+            }
+        }
+    } else if st == Status::Optimal {
+        sol.best_bound = sol.objective;
+    }
+    sol.stats = Stats {
+        nodes: if integral { h.mip_node_count() } else { 0 },
+        iterations: h.iteration_count(),
+        ..Stats::default()
+    };
+    Ok(finish(sol, start))
+}
+
+/// A model without columns: its rows are constants, feasible iff every range holds 0.
+fn solve_without_columns(form: &MilpForm, start: Instant) -> Solution {
+    let feasible = form
+        .row_lo
+        .iter()
+        .zip(&form.row_hi)
+        .all(|(&lo, &hi)| lo <= 1e-9 && hi >= -1e-9);
+    let mut s = if feasible {
+        let v = form.model_objective(&[]);
+        Solution {
+            status: Status::Optimal,
+            values: Vec::new(),
+            objective: v,
+            best_bound: v,
+            stats: Stats::default(),
+            backend: NAME.into(),
+        }
+    } else {
+        Solution::without_point(Status::Infeasible, NAME)
+    };
+    s.stats.seconds = start.elapsed().as_secs_f64();
+    s
+}
+
+/// Tells infeasible from unbounded by solving the feasibility problem (objective zero).
+fn disambiguate(form: &MilpForm, integral: bool, options: &Options) -> Result<Status, SolveError> {
+    let mut feas = form.clone();
+    feas.c.iter_mut().for_each(|c| *c = 0.0);
+    feas.q.clear();
+    feas.offset = 0.0;
+    let mut h = HighsModel::new()?;
+    Highs::configure(&mut h, options)?;
+    h.pass_form(&feas, integral)?;
+    Ok(match h.run()? {
+        ModelStatus::Optimal => Status::Unbounded,
+        ModelStatus::Infeasible => Status::Infeasible,
+        _ => Status::InfeasibleOrUnbounded,
+    })
+}
+
+impl Solver for Highs {
+    fn name(&self) -> &str {
+        NAME
+    }
+
+    fn capabilities(&self) -> Capabilities {
+        Capabilities {
+            classes: vec![ProblemClass::Lp, ProblemClass::Milp, ProblemClass::Qp],
+        }
+    }
+
+    fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {
+        if let Some(e) = unsupported(model.class(), options.relax_integrality) {
+            return Err(e);
+        }
+        self.solve_form(&MilpForm::from_model(model)?, options)
+    }
+}
+
+impl Highs {
+    /// Solves an already lowered form (values by column; objective and bound in the model's
+    /// sense, i.e. with [`MilpForm::negated`] undone). Useful for engines that build or modify
+    /// a `MilpForm` themselves (an outer-approximation master, a presolved copy). A form with
+    /// integers and a Hessian is refused as an MIQP unless `options.relax_integrality`.
+    pub fn solve_form(&self, form: &MilpForm, options: &Options) -> Result<Solution, SolveError> {
+        let start = Instant::now();
+        if form.has_integers() && form.is_quadratic() && !options.relax_integrality {
+            if let Some(e) = unsupported(ProblemClass::Miqp, false) {
+                return Err(e);
+            }
+        }
+        if form.num_cols() == 0 {
+            return Ok(solve_without_columns(form, start));
+        }
+        let integral = form.has_integers() && !options.relax_integrality;
+        let mut h = HighsModel::new()?;
+        Highs::configure(&mut h, options)?;
+        h.pass_form(form, integral)?;
+        let status = h.run()?;
+        if status == ModelStatus::UnboundedOrInfeasible {
+            let st = disambiguate(form, integral, options)?;
+            let mut s = Solution::without_point(st, NAME);
+            s.stats.nodes = if integral { h.mip_node_count() } else { 0 };
+            s.stats.iterations = h.iteration_count();
+            return Ok(finish(s, start));
+        }
+        extract(&h, status, form.negated, integral, start)
+    }
+}
+
+#[cfg(test)]
+mod tests;
