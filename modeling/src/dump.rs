@@ -384,10 +384,7 @@ impl ConicForm {
         }
         let q: Vec<(usize, usize, f64)> = self
             .p
-            .triplets()
-            .into_iter()
-            .map(|(i, j, v)| (i, j, v))
-            .collect();
+            .triplets();
         objective_lines(
             &mut s,
             &self.col_names,

@@ -174,7 +174,7 @@ impl QuadExpr {
                 *a *= k;
             }
         }
-        self.linear = self.linear * k;
+        self.linear *= k;
         self
     }
 }

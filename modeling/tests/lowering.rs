@@ -1,6 +1,7 @@
 //! The lowered forms agree with the model they came from: provenance, names, bound rows,
 //! objective values, feasibility (MilpForm rows and ConicForm slacks against `Model::check`),
 //! and the MPS reader's own behaviour.
+#![allow(clippy::type_complexity)]
 
 use modeling::format::lp::write_lp;
 use modeling::format::mps::{read_mps, write_mps};

@@ -6,6 +6,7 @@
 //!   rejects every `y ≠ f(x)` for every choice of selector;
 //! - (c) MPS written and read back gives the same matrices, bounds, integrality and names;
 //! - (d) the same model built with its terms in any order dumps byte-identically.
+#![allow(clippy::type_complexity)]
 
 use modeling::format::lp::write_lp;
 use modeling::format::mps::{read_mps, write_mps};

@@ -14,6 +14,10 @@
 //! - [`plan`]: the plan file of PLAN_FORMAT.md and its independent validation.
 //! - [`cwc`]: contact wrench cones (friction-cone rays, double description, margin of §4.1–4.2).
 
+// Index loops over parallel per-leg / per-sample arrays read more plainly than zips, and
+// `!(x > 0.0)` is the deliberate NaN-rejecting form of a positivity check.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod contact;
 pub mod cwc;
 pub mod error;

@@ -93,7 +93,7 @@ impl Plan {
         if self.format != PLAN_FORMAT {
             v.push(format!("format: expected `{PLAN_FORMAT}`, got `{}`", self.format));
         }
-        if self.robot.legs.len() != n || self.footsteps.len() < n || self.footsteps.len() % n != 0 {
+        if self.robot.legs.len() != n || self.footsteps.len() < n || !self.footsteps.len().is_multiple_of(n) {
             v.push(format!("footsteps: {} entries for {} legs", self.footsteps.len(), n));
             return v;
         }

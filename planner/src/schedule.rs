@@ -72,7 +72,7 @@ impl Schedule {
         if !(ms.dt > 0.0) || !(ms.phase_hold > 0.0) || !(ms.min_swing > 0.0) || !(ms.swing_speed > 0.0) {
             return Err(bad("dt, phase_hold, min_swing and swing_speed must be positive".into()));
         }
-        if plan.footsteps.len() < n || plan.footsteps.len() % n != 0 {
+        if plan.footsteps.len() < n || !plan.footsteps.len().is_multiple_of(n) {
             return Err(bad(format!("{} footsteps for {n} legs", plan.footsteps.len())));
         }
         let h = robot.com_height;

@@ -47,7 +47,7 @@ pub fn write_mps(form: &MilpForm) -> String {
     let _ = writeln!(s, "ROWS");
     // The objective row's name must not be a constraint's.
     let mut obj = String::from("obj");
-    while form.row_names.iter().any(|r| *r == obj) {
+    while form.row_names.contains(&obj) {
         obj.push('_');
     }
     let _ = writeln!(s, " N {obj}");
@@ -287,7 +287,7 @@ pub fn read_mps(text: &str) -> Result<MilpForm> {
                     in_int = toks[2].contains("INTORG");
                     continue;
                 }
-                if toks.len() < 3 || toks.len() % 2 == 0 {
+                if toks.len() < 3 || toks.len().is_multiple_of(2) {
                     return Err(err(
                         ln,
                         "COLUMNS entry needs a column and (row, value) pairs".into(),

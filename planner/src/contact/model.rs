@@ -150,7 +150,7 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
     let nf = input.steps;
     if n == 0
         || nf == 0
-        || nf % n != 0
+        || !nf.is_multiple_of(n)
         || input.start.len() != n
         || input.goal.len() != n
         || input.regions.is_empty()
@@ -562,7 +562,7 @@ fn matrix_gait(
 pub fn swing_patterns(robot: &Robot, limit: usize) -> Option<Vec<Vec<Vec<usize>>>> {
     fn rec(
         robot: &Robot,
-        left: &mut Vec<usize>,
+        left: &mut [usize],
         cur: &mut Vec<Vec<usize>>,
         out: &mut Vec<Vec<Vec<usize>>>,
         limit: usize,
@@ -602,7 +602,7 @@ pub fn swing_patterns(robot: &Robot, limit: usize) -> Option<Vec<Vec<Vec<usize>>
     let mut out = Vec::new();
     let ok = rec(
         robot,
-        &mut (0..n).collect(),
+        &mut (0..n).collect::<Vec<usize>>(),
         &mut Vec::new(),
         &mut out,
         limit,

@@ -91,6 +91,9 @@ fn contact_points(schedule: &Schedule, scenario: &Scenario, k: usize) -> Vec<Con
         .collect()
 }
 
+/// `k_O` and `k̇_O` variables per sample.
+pub(crate) type MomentumVars<'a> = (&'a [[Var; 3]], &'a [[Var; 3]]);
+
 /// Builds the per-sample outputs of a solved trajectory, with margins re-evaluated from it.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn samples_of(
@@ -100,7 +103,7 @@ pub(crate) fn samples_of(
     cache: &ConeCache,
     cone_idx: &[usize],
     com: &[ComVars],
-    k_o: Option<(&[[Var; 3]], &[[Var; 3]])>,
+    k_o: Option<MomentumVars>,
     bound: Option<&[Var]>,
 ) -> Result<Vec<MotionSample>, PlannerError> {
     let mass = scenario.robot().mass;
