@@ -12,6 +12,7 @@
 //! - [`schedule`]: the gait as timed support intervals and samples (§3).
 //! - [`motion`]: stage 2, the CWC-robust CoM / angular-momentum SOCP (§4.4) and the ZMP baseline (§5).
 //! - [`plan`]: the plan file of PLAN_FORMAT.md and its independent validation.
+//! - [`pipeline`]: all stages end to end (§0).
 //! - [`cwc`]: contact wrench cones (friction-cone rays, double description, margin of §4.1–4.2).
 
 // Index loops over parallel per-leg / per-sample arrays read more plainly than zips, and
@@ -22,10 +23,12 @@ pub mod contact;
 pub mod cwc;
 pub mod error;
 pub mod motion;
+pub mod pipeline;
 pub mod plan;
 pub mod robot;
 pub mod scenario;
 pub mod schedule;
 
 pub use error::PlannerError;
+pub use pipeline::Pipeline;
 pub use plan::Plan;

@@ -1,0 +1,41 @@
+//! The end-to-end pipeline of FORMULATION.md §0: stage 1 (all receding plans) → schedule →
+//! stage 2 (robust SOCP) → ZMP baseline → [`Plan`].
+
+use crate::contact::{ContactFormulation, ContactPlanner};
+use crate::error::PlannerError;
+use crate::motion::{MotionPlanner, ZmpPlanner};
+use crate::plan::Plan;
+use crate::scenario::Scenario;
+use crate::schedule::Schedule;
+use modeling::{Options, Solver};
+
+/// Backends and settings of a pipeline run.
+pub struct Pipeline<'s> {
+    /// Mixed-integer backend of stage 1.
+    pub contact_solver: &'s dyn Solver,
+    /// Conic backend of stage 2 and the ZMP baseline.
+    pub motion_solver: &'s dyn Solver,
+    /// Options of every solve (time limit, threads, verbosity).
+    pub options: Options,
+    /// Stage-1 formulation.
+    pub formulation: ContactFormulation,
+}
+
+impl<'s> Pipeline<'s> {
+    /// A pipeline with default options and formulation.
+    pub fn new(contact_solver: &'s dyn Solver, motion_solver: &'s dyn Solver) -> Self {
+        Pipeline { contact_solver, motion_solver, options: Options::default(), formulation: ContactFormulation::default() }
+    }
+
+    /// Runs every stage on `scenario`.
+    pub fn run(&self, scenario: &Scenario) -> Result<Plan, PlannerError> {
+        let contact = ContactPlanner::new(self.contact_solver)
+            .with_options(self.options.clone())
+            .with_formulation(self.formulation)
+            .plan(scenario)?;
+        let schedule = Schedule::new(&contact, scenario)?;
+        let motion = MotionPlanner::new(self.motion_solver).with_options(self.options.clone()).plan(&schedule, scenario)?;
+        let zmp = ZmpPlanner::new(self.motion_solver).with_options(self.options.clone()).plan(&schedule, scenario)?;
+        Ok(Plan::new(scenario, contact, motion, zmp))
+    }
+}
