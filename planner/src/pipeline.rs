@@ -1,7 +1,7 @@
 //! The end-to-end pipeline of FORMULATION.md §0: stage 1 (all receding plans) → schedule →
 //! stage 2 (robust SOCP) → ZMP baseline → [`Plan`].
 
-use crate::contact::{ContactFormulation, ContactPlanner};
+use crate::contact::{ContactFormulation, ContactPlanner, ContactSolve};
 use crate::error::PlannerError;
 use crate::motion::{MotionPlanner, ZmpPlanner};
 use crate::plan::Plan;
@@ -19,23 +19,38 @@ pub struct Pipeline<'s> {
     pub options: Options,
     /// Stage-1 formulation.
     pub formulation: ContactFormulation,
+    /// Called after each receding stage-1 plan (solve statistics, number of plans).
+    pub progress: Option<&'s dyn Fn(&ContactSolve, usize)>,
 }
 
 impl<'s> Pipeline<'s> {
     /// A pipeline with default options and formulation.
     pub fn new(contact_solver: &'s dyn Solver, motion_solver: &'s dyn Solver) -> Self {
-        Pipeline { contact_solver, motion_solver, options: Options::default(), formulation: ContactFormulation::default() }
+        Pipeline {
+            contact_solver,
+            motion_solver,
+            options: Options::default(),
+            formulation: ContactFormulation::default(),
+            progress: None,
+        }
     }
 
     /// Runs every stage on `scenario`.
     pub fn run(&self, scenario: &Scenario) -> Result<Plan, PlannerError> {
-        let contact = ContactPlanner::new(self.contact_solver)
+        let mut planner = ContactPlanner::new(self.contact_solver)
             .with_options(self.options.clone())
-            .with_formulation(self.formulation)
-            .plan(scenario)?;
+            .with_formulation(self.formulation);
+        if let Some(p) = self.progress {
+            planner = planner.with_progress(p);
+        }
+        let contact = planner.plan(scenario)?;
         let schedule = Schedule::new(&contact, scenario)?;
-        let motion = MotionPlanner::new(self.motion_solver).with_options(self.options.clone()).plan(&schedule, scenario)?;
-        let zmp = ZmpPlanner::new(self.motion_solver).with_options(self.options.clone()).plan(&schedule, scenario)?;
+        let motion = MotionPlanner::new(self.motion_solver)
+            .with_options(self.options.clone())
+            .plan(&schedule, scenario)?;
+        let zmp = ZmpPlanner::new(self.motion_solver)
+            .with_options(self.options.clone())
+            .plan(&schedule, scenario)?;
         Ok(Plan::new(scenario, contact, motion, zmp))
     }
 }

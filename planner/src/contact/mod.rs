@@ -27,6 +27,7 @@ pub struct ContactPlanner<'s> {
     solver: &'s dyn Solver,
     options: Options,
     formulation: ContactFormulation,
+    progress: Option<&'s dyn Fn(&ContactSolve, usize)>,
 }
 
 impl<'s> ContactPlanner<'s> {
@@ -37,11 +38,17 @@ impl<'s> ContactPlanner<'s> {
             solver,
             options: Options::default(),
             formulation: ContactFormulation::default(),
+            progress: None,
         }
     }
     /// Uses these solver options (time limit, threads, verbosity; the relative gap is taken from here).
     pub fn with_options(mut self, options: Options) -> Self {
         self.options = options;
+        self
+    }
+    /// Calls `progress(solve, plans)` after each receding plan is solved (for command-line progress).
+    pub fn with_progress(mut self, progress: &'s dyn Fn(&ContactSolve, usize)) -> Self {
+        self.progress = Some(progress);
         self
     }
     /// Uses this formulation.
@@ -214,6 +221,9 @@ impl<'s> ContactPlanner<'s> {
                 integers,
                 constraints: cm.model.num_constraints(),
             });
+            if let (Some(cb), Some(last)) = (self.progress, solves.last()) {
+                cb(last, scenario.horizon().plans);
+            }
             let (stance, yaw) = last_stance(&cm, &sol);
             input.start = stance;
             input.start_yaw = yaw;

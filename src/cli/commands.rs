@@ -1,0 +1,258 @@
+//! The commands: plan, check, export, scenarios.
+
+use super::{Backend, CliError, Format, GaitArg, SolveArgs, Stage};
+use modeling::{Options, Solver};
+use planner::contact::{ContactFormulation, ContactPlanner, ContactSolve, GaitEncoding};
+use planner::motion::MotionPlanner;
+use planner::scenario::{Horizon, Scenario};
+use planner::schedule::Schedule;
+use planner::{Pipeline, Plan};
+use std::path::Path;
+use std::time::Instant;
+
+/// Loads a scenario and applies the command line's horizon overrides.
+pub fn load_scenario(path: &Path, solve: &SolveArgs) -> Result<Scenario, CliError> {
+    let mut s = Scenario::from_file(path)
+        .map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
+    if solve.steps.is_some() || solve.plans.is_some() {
+        let h = s.horizon();
+        let h = Horizon {
+            steps: solve.steps.unwrap_or(h.steps),
+            plans: solve.plans.unwrap_or(h.plans),
+        };
+        s.set_horizon(h)
+            .map_err(|e| CliError::input(format!("--steps/--plans: {e}")))?;
+    }
+    Ok(s)
+}
+
+/// The solver options of the command line.
+pub fn options(solve: &SolveArgs) -> Options {
+    let mut o = Options::default()
+        .threads(solve.threads)
+        .verbose(solve.verbose);
+    if let Some(t) = solve.time_limit {
+        o = o.time_limit(t);
+    }
+    o
+}
+
+/// The stage-1 formulation of the command line.
+pub fn formulation(solve: &SolveArgs) -> ContactFormulation {
+    ContactFormulation {
+        gait: match solve.gait_encoding {
+            GaitArg::Matrix => GaitEncoding::Matrix,
+            GaitArg::Patterns => GaitEncoding::Patterns,
+        },
+        ..ContactFormulation::default()
+    }
+}
+
+/// The stage-1 backend.
+pub fn contact_backend(b: Backend) -> Box<dyn Solver> {
+    match b {
+        Backend::BranchAndBound => Box::new(solvers::BranchAndBound::new()),
+        Backend::OuterApproximation => Box::new(solvers::OuterApproximation::new()),
+    }
+}
+
+fn print_progress(s: &ContactSolve, plans: usize) {
+    eprintln!(
+        "  contact plan {}/{}: {} objective {:.4}, {} nodes, {:.2} s",
+        s.plan + 1,
+        plans,
+        s.status,
+        s.objective,
+        s.nodes,
+        s.seconds
+    );
+}
+
+/// `strider plan`.
+pub fn plan(path: &Path, out: &Path, solve: &SolveArgs) -> Result<(), CliError> {
+    let scenario = load_scenario(path, solve)?;
+    let h = scenario.horizon();
+    eprintln!(
+        "planning `{}`: {} plan(s) of {} movable steps, backend {:?}",
+        scenario.name(),
+        h.plans,
+        h.steps,
+        solve.backend
+    );
+    let contact_solver = contact_backend(solve.backend);
+    let clarabel = solvers::Clarabel::new();
+    let progress = print_progress;
+    let pipeline = Pipeline {
+        contact_solver: contact_solver.as_ref(),
+        motion_solver: &clarabel,
+        options: options(solve),
+        formulation: formulation(solve),
+        progress: Some(&progress),
+    };
+    let t0 = Instant::now();
+    let plan = pipeline.run(&scenario)?;
+    let total = t0.elapsed().as_secs_f64();
+    std::fs::create_dir_all(out)
+        .map_err(|e| CliError::failed(format!("{}: {e}", out.display())))?;
+    let file = out.join("plan.json");
+    let json = serde_json::to_string_pretty(&plan)
+        .map_err(|e| CliError::failed(format!("plan.json: {e}")))?;
+    std::fs::write(&file, json)
+        .map_err(|e| CliError::failed(format!("{}: {e}", file.display())))?;
+    let plots = crate::plots::write_plots(&plan, out).map_err(CliError::failed)?;
+    print_summary(&plan, total);
+    println!("wrote {}", file.display());
+    for p in plots {
+        println!("wrote {}", p.display());
+    }
+    Ok(())
+}
+
+/// The summary table printed after `plan`.
+pub fn print_summary(plan: &Plan, total: f64) {
+    println!(
+        "{:<6} {:<20} {:<10} {:>14} {:>8} {:>9}",
+        "plan", "backend", "status", "objective", "nodes", "seconds"
+    );
+    for s in &plan.contact_solves {
+        println!(
+            "{:<6} {:<20} {:<10} {:>14.4} {:>8} {:>9.3}",
+            s.plan, s.backend, s.status, s.objective, s.nodes, s.seconds
+        );
+    }
+    let gait: Vec<String> = plan
+        .phases
+        .iter()
+        .map(|p| format!("{{{}}}", p.swing.join(",")))
+        .collect();
+    println!("gait: {} phases: {}", plan.phases.len(), gait.join(" "));
+    println!(
+        "robust motion: {} in {:.3} s, {} samples, min CWC margin {:.4}",
+        plan.motion.status,
+        plan.motion.seconds,
+        plan.motion.samples.len(),
+        plan.motion.min_margin()
+    );
+    println!(
+        "ZMP baseline:  {} in {:.3} s, min CWC margin {:.4}",
+        plan.zmp_baseline.status,
+        plan.zmp_baseline.seconds,
+        plan.zmp_baseline.min_margin()
+    );
+    println!("total {total:.2} s");
+}
+
+/// `strider check`.
+pub fn check(scenario: &Path, plan: &Path) -> Result<(), CliError> {
+    let s = Scenario::from_file(scenario)
+        .map_err(|e| CliError::input(format!("{}: {e}", scenario.display())))?;
+    let text = std::fs::read_to_string(plan)
+        .map_err(|e| CliError::input(format!("{}: {e}", plan.display())))?;
+    let p: Plan = serde_json::from_str(&text)
+        .map_err(|e| CliError::input(format!("{}: {e}", plan.display())))?;
+    let violations = p.validate(&s);
+    if violations.is_empty() {
+        println!(
+            "{}: valid ({} footsteps, {} phases, {} motion samples)",
+            plan.display(),
+            p.footsteps.len(),
+            p.phases.len(),
+            p.motion.samples.len()
+        );
+        Ok(())
+    } else {
+        for v in &violations {
+            println!("{v}");
+        }
+        Err(CliError::failed(format!(
+            "{}: {} violation(s)",
+            plan.display(),
+            violations.len()
+        )))
+    }
+}
+
+/// `strider export`.
+pub fn export(
+    path: &Path,
+    stage: Stage,
+    k: usize,
+    format: Format,
+    output: &Path,
+    solve: &SolveArgs,
+) -> Result<(), CliError> {
+    let scenario = load_scenario(path, solve)?;
+    if k >= scenario.horizon().plans {
+        return Err(CliError::input(format!(
+            "--plan {k}: the scenario has {} plan(s)",
+            scenario.horizon().plans
+        )));
+    }
+    let contact_solver = contact_backend(solve.backend);
+    let planner = ContactPlanner::new(contact_solver.as_ref())
+        .with_options(options(solve))
+        .with_formulation(formulation(solve));
+    let model = match stage {
+        Stage::Contact => planner.model_of_plan(&scenario, k)?.model,
+        Stage::Motion => {
+            let cp = planner.plan(&scenario)?;
+            let schedule = Schedule::new(&cp, &scenario)?;
+            let clarabel = solvers::Clarabel::new();
+            MotionPlanner::new(&clarabel).model(&schedule, &scenario)?
+        }
+    };
+    let text = match format {
+        Format::Lp => model.to_lp(),
+        Format::Mps => model.to_mps(),
+        Format::Text => match stage {
+            Stage::Contact => modeling::MilpForm::from_model(&model)
+                .map(|f| format!("{}\n{}", model.dump(), f.dump())),
+            Stage::Motion => modeling::ConicForm::from_model(&model)
+                .map(|f| format!("{}\n{}", model.dump(), f.dump())),
+        },
+    }
+    .map_err(|e| {
+        CliError::failed(format!(
+            "{e} (the motion model has cones: use --format text)"
+        ))
+    })?;
+    std::fs::write(output, text)
+        .map_err(|e| CliError::failed(format!("{}: {e}", output.display())))?;
+    println!(
+        "wrote {} ({} variables, {} constraints, {})",
+        output.display(),
+        model.num_vars(),
+        model.num_constraints(),
+        model.class()
+    );
+    Ok(())
+}
+
+/// `strider scenarios`.
+pub fn scenarios(dir: &Path) -> Result<(), CliError> {
+    let mut files: Vec<_> = std::fs::read_dir(dir)
+        .map_err(|e| CliError::input(format!("{}: {e}", dir.display())))?
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "json"))
+        .collect();
+    files.sort();
+    for f in files {
+        match Scenario::from_file(&f) {
+            Ok(s) => {
+                let h = s.horizon();
+                println!(
+                    "{:<10} μ={:<4} {} region(s), {} plan(s) × {} steps — {}",
+                    s.name(),
+                    s.friction(),
+                    s.regions().len(),
+                    h.plans,
+                    h.steps,
+                    s.description().unwrap_or("")
+                );
+            }
+            Err(e) => println!("{}: invalid: {e}", f.display()),
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,197 @@
+//! Command-line parsing (clap) and dispatch.
+
+mod bench;
+mod commands;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+
+/// A failed command: the exit code and what to tell the user.
+pub struct CliError {
+    /// 1 (no plan / failed check) or 2 (bad input).
+    pub code: u8,
+    /// The message, naming the field, stage or file.
+    pub message: String,
+}
+
+impl CliError {
+    /// Bad input (exit code 2).
+    pub fn input(message: impl Into<String>) -> Self {
+        CliError {
+            code: 2,
+            message: message.into(),
+        }
+    }
+    /// No plan or a failed check (exit code 1).
+    pub fn failed(message: impl Into<String>) -> Self {
+        CliError {
+            code: 1,
+            message: message.into(),
+        }
+    }
+}
+
+impl From<planner::PlannerError> for CliError {
+    fn from(e: planner::PlannerError) -> Self {
+        use planner::PlannerError as P;
+        match e {
+            P::InvalidField { .. } | P::Json(_) | P::Io { .. } => CliError::input(e.to_string()),
+            _ => CliError::failed(e.to_string()),
+        }
+    }
+}
+
+#[derive(Parser)]
+#[command(
+    name = "strider",
+    version,
+    about = "Mixed-integer convex legged-locomotion planning (Aceituno-Cabezas et al., IROS 2017)"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+/// Stage-1 (mixed-integer) backend.
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum Backend {
+    /// Our branch-and-bound on Clarabel relaxations.
+    BranchAndBound,
+    /// Our outer approximation: HiGHS MILP master, Clarabel subproblems.
+    OuterApproximation,
+}
+
+/// Gait encoding of the stage-1 model.
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum GaitArg {
+    /// The paper's transition matrix T.
+    Matrix,
+    /// One binary per block and swing pattern.
+    Patterns,
+}
+
+/// Export format.
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum Format {
+    /// CPLEX LP.
+    Lp,
+    /// Free MPS (QUADOBJ for quadratic objectives).
+    Mps,
+    /// The canonical text dump of the model and its lowered form.
+    Text,
+}
+
+/// Which stage's model to export.
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum Stage {
+    /// Stage 1: footholds, gait and yaw (MIQP).
+    Contact,
+    /// Stage 2: the robust CoM / momentum SOCP.
+    Motion,
+}
+
+/// Options shared by the commands that solve.
+#[derive(clap::Args, Clone, Debug)]
+pub struct SolveArgs {
+    /// Stage-1 backend.
+    #[arg(long, value_enum, default_value = "branch-and-bound")]
+    pub backend: Backend,
+    /// Gait encoding of the stage-1 model.
+    #[arg(long, value_enum, default_value = "matrix")]
+    pub gait_encoding: GaitArg,
+    /// Time limit per solve, in seconds.
+    #[arg(long)]
+    pub time_limit: Option<f64>,
+    /// Solver threads.
+    #[arg(long, default_value_t = 1)]
+    pub threads: usize,
+    /// Override `horizon.steps` (movable steps per plan).
+    #[arg(long)]
+    pub steps: Option<usize>,
+    /// Override `horizon.plans` (receding plans).
+    #[arg(long)]
+    pub plans: Option<usize>,
+    /// Print the solvers' progress logs.
+    #[arg(long)]
+    pub verbose: bool,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Plan a scenario end to end: contacts and gait, robust motion, ZMP baseline; write plan.json and plots.
+    Plan {
+        /// Scenario file (JSON, format of scenarios/README.md).
+        scenario: PathBuf,
+        /// Output directory.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        #[command(flatten)]
+        solve: SolveArgs,
+    },
+    /// Re-validate a plan file against its scenario; exits 1 with the list of violations.
+    Check {
+        /// Scenario file.
+        scenario: PathBuf,
+        /// Plan file (plan.json).
+        plan: PathBuf,
+    },
+    /// Write the lowered model of a stage, for external solvers and bug reports.
+    Export {
+        /// Scenario file.
+        scenario: PathBuf,
+        /// Which stage's model.
+        #[arg(long, value_enum, default_value = "contact")]
+        stage: Stage,
+        /// Which receding plan (contact stage; earlier plans are solved first).
+        #[arg(long, default_value_t = 0)]
+        plan: usize,
+        /// Output format.
+        #[arg(long, value_enum, default_value = "mps")]
+        format: Format,
+        /// Output file.
+        #[arg(short, long)]
+        output: PathBuf,
+        #[command(flatten)]
+        solve: SolveArgs,
+    },
+    /// List the scenario library with descriptions.
+    Scenarios {
+        /// Directory of scenario files.
+        #[arg(default_value = "scenarios")]
+        dir: PathBuf,
+    },
+    /// Timing table per scenario, stage and backend (median of runs).
+    Bench {
+        /// Fewer, shorter cases.
+        #[arg(long)]
+        quick: bool,
+        /// Runs per case (median reported).
+        #[arg(long, default_value_t = 3)]
+        runs: usize,
+        /// Directory of scenario files.
+        #[arg(long, default_value = "scenarios")]
+        dir: PathBuf,
+    },
+}
+
+/// Parses the command line and runs the command.
+pub fn run() -> Result<(), CliError> {
+    match Cli::parse().command {
+        Command::Plan {
+            scenario,
+            out,
+            solve,
+        } => commands::plan(&scenario, &out, &solve),
+        Command::Check { scenario, plan } => commands::check(&scenario, &plan),
+        Command::Export {
+            scenario,
+            stage,
+            plan,
+            format,
+            output,
+            solve,
+        } => commands::export(&scenario, stage, plan, format, &output, &solve),
+        Command::Scenarios { dir } => commands::scenarios(&dir),
+        Command::Bench { quick, runs, dir } => bench::run(quick, runs.max(1), &dir),
+    }
+}
