@@ -1,3 +1,551 @@
-//! placeholder (in progress)
-/// placeholder
-pub struct Clarabel;
+//! [`Clarabel`]: the interior-point conic solver Clarabel 0.11 as a backend for LP, QP and SOCP.
+//!
+//! The model is lowered with [`ConicForm::from_model`] to Clarabel's standard form
+//!
+//! ```text
+//! minimise   ½ xᵀPx + qᵀx + offset
+//! subject to A x + s = b,   s ∈ K = {0}^{n_eq} × ℝ₊^{n_ineq} × SOC(d₁) × …
+//! ```
+//!
+//! (`P` upper triangular; variable bounds are rows of `A`), handed to `DefaultSolver`, and the
+//! answer is mapped back: values by variable index, the objective in the model's sense
+//! (`ConicForm::negated` restores the sign of a maximisation, the offset is included).
+//!
+//! Status mapping (every `SolverStatus`):
+//!
+//! | Clarabel | [`Status`] |
+//! |---|---|
+//! | `Solved` | `Optimal` |
+//! | `AlmostSolved` | `AlmostOptimal` (never `Optimal`) |
+//! | `PrimalInfeasible`, `AlmostPrimalInfeasible` | `Infeasible` |
+//! | `DualInfeasible`, `AlmostDualInfeasible` | `Unbounded` |
+//! | `MaxIterations` | `NodeLimit` (the iteration limit) |
+//! | `MaxTime` | `TimeLimit` |
+//! | `NumericalError`, `InsufficientProgress` | `NumericalError` |
+//! | `Unsolved`, `CallbackTerminated` | `Other` |
+//!
+//! Only `Optimal` and `AlmostOptimal` carry a point: the iterate at a limit is not feasible.
+//! Integer variables are refused with [`SolveError::Unsupported`] (naming `BranchAndBound` and
+//! `OuterApproximation`) unless [`Options::relax_integrality`] asks for the continuous relaxation.
+//! Deterministic: one thread, the QDLDL factorisation, no randomness.
+
+use clarabel::algebra::CscMatrix as ClCsc;
+use clarabel::solver::{
+    DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
+};
+use modeling::{
+    Capabilities, ConeSpec, ConicForm, CscMatrix, Model, Options, ProblemClass, Solution,
+    SolveError, Solver, Stats, Status,
+};
+use std::time::Instant;
+
+/// Backend name.
+pub const NAME: &str = "clarabel";
+
+/// The Clarabel interior-point solver (LP, QP, SOCP). Defaults: 200 iterations, Clarabel's
+/// tolerances (1e-8 gap and feasibility), presolve on for one-shot solves.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Clarabel {
+    /// Interior-point iteration limit (`MaxIterations` maps to [`Status::NodeLimit`]).
+    pub max_iter: u32,
+    /// Gap and feasibility tolerance (Clarabel's `tol_gap_abs`, `tol_gap_rel`, `tol_feas`).
+    pub tolerance: f64,
+}
+
+impl Default for Clarabel {
+    fn default() -> Self {
+        Clarabel {
+            max_iter: 200,
+            tolerance: 1e-8,
+        }
+    }
+}
+
+impl Clarabel {
+    /// The backend with default settings.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Sets the iteration limit.
+    pub fn max_iter(mut self, n: u32) -> Self {
+        self.max_iter = n.max(1);
+        self
+    }
+
+    /// Sets the gap and feasibility tolerance (clamped to `[1e-12, 1e-3]`).
+    pub fn tolerance(mut self, tol: f64) -> Self {
+        self.tolerance = if tol.is_finite() {
+            tol.clamp(1e-12, 1e-3)
+        } else {
+            1e-8
+        };
+        self
+    }
+
+    /// Solves an already lowered conic form (integrality in `form` is ignored: this is the
+    /// continuous problem); values are by column of the form. Used by [`Solver::solve`] and
+    /// available to engines that build their own conic subproblems.
+    pub fn solve_conic_form(
+        &self,
+        form: &ConicForm,
+        options: &Options,
+    ) -> Result<Solution, SolveError> {
+        let start = Instant::now();
+        let settings = self.settings(options, false)?;
+        let data = ClarabelData::from_form(form);
+        let mut solver = data.solver(settings)?;
+        solver.solve();
+        let sol = &solver.solution;
+        let status = map_status(sol.status);
+        let mut out = if matches!(status, Status::Optimal | Status::AlmostOptimal) {
+            let x = sol.x.clone();
+            let min_obj = form.min_objective(&x);
+            let obj = if form.negated { -min_obj } else { min_obj };
+            Solution {
+                status,
+                values: x,
+                objective: obj,
+                best_bound: obj,
+                stats: Stats::default(),
+                backend: NAME.to_string(),
+            }
+        } else {
+            Solution::without_point(status, NAME)
+        };
+        out.stats.iterations = u64::from(sol.iterations);
+        out.stats.relaxations = 1;
+        out.stats.seconds = start.elapsed().as_secs_f64();
+        Ok(out)
+    }
+
+    /// Clarabel settings for one solve. `updatable` turns presolve off and keeps structural zeros
+    /// so the problem data can be changed in place (`update_b`, `update_A`, …).
+    pub(crate) fn settings(
+        &self,
+        options: &Options,
+        updatable: bool,
+    ) -> Result<DefaultSettings<f64>, SolveError> {
+        settings(
+            self.max_iter,
+            self.tolerance,
+            options.verbose,
+            options.time_limit.map(|d| d.as_secs_f64()),
+            updatable,
+        )
+    }
+}
+
+/// Clarabel settings: iteration limit, tolerance, verbosity, time limit (seconds), one thread and
+/// QDLDL (deterministic); `updatable` = presolve off and structural zeros kept.
+pub(crate) fn settings(
+    max_iter: u32,
+    tol: f64,
+    verbose: bool,
+    time_limit: Option<f64>,
+    updatable: bool,
+) -> Result<DefaultSettings<f64>, SolveError> {
+    DefaultSettingsBuilder::default()
+        .max_iter(max_iter)
+        .tol_gap_abs(tol)
+        .tol_gap_rel(tol)
+        .tol_feas(tol)
+        .verbose(verbose)
+        .time_limit(time_limit.map_or(f64::INFINITY, |t| t.max(0.0)))
+        .max_threads(1)
+        .direct_solve_method("qdldl".to_string())
+        .presolve_enable(!updatable)
+        .input_sparse_dropzeros(false)
+        .build()
+        .map_err(|e| backend_error(format!("invalid settings: {e}")))
+}
+
+/// A `SolveError::Backend` from Clarabel.
+pub(crate) fn backend_error(message: String) -> SolveError {
+    SolveError::Backend {
+        backend: NAME.to_string(),
+        message,
+    }
+}
+
+/// Maps every Clarabel status to a [`Status`] (see the module table). `AlmostSolved` is
+/// `AlmostOptimal`, never `Optimal`.
+pub(crate) fn map_status(s: SolverStatus) -> Status {
+    match s {
+        SolverStatus::Solved => Status::Optimal,
+        SolverStatus::AlmostSolved => Status::AlmostOptimal,
+        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => Status::Infeasible,
+        SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => Status::Unbounded,
+        SolverStatus::MaxIterations => Status::NodeLimit,
+        SolverStatus::MaxTime => Status::TimeLimit,
+        SolverStatus::NumericalError | SolverStatus::InsufficientProgress => Status::NumericalError,
+        SolverStatus::Unsolved | SolverStatus::CallbackTerminated => Status::Other,
+    }
+}
+
+/// A [`modeling::CscMatrix`] as Clarabel's CSC matrix (same layout, zeros kept).
+pub(crate) fn to_clarabel_csc(m: &CscMatrix) -> ClCsc<f64> {
+    ClCsc::new(
+        m.nrows,
+        m.ncols,
+        m.col_ptr.clone(),
+        m.row_idx.clone(),
+        m.values.clone(),
+    )
+}
+
+/// The cones of a [`ConicForm`] as Clarabel cones.
+pub(crate) fn to_clarabel_cones(cones: &[ConeSpec]) -> Vec<SupportedConeT<f64>> {
+    cones
+        .iter()
+        .map(|c| match *c {
+            ConeSpec::Zero(d) => SupportedConeT::ZeroConeT(d),
+            ConeSpec::Nonnegative(d) => SupportedConeT::NonnegativeConeT(d),
+            ConeSpec::SecondOrder(d) => SupportedConeT::SecondOrderConeT(d),
+        })
+        .collect()
+}
+
+/// Problem data in Clarabel's types.
+pub(crate) struct ClarabelData {
+    /// Upper-triangular `P`.
+    pub p: ClCsc<f64>,
+    /// Linear objective.
+    pub q: Vec<f64>,
+    /// Constraint matrix.
+    pub a: ClCsc<f64>,
+    /// Right-hand side.
+    pub b: Vec<f64>,
+    /// Cones in row order.
+    pub cones: Vec<SupportedConeT<f64>>,
+}
+
+impl ClarabelData {
+    /// Converts a conic form.
+    pub fn from_form(form: &ConicForm) -> Self {
+        ClarabelData {
+            p: to_clarabel_csc(&form.p),
+            q: form.q.clone(),
+            a: to_clarabel_csc(&form.a),
+            b: form.b.clone(),
+            cones: to_clarabel_cones(&form.cones),
+        }
+    }
+
+    /// A solver for this data (Clarabel validates the dimensions and returns an error instead of
+    /// panicking on inconsistent data).
+    pub fn solver(&self, settings: DefaultSettings<f64>) -> Result<DefaultSolver<f64>, SolveError> {
+        DefaultSolver::new(&self.p, &self.q, &self.a, &self.b, &self.cones, settings)
+            .map_err(|e| backend_error(format!("setup failed: {e}")))
+    }
+}
+
+impl Solver for Clarabel {
+    fn name(&self) -> &str {
+        NAME
+    }
+
+    fn capabilities(&self) -> Capabilities {
+        Capabilities {
+            classes: vec![ProblemClass::Lp, ProblemClass::Qp, ProblemClass::Socp],
+        }
+    }
+
+    fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {
+        let class = model.class();
+        if class.is_mixed_integer() && !options.relax_integrality {
+            return Err(SolveError::Unsupported {
+                backend: NAME.to_string(),
+                class,
+                hint: ": use BranchAndBound or OuterApproximation (or set \
+                       Options::relax_integrality to solve the continuous relaxation)"
+                    .to_string(),
+            });
+        }
+        let start = Instant::now();
+        let form = ConicForm::from_model(model)?;
+        let mut sol = if form.num_cols() == 0 {
+            // Nothing to optimise: the constant objective if the (constant) rows hold.
+            let feasible = model.check_point(&[], 1e-9).is_empty();
+            if feasible {
+                let obj = if form.negated {
+                    -form.offset
+                } else {
+                    form.offset
+                };
+                Solution {
+                    status: Status::Optimal,
+                    values: Vec::new(),
+                    objective: obj,
+                    best_bound: obj,
+                    stats: Stats::default(),
+                    backend: NAME.to_string(),
+                }
+            } else {
+                Solution::without_point(Status::Infeasible, NAME)
+            }
+        } else {
+            self.solve_conic_form(&form, options)?
+        };
+        sol.stats.seconds = start.elapsed().as_secs_f64();
+        Ok(sol)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use modeling::{square, Cone, LinExpr, ModelError};
+
+    fn solve(m: &Model) -> Solution {
+        Clarabel::new()
+            .solve(m, &Options::default())
+            .expect("clarabel runs")
+    }
+
+    fn assert_checked(m: &Model, s: &Solution) {
+        let v = m.check(s, 1e-6);
+        assert!(v.is_empty(), "violations: {v:?}");
+    }
+
+    #[test]
+    fn status_mapping_covers_every_status() {
+        use SolverStatus::*;
+        assert_eq!(map_status(Solved), Status::Optimal);
+        assert_eq!(map_status(AlmostSolved), Status::AlmostOptimal);
+        assert_ne!(map_status(AlmostSolved), Status::Optimal);
+        assert_eq!(map_status(PrimalInfeasible), Status::Infeasible);
+        assert_eq!(map_status(AlmostPrimalInfeasible), Status::Infeasible);
+        assert_eq!(map_status(DualInfeasible), Status::Unbounded);
+        assert_eq!(map_status(AlmostDualInfeasible), Status::Unbounded);
+        assert_eq!(map_status(MaxIterations), Status::NodeLimit);
+        assert_eq!(map_status(MaxTime), Status::TimeLimit);
+        assert_eq!(map_status(NumericalError), Status::NumericalError);
+        assert_eq!(map_status(InsufficientProgress), Status::NumericalError);
+        assert_eq!(map_status(Unsolved), Status::Other);
+        assert_eq!(map_status(CallbackTerminated), Status::Other);
+    }
+
+    #[test]
+    fn lp_known_optimum() -> Result<(), ModelError> {
+        // max 3x + 2y s.t. x + y ≤ 4, x + 3y ≤ 6, x ≤ 3 → x = 3, y = 1, obj 11.
+        let mut m = Model::new("lp");
+        let x = m.continuous("x", 0.0, 3.0)?;
+        let y = m.continuous("y", 0.0, f64::INFINITY)?;
+        m.add_constraint("c1", (x + y).leq(4.0))?;
+        m.add_constraint("c2", (x + 3.0 * y).leq(6.0))?;
+        m.maximize(3.0 * x + 2.0 * y + 1.0)?;
+        let s = solve(&m);
+        assert_eq!(s.status, Status::Optimal);
+        assert!((s.objective - 12.0).abs() < 1e-6, "{}", s.objective);
+        assert!((s.value(x) - 3.0).abs() < 1e-6 && (s.value(y) - 1.0).abs() < 1e-6);
+        assert_checked(&m, &s);
+        assert_eq!(s.backend, "clarabel");
+        assert!(s.stats.iterations > 0);
+        Ok(())
+    }
+
+    #[test]
+    fn equality_and_range_rows() -> Result<(), ModelError> {
+        // min x − y s.t. x + y = 2, 0.5 ≤ x − 2y ≤ 1, x ∈ [0, 5], y free.
+        let mut m = Model::new("eq");
+        let x = m.continuous("x", 0.0, 5.0)?;
+        let y = m.continuous("y", f64::NEG_INFINITY, f64::INFINITY)?;
+        m.add_constraint("sum", (x + y).equals(2.0))?;
+        m.add_constraint("rng", (x - 2.0 * y).in_range(0.5, 1.0))?;
+        m.minimize(x - y)?;
+        let s = solve(&m);
+        // y = 2 − x, x − 2(2 − x) = 3x − 4 ∈ [0.5, 1] → x ∈ [1.5, 5/3]; min x − y = 2x − 2 at x = 1.5.
+        assert_eq!(s.status, Status::Optimal);
+        assert!((s.objective - 1.0).abs() < 1e-6, "{}", s.objective);
+        assert_checked(&m, &s);
+        Ok(())
+    }
+
+    #[test]
+    fn fixed_variable_degenerate() -> Result<(), ModelError> {
+        let mut m = Model::new("fixed");
+        let x = m.continuous("x", 2.0, 2.0)?;
+        let y = m.continuous("y", 0.0, 10.0)?;
+        m.add_constraint("c", (x + y).geq(3.5))?;
+        m.minimize(x + 2.0 * y)?;
+        let s = solve(&m);
+        assert_eq!(s.status, Status::Optimal);
+        assert!((s.objective - 5.0).abs() < 1e-6);
+        assert_checked(&m, &s);
+        Ok(())
+    }
+
+    #[test]
+    fn qp_known_optimum() -> Result<(), ModelError> {
+        // min (x − 1)² + (y − 2)² s.t. x + y ≤ 1 → projection of (1, 2): (0, 1), value 2.
+        let mut m = Model::new("qp");
+        let x = m.continuous("x", f64::NEG_INFINITY, f64::INFINITY)?;
+        let y = m.continuous("y", f64::NEG_INFINITY, f64::INFINITY)?;
+        m.add_constraint("c", (x + y).leq(1.0))?;
+        m.minimize(square(x - 1.0) + square(y - 2.0))?;
+        let s = solve(&m);
+        assert_eq!(s.status, Status::Optimal);
+        assert!((s.objective - 2.0).abs() < 1e-6, "{}", s.objective);
+        assert!((s.value(x)).abs() < 1e-5 && (s.value(y) - 1.0).abs() < 1e-5);
+        assert_checked(&m, &s);
+        Ok(())
+    }
+
+    #[test]
+    fn concave_maximisation_qp() -> Result<(), ModelError> {
+        // max −x² + 4x, x ≤ 1 → x = 1, value 3.
+        let mut m = Model::new("maxqp");
+        let x = m.continuous("x", f64::NEG_INFINITY, 1.0)?;
+        m.maximize(4.0 * x - square(x))?;
+        let s = solve(&m);
+        assert_eq!(s.status, Status::Optimal);
+        assert!((s.objective - 3.0).abs() < 1e-6, "{}", s.objective);
+        assert_checked(&m, &s);
+        Ok(())
+    }
+
+    #[test]
+    fn socp_disc() -> Result<(), ModelError> {
+        // min x + y s.t. ‖(x, y)‖ ≤ 1 → −√2.
+        let mut m = Model::new("disc");
+        let x = m.continuous("x", f64::NEG_INFINITY, f64::INFINITY)?;
+        let y = m.continuous("y", f64::NEG_INFINITY, f64::INFINITY)?;
+        m.add_soc("disc", LinExpr::constant(1.0), vec![x.into(), y.into()])?;
+        m.minimize(x + y)?;
+        let s = solve(&m);
+        assert_eq!(s.status, Status::Optimal);
+        assert!((s.objective + 2f64.sqrt()).abs() < 1e-6, "{}", s.objective);
+        assert_checked(&m, &s);
+        Ok(())
+    }
+
+    #[test]
+    fn rotated_cone() -> Result<(), ModelError> {
+        // min u + v s.t. 2uv ≥ x², x = 2 → u = v = √2, value 2√2.
+        let mut m = Model::new("rsoc");
+        let u = m.continuous("u", 0.0, f64::INFINITY)?;
+        let v = m.continuous("v", 0.0, f64::INFINITY)?;
+        let x = m.continuous("x", 2.0, 2.0)?;
+        m.add_cone("rot", Cone::rotated_soc(u, v, vec![x.into()]))?;
+        m.minimize(u + v)?;
+        let s = solve(&m);
+        assert_eq!(s.status, Status::Optimal);
+        assert!(
+            (s.objective - 2.0 * 2f64.sqrt()).abs() < 1e-6,
+            "{}",
+            s.objective
+        );
+        assert_checked(&m, &s);
+        Ok(())
+    }
+
+    #[test]
+    fn socp_maximisation_with_quadratic_term() -> Result<(), ModelError> {
+        // max x s.t. ‖(x, y)‖ ≤ 2, y ≥ 1 → x = √3.
+        let mut m = Model::new("maxsoc");
+        let x = m.continuous("x", f64::NEG_INFINITY, f64::INFINITY)?;
+        let y = m.continuous("y", 1.0, f64::INFINITY)?;
+        m.add_soc("ball", LinExpr::constant(2.0), vec![x.into(), y.into()])?;
+        m.maximize(x)?;
+        let s = solve(&m);
+        assert_eq!(s.status, Status::Optimal);
+        assert!((s.objective - 3f64.sqrt()).abs() < 1e-6, "{}", s.objective);
+        assert_checked(&m, &s);
+        Ok(())
+    }
+
+    #[test]
+    fn infeasible_lp() -> Result<(), ModelError> {
+        let mut m = Model::new("inf");
+        let x = m.continuous("x", 0.0, 1.0)?;
+        let y = m.continuous("y", 0.0, 1.0)?;
+        m.add_constraint("c", (x + y).geq(3.0))?;
+        m.minimize(x)?;
+        let s = solve(&m);
+        assert_eq!(s.status, Status::Infeasible);
+        assert!(!s.has_point());
+        Ok(())
+    }
+
+    #[test]
+    fn infeasible_socp() -> Result<(), ModelError> {
+        let mut m = Model::new("infsoc");
+        let x = m.continuous("x", 2.0, 3.0)?;
+        m.add_soc("c", LinExpr::constant(1.0), vec![x.into()])?;
+        m.minimize(x)?;
+        assert_eq!(solve(&m).status, Status::Infeasible);
+        Ok(())
+    }
+
+    #[test]
+    fn unbounded_lp() -> Result<(), ModelError> {
+        let mut m = Model::new("unb");
+        let x = m.continuous("x", 0.0, f64::INFINITY)?;
+        let y = m.continuous("y", 0.0, f64::INFINITY)?;
+        m.add_constraint("c", (x - y).leq(1.0))?;
+        m.maximize(x + y)?;
+        let s = solve(&m);
+        assert_eq!(s.status, Status::Unbounded);
+        assert!(!s.has_point());
+        Ok(())
+    }
+
+    #[test]
+    fn integers_refused_unless_relaxed() -> Result<(), ModelError> {
+        let mut m = Model::new("int");
+        let x = m.integer("x", 0.0, 10.0)?;
+        m.add_constraint("c", (2.0 * x).leq(7.0))?;
+        m.maximize(x)?;
+        match Clarabel::new().solve(&m, &Options::default()) {
+            Err(SolveError::Unsupported { class, hint, .. }) => {
+                assert_eq!(class, ProblemClass::Milp);
+                assert!(hint.contains("BranchAndBound") && hint.contains("OuterApproximation"));
+            }
+            other => panic!("expected Unsupported, got {other:?}"),
+        }
+        let s = Clarabel::new()
+            .solve(&m, &Options::default().relax_integrality(true))
+            .expect("relaxation solves");
+        assert_eq!(s.status, Status::Optimal);
+        assert!((s.objective - 3.5).abs() < 1e-6);
+        Ok(())
+    }
+
+    #[test]
+    fn iteration_limit_maps_to_node_limit() -> Result<(), ModelError> {
+        let mut m = Model::new("lim");
+        let x = m.continuous("x", f64::NEG_INFINITY, f64::INFINITY)?;
+        let y = m.continuous("y", f64::NEG_INFINITY, f64::INFINITY)?;
+        m.add_soc("disc", LinExpr::constant(1.0), vec![x.into(), y.into()])?;
+        m.minimize(x + y)?;
+        let s = Clarabel::new()
+            .max_iter(1)
+            .solve(&m, &Options::default())
+            .expect("runs");
+        assert_eq!(s.status, Status::NodeLimit);
+        assert!(!s.has_point());
+        Ok(())
+    }
+
+    #[test]
+    fn no_variables() -> Result<(), ModelError> {
+        let mut m = Model::new("empty");
+        m.minimize(LinExpr::constant(4.0))?;
+        let s = solve(&m);
+        assert_eq!(s.status, Status::Optimal);
+        assert_eq!(s.objective, 4.0);
+        Ok(())
+    }
+
+    #[test]
+    fn unconstrained_qp() -> Result<(), ModelError> {
+        let mut m = Model::new("free");
+        let x = m.continuous("x", f64::NEG_INFINITY, f64::INFINITY)?;
+        m.minimize(square(x - 3.0) + 1.0)?;
+        let s = solve(&m);
+        assert_eq!(s.status, Status::Optimal);
+        assert!((s.value(x) - 3.0).abs() < 1e-6 && (s.objective - 1.0).abs() < 1e-6);
+        Ok(())
+    }
+}

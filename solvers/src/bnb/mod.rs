@@ -1,3 +1,141 @@
-//! placeholder (in progress)
-/// placeholder
-pub struct BranchAndBound;
+//! [`BranchAndBound`]: our branch-and-bound for MILP, MIQP and MISOCP (continuous models are
+//! accepted too: the root is the answer), on continuous relaxations behind the
+//! [`RelaxationFactory`] trait — Clarabel by default ([`ClarabelRelaxationFactory`]), HiGHS or any
+//! other solver through [`BranchAndBound::with_relaxation`].
+//!
+//! The problem, in `Lowered`'s minimisation form (a maximisation is negated and restored at the
+//! end):
+//!
+//! ```text
+//! minimise cᵀx + ½xᵀQx + offset   s.t.  rows, cones,  l ≤ x ≤ u,  x_j ∈ ℤ (j ∈ I)
+//! ```
+//!
+//! The relaxation drops `x_j ∈ ℤ`; a node is the relaxation with tighter bounds on some
+//! `x_j, j ∈ I`. Pieces, one file each:
+//!
+//! - `settings.rs` — [`BnbSettings`] (builder, documented defaults), [`BranchingRule`],
+//!   [`ChildOrder`].
+//! - `tree.rs` — nodes as chains of bound changes; the open-node queue: depth-first plunging
+//!   until the first incumbent, then best bound.
+//! - `branching.rs` — most-fractional and pseudocost branching (most-fractional initialisation,
+//!   reliability / strong branching optional).
+//! - `heuristics.rs` — rounding (+ repair by re-solving with the integers fixed) and fractional
+//!   diving.
+//! - `relaxation_clarabel.rs` — the Clarabel relaxation, built once and updated in place.
+//! - `presolve_adapter.rs` — the single call site of [`crate::presolve`] (root presolve, node
+//!   propagation).
+//! - `search.rs` — the loop; `stats.rs` — counters and the progress log.
+//!
+//! Every incumbent is checked with [`Model::check_point`] in the original model (tolerance
+//! `BnbSettings::check_tol`, 1e-6) after its integer values are rounded; a failing point is
+//! repaired (integers fixed, continuous part re-solved) or rejected. Gaps, node and time limits
+//! and verbosity come from [`Options`]; limits return the best incumbent with
+//! `NodeLimit`/`TimeLimit` (or no point without one) and an honest `best_bound`. The search is
+//! single-threaded and deterministic (`Options::threads` is ignored: one worker).
+
+mod branching;
+mod heuristics;
+mod presolve_adapter;
+mod relaxation_clarabel;
+mod search;
+mod settings;
+mod stats;
+mod tree;
+
+#[cfg(test)]
+mod tests;
+
+pub use relaxation_clarabel::{ClarabelRelaxation, ClarabelRelaxationFactory};
+pub use settings::{BnbSettings, BranchingRule, ChildOrder, DiveRule};
+
+use crate::relaxation::RelaxationFactory;
+use modeling::{Capabilities, Model, Options, ProblemClass, Solution, SolveError, Solver};
+
+/// Branch-and-bound on continuous relaxations (name `branch-and-bound`).
+///
+/// ```
+/// use modeling::{Model, Options, Solver, Status};
+/// use solvers::BranchAndBound;
+/// # fn main() -> Result<(), Box<dyn std::error::Error>> {
+/// let mut m = Model::new("knap");
+/// let x = m.binary_vec("x", 3)?;
+/// m.add_constraint("cap", (3.0 * x[0] + 4.0 * x[1] + 5.0 * x[2]).leq(8.0))?;
+/// m.maximize(4.0 * x[0] + 5.0 * x[1] + 7.0 * x[2])?;
+/// let s = BranchAndBound::new().solve(&m, &Options::default())?;
+/// assert_eq!(s.status, Status::Optimal);
+/// assert!((s.objective - 11.0).abs() < 1e-6);
+/// # Ok(()) }
+/// ```
+pub struct BranchAndBound {
+    factory: Box<dyn RelaxationFactory>,
+    settings: BnbSettings,
+}
+
+impl Default for BranchAndBound {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl std::fmt::Debug for BranchAndBound {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("BranchAndBound")
+            .field("relaxation", &self.factory.name())
+            .field("settings", &self.settings)
+            .finish()
+    }
+}
+
+impl BranchAndBound {
+    /// Branch-and-bound on Clarabel relaxations with default settings.
+    pub fn new() -> Self {
+        Self::with_relaxation(Box::new(ClarabelRelaxationFactory::default()))
+    }
+
+    /// Branch-and-bound on relaxations built by `factory` (e.g. HiGHS LP/QP relaxations).
+    pub fn with_relaxation(factory: Box<dyn RelaxationFactory>) -> Self {
+        BranchAndBound {
+            factory,
+            settings: BnbSettings::default(),
+        }
+    }
+
+    /// Replaces the settings.
+    pub fn with_settings(mut self, settings: BnbSettings) -> Self {
+        self.settings = settings;
+        self
+    }
+
+    /// The settings.
+    pub fn settings(&self) -> &BnbSettings {
+        &self.settings
+    }
+
+    /// Name of the relaxation solver.
+    pub fn relaxation_name(&self) -> &str {
+        self.factory.name()
+    }
+}
+
+impl Solver for BranchAndBound {
+    fn name(&self) -> &str {
+        search::NAME
+    }
+
+    fn capabilities(&self) -> Capabilities {
+        Capabilities {
+            classes: vec![
+                ProblemClass::Lp,
+                ProblemClass::Milp,
+                ProblemClass::Qp,
+                ProblemClass::Miqp,
+                ProblemClass::Socp,
+                ProblemClass::Misocp,
+            ],
+        }
+    }
+
+    fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {
+        search::solve(model, options, &self.settings, self.factory.as_ref())
+    }
+}

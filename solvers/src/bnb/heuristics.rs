@@ -1,0 +1,225 @@
+//! Primal heuristics: rounding and fractional diving. Both only *propose* points; the search
+//! accepts one as incumbent only after [`modeling::Model::check`] passes in the original model.
+//!
+//! - **Rounding**: every integer column of a relaxation point is rounded to the nearest integer
+//!   (continuous columns kept). If the rounded point fails the check, the search may *repair* it:
+//!   fix the integer columns at the rounded values ([`fix_integers`]) and re-solve the continuous
+//!   part.
+//! - **Fractional diving**: from a node's relaxation, repeatedly bound the least fractional
+//!   candidate to its nearest integer (`x ≤ ⌊v⌋` or `x ≥ ⌈v⌉`) and re-solve, backtracking once
+//!   (the other direction) on infeasibility; stop at an integral point, an infeasible pair, a
+//!   relaxation value at or above the cutoff, or the solve budget.
+
+use super::branching::candidates;
+pub use super::settings::DiveRule;
+use crate::relaxation::{RelaxStatus, Relaxation};
+use std::time::Instant;
+
+/// `x` with its integer columns rounded to the nearest integer.
+pub(crate) fn round_integers(x: &[f64], integer_cols: &[usize]) -> Vec<f64> {
+    let mut r = x.to_vec();
+    for &j in integer_cols {
+        if let Some(v) = r.get_mut(j) {
+            *v = v.round();
+        }
+    }
+    r
+}
+
+/// Bounds equal to `lo`, `hi` with every integer column fixed at its (rounded) value in `point`,
+/// clamped into the bounds.
+pub(crate) fn fix_integers(
+    lo: &[f64],
+    hi: &[f64],
+    point: &[f64],
+    integer_cols: &[usize],
+) -> (Vec<f64>, Vec<f64>) {
+    let (mut l, mut h) = (lo.to_vec(), hi.to_vec());
+    for &j in integer_cols {
+        if let Some(&v) = point.get(j) {
+            let v = v.round().clamp(lo[j], hi[j]);
+            l[j] = v;
+            h[j] = v;
+        }
+    }
+    (l, h)
+}
+
+/// What one dive did.
+#[derive(Debug, Default)]
+pub(crate) struct DiveOutcome {
+    /// Relaxations solved.
+    pub solves: u64,
+    /// Their interior-point iterations.
+    pub iterations: u64,
+    /// An integral relaxation point, if the dive reached one.
+    pub point: Option<Vec<f64>>,
+}
+
+/// Fractional diving from the point `x` of the node with box `lo`, `hi` (see the module docs).
+/// `cutoff` is the incumbent value less the gap (minimisation form); no new solve starts after
+/// `deadline`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn fractional_dive(
+    relax: &mut dyn Relaxation,
+    lo: &[f64],
+    hi: &[f64],
+    x: &[f64],
+    integer_cols: &[usize],
+    tol: f64,
+    max_solves: usize,
+    cutoff: f64,
+    deadline: Option<Instant>,
+    rule: DiveRule,
+) -> DiveOutcome {
+    let mut out = DiveOutcome::default();
+    let (mut lo, mut hi) = (lo.to_vec(), hi.to_vec());
+    let mut x = x.to_vec();
+    while (out.solves as usize) < max_solves && deadline.is_none_or(|d| Instant::now() < d) {
+        for ((v, &l), &h) in x.iter_mut().zip(lo.iter()).zip(hi.iter()) {
+            *v = v.max(l).min(h);
+        }
+        let cands = candidates(&x, integer_cols, tol);
+        let pick = match rule {
+            DiveRule::Fractional => cands
+                .iter()
+                .min_by(|a, b| a.fractionality().total_cmp(&b.fractionality())),
+            // Largest fractional part first (ties: lowest column), rounded up.
+            DiveRule::Up => cands.iter().rev().max_by(|a, b| a.frac.total_cmp(&b.frac)),
+        };
+        let Some(c) = pick else {
+            out.point = Some(x);
+            return out;
+        };
+        let j = c.col;
+        let (old_lo, old_hi) = (lo[j], hi[j]);
+        let first_up = match rule {
+            DiveRule::Fractional => c.frac >= 0.5,
+            DiveRule::Up => true,
+        };
+        let mut next = None;
+        for up in [first_up, !first_up] {
+            if (out.solves as usize) >= max_solves {
+                break;
+            }
+            lo[j] = old_lo;
+            hi[j] = old_hi;
+            if up {
+                lo[j] = c.value.ceil();
+            } else {
+                hi[j] = c.value.floor();
+            }
+            let r = relax.solve(&lo, &hi);
+            out.solves += 1;
+            out.iterations += r.iterations;
+            if r.status == RelaxStatus::Optimal {
+                next = Some(r);
+                break;
+            }
+        }
+        match next {
+            Some(r) if r.objective < cutoff => x = r.x,
+            _ => return out,
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::relaxation::RelaxResult;
+
+    /// min −Σ x_j over 0 ≤ x ≤ 1 with Σ x ≤ 1.5 (a toy relaxation solved in closed form by
+    /// filling columns in order).
+    struct Toy;
+    impl Relaxation for Toy {
+        fn solve(&mut self, lo: &[f64], hi: &[f64]) -> RelaxResult {
+            let mut x: Vec<f64> = lo.to_vec();
+            let mut room = 1.5 - lo.iter().sum::<f64>();
+            if room < -1e-12 || lo.iter().zip(hi).any(|(l, h)| l > h) {
+                return RelaxResult {
+                    status: RelaxStatus::Infeasible,
+                    x: vec![],
+                    objective: f64::NAN,
+                    almost: false,
+                    iterations: 1,
+                };
+            }
+            for j in 0..x.len() {
+                let add = (hi[j] - x[j]).min(room).max(0.0);
+                x[j] += add;
+                room -= add;
+            }
+            RelaxResult {
+                status: RelaxStatus::Optimal,
+                objective: -x.iter().sum::<f64>(),
+                x,
+                almost: false,
+                iterations: 1,
+            }
+        }
+    }
+
+    #[test]
+    fn rounding_and_fixing() {
+        let x = [0.4, 2.6, 0.3];
+        assert_eq!(round_integers(&x, &[0, 1]), vec![0.0, 3.0, 0.3]);
+        let (l, h) = fix_integers(&[0.0, 0.0, 0.0], &[1.0, 2.0, 1.0], &x, &[0, 1]);
+        assert_eq!(l, vec![0.0, 2.0, 0.0]);
+        assert_eq!(h, vec![0.0, 2.0, 1.0]);
+    }
+
+    #[test]
+    fn dive_reaches_an_integral_point() {
+        let lo = vec![0.0; 3];
+        let hi = vec![1.0; 3];
+        let mut toy = Toy;
+        let root = toy.solve(&lo, &hi);
+        assert_eq!(root.x, vec![1.0, 0.5, 0.0]);
+        let out = fractional_dive(
+            &mut toy,
+            &lo,
+            &hi,
+            &root.x,
+            &[0, 1],
+            1e-6,
+            10,
+            0.0,
+            None,
+            DiveRule::Fractional,
+        );
+        let p = out.point.expect("integral point");
+        // x1 = 0.5 rounds up → (0.5, 1, 0); x0 = 0.5 up is infeasible, so it backtracks down.
+        assert_eq!(p, vec![0.0, 1.0, 0.5]);
+        assert_eq!(out.solves, 3);
+        // The budget stops it early.
+        let out = fractional_dive(
+            &mut toy,
+            &lo,
+            &hi,
+            &root.x,
+            &[0, 1],
+            1e-6,
+            2,
+            0.0,
+            None,
+            DiveRule::Fractional,
+        );
+        assert!(out.point.is_none());
+        // A cutoff below every relaxation value stops the dive.
+        let out = fractional_dive(
+            &mut toy,
+            &lo,
+            &hi,
+            &root.x,
+            &[0, 1],
+            1e-6,
+            10,
+            -5.0,
+            None,
+            DiveRule::Fractional,
+        );
+        assert!(out.point.is_none());
+    }
+}

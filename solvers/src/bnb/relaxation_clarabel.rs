@@ -1,0 +1,622 @@
+//! The [`Relaxation`] of a lowered model on Clarabel, built once and re-solved in place.
+//!
+//! Clarabel 0.11 has no warm start, but with presolve off and structural zeros kept it accepts
+//! new values for `P`, `q`, `A`, `b` on the same sparsity pattern (`update_P/q/A/b`) and re-uses
+//! its symbolic factorisation and equilibration. The relaxation is laid out as
+//!
+//! ```text
+//! minimise ½xᵀPx + qᵀx   s.t.  A x + s = b,  s ∈ {0}^{eq} × ℝ₊^{ineq + bound rows} × SOC × …
+//! ```
+//!
+//! with one **bound row** per column side: `−x_j + s = −l_j` and `x_j + s = u_j`. Rows exist for
+//! every finite side of the model's bounds and for **both sides of every integer column**, so a
+//! branched bound always has a row to live in. Per solve, with node bounds `[l, u]`:
+//!
+//! - a finite side writes its value into `b`;
+//! - an infinite side *disables* its row: the coefficient becomes a structural zero and `b = 1`
+//!   (`0·x + s = 1`, always satisfiable, well centred) — exact, no invented big bound;
+//! - a fixed column (`l_j = u_j = v`) is **substituted**: its entries in the other rows become
+//!   zeros with `b_i −= a_ij v`, its `P` row/column moves into `q` (`q_i += P_ij v`), `q_j = 0`,
+//!   and its own bound rows hold the harmless box `[v − 1, v + 1]`; the value `v` is put back
+//!   into the returned point. Fixed binaries thus cost nothing and leave no empty interior
+//!   (the pair `x ≥ v, x ≤ v` would), which keeps the interior-point method well conditioned.
+//!
+//! Only a finite bound on a column side without a row (a continuous column tightened by
+//! propagation from ±∞) forces a rebuild of the solver with that row added; rows, once added,
+//! stay. The objective reported is `Lowered::objective` at the full point (offset included),
+//! in minimisation form.
+
+use crate::clarabel_backend;
+use crate::relaxation::{RelaxResult, RelaxStatus, Relaxation, RelaxationFactory};
+use clarabel::algebra::CscMatrix as ClCsc;
+use clarabel::solver::{DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use modeling::{CscMatrix, Lowered, SolveError};
+
+/// Builds [`ClarabelRelaxation`]s (name `clarabel`). Defaults: 200 iterations per solve,
+/// tolerance 1e-8, no time limit per solve.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ClarabelRelaxationFactory {
+    /// Interior-point iteration limit per relaxation.
+    pub max_iter: u32,
+    /// Gap and feasibility tolerance.
+    pub tolerance: f64,
+    /// Time limit per relaxation solve, seconds.
+    pub time_limit: Option<f64>,
+}
+
+impl Default for ClarabelRelaxationFactory {
+    fn default() -> Self {
+        ClarabelRelaxationFactory {
+            max_iter: 200,
+            tolerance: 1e-8,
+            time_limit: None,
+        }
+    }
+}
+
+impl ClarabelRelaxationFactory {
+    /// The factory with default settings.
+    pub fn new() -> Self {
+        Self::default()
+    }
+    /// Sets the iteration limit per relaxation.
+    pub fn max_iter(mut self, n: u32) -> Self {
+        self.max_iter = n.max(1);
+        self
+    }
+    /// Sets the time limit per relaxation solve (seconds).
+    pub fn time_limit(mut self, seconds: f64) -> Self {
+        self.time_limit = Some(seconds.max(0.0));
+        self
+    }
+}
+
+impl RelaxationFactory for ClarabelRelaxationFactory {
+    fn name(&self) -> &str {
+        clarabel_backend::NAME
+    }
+
+    fn build(&self, lowered: &Lowered) -> Result<Box<dyn Relaxation>, SolveError> {
+        Ok(Box::new(ClarabelRelaxation::new(lowered, self.clone())?))
+    }
+}
+
+/// The problem data of one row pattern, with the maps needed to update it in place.
+struct Layout {
+    p: ClCsc<f64>,
+    /// Row of each stored entry of `P` (its column is implied by the CSC layout).
+    p_row: Vec<usize>,
+    p_col: Vec<usize>,
+    q: Vec<f64>,
+    a: ClCsc<f64>,
+    /// True for the entry of a column in its own bound row.
+    a_is_bound: Vec<bool>,
+    b: Vec<f64>,
+    cones: Vec<SupportedConeT<f64>>,
+    /// Per column: `(row, entry)` of its lower and upper bound rows.
+    lo_row: Vec<Option<(usize, usize)>>,
+    hi_row: Vec<Option<(usize, usize)>>,
+}
+
+impl Layout {
+    /// Lays out `l` with bound rows where `has_lo` / `has_hi` say.
+    fn new(l: &Lowered, has_lo: &[bool], has_hi: &[bool]) -> Layout {
+        let n = l.columns.len();
+        let mut trip: Vec<(usize, usize, f64)> = Vec::new();
+        let mut b: Vec<f64> = Vec::new();
+        let mut push = |coeffs: &mut dyn Iterator<Item = (usize, f64)>, rhs: f64| {
+            let i = b.len();
+            for (j, a) in coeffs {
+                trip.push((i, j, a));
+            }
+            b.push(rhs);
+            i
+        };
+        let mut cones = Vec::new();
+        // Equalities.
+        let mut n_eq = 0;
+        for r in l.rows.iter().filter(|r| r.lo == r.hi && r.hi.is_finite()) {
+            push(&mut r.coeffs.iter().copied(), r.hi);
+            n_eq += 1;
+        }
+        if n_eq > 0 {
+            cones.push(SupportedConeT::ZeroConeT(n_eq));
+        }
+        // Inequalities, then bound rows.
+        let mut n_ineq = 0;
+        for r in l
+            .rows
+            .iter()
+            .filter(|r| !(r.lo == r.hi && r.hi.is_finite()))
+        {
+            if r.hi.is_finite() {
+                push(&mut r.coeffs.iter().copied(), r.hi);
+                n_ineq += 1;
+            }
+            if r.lo.is_finite() {
+                push(&mut r.coeffs.iter().map(|&(j, a)| (j, -a)), -r.lo);
+                n_ineq += 1;
+            }
+        }
+        let mut lo_rows = vec![None; n];
+        let mut hi_rows = vec![None; n];
+        for j in 0..n {
+            let c = &l.columns[j];
+            if has_lo[j] {
+                let v = if c.lo.is_finite() { -c.lo } else { 1.0 };
+                lo_rows[j] = Some(push(&mut std::iter::once((j, -1.0)), v));
+                n_ineq += 1;
+            }
+            if has_hi[j] {
+                let v = if c.hi.is_finite() { c.hi } else { 1.0 };
+                hi_rows[j] = Some(push(&mut std::iter::once((j, 1.0)), v));
+                n_ineq += 1;
+            }
+        }
+        if n_ineq > 0 {
+            cones.push(SupportedConeT::NonnegativeConeT(n_ineq));
+        }
+        // Cones: f(x) = g·x + c becomes −g·x + s = c.
+        for cone in &l.cones {
+            for f in &cone.rows {
+                push(&mut f.coeffs.iter().map(|&(j, a)| (j, -a)), f.constant);
+            }
+            cones.push(SupportedConeT::SecondOrderConeT(cone.rows.len()));
+        }
+        let m = b.len();
+        let a = CscMatrix::from_triplets(m, n, &trip, true);
+        let mut bound_col = vec![usize::MAX; m];
+        for j in 0..n {
+            if let Some(i) = lo_rows[j] {
+                bound_col[i] = j;
+            }
+            if let Some(i) = hi_rows[j] {
+                bound_col[i] = j;
+            }
+        }
+        let mut a_is_bound = vec![false; a.nnz()];
+        let mut lo_row = vec![None; n];
+        let mut hi_row = vec![None; n];
+        for j in 0..n {
+            for (k, &i) in a
+                .row_idx
+                .iter()
+                .enumerate()
+                .take(a.col_ptr[j + 1])
+                .skip(a.col_ptr[j])
+            {
+                if bound_col[i] == j {
+                    a_is_bound[k] = true;
+                    if lo_rows[j] == Some(i) {
+                        lo_row[j] = Some((i, k));
+                    } else {
+                        hi_row[j] = Some((i, k));
+                    }
+                }
+            }
+        }
+        let p = CscMatrix::from_triplets(n, n, &l.objective.q, true);
+        let mut p_col = Vec::with_capacity(p.nnz());
+        for j in 0..n {
+            for _ in p.col_ptr[j]..p.col_ptr[j + 1] {
+                p_col.push(j);
+            }
+        }
+        Layout {
+            p_row: p.row_idx.clone(),
+            p_col,
+            p: clarabel_backend::to_clarabel_csc(&p),
+            q: l.objective.c.clone(),
+            a: clarabel_backend::to_clarabel_csc(&a),
+            a_is_bound,
+            b,
+            cones,
+            lo_row,
+            hi_row,
+        }
+    }
+}
+
+/// A Clarabel relaxation of one lowered model, re-solved in place for new column bounds (see the
+/// module documentation for the layout and the update rules).
+pub struct ClarabelRelaxation {
+    lowered: Lowered,
+    cfg: ClarabelRelaxationFactory,
+    has_lo: Vec<bool>,
+    has_hi: Vec<bool>,
+    layout: Layout,
+    solver: Option<DefaultSolver<f64>>,
+    rebuilds: u64,
+    // Work vectors.
+    a_vals: Vec<f64>,
+    b_vals: Vec<f64>,
+    q_vals: Vec<f64>,
+    p_vals: Vec<f64>,
+    fixed: Vec<Option<f64>>,
+}
+
+impl ClarabelRelaxation {
+    /// Builds the relaxation of `l` (integrality dropped) and its solver.
+    pub fn new(l: &Lowered, cfg: ClarabelRelaxationFactory) -> Result<Self, SolveError> {
+        let has_lo: Vec<bool> = l
+            .columns
+            .iter()
+            .map(|c| c.lo.is_finite() || c.kind.is_integral())
+            .collect();
+        let has_hi: Vec<bool> = l
+            .columns
+            .iter()
+            .map(|c| c.hi.is_finite() || c.kind.is_integral())
+            .collect();
+        let layout = Layout::new(l, &has_lo, &has_hi);
+        let mut r = ClarabelRelaxation {
+            lowered: l.clone(),
+            cfg,
+            has_lo,
+            has_hi,
+            layout,
+            solver: None,
+            rebuilds: 0,
+            a_vals: Vec::new(),
+            b_vals: Vec::new(),
+            q_vals: Vec::new(),
+            p_vals: Vec::new(),
+            fixed: Vec::new(),
+        };
+        if !l.columns.is_empty() {
+            r.solver = Some(r.make_solver()?);
+        }
+        Ok(r)
+    }
+
+    /// How many times the solver had to be rebuilt because a new bound row was needed.
+    pub fn rebuilds(&self) -> u64 {
+        self.rebuilds
+    }
+
+    fn make_solver(&self) -> Result<DefaultSolver<f64>, SolveError> {
+        let settings = clarabel_backend::settings(
+            self.cfg.max_iter,
+            self.cfg.tolerance,
+            false,
+            self.cfg.time_limit,
+            true,
+        )?;
+        let lay = &self.layout;
+        DefaultSolver::new(&lay.p, &lay.q, &lay.a, &lay.b, &lay.cones, settings)
+            .map_err(|e| clarabel_backend::backend_error(format!("relaxation setup failed: {e}")))
+    }
+
+    fn result(status: RelaxStatus, x: Vec<f64>, objective: f64, iterations: u64) -> RelaxResult {
+        RelaxResult {
+            status,
+            x,
+            objective,
+            almost: false,
+            iterations,
+        }
+    }
+
+    /// The model without columns: feasible iff every row and cone holds at the empty point.
+    fn solve_empty(&self) -> RelaxResult {
+        let rows_ok = self
+            .lowered
+            .rows
+            .iter()
+            .all(|r| r.lo <= 1e-9 && r.hi >= -1e-9);
+        let cones_ok = self.lowered.cones.iter().all(|c| {
+            let t = c.rows.first().map_or(0.0, |f| f.constant);
+            let e: f64 = c.rows.iter().skip(1).map(|f| f.constant.powi(2)).sum();
+            e.sqrt() <= t + 1e-9
+        });
+        if rows_ok && cones_ok {
+            Self::result(
+                RelaxStatus::Optimal,
+                Vec::new(),
+                self.lowered.objective.offset,
+                0,
+            )
+        } else {
+            Self::result(RelaxStatus::Infeasible, Vec::new(), f64::NAN, 0)
+        }
+    }
+
+    /// Writes the node's bounds into the work vectors (see the module docs).
+    fn fill(&mut self, lo: &[f64], hi: &[f64]) {
+        let lay = &self.layout;
+        self.a_vals.clear();
+        self.a_vals.extend_from_slice(&lay.a.nzval);
+        self.b_vals.clear();
+        self.b_vals.extend_from_slice(&lay.b);
+        self.q_vals.clear();
+        self.q_vals.extend_from_slice(&lay.q);
+        self.p_vals.clear();
+        self.p_vals.extend_from_slice(&lay.p.nzval);
+        let n = lo.len();
+        self.fixed.clear();
+        self.fixed.extend((0..n).map(|j| {
+            let (l, u) = (lo[j], hi[j]);
+            (l.is_finite() && u.is_finite() && u - l <= 0.0).then_some(0.5 * (l + u))
+        }));
+        for j in 0..n {
+            if let Some(v) = self.fixed[j] {
+                for k in lay.a.colptr[j]..lay.a.colptr[j + 1] {
+                    if !lay.a_is_bound[k] {
+                        self.b_vals[lay.a.rowval[k]] -= lay.a.nzval[k] * v;
+                        self.a_vals[k] = 0.0;
+                    }
+                }
+                if let Some((i, _)) = lay.lo_row[j] {
+                    self.b_vals[i] = 1.0 - v;
+                }
+                if let Some((i, _)) = lay.hi_row[j] {
+                    self.b_vals[i] = v + 1.0;
+                }
+                self.q_vals[j] = 0.0;
+                continue;
+            }
+            if let Some((i, k)) = lay.lo_row[j] {
+                if lo[j].is_finite() {
+                    self.b_vals[i] = -lo[j];
+                } else {
+                    self.a_vals[k] = 0.0;
+                    self.b_vals[i] = 1.0;
+                }
+            }
+            if let Some((i, k)) = lay.hi_row[j] {
+                if hi[j].is_finite() {
+                    self.b_vals[i] = hi[j];
+                } else {
+                    self.a_vals[k] = 0.0;
+                    self.b_vals[i] = 1.0;
+                }
+            }
+        }
+        for k in 0..lay.p_row.len() {
+            let (i, j) = (lay.p_row[k], lay.p_col[k]);
+            let v = lay.p.nzval[k];
+            match (self.fixed[i], self.fixed[j]) {
+                (None, None) => {}
+                (Some(_), Some(_)) => self.p_vals[k] = 0.0,
+                (Some(vi), None) => {
+                    // i ≠ j here: P_ij x_i x_j with x_i = vi.
+                    self.q_vals[j] += v * vi;
+                    self.p_vals[k] = 0.0;
+                }
+                (None, Some(vj)) => {
+                    self.q_vals[i] += v * vj;
+                    self.p_vals[k] = 0.0;
+                }
+            }
+        }
+    }
+}
+
+impl Relaxation for ClarabelRelaxation {
+    fn solve(&mut self, lo: &[f64], hi: &[f64]) -> RelaxResult {
+        let n = self.lowered.columns.len();
+        if lo.len() != n || hi.len() != n {
+            return Self::result(
+                RelaxStatus::Failed(format!(
+                    "bounds of length {}/{} for {n} columns",
+                    lo.len(),
+                    hi.len()
+                )),
+                Vec::new(),
+                f64::NAN,
+                0,
+            );
+        }
+        // Empty domains (NaN bounds count as empty).
+        if (0..n).any(|j| lo[j].is_nan() || hi[j].is_nan() || lo[j] > hi[j]) {
+            return Self::result(RelaxStatus::Infeasible, Vec::new(), f64::NAN, 0);
+        }
+        if n == 0 {
+            return self.solve_empty();
+        }
+        // A finite bound without a row: add rows and rebuild.
+        let missing = (0..n).any(|j| {
+            (lo[j].is_finite() && !self.has_lo[j]) || (hi[j].is_finite() && !self.has_hi[j])
+        });
+        if missing || self.solver.is_none() {
+            for j in 0..n {
+                self.has_lo[j] |= lo[j].is_finite();
+                self.has_hi[j] |= hi[j].is_finite();
+            }
+            self.layout = Layout::new(&self.lowered, &self.has_lo, &self.has_hi);
+            match self.make_solver() {
+                Ok(s) => self.solver = Some(s),
+                Err(e) => {
+                    self.solver = None;
+                    return Self::result(
+                        RelaxStatus::Failed(e.to_string()),
+                        Vec::new(),
+                        f64::NAN,
+                        0,
+                    );
+                }
+            }
+            self.rebuilds += 1;
+        }
+        self.fill(lo, hi);
+        let Some(solver) = self.solver.as_mut() else {
+            return Self::result(
+                RelaxStatus::Failed("no solver".into()),
+                Vec::new(),
+                f64::NAN,
+                0,
+            );
+        };
+        let updated = solver
+            .update_P(&self.p_vals)
+            .and_then(|_| solver.update_q(&self.q_vals))
+            .and_then(|_| solver.update_A(&self.a_vals))
+            .and_then(|_| solver.update_b(&self.b_vals));
+        if let Err(e) = updated {
+            return Self::result(
+                RelaxStatus::Failed(format!("clarabel data update failed: {e}")),
+                Vec::new(),
+                f64::NAN,
+                0,
+            );
+        }
+        solver.solve();
+        let sol = &solver.solution;
+        let iterations = u64::from(sol.iterations);
+        let (status, almost) = match sol.status {
+            SolverStatus::Solved => (RelaxStatus::Optimal, false),
+            SolverStatus::AlmostSolved => (RelaxStatus::Optimal, true),
+            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
+                (RelaxStatus::Infeasible, false)
+            }
+            SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => {
+                (RelaxStatus::Unbounded, false)
+            }
+            other => (RelaxStatus::Failed(format!("clarabel: {other:?}")), false),
+        };
+        if status != RelaxStatus::Optimal {
+            return Self::result(status, Vec::new(), f64::NAN, iterations);
+        }
+        let mut x = sol.x.clone();
+        for (xj, f) in x.iter_mut().zip(&self.fixed) {
+            if let Some(v) = f {
+                *xj = *v;
+            }
+        }
+        let objective = self.lowered.objective.min_value(&x);
+        RelaxResult {
+            status,
+            x,
+            objective,
+            almost,
+            iterations,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Clarabel;
+    use modeling::{lower, square, LinExpr, Model, ModelError, Options, Solver, Status};
+
+    /// A small MISOCP-ish model with a QP objective, equalities, a cone and a general integer
+    /// without bounds.
+    fn model() -> Result<Model, ModelError> {
+        let mut m = Model::new("relax");
+        let x = m.continuous("x", -5.0, 5.0)?;
+        let y = m.continuous("y", f64::NEG_INFINITY, f64::INFINITY)?;
+        let z = m.binary_vec("z", 3)?;
+        let k = m.integer("k", f64::NEG_INFINITY, f64::INFINITY)?;
+        m.add_constraint("pick", (z[0] + z[1] + z[2]).equals(1.0))?;
+        m.add_constraint("link", (x - 2.0 * z[0] + 3.0 * z[2] - y).leq(1.0))?;
+        m.add_constraint("kk", (LinExpr::from(k) - x).in_range(-0.5, 0.5))?;
+        m.add_soc("ball", LinExpr::constant(6.0), vec![x.into(), (y + 1.0)])?;
+        // Cross terms between integer and continuous columns on both sides of the triangle.
+        let w = m.continuous("w", -3.0, 3.0)?;
+        m.minimize(
+            square(x - 1.3) + square(y - 0.4 * z[1]) + z[0] - 2.0 * z[2]
+                + 0.1 * k
+                + square(w - 0.5 * k - z[2] + 0.2),
+        )?;
+        Ok(m)
+    }
+
+    /// The same model with the given bounds, solved from scratch by the Clarabel backend.
+    fn fresh(m: &Model, lo: &[f64], hi: &[f64]) -> Solution0 {
+        let mut m2 = m.clone();
+        let vars: Vec<_> = m2.vars().collect();
+        for (j, v) in vars.into_iter().enumerate() {
+            if m2.set_bounds(v, lo[j], hi[j]).is_err() {
+                return Solution0::Infeasible;
+            }
+        }
+        let s = Clarabel::new()
+            .solve(&m2, &Options::default().relax_integrality(true))
+            .expect("solves");
+        match s.status {
+            Status::Optimal | Status::AlmostOptimal => Solution0::Optimal(s.objective),
+            Status::Infeasible => Solution0::Infeasible,
+            other => panic!("unexpected {other:?}"),
+        }
+    }
+
+    #[derive(Debug, PartialEq)]
+    enum Solution0 {
+        Optimal(f64),
+        Infeasible,
+    }
+
+    #[test]
+    fn in_place_updates_match_fresh_solves() -> Result<(), ModelError> {
+        let m = model()?;
+        let l = lower(&m)?;
+        let mut r =
+            ClarabelRelaxation::new(&l, ClarabelRelaxationFactory::default()).expect("builds");
+        let inf = f64::INFINITY;
+        let base_lo: Vec<f64> = l.columns.iter().map(|c| c.lo).collect();
+        let base_hi: Vec<f64> = l.columns.iter().map(|c| c.hi).collect();
+        // (column, lo, hi) overrides: fixings, branchings, a general integer bounded and freed.
+        let cases: Vec<Vec<(usize, f64, f64)>> = vec![
+            vec![],
+            vec![(2, 1.0, 1.0)],
+            vec![(2, 0.0, 0.0), (3, 0.0, 0.0)],
+            vec![(4, 1.0, 1.0), (0, -1.0, 0.5)],
+            vec![(5, 2.0, inf)],
+            vec![(5, -inf, -3.0)],
+            vec![(5, 1.0, 1.0), (2, 0.0, 0.0), (3, 0.0, 0.0), (4, 1.0, 1.0)],
+            vec![(2, 1.0, 1.0), (4, 1.0, 1.0)],
+            vec![(1, 3.0, inf), (5, -inf, 0.0)],
+            vec![(3, 1.0, 1.0)],
+            vec![(3, 1.0, 1.0), (4, 1.0, 1.0), (5, 2.0, 2.0)],
+            vec![(4, 1.0, 1.0), (5, -1.0, -1.0), (6, 0.5, 0.5)],
+            vec![(5, 3.0, 3.0), (6, -3.0, 1.0)],
+            vec![],
+        ];
+        for case in &cases {
+            let (mut lo, mut hi) = (base_lo.clone(), base_hi.clone());
+            for &(j, a, b) in case {
+                lo[j] = a;
+                hi[j] = b;
+            }
+            let got = r.solve(&lo, &hi);
+            let want = fresh(&m, &lo, &hi);
+            match want {
+                Solution0::Optimal(v) => {
+                    assert_eq!(got.status, RelaxStatus::Optimal, "case {case:?}");
+                    assert!(
+                        (got.objective - v).abs() < 1e-6 * (1.0 + v.abs()),
+                        "case {case:?}: {} vs {v}",
+                        got.objective
+                    );
+                    for &(j, a, b) in case {
+                        assert!(got.x[j] >= a - 1e-7 && got.x[j] <= b + 1e-7);
+                    }
+                }
+                Solution0::Infeasible => {
+                    assert_eq!(got.status, RelaxStatus::Infeasible, "case {case:?}")
+                }
+            }
+        }
+        // Rows for both sides of every integer column exist from the start: no rebuilds; the
+        // continuous `y` bounded from −∞ needed one.
+        assert_eq!(r.rebuilds(), 1);
+        Ok(())
+    }
+
+    #[test]
+    fn empty_domain_is_infeasible_without_solving() -> Result<(), ModelError> {
+        let l = lower(&model()?)?;
+        let mut r =
+            ClarabelRelaxation::new(&l, ClarabelRelaxationFactory::default()).expect("builds");
+        let mut lo: Vec<f64> = l.columns.iter().map(|c| c.lo).collect();
+        let hi: Vec<f64> = l.columns.iter().map(|c| c.hi).collect();
+        lo[2] = 2.0;
+        let res = r.solve(&lo, &hi);
+        assert_eq!(res.status, RelaxStatus::Infeasible);
+        assert_eq!(res.iterations, 0);
+        let res = r.solve(&lo[1..], &hi);
+        assert!(matches!(res.status, RelaxStatus::Failed(_)));
+        Ok(())
+    }
+}

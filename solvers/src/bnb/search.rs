@@ -1,0 +1,680 @@
+//! The branch-and-bound loop (minimisation form throughout; the sign of a maximisation is
+//! restored only in the returned [`Solution`]).
+//!
+//! ```text
+//! lower(model) ─► presolve (optional) ─► relaxation (built once) ─► root node
+//! loop: pick node (DFS until the first incumbent, then best bound)
+//!       stop on time / node limit; prune if bound ≥ incumbent − gap
+//!       box = root box ∩ bound changes; propagate the branched column (optional; may prune)
+//!       solve relaxation ─► infeasible: prune │ failed: split the first free integer
+//!       bound ≥ incumbent − gap: prune
+//!       integral: round, Model::check in the original model (repair by re-solving with the
+//!                 integers fixed), accept or drop
+//!       heuristics (root and every k nodes): rounding + repair, fractional diving
+//!       branch (most fractional / pseudocost / reliability) ─► two children
+//! ```
+//!
+//! Pruning uses `z_inc − z ≤ max(abs_gap, rel_gap·|z_inc|)`. The returned `best_bound` is the
+//! smallest bound of any open or dropped node (or the incumbent when nothing is open), so the
+//! reported gap is honest also after a limit. A node whose relaxation fails numerically with no
+//! integer left to split is dropped with its parent's bound: the answer is `Optimal` only if the
+//! gap still closes, else `NumericalError` (with the incumbent, if any).
+
+use super::branching::{self, Candidate, Choice, Probe, Pseudocosts};
+use super::heuristics;
+use super::presolve_adapter::{self, NodePropagator, RootPresolve};
+use super::settings::{BnbSettings, ChildOrder};
+use super::stats::{Counters, Progress};
+use super::tree::{self, BoundChange, Branch, Node, OpenNodes};
+use crate::relaxation::{RelaxResult, RelaxStatus, Relaxation, RelaxationFactory};
+use modeling::{Lowered, Model, Options, Solution, SolveError, Stats, Status};
+use std::time::Instant;
+
+/// Backend name.
+pub(crate) const NAME: &str = "branch-and-bound";
+
+/// Why the loop stopped early.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Stop {
+    Time,
+    Nodes,
+}
+
+struct Incumbent {
+    x: Vec<f64>,
+    /// Minimisation-form objective in the original model.
+    obj: f64,
+}
+
+struct Search<'a> {
+    model: &'a Model,
+    options: &'a Options,
+    settings: &'a BnbSettings,
+    original: Lowered,
+    integer_cols: Vec<usize>,
+    root_lo: Vec<f64>,
+    root_hi: Vec<f64>,
+    relax: Box<dyn Relaxation>,
+    propagator: Option<NodePropagator>,
+    pc: Pseudocosts,
+    incumbent: Option<Incumbent>,
+    open: OpenNodes,
+    counters: Counters,
+    progress: Progress,
+    start: Instant,
+    /// Smallest bound of the nodes dropped after numerical failures.
+    dropped_bound: f64,
+    next_id: u64,
+    root_objective: Option<f64>,
+    root_almost: bool,
+}
+
+/// Solves `model` by branch-and-bound on relaxations built by `factory`.
+pub(crate) fn solve(
+    model: &Model,
+    options: &Options,
+    settings: &BnbSettings,
+    factory: &dyn RelaxationFactory,
+) -> Result<Solution, SolveError> {
+    let start = Instant::now();
+    let original = modeling::lower(model)?;
+    let mut work = original.clone();
+    let progress = Progress::new(start, settings.log_interval, options.verbose);
+    let mut presolve_ran = false;
+    let mut presolve_changed = false;
+    if settings.presolve {
+        match presolve_adapter::presolve_root(&mut work, &settings.presolve_settings) {
+            RootPresolve::Done { report, changed } => {
+                presolve_ran = true;
+                presolve_changed = changed;
+                progress.message(&report.to_string());
+            }
+            RootPresolve::Infeasible(reason) => {
+                progress.message(&format!("presolve: {reason}"));
+                let mut s = Solution::without_point(Status::Infeasible, NAME);
+                s.stats.seconds = start.elapsed().as_secs_f64();
+                return Ok(s);
+            }
+        }
+    }
+    let relax = factory.build(&work)?;
+    let integer_cols: Vec<usize> = work
+        .columns
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| c.kind.is_integral())
+        .map(|(j, _)| j)
+        .collect();
+    let propagator = if settings.node_propagation && !integer_cols.is_empty() {
+        NodePropagator::new(&work, settings.propagation_rounds)
+    } else {
+        None
+    };
+    progress.message(&format!(
+        "{}: {} columns ({} integer), {} rows, {} cones; relaxation on {}",
+        work.name,
+        work.columns.len(),
+        integer_cols.len(),
+        work.rows.len(),
+        work.cones.len(),
+        factory.name()
+    ));
+    // `None`: the root is the un-presolved root (presolve changed nothing); `Some(bound)`:
+    // presolve changed the model and `bound` is the original model's root (if solved).
+    let mut unpresolved_root: Option<Option<f64>> = presolve_changed.then_some(None);
+    let mut extra = Counters::default();
+    if presolve_changed && settings.report_unpresolved_root {
+        let mut r = factory.build(&original)?;
+        let lo: Vec<f64> = original.columns.iter().map(|c| c.lo).collect();
+        let hi: Vec<f64> = original.columns.iter().map(|c| c.hi).collect();
+        let res = r.solve(&lo, &hi);
+        extra.relaxations += 1;
+        extra.iterations += res.iterations;
+        if res.status == RelaxStatus::Optimal {
+            unpresolved_root = Some(Some(res.objective));
+        }
+    }
+    let n = work.columns.len();
+    let mut search = Search {
+        model,
+        options,
+        settings,
+        root_lo: work.columns.iter().map(|c| c.lo).collect(),
+        root_hi: work.columns.iter().map(|c| c.hi).collect(),
+        original,
+        integer_cols,
+        relax,
+        propagator,
+        pc: Pseudocosts::new(n),
+        incumbent: None,
+        open: OpenNodes::default(),
+        counters: extra,
+        progress,
+        start,
+        dropped_bound: f64::INFINITY,
+        next_id: 0,
+        root_objective: None,
+        root_almost: false,
+    };
+    let outcome = search.run();
+    Ok(search.finish(outcome, unpresolved_root, presolve_ran))
+}
+
+/// The loop's result: stopped by a limit, unbounded, or complete.
+enum Outcome {
+    Complete,
+    Stopped(Stop),
+    Unbounded,
+}
+
+impl Search<'_> {
+    fn to_model(&self, v: f64) -> f64 {
+        if self.original.objective.negated {
+            -v
+        } else {
+            v
+        }
+    }
+
+    /// The pruning tolerance at incumbent value `inc`.
+    fn gap_tol(&self, inc: f64) -> f64 {
+        self.options
+            .abs_gap
+            .max(self.options.rel_gap * inc.abs())
+            .max(0.0)
+    }
+
+    /// True if a node with lower bound `bound` cannot improve the incumbent enough.
+    fn prunable(&self, bound: f64) -> bool {
+        match &self.incumbent {
+            Some(inc) => inc.obj - bound <= self.gap_tol(inc.obj),
+            None => false,
+        }
+    }
+
+    /// Values below this can still improve the incumbent (+∞ without one).
+    fn cutoff(&self) -> f64 {
+        match &self.incumbent {
+            Some(inc) => inc.obj - self.gap_tol(inc.obj),
+            None => f64::INFINITY,
+        }
+    }
+
+    fn time_up(&self) -> bool {
+        self.options
+            .time_limit
+            .is_some_and(|t| self.start.elapsed() >= t)
+    }
+
+    fn new_id(&mut self) -> u64 {
+        self.next_id += 1;
+        self.next_id
+    }
+
+    fn solve_relaxation(&mut self, lo: &[f64], hi: &[f64]) -> RelaxResult {
+        let r = self.relax.solve(lo, hi);
+        self.counters.relaxations += 1;
+        self.counters.iterations += r.iterations;
+        if r.almost {
+            self.counters.almost += 1;
+        }
+        if matches!(r.status, RelaxStatus::Failed(_)) {
+            self.counters.failed += 1;
+        }
+        r
+    }
+
+    /// The global lower bound: open nodes, dropped nodes and `extra` (a node in process).
+    fn global_bound(&self, extra: f64) -> f64 {
+        let b = self.open.min_bound().min(self.dropped_bound).min(extra);
+        match &self.incumbent {
+            Some(inc) => b.min(inc.obj),
+            None => b,
+        }
+    }
+
+    fn log(&mut self, force: bool, extra: f64) {
+        let inc = self
+            .incumbent
+            .as_ref()
+            .map_or(f64::NAN, |i| self.to_model(i.obj));
+        let bound = self.to_model(self.global_bound(extra));
+        let open = self.open.len();
+        let c = self.counters.clone();
+        self.progress.line(force, &c, open, inc, bound);
+    }
+
+    /// Clamps a candidate into the original bounds (interior-point points may sit 1e-9 outside).
+    fn clamp(&self, x: &mut [f64]) {
+        for (v, c) in x.iter_mut().zip(&self.original.columns) {
+            *v = v.max(c.lo).min(c.hi);
+        }
+    }
+
+    /// Accepts `x` as incumbent if it passes `Model::check` and improves. Returns `true` if
+    /// the point passed the check.
+    fn offer(&mut self, mut x: Vec<f64>, source: &str) -> bool {
+        self.clamp(&mut x);
+        let violations = self.model.check_point(&x, self.settings.check_tol);
+        if !violations.is_empty() {
+            return false;
+        }
+        let obj = self.original.objective.min_value(&x);
+        if !obj.is_finite() {
+            return false;
+        }
+        let better = self.incumbent.as_ref().is_none_or(|inc| obj < inc.obj);
+        if better {
+            self.incumbent = Some(Incumbent { x, obj });
+            self.counters.incumbents += 1;
+            self.open.switch_to_best_bound();
+            let msg = format!(
+                "incumbent {:.9e} from {source} at node {}",
+                self.to_model(obj),
+                self.counters.nodes
+            );
+            self.progress.message(&msg);
+        }
+        true
+    }
+
+    /// Rounds the integers of `x`, checks, and if that fails and `repair` is on, fixes the
+    /// integers and re-solves the continuous part. Returns `true` if a point passed the check.
+    fn try_point(&mut self, x: &[f64], source: &str, repair: bool) -> bool {
+        let rounded = heuristics::round_integers(x, &self.integer_cols);
+        if self.offer(rounded.clone(), source) {
+            return true;
+        }
+        if repair && self.settings.repair && !self.integer_cols.is_empty() {
+            let (lo, hi) = heuristics::fix_integers(
+                &self.root_lo,
+                &self.root_hi,
+                &rounded,
+                &self.integer_cols,
+            );
+            let r = self.solve_relaxation(&lo, &hi);
+            if r.status == RelaxStatus::Optimal && self.offer(r.x, source) {
+                return true;
+            }
+        }
+        false
+    }
+
+    /// Rounding (+ repair) and diving from a node's relaxation point.
+    fn heuristics(&mut self, lo: &[f64], hi: &[f64], x: &[f64], dive: bool) {
+        if self.settings.rounding {
+            self.try_point(x, "rounding", true);
+        }
+        if dive && self.settings.dive_max_solves > 0 {
+            let cutoff = self.cutoff();
+            let out = heuristics::fractional_dive(
+                self.relax.as_mut(),
+                lo,
+                hi,
+                x,
+                &self.integer_cols,
+                self.settings.integrality_tol,
+                self.settings.dive_max_solves,
+                cutoff,
+                self.options.time_limit.map(|t| self.start + t),
+                self.settings.dive_rule,
+            );
+            self.counters.dives += 1;
+            self.counters.relaxations += out.solves;
+            self.counters.iterations += out.iterations;
+            let found = match out.point {
+                Some(p) => self.try_point(&p, "diving", true),
+                None => false,
+            };
+            let msg = format!(
+                "dive at node {}: {} relaxations, {}",
+                self.counters.nodes,
+                out.solves,
+                if found { "point accepted" } else { "no point" }
+            );
+            self.progress.message(&msg);
+        }
+    }
+
+    fn run(&mut self) -> Outcome {
+        let root = Node {
+            id: self.new_id(),
+            depth: 0,
+            bound: f64::NEG_INFINITY,
+            link: None,
+            branch: None,
+        };
+        self.open.push(root);
+        let (mut lo, mut hi) = (Vec::new(), Vec::new());
+        self.log(true, f64::INFINITY);
+        while let Some(node) = self.open.pop() {
+            if self.prunable(node.bound) {
+                continue;
+            }
+            let stop = if self.time_up() {
+                Some(Stop::Time)
+            } else if self
+                .options
+                .node_limit
+                .is_some_and(|l| self.counters.nodes >= l)
+            {
+                Some(Stop::Nodes)
+            } else {
+                None
+            };
+            if let Some(s) = stop {
+                self.open.push(node);
+                return Outcome::Stopped(s);
+            }
+            self.counters.nodes += 1;
+            if let Some(o) = self.process(node, &mut lo, &mut hi) {
+                return o;
+            }
+            self.log(false, f64::INFINITY);
+        }
+        Outcome::Complete
+    }
+
+    /// Processes one node; `Some` ends the search.
+    fn process(&mut self, node: Node, lo: &mut Vec<f64>, hi: &mut Vec<f64>) -> Option<Outcome> {
+        tree::apply(&node.link, &self.root_lo, &self.root_hi, lo, hi);
+        // Propagate the branched column.
+        let mut link = node.link.clone();
+        if let (Some(p), Some(b)) = (&self.propagator, &node.branch) {
+            let (before_lo, before_hi) = (lo.clone(), hi.clone());
+            if p.propagate(lo, hi, &[b.col]).is_err() {
+                self.counters.propagation_pruned += 1;
+                return None;
+            }
+            let changes: Vec<BoundChange> = (0..lo.len())
+                .filter(|&j| lo[j] != before_lo[j] || hi[j] != before_hi[j])
+                .map(|j| BoundChange {
+                    col: j,
+                    lo: lo[j],
+                    hi: hi[j],
+                })
+                .collect();
+            link = tree::extend(&link, changes);
+        }
+        let mut r = self.solve_relaxation(lo, hi);
+        let is_root = node.depth == 0;
+        match &r.status {
+            RelaxStatus::Optimal => {}
+            RelaxStatus::Infeasible => return None,
+            RelaxStatus::Unbounded => return Some(Outcome::Unbounded),
+            RelaxStatus::Failed(msg) => {
+                let msg = format!("node {}: relaxation failed ({msg})", node.id);
+                self.progress.message(&msg);
+                self.split_failed(&node, link, lo, hi);
+                return None;
+            }
+        }
+        // Into the node's box: a reduced-accuracy point may sit slightly outside, and a value
+        // outside would give a child with the parent's box (no progress).
+        for ((v, &l), &h) in r.x.iter_mut().zip(lo.iter()).zip(hi.iter()) {
+            *v = v.max(l).min(h);
+        }
+        let bound = r.objective.max(node.bound);
+        if is_root {
+            self.root_objective = Some(r.objective);
+            self.root_almost = r.almost;
+        }
+        if let Some(b) = node.branch {
+            let gain = (r.objective - b.parent_objective).max(0.0);
+            self.pc.record(b.col, b.up, gain / b.delta.max(1e-6));
+        }
+        if self.prunable(bound) {
+            return None;
+        }
+        let cands = branching::candidates(&r.x, &self.integer_cols, self.settings.integrality_tol);
+        if cands.is_empty() {
+            if !self.try_point(&r.x, "relaxation", true) {
+                self.counters.rejected += 1;
+                self.dropped_bound = self.dropped_bound.min(bound);
+                let msg = format!(
+                    "node {}: integral relaxation point rejected by Model::check; node dropped",
+                    node.id
+                );
+                self.progress.message(&msg);
+            }
+            return None;
+        }
+        // Heuristics.
+        let dive = is_root
+            || (self.settings.dive_frequency > 0
+                && self
+                    .counters
+                    .nodes
+                    .is_multiple_of(self.settings.dive_frequency));
+        if self.settings.rounding {
+            // Cheap rounding at every node; repair and diving only where heuristics run.
+            self.try_point(&r.x, "rounding", false);
+        }
+        if dive {
+            self.heuristics(lo, hi, &r.x, true);
+            if self.prunable(bound) {
+                return None;
+            }
+        }
+        // Branch (no candidate: strong branching proved the node infeasible; prune).
+        let cand = self.choose(&cands, r.objective, bound, lo, hi)?;
+        self.branch(&node, link, bound, r.objective, cand);
+        None
+    }
+
+    /// Selects the branching candidate (`None`: strong branching proved the node infeasible).
+    fn choose(
+        &mut self,
+        cands: &[Candidate],
+        objective: f64,
+        bound: f64,
+        lo: &mut [f64],
+        hi: &mut [f64],
+    ) -> Option<Candidate> {
+        let cutoff = self.cutoff();
+        let mut solves = 0u64;
+        let mut iters = 0u64;
+        let mut failed = 0u64;
+        let relax = self.relax.as_mut();
+        let mut probe = |c: &Candidate, up: bool| {
+            let (l0, h0) = (lo[c.col], hi[c.col]);
+            if up {
+                lo[c.col] = c.value.ceil();
+            } else {
+                hi[c.col] = c.value.floor();
+            }
+            let r = relax.solve(lo, hi);
+            lo[c.col] = l0;
+            hi[c.col] = h0;
+            solves += 1;
+            iters += r.iterations;
+            match r.status {
+                RelaxStatus::Optimal if r.objective.max(bound) >= cutoff => Probe::Infeasible,
+                RelaxStatus::Optimal => Probe::Objective(r.objective.max(bound)),
+                RelaxStatus::Infeasible => Probe::Infeasible,
+                _ => {
+                    failed += 1;
+                    Probe::Failed
+                }
+            }
+        };
+        let choice = branching::select(
+            self.settings.branching,
+            cands,
+            objective,
+            &mut self.pc,
+            &mut probe,
+        );
+        self.counters.relaxations += solves;
+        self.counters.iterations += iters;
+        self.counters.failed += failed;
+        match choice {
+            Choice::Branch(i) => cands.get(i).copied(),
+            Choice::NodeInfeasible => None,
+        }
+    }
+
+    /// Creates the two children of `node` on `cand`.
+    fn branch(
+        &mut self,
+        node: &Node,
+        link: Option<std::rc::Rc<tree::Link>>,
+        bound: f64,
+        objective: f64,
+        cand: Candidate,
+    ) {
+        let up_first = match self.settings.child_order {
+            ChildOrder::Rounding => cand.frac >= 0.5,
+            ChildOrder::Up => true,
+            ChildOrder::Down => false,
+        };
+        let make = |up: bool, id: u64| Node {
+            id,
+            depth: node.depth + 1,
+            bound,
+            link: tree::extend(
+                &link,
+                vec![if up {
+                    BoundChange {
+                        col: cand.col,
+                        lo: cand.value.ceil(),
+                        hi: f64::INFINITY,
+                    }
+                } else {
+                    BoundChange {
+                        col: cand.col,
+                        lo: f64::NEG_INFINITY,
+                        hi: cand.value.floor(),
+                    }
+                }],
+            ),
+            branch: Some(Branch {
+                col: cand.col,
+                up,
+                parent_objective: objective,
+                delta: if up { 1.0 - cand.frac } else { cand.frac },
+            }),
+        };
+        let first_id = self.new_id();
+        let second_id = self.new_id();
+        let preferred = make(up_first, first_id);
+        let other = make(!up_first, second_id);
+        // The stack pops the last push first; the heap prefers the older id on ties.
+        self.open.push(other);
+        self.open.push(preferred);
+    }
+
+    /// A node whose relaxation failed: split the first integer column with a non-trivial domain
+    /// at its midpoint, or drop the node (keeping its bound) when none is left.
+    fn split_failed(
+        &mut self,
+        node: &Node,
+        link: Option<std::rc::Rc<tree::Link>>,
+        lo: &[f64],
+        hi: &[f64],
+    ) {
+        let Some(&j) = self.integer_cols.iter().find(|&&j| lo[j] < hi[j]) else {
+            self.dropped_bound = self.dropped_bound.min(node.bound);
+            return;
+        };
+        let mid = match (lo[j].is_finite(), hi[j].is_finite()) {
+            (true, true) => ((lo[j] + hi[j]) / 2.0).floor(),
+            (true, false) => lo[j],
+            (false, true) => hi[j] - 1.0,
+            (false, false) => 0.0,
+        };
+        for change in [
+            BoundChange {
+                col: j,
+                lo: f64::NEG_INFINITY,
+                hi: mid,
+            },
+            BoundChange {
+                col: j,
+                lo: mid + 1.0,
+                hi: f64::INFINITY,
+            },
+        ] {
+            let id = self.new_id();
+            self.open.push(Node {
+                id,
+                depth: node.depth + 1,
+                bound: node.bound,
+                link: tree::extend(&link, vec![change]),
+                branch: None,
+            });
+        }
+    }
+
+    /// Builds the [`Solution`].
+    fn finish(
+        &mut self,
+        outcome: Outcome,
+        unpresolved_root: Option<Option<f64>>,
+        presolve_ran: bool,
+    ) -> Solution {
+        self.log(true, f64::INFINITY);
+        let bound = self.global_bound(f64::INFINITY);
+        let status = match outcome {
+            Outcome::Unbounded => Status::Unbounded,
+            Outcome::Stopped(Stop::Time) => Status::TimeLimit,
+            Outcome::Stopped(Stop::Nodes) => Status::NodeLimit,
+            Outcome::Complete => match &self.incumbent {
+                Some(inc) if inc.obj - bound <= self.gap_tol(inc.obj) => {
+                    if self.integer_cols.is_empty() && self.root_almost {
+                        Status::AlmostOptimal
+                    } else {
+                        Status::Optimal
+                    }
+                }
+                Some(_) => Status::NumericalError,
+                None if self.dropped_bound < f64::INFINITY => Status::NumericalError,
+                None => Status::Infeasible,
+            },
+        };
+        let mut sol = match (&self.incumbent, status) {
+            (_, Status::Unbounded) | (None, _) => Solution::without_point(status, NAME),
+            (Some(inc), _) => Solution {
+                status,
+                values: inc.x.clone(),
+                objective: self.to_model(inc.obj),
+                best_bound: f64::NAN,
+                stats: Stats::default(),
+                backend: NAME.to_string(),
+            },
+        };
+        if !matches!(status, Status::Infeasible | Status::Unbounded) && bound.is_finite() {
+            sol.best_bound = self.to_model(bound);
+        }
+        let root = self.root_objective.map(|v| self.to_model(v));
+        sol.stats = Stats {
+            seconds: self.start.elapsed().as_secs_f64(),
+            nodes: self.counters.nodes,
+            relaxations: self.counters.relaxations,
+            iterations: self.counters.iterations,
+            root_bound: match unpresolved_root {
+                None => root,
+                Some(v) => v.map(|v| self.to_model(v)),
+            },
+            root_bound_presolved: if presolve_ran { root } else { None },
+            cuts: 0,
+        };
+        let c = &self.counters;
+        let msg = format!(
+            "{}: {} nodes, {} relaxations, {} incumbents, {} dives, {} pruned by propagation, \
+             {} failed, {} almost, {} rejected, {:.3}s",
+            status,
+            c.nodes,
+            c.relaxations,
+            c.incumbents,
+            c.dives,
+            c.propagation_pruned,
+            c.failed,
+            c.almost,
+            c.rejected,
+            sol.stats.seconds
+        );
+        self.progress.message(&msg);
+        sol
+    }
+}

@@ -1,0 +1,266 @@
+//! [`BnbSettings`]: the knobs of the branch-and-bound engine, as a builder with documented
+//! defaults (Clarabel's `DefaultSettings` shape). Gap tolerances, node and time limits and
+//! verbosity come from [`modeling::Options`], not from here.
+
+use crate::presolve::PresolveSettings;
+
+/// How the branching variable is chosen among the fractional integer columns.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum BranchingRule {
+    /// The column whose value is farthest from an integer, `max min(f, 1 − f)`; ties go to the
+    /// lowest column index.
+    MostFractional,
+    /// Pseudocost branching with the product score
+    /// `max(ψ⁻ f, ε) · max(ψ⁺ (1 − f), ε)`, where `ψ±` are the mean objective gains per unit of
+    /// bound change observed when the column was branched on before.
+    ///
+    /// A column is *reliable* once both directions have at least `reliability` observations.
+    /// Until some candidate is reliable the rule is most-fractional (the initialisation); after
+    /// that an unreliable direction uses the average pseudocost of all columns. With
+    /// `strong_candidates > 0`, up to that many unreliable candidates (most fractional first) are
+    /// strong-branched instead: both children's relaxations are solved and the observed gains
+    /// scored directly (reliability branching).
+    Pseudocost {
+        /// Observations per direction before a column's own pseudocost is trusted.
+        reliability: u32,
+        /// Unreliable candidates strong-branched per node (0 = none).
+        strong_candidates: usize,
+    },
+}
+
+impl BranchingRule {
+    /// Reliability branching: `Pseudocost { reliability: 1, strong_candidates: 4 }`. Measured on
+    /// footstep-like region-assignment models it needs 3–30× fewer nodes than the default (e.g.
+    /// 140 binaries, MISOCP: 347 nodes / 2.0 s against 9 723 nodes / 26 s), at the price of up to
+    /// eight extra relaxations per node while pseudocosts are unreliable.
+    pub fn reliability() -> Self {
+        BranchingRule::Pseudocost {
+            reliability: 1,
+            strong_candidates: 4,
+        }
+    }
+}
+
+impl Default for BranchingRule {
+    /// `Pseudocost { reliability: 1, strong_candidates: 0 }`: pseudocosts, most-fractional until
+    /// the first observations exist.
+    fn default() -> Self {
+        BranchingRule::Pseudocost {
+            reliability: 1,
+            strong_candidates: 0,
+        }
+    }
+}
+
+/// Which child a depth-first plunge visits first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum ChildOrder {
+    /// The child the relaxation value rounds to (ties go up). The default.
+    #[default]
+    Rounding,
+    /// Always the up branch (`x ≥ ⌈v⌉`) first: good for selection constraints `Σ s = 1`.
+    Up,
+    /// Always the down branch first.
+    Down,
+}
+
+/// Which variable a dive bounds next.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum DiveRule {
+    /// Fractional diving: the least fractional candidate, rounded to the nearest integer.
+    Fractional,
+    /// Up diving: the candidate with the largest fractional part, rounded up (`x ≥ ⌈v⌉`) —
+    /// for selection rows `Σ z = 1` this picks one alternative per step.
+    #[default]
+    Up,
+}
+
+/// Settings of [`BranchAndBound`](super::BranchAndBound). Build with
+/// `BnbSettings::default().branching(..).diving(..)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BnbSettings {
+    /// Branching rule. Default: [`BranchingRule::default`] (pseudocost, most-fractional
+    /// initialisation).
+    pub branching: BranchingRule,
+    /// Child visited first while plunging. Default: [`ChildOrder::Rounding`].
+    pub child_order: ChildOrder,
+    /// A value within this distance of an integer counts as integral. Default `1e-6`.
+    pub integrality_tol: f64,
+    /// Tolerance of the [`modeling::Model::check`] every incumbent must pass. Default `1e-6`.
+    pub check_tol: f64,
+    /// Run root presolve (bound and big-M coefficient tightening) when available. Default `true`.
+    pub presolve: bool,
+    /// Settings of the root presolve. Default: [`PresolveSettings::default`].
+    pub presolve_settings: PresolveSettings,
+    /// Propagate the branched column's rows at each node. Default `true`.
+    pub node_propagation: bool,
+    /// Propagation rounds per node (round 1: rows of the branched column; later rounds: rows of
+    /// the columns the previous round tightened). Default `1`.
+    pub propagation_rounds: usize,
+    /// Also solve the un-presolved root relaxation to report `Stats::root_bound` when presolve
+    /// changed the model. Default `true`.
+    pub report_unpresolved_root: bool,
+    /// Try rounding the relaxation point at every node that runs heuristics. Default `true`.
+    pub rounding: bool,
+    /// When a rounded point fails the check, fix the integers and re-solve the continuous part.
+    /// Default `true`.
+    pub repair: bool,
+    /// Fractional diving: run at the root and then every `dive_frequency` nodes (0 = root only).
+    /// Default `50`.
+    pub dive_frequency: u64,
+    /// Relaxations one dive may solve (0 disables diving). Default `60`.
+    pub dive_max_solves: usize,
+    /// The dive's variable rule. Default [`DiveRule::Up`].
+    pub dive_rule: DiveRule,
+    /// Seconds between progress lines when `Options::verbose`. Default `1.0`.
+    pub log_interval: f64,
+}
+
+impl Default for BnbSettings {
+    fn default() -> Self {
+        BnbSettings {
+            branching: BranchingRule::default(),
+            child_order: ChildOrder::default(),
+            integrality_tol: 1e-6,
+            check_tol: 1e-6,
+            presolve: true,
+            presolve_settings: PresolveSettings::default(),
+            node_propagation: true,
+            propagation_rounds: 1,
+            report_unpresolved_root: true,
+            rounding: true,
+            repair: true,
+            dive_frequency: 50,
+            dive_max_solves: 60,
+            dive_rule: DiveRule::default(),
+            log_interval: 1.0,
+        }
+    }
+}
+
+impl BnbSettings {
+    /// Sets the branching rule.
+    pub fn branching(mut self, rule: BranchingRule) -> Self {
+        self.branching = rule;
+        self
+    }
+    /// Sets the plunging child order.
+    pub fn child_order(mut self, order: ChildOrder) -> Self {
+        self.child_order = order;
+        self
+    }
+    /// Sets the integrality tolerance (clamped to `[1e-9, 0.1]`).
+    pub fn integrality_tol(mut self, tol: f64) -> Self {
+        self.integrality_tol = clamp_tol(tol, 1e-9, 0.1, 1e-6);
+        self
+    }
+    /// Sets the incumbent check tolerance (clamped to `[1e-12, 1e-2]`).
+    pub fn check_tol(mut self, tol: f64) -> Self {
+        self.check_tol = clamp_tol(tol, 1e-12, 1e-2, 1e-6);
+        self
+    }
+    /// Turns root presolve on or off.
+    pub fn presolve(mut self, on: bool) -> Self {
+        self.presolve = on;
+        self
+    }
+    /// Sets the root presolve settings.
+    pub fn presolve_settings(mut self, s: PresolveSettings) -> Self {
+        self.presolve_settings = s;
+        self
+    }
+    /// Turns node propagation on or off.
+    pub fn node_propagation(mut self, on: bool) -> Self {
+        self.node_propagation = on;
+        self
+    }
+    /// Sets the propagation rounds per node (0 turns node propagation off).
+    pub fn propagation_rounds(mut self, rounds: usize) -> Self {
+        self.propagation_rounds = rounds;
+        self
+    }
+    /// Turns the un-presolved root solve (for `Stats::root_bound`) on or off.
+    pub fn report_unpresolved_root(mut self, on: bool) -> Self {
+        self.report_unpresolved_root = on;
+        self
+    }
+    /// Turns the rounding heuristic on or off.
+    pub fn rounding(mut self, on: bool) -> Self {
+        self.rounding = on;
+        self
+    }
+    /// Turns fix-and-resolve repair of rounded points on or off.
+    pub fn repair(mut self, on: bool) -> Self {
+        self.repair = on;
+        self
+    }
+    /// Sets how often to dive (`0` = root only) and the relaxation budget per dive (`0` = never).
+    pub fn diving(mut self, frequency: u64, max_solves: usize) -> Self {
+        self.dive_frequency = frequency;
+        self.dive_max_solves = max_solves;
+        self
+    }
+    /// Sets the dive rule.
+    pub fn dive_rule(mut self, rule: DiveRule) -> Self {
+        self.dive_rule = rule;
+        self
+    }
+    /// Sets the progress log interval in seconds.
+    pub fn log_interval(mut self, seconds: f64) -> Self {
+        self.log_interval = if seconds.is_finite() && seconds > 0.0 {
+            seconds
+        } else {
+            1.0
+        };
+        self
+    }
+}
+
+fn clamp_tol(t: f64, lo: f64, hi: f64, default: f64) -> f64 {
+    if t.is_finite() {
+        t.clamp(lo, hi)
+    } else {
+        default
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_documented_values() {
+        let s = BnbSettings::default();
+        assert_eq!(
+            s.branching,
+            BranchingRule::Pseudocost {
+                reliability: 1,
+                strong_candidates: 0
+            }
+        );
+        assert_eq!(s.integrality_tol, 1e-6);
+        assert_eq!(s.check_tol, 1e-6);
+        assert!(s.presolve && s.node_propagation && s.rounding && s.repair);
+        assert_eq!(s.propagation_rounds, 1);
+        assert_eq!((s.dive_frequency, s.dive_max_solves), (50, 60));
+        assert_eq!(s.dive_rule, DiveRule::Up);
+        assert_eq!(
+            BranchingRule::reliability(),
+            BranchingRule::Pseudocost {
+                reliability: 1,
+                strong_candidates: 4
+            }
+        );
+    }
+
+    #[test]
+    fn builder_clamps_bad_values() {
+        let s = BnbSettings::default()
+            .integrality_tol(f64::NAN)
+            .check_tol(5.0)
+            .log_interval(-1.0);
+        assert_eq!(s.integrality_tol, 1e-6);
+        assert_eq!(s.check_tol, 1e-2);
+        assert_eq!(s.log_interval, 1.0);
+    }
+}

@@ -1,0 +1,248 @@
+//! The search tree: nodes as **bound changes**, not model copies, and the open-node queue.
+//!
+//! A node holds a shared, immutable chain of [`Link`]s back to the root; each link lists the
+//! bound changes made there (the branching bound, and any bounds node propagation derived).
+//! Bounds only tighten going down, so a node's box is the root box intersected with every change
+//! on its chain: `l_j = max(l_j⁰, changes)`, `u_j = min(u_j⁰, changes)`. Siblings share their
+//! parent's chain through `Rc`, so a node costs one link.
+//!
+//! Selection ([`OpenNodes`]): **depth-first plunging until the first incumbent** (a LIFO stack;
+//! the preferred child is pushed last), then **best-bound** (a heap on the node's lower bound,
+//! ties to the deeper node, then to the older node — a total order, so the search is
+//! deterministic). Switching moves the stack into the heap.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+use std::rc::Rc;
+
+/// One bound change: `lo ≤ x_col ≤ hi` intersected into the node's box.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct BoundChange {
+    /// Column.
+    pub col: usize,
+    /// New lower bound (−∞ = unchanged).
+    pub lo: f64,
+    /// New upper bound (+∞ = unchanged).
+    pub hi: f64,
+}
+
+/// The changes made at one node, and the link of its parent.
+#[derive(Debug)]
+pub(crate) struct Link {
+    /// Bound changes at this node.
+    pub changes: Vec<BoundChange>,
+    /// The parent's link (`None` at the root).
+    pub parent: Option<Rc<Link>>,
+}
+
+/// Appends `changes` to `parent` (no new link when there is nothing to record).
+pub(crate) fn extend(parent: &Option<Rc<Link>>, changes: Vec<BoundChange>) -> Option<Rc<Link>> {
+    if changes.is_empty() {
+        return parent.clone();
+    }
+    Some(Rc::new(Link {
+        changes,
+        parent: parent.clone(),
+    }))
+}
+
+/// Writes the box of the node whose chain is `link` into `lo`, `hi` (starting from the root box).
+pub(crate) fn apply(
+    link: &Option<Rc<Link>>,
+    root_lo: &[f64],
+    root_hi: &[f64],
+    lo: &mut Vec<f64>,
+    hi: &mut Vec<f64>,
+) {
+    lo.clear();
+    lo.extend_from_slice(root_lo);
+    hi.clear();
+    hi.extend_from_slice(root_hi);
+    let mut cur = link.as_ref();
+    while let Some(l) = cur {
+        for c in &l.changes {
+            if let (Some(a), Some(b)) = (lo.get_mut(c.col), hi.get_mut(c.col)) {
+                *a = a.max(c.lo);
+                *b = b.min(c.hi);
+            }
+        }
+        cur = l.parent.as_ref();
+    }
+}
+
+/// How a node was created: the branching that produced it (for pseudocost updates).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Branch {
+    /// Branched column.
+    pub col: usize,
+    /// True for the up branch `x ≥ ⌈v⌉`.
+    pub up: bool,
+    /// The parent's relaxation objective.
+    pub parent_objective: f64,
+    /// Distance from the parent's value to the new bound (`f` down, `1 − f` up).
+    pub delta: f64,
+}
+
+/// An open node.
+#[derive(Debug)]
+pub(crate) struct Node {
+    /// Creation number (unique, increasing).
+    pub id: u64,
+    /// Depth (root = 0).
+    pub depth: u32,
+    /// Lower bound on the node's objective (the parent's relaxation value; −∞ at the root).
+    pub bound: f64,
+    /// Its bound changes.
+    pub link: Option<Rc<Link>>,
+    /// The branching that created it.
+    pub branch: Option<Branch>,
+}
+
+struct HeapNode(Node);
+
+impl PartialEq for HeapNode {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for HeapNode {}
+impl PartialOrd for HeapNode {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for HeapNode {
+    /// "Greater" = popped first: smaller bound, then deeper, then older.
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .0
+            .bound
+            .total_cmp(&self.0.bound)
+            .then(self.0.depth.cmp(&other.0.depth))
+            .then(other.0.id.cmp(&self.0.id))
+    }
+}
+
+/// Open nodes: a depth-first stack until the first incumbent, a best-bound heap after.
+#[derive(Default)]
+pub(crate) struct OpenNodes {
+    stack: Vec<Node>,
+    heap: BinaryHeap<HeapNode>,
+    best_bound_mode: bool,
+}
+
+impl OpenNodes {
+    /// Adds a node.
+    pub fn push(&mut self, node: Node) {
+        if self.best_bound_mode {
+            self.heap.push(HeapNode(node));
+        } else {
+            self.stack.push(node);
+        }
+    }
+
+    /// The next node to process.
+    pub fn pop(&mut self) -> Option<Node> {
+        if self.best_bound_mode {
+            self.heap.pop().map(|h| h.0)
+        } else {
+            self.stack.pop()
+        }
+    }
+
+    /// Switches to best-bound selection (after the first incumbent); idempotent.
+    pub fn switch_to_best_bound(&mut self) {
+        if !self.best_bound_mode {
+            self.best_bound_mode = true;
+            for n in self.stack.drain(..) {
+                self.heap.push(HeapNode(n));
+            }
+        }
+    }
+
+    /// Number of open nodes.
+    pub fn len(&self) -> usize {
+        self.stack.len() + self.heap.len()
+    }
+
+    /// The smallest bound of an open node (+∞ when empty).
+    pub fn min_bound(&self) -> f64 {
+        let h = self.heap.peek().map_or(f64::INFINITY, |n| n.0.bound);
+        self.stack.iter().map(|n| n.bound).fold(h, f64::min)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn node(id: u64, depth: u32, bound: f64) -> Node {
+        Node {
+            id,
+            depth,
+            bound,
+            link: None,
+            branch: None,
+        }
+    }
+
+    #[test]
+    fn chain_intersects_changes() {
+        let root_lo = vec![0.0, 0.0, -1.0];
+        let root_hi = vec![1.0, 10.0, 1.0];
+        let a = extend(
+            &None,
+            vec![BoundChange {
+                col: 1,
+                lo: 3.0,
+                hi: f64::INFINITY,
+            }],
+        );
+        let b = extend(
+            &a,
+            vec![
+                BoundChange {
+                    col: 1,
+                    lo: f64::NEG_INFINITY,
+                    hi: 7.0,
+                },
+                BoundChange {
+                    col: 0,
+                    lo: 1.0,
+                    hi: 1.0,
+                },
+            ],
+        );
+        let c = extend(&b, vec![]);
+        assert!(Rc::ptr_eq(
+            c.as_ref().expect("link"),
+            b.as_ref().expect("link")
+        ));
+        let (mut lo, mut hi) = (Vec::new(), Vec::new());
+        apply(&c, &root_lo, &root_hi, &mut lo, &mut hi);
+        assert_eq!(lo, vec![1.0, 3.0, -1.0]);
+        assert_eq!(hi, vec![1.0, 7.0, 1.0]);
+        apply(&a, &root_lo, &root_hi, &mut lo, &mut hi);
+        assert_eq!(lo, vec![0.0, 3.0, -1.0]);
+        assert_eq!(hi, vec![1.0, 10.0, 1.0]);
+    }
+
+    #[test]
+    fn stack_then_best_bound() {
+        let mut q = OpenNodes::default();
+        q.push(node(1, 1, 5.0));
+        q.push(node(2, 1, 3.0));
+        q.push(node(3, 2, 4.0));
+        assert_eq!(q.min_bound(), 3.0);
+        assert_eq!(q.pop().map(|n| n.id), Some(3)); // LIFO
+        q.switch_to_best_bound();
+        q.push(node(4, 3, 3.0));
+        q.push(node(5, 3, 3.0));
+        q.push(node(6, 1, 1.0));
+        assert_eq!(q.len(), 5);
+        let order: Vec<u64> = std::iter::from_fn(|| q.pop().map(|n| n.id)).collect();
+        // bound 1, then the bound-3 nodes deepest first (older first at equal depth), then 5.
+        assert_eq!(order, vec![6, 4, 5, 2, 1]);
+        assert_eq!(q.min_bound(), f64::INFINITY);
+    }
+}
