@@ -46,12 +46,12 @@ fn run() -> Result<(), String> {
     let out = PathBuf::from(args.get(1).map_or("/tmp/plots", |s| s.as_str()));
     let number = |i: usize, default: usize| -> Result<usize, String> {
         args.get(i).map_or(Ok(default), |s| {
-            s.parse().map_err(|_| format!("argument {}: `{s}` is not a count", i + 1))
+            s.parse()
+                .map_err(|_| format!("argument {}: `{s}` is not a count", i + 1))
         })
     };
     let (steps, plans) = (number(2, 8)?, number(3, 1)?);
-    let text =
-        std::fs::read_to_string(&input).map_err(|e| format!("{}: {e}", input.display()))?;
+    let text = std::fs::read_to_string(&input).map_err(|e| format!("{}: {e}", input.display()))?;
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let plan = match serde_json::from_str::<Plan>(&text) {
         Ok(plan) => plan,

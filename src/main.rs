@@ -4,15 +4,7 @@
 //! field); 1 no plan (infeasible, a limit without incumbent) or a plan that fails `check`.
 
 mod cli;
-/// Placeholder until the plots module lands.
-mod plots {
-    pub fn write_plots(
-        _: &planner::Plan,
-        _: &std::path::Path,
-    ) -> Result<Vec<std::path::PathBuf>, String> {
-        Ok(vec![])
-    }
-}
+mod plots;
 
 use std::process::ExitCode;
 

@@ -1,7 +1,7 @@
 //! The end-to-end pipeline of FORMULATION.md §0: stage 1 (all receding plans) → schedule →
 //! stage 2 (robust SOCP) → ZMP baseline → [`Plan`].
 
-use crate::contact::{ContactFormulation, ContactPlanner, ContactSolve};
+use crate::contact::{ContactFormulation, ContactPlanner, ProgressFn};
 use crate::error::PlannerError;
 use crate::motion::{MotionPlanner, ZmpPlanner};
 use crate::plan::Plan;
@@ -20,7 +20,7 @@ pub struct Pipeline<'s> {
     /// Stage-1 formulation.
     pub formulation: ContactFormulation,
     /// Called after each receding stage-1 plan (solve statistics, number of plans).
-    pub progress: Option<&'s dyn Fn(&ContactSolve, usize)>,
+    pub progress: Option<&'s ProgressFn>,
 }
 
 impl<'s> Pipeline<'s> {

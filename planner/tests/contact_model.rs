@@ -1,6 +1,6 @@
 //! Stage-1 model declaration: sizes and the canonical dump of the flat N_f = 4 model.
 
-use planner::contact::{ContactFormulation, ContactModel, ContactPlanner};
+use planner::contact::{ContactFormulation, ContactModel, ContactPlanner, GaitEncoding};
 use planner::scenario::Scenario;
 
 fn scenario(name: &str) -> Scenario {
@@ -32,12 +32,16 @@ impl modeling::Solver for NoSolver {
 }
 
 fn flat_model(steps: usize) -> ContactModel {
+    flat_model_with(steps, ContactFormulation { gait: GaitEncoding::Matrix, ..ContactFormulation::default() })
+}
+
+fn flat_model_with(steps: usize, f: ContactFormulation) -> ContactModel {
     let mut s = scenario("flat");
     let h = planner::scenario::Horizon { steps, plans: 1 };
     s.set_horizon(h).expect("valid horizon");
     let solver = NoSolver;
     ContactPlanner::new(&solver)
-        .with_formulation(ContactFormulation::default())
+        .with_formulation(f)
         .first_model(&s)
         .expect("model builds")
 }
@@ -47,6 +51,12 @@ fn flat_nf4_dump_snapshot() {
     let cm = flat_model(4);
     assert_eq!(cm.model.class(), modeling::ProblemClass::Miqp);
     insta::assert_snapshot!("flat_nf4_model", cm.model.dump());
+}
+
+#[test]
+fn flat_nf4_pattern_encoding_dump_snapshot() {
+    let cm = flat_model_with(4, ContactFormulation::default());
+    insta::assert_snapshot!("flat_nf4_model_patterns", cm.model.dump());
 }
 
 #[test]

@@ -97,7 +97,7 @@ pub struct SolveArgs {
     #[arg(long, value_enum, default_value = "branch-and-bound")]
     pub backend: Backend,
     /// Gait encoding of the stage-1 model.
-    #[arg(long, value_enum, default_value = "matrix")]
+    #[arg(long, value_enum, default_value = "patterns")]
     pub gait_encoding: GaitArg,
     /// Time limit per solve, in seconds.
     #[arg(long)]

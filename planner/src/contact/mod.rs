@@ -22,12 +22,15 @@ use modeling::{Options, Solution, Solver, Status};
 /// Tolerance of the independent check of every stage-1 solution.
 pub const CHECK_TOLERANCE: f64 = 1e-5;
 
+/// A progress callback: the statistics of the receding plan just solved, and the number of plans.
+pub type ProgressFn = dyn Fn(&ContactSolve, usize);
+
 /// Plans footsteps, gait and yaw for a scenario (stage 1).
 pub struct ContactPlanner<'s> {
     solver: &'s dyn Solver,
     options: Options,
     formulation: ContactFormulation,
-    progress: Option<&'s dyn Fn(&ContactSolve, usize)>,
+    progress: Option<&'s ProgressFn>,
 }
 
 impl<'s> ContactPlanner<'s> {
@@ -47,7 +50,7 @@ impl<'s> ContactPlanner<'s> {
         self
     }
     /// Calls `progress(solve, plans)` after each receding plan is solved (for command-line progress).
-    pub fn with_progress(mut self, progress: &'s dyn Fn(&ContactSolve, usize)) -> Self {
+    pub fn with_progress(mut self, progress: &'s ProgressFn) -> Self {
         self.progress = Some(progress);
         self
     }

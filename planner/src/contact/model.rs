@@ -39,6 +39,9 @@ use crate::scenario::{ContactSettings, Region};
 use modeling::{square, sum, Activation, LinExpr, Model, QuadExpr, SegmentFormulation, Var};
 
 /// Switches between equivalent formulations of the stage-1 model (same feasible plans, same optimum).
+/// The default is the strongest measured: exact σ², the valid equality, phase windows, big-M
+/// segments and the swing-pattern gait encoding (steps.json: 8.9 s against 41.6 s with the matrix
+/// encoding on our branch-and-bound).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ContactFormulation {
     /// Write `q_d σ_k²` as `q_d τ_k` with exact secant rows (Decision 8) instead of a quadratic term.
@@ -70,7 +73,7 @@ impl Default for ContactFormulation {
             beta_sum_equality: true,
             phase_windows: true,
             segments: SegmentFormulation::BigM,
-            gait: GaitEncoding::Matrix,
+            gait: GaitEncoding::Patterns,
         }
     }
 }
@@ -370,9 +373,13 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
     }
 
     // ---- gait (S14, S15, S16, S18) and its terms of J₁ ----
+    // The pattern encoding needs the patterns enumerated; for robots with very many (more than
+    // MAX_PATTERNS per block) the matrix encoding is used instead.
     let gait = match fm.gait {
-        GaitEncoding::Matrix => matrix_gait(&mut m, robot, nf, &delta, s, fm)?,
-        GaitEncoding::Patterns => pattern_gait(&mut m, robot, nf, &delta, s)?,
+        GaitEncoding::Patterns if swing_patterns(robot, MAX_PATTERNS).is_some() => {
+            pattern_gait(&mut m, robot, nf, &delta, s)?
+        }
+        _ => matrix_gait(&mut m, robot, nf, &delta, s, fm)?,
     };
 
     // ---- objective J₁ (§2.4) ----

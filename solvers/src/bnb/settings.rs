@@ -42,12 +42,14 @@ impl BranchingRule {
 }
 
 impl Default for BranchingRule {
-    /// `Pseudocost { reliability: 1, strong_candidates: 0 }`: pseudocosts, most-fractional until
-    /// the first observations exist.
+    /// [`BranchingRule::reliability`]: pseudocosts, with strong branching on 4 candidates until a
+    /// variable has one observation. Measured on the planner's steps.json (pattern encoding): 8.9 s
+    /// and 1 641 nodes for the four plans, against 9.9 s / 2 886 nodes without strong branching;
+    /// on a footstep-like MISOCP 347 nodes against 9 723.
     fn default() -> Self {
         BranchingRule::Pseudocost {
             reliability: 1,
-            strong_candidates: 0,
+            strong_candidates: 4,
         }
     }
 }
