@@ -1,3 +1,158 @@
-//! placeholder (in progress)
-/// placeholder
-pub struct OuterApproximation;
+//! [`OuterApproximation`]: a multi-tree outer-approximation engine for MIQP and MISOCP (and MILP,
+//! which is one master solve), on a HiGHS MILP master with Clarabel subproblems.
+//!
+//! For `min cᵀx + ½xᵀQx` over linear rows, bounds, integrality and cones `‖e(x)‖ ≤ t(x)`:
+//!
+//! 1. [`presolve`](crate::presolve::presolve) tightens bounds and big-M rows (same variables).
+//! 2. The continuous relaxation is solved on Clarabel (before and after presolve: the root
+//!    bounds of the statistics); its optimum `x_r` is where the first cuts are taken, which by
+//!    the KKT conditions makes the first master bounded with the relaxation's value.
+//! 3. The **master** (HiGHS MILP) replaces each square `wₖ(lₖ·x)²` of the factorised objective by
+//!    an epigraph column `ηₖ` and each cone by its cuts (see `nonlinear.rs`):
+//!    `min cᵀx + Σηₖ` s.t. the linear rows and all cuts so far. Its dual bound is a valid lower
+//!    bound `LB` (every cut is valid for the original problem).
+//! 4. At the master's point `x̂` (integers `ŷ`): cuts violated at `x̂` are added (extended
+//!    cutting planes); if `ŷ` is new, the **subproblem** `NLP(ŷ)` (integers fixed) is solved on
+//!    Clarabel. A solution `x*` that passes [`Model::check`] in the original model is an
+//!    incumbent (`UB`), and the cuts at `x*` make the master exact at `ŷ`. An infeasible
+//!    `NLP(ŷ)` adds the cuts at the minimiser of the cone violation, and for pure-binary
+//!    models the no-good cut `Σ_{ŷ=1}(1 − x) + Σ_{ŷ=0} x ≥ 1`.
+//! 5. Repeat until `UB − LB ≤ max(abs_gap, rel_gap·max(1, |UB|))`. Cuts are appended to the
+//!    loaded HiGHS model (`Highs_addRows`) and the master re-run with the incumbent offered.
+//!
+//! Exact at convergence: `LB ≤ optimum ≤ UB`. If the master picks an already solved `ŷ` and no
+//! cut is violated at `x̂`, then `x̂` is feasible within the cut tolerance and the master value
+//! equals its objective, so the loop has converged up to that tolerance and stops.
+//! Maximisation is handled through the negated (minimisation) objective of [`Lowered`].
+//! Limits: `Options::node_limit` caps master iterations ([`Status::NodeLimit`]), the time limit
+//! gives [`Status::TimeLimit`]; both return the best incumbent. Statistics: `iterations` master
+//! solves, `nodes` HiGHS nodes over all masters, `cuts`, `relaxations` Clarabel solves,
+//! `root_bound` / `root_bound_presolved`, seconds.
+//!
+//! [`Lowered`]: modeling::Lowered
+//! [`Status::NodeLimit`]: modeling::Status::NodeLimit
+//! [`Status::TimeLimit`]: modeling::Status::TimeLimit
+
+mod engine;
+mod master;
+mod nonlinear;
+mod subproblem;
+#[cfg(test)]
+mod tests;
+
+use crate::presolve::PresolveSettings;
+use modeling::{Capabilities, Model, Options, ProblemClass, Solution, SolveError, Solver};
+
+/// Backend name.
+pub const NAME: &str = "outer-approximation";
+
+/// A linear cut `lo ≤ Σ aⱼ xⱼ ≤ hi` over master columns.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Cut {
+    pub coeffs: Vec<(usize, f64)>,
+    pub lo: f64,
+    pub hi: f64,
+}
+
+/// Settings of [`OuterApproximation`]. Gaps, limits and verbosity come from [`Options`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct OaSettings {
+    /// Presolve before building the master ([`PresolveSettings::off`] disables it).
+    pub presolve: PresolveSettings,
+    /// Master iterations when `Options::node_limit` is not set. Default 500.
+    pub max_iterations: u64,
+    /// A nonlinear term violated by more than this (relative) at the master point gets a cut.
+    /// Default 1e-7.
+    pub cut_tol: f64,
+    /// Tolerance of [`Model::check`] for incumbents. Default 1e-6.
+    pub check_tol: f64,
+    /// Linearise squares of one integer column with at most this many integer steps exactly by
+    /// secants (0 = never). Default 64.
+    pub max_secants: usize,
+    /// Cones with at most this many entries get the axis cuts `±eᵢ ≤ t` up front. Default 8.
+    pub axis_cut_dim: usize,
+    /// Also solve the relaxation before presolve (for `Stats::root_bound`). Default true.
+    pub root_bound_before_presolve: bool,
+    /// Clarabel tolerance of the subproblems. Default 1e-9.
+    pub subproblem_tol: f64,
+    /// Keep HiGHS's MIP heuristics (RINS, RENS, root reduced cost, feasibility jump) on in the
+    /// master. Default false: incumbents come from the subproblems, and on small masters these
+    /// heuristics cost more than half of each solve.
+    pub master_heuristics: bool,
+}
+
+impl Default for OaSettings {
+    fn default() -> Self {
+        OaSettings {
+            presolve: PresolveSettings::default(),
+            max_iterations: 500,
+            cut_tol: 1e-7,
+            check_tol: 1e-6,
+            max_secants: 64,
+            axis_cut_dim: 8,
+            root_bound_before_presolve: true,
+            subproblem_tol: 1e-9,
+            master_heuristics: false,
+        }
+    }
+}
+
+/// The outer-approximation backend: MILP, MIQP, MISOCP; continuous models (LP, QP, SOCP) are
+/// accepted too and solved by one Clarabel solve.
+///
+/// ```
+/// use modeling::{Model, Options, Solver, Status, square};
+/// # fn main() -> Result<(), Box<dyn std::error::Error>> {
+/// let mut m = Model::new("oa");
+/// let x = m.continuous("x", -5.0, 5.0)?;
+/// let z = m.binary("z")?;
+/// m.minimize(square(x - 2.5) + square(x - 3.0 * z))?;
+/// let s = solvers::OuterApproximation::default().solve(&m, &Options::default())?;
+/// assert_eq!(s.status, Status::Optimal);
+/// assert!((s.objective - 0.125).abs() < 1e-5); // z = 1, x = 2.75
+/// # Ok(()) }
+/// ```
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct OuterApproximation {
+    /// Engine settings.
+    pub settings: OaSettings,
+}
+
+impl OuterApproximation {
+    /// The engine with default settings.
+    pub fn new() -> Self {
+        Self::default()
+    }
+    /// The engine with `settings`.
+    pub fn with_settings(settings: OaSettings) -> Self {
+        OuterApproximation { settings }
+    }
+    /// Replaces the presolve settings.
+    pub fn presolve(mut self, p: PresolveSettings) -> Self {
+        self.settings.presolve = p;
+        self
+    }
+}
+
+impl Solver for OuterApproximation {
+    fn name(&self) -> &str {
+        NAME
+    }
+
+    fn capabilities(&self) -> Capabilities {
+        Capabilities {
+            classes: vec![
+                ProblemClass::Lp,
+                ProblemClass::Milp,
+                ProblemClass::Qp,
+                ProblemClass::Miqp,
+                ProblemClass::Socp,
+                ProblemClass::Misocp,
+            ],
+        }
+    }
+
+    fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {
+        engine::run(model, options, &self.settings)
+    }
+}

@@ -1,0 +1,429 @@
+//! The outer-approximation loop (see the module documentation of [`super`]): presolve, root
+//! relaxations, master solves, cuts, fixed-integer subproblems, incumbents and termination.
+
+use super::master::Master;
+use super::nonlinear::Nonlinear;
+use super::subproblem::{self, SubStatus};
+use super::{Cut, OaSettings, NAME};
+use crate::highs::ModelStatus;
+use crate::presolve::presolve;
+use crate::Clarabel;
+use modeling::{Lowered, Model, Options, Solution, SolveError, Stats, Status, VarKind};
+use std::collections::HashSet;
+use std::time::Instant;
+
+/// Tolerance (relative) under which a cone counts as active at a subproblem solution.
+const ACTIVE_TOL: f64 = 1e-5;
+
+/// The best point found so far.
+struct Incumbent {
+    /// Values by model variable.
+    x: Vec<f64>,
+    /// Minimisation-form objective.
+    obj: f64,
+}
+
+/// Everything one run keeps.
+struct Run<'a> {
+    model: &'a Model,
+    options: &'a Options,
+    settings: &'a OaSettings,
+    original: Lowered,
+    start: Instant,
+    stats: Stats,
+    best: Option<Incumbent>,
+}
+
+impl Run<'_> {
+    fn time_left(&self) -> Option<f64> {
+        self.options
+            .time_limit
+            .map(|d| (d.as_secs_f64() - self.start.elapsed().as_secs_f64()).max(0.0))
+    }
+
+    fn out_of_time(&self) -> bool {
+        self.time_left().is_some_and(|t| t <= 0.0)
+    }
+
+    fn to_model(&self, v: f64) -> f64 {
+        if self.original.objective.negated {
+            -v
+        } else {
+            v
+        }
+    }
+
+    /// Offers `x` (values by model variable) as an incumbent: integral columns are rounded, the
+    /// point is checked in the original model, and kept if it improves. Returns whether it did.
+    fn offer(&mut self, mut x: Vec<f64>) -> bool {
+        for (v, c) in x.iter_mut().zip(&self.original.columns) {
+            if c.kind.is_integral() {
+                *v = v.round();
+            }
+        }
+        if !self
+            .model
+            .check_point(&x, self.settings.check_tol)
+            .is_empty()
+        {
+            return false;
+        }
+        let obj = self.original.objective.min_value(&x);
+        if !obj.is_finite() || self.best.as_ref().is_some_and(|b| b.obj <= obj) {
+            return false;
+        }
+        self.best = Some(Incumbent { x, obj });
+        true
+    }
+
+    fn ub(&self) -> f64 {
+        self.best.as_ref().map_or(f64::INFINITY, |b| b.obj)
+    }
+
+    fn converged(&self, lb: f64) -> bool {
+        let ub = self.ub();
+        if !ub.is_finite() || !lb.is_finite() {
+            return false;
+        }
+        let gap = ub - lb;
+        gap <= self.options.abs_gap || gap <= self.options.rel_gap * ub.abs().max(1.0)
+    }
+
+    /// The status when the loop cannot make progress: `Optimal` if the gap is within 100 times
+    /// the tolerance (the cut tolerance limits how far it closes), else `NumericalError`.
+    fn stalled(&self, lb: f64) -> Status {
+        let ub = self.ub();
+        if !ub.is_finite() || !lb.is_finite() {
+            return Status::NumericalError;
+        }
+        let gap = ub - lb;
+        let tol =
+            (100.0 * self.options.rel_gap * ub.abs().max(1.0)).max(100.0 * self.options.abs_gap);
+        if gap <= tol {
+            Status::Optimal
+        } else {
+            Status::NumericalError
+        }
+    }
+
+    /// The final solution.
+    fn finish(mut self, status: Status, lb: f64) -> Solution {
+        self.stats.seconds = self.start.elapsed().as_secs_f64();
+        let backend = NAME.to_string();
+        match self.best.take() {
+            Some(b) => {
+                let bound = if status == Status::Optimal {
+                    lb.min(b.obj)
+                } else {
+                    lb
+                };
+                Solution {
+                    status,
+                    objective: self.model.objective_value(&b.x),
+                    values: b.x,
+                    best_bound: if bound.is_finite() {
+                        self.to_model(bound)
+                    } else {
+                        f64::NAN
+                    },
+                    stats: self.stats,
+                    backend,
+                }
+            }
+            None => {
+                let status = if status == Status::Optimal {
+                    Status::Other
+                } else {
+                    status
+                };
+                let mut s = Solution::without_point(status, NAME);
+                if lb.is_finite() && status != Status::Infeasible {
+                    s.best_bound = self.to_model(lb);
+                }
+                s.stats = self.stats;
+                s
+            }
+        }
+    }
+}
+
+/// Solves `model` by outer approximation.
+pub(crate) fn run(
+    model: &Model,
+    options: &Options,
+    settings: &OaSettings,
+) -> Result<Solution, SolveError> {
+    let start = Instant::now();
+    let original = modeling::lower(model)?;
+    let clarabel = Clarabel::default().tolerance(settings.subproblem_tol);
+    let mut run = Run {
+        model,
+        options,
+        settings,
+        original,
+        start,
+        stats: Stats::default(),
+        best: None,
+    };
+    let n = run.original.columns.len();
+    let has_integers = run.original.columns.iter().any(|c| c.kind.is_integral());
+    if !has_integers || options.relax_integrality {
+        return continuous(run, &clarabel);
+    }
+
+    // 1. Presolve (same variable space).
+    let mut lowered = run.original.clone();
+    match presolve(&mut lowered, &settings.presolve) {
+        Ok(report) => {
+            if options.verbose {
+                eprintln!("[{NAME}] {report}");
+            }
+        }
+        Err(e) => {
+            if options.verbose {
+                eprintln!("[{NAME}] presolve: {e}");
+            }
+            return Ok(run.finish(Status::Infeasible, f64::NAN));
+        }
+    }
+
+    // 2. Root relaxations.
+    if settings.root_bound_before_presolve {
+        let r0 = subproblem::solve(&run.original, &clarabel, run.time_left())?;
+        run.stats.relaxations += 1;
+        if matches!(r0.status, SubStatus::Optimal { .. }) {
+            run.stats.root_bound = Some(run.to_model(r0.objective));
+        }
+    }
+    let root = subproblem::solve(&lowered, &clarabel, run.time_left())?;
+    run.stats.relaxations += 1;
+    let mut relaxation_unbounded = false;
+    match root.status {
+        SubStatus::Infeasible => return Ok(run.finish(Status::Infeasible, f64::NAN)),
+        SubStatus::Unbounded => relaxation_unbounded = true,
+        SubStatus::Optimal { .. } => {
+            run.stats.root_bound_presolved = Some(run.to_model(root.objective));
+            if !settings.root_bound_before_presolve {
+                run.stats.root_bound = run.stats.root_bound_presolved;
+            }
+        }
+        SubStatus::Failed(_) => {}
+    }
+
+    // 3. Master.
+    let nl = Nonlinear::build(&lowered, n, settings.max_secants);
+    let mut master = Master::new(
+        &lowered,
+        nl.squares.len(),
+        options,
+        settings.master_heuristics,
+    )?;
+    let total = master.num_cols();
+    let mut cuts = nl.initial_cuts(settings.axis_cut_dim);
+    if matches!(root.status, SubStatus::Optimal { .. }) {
+        cuts.extend(nl.cuts_at(&root.x, ACTIVE_TOL));
+    }
+    run.stats.cuts += master.add_cuts(&cuts)? as u64;
+
+    let int_cols: Vec<usize> = (0..n)
+        .filter(|&j| lowered.columns[j].kind.is_integral())
+        .collect();
+    let pure_binary = int_cols.iter().all(|&j| {
+        let c = &run.original.columns[j];
+        c.kind == VarKind::Binary || (c.lo >= 0.0 && c.hi <= 1.0)
+    });
+    let max_iter = options.node_limit.unwrap_or(settings.max_iterations);
+    let mut visited: HashSet<Vec<i64>> = HashSet::new();
+    let mut lb = f64::NEG_INFINITY;
+
+    // 4. The loop.
+    let status = loop {
+        if run.stats.iterations >= max_iter {
+            break Status::NodeLimit;
+        }
+        if run.out_of_time() {
+            break Status::TimeLimit;
+        }
+        run.stats.iterations += 1;
+        let warm = run.best.as_ref().map(|b| nl.extend_point(&b.x, total));
+        let t_master = Instant::now();
+        let out = master.solve(run.time_left(), warm.as_deref())?;
+        let master_secs = t_master.elapsed().as_secs_f64();
+        run.stats.nodes += out.nodes;
+        match out.status {
+            ModelStatus::Optimal | ModelStatus::ModelEmpty => {}
+            ModelStatus::Infeasible => {
+                // Every cut is valid, so an infeasible master with an incumbent means the
+                // incumbent is optimal up to the tolerances; without one the model is infeasible.
+                if run.best.is_some() {
+                    lb = run.ub();
+                    break Status::Optimal;
+                }
+                break Status::Infeasible;
+            }
+            ModelStatus::Unbounded | ModelStatus::UnboundedOrInfeasible => {
+                break if relaxation_unbounded || run.best.is_some() {
+                    Status::Unbounded
+                } else {
+                    Status::InfeasibleOrUnbounded
+                };
+            }
+            ModelStatus::TimeLimit => {
+                lb = lb.max(out.bound);
+                if let Some(x) = &out.x {
+                    run.offer(x[..n].to_vec());
+                }
+                break Status::TimeLimit;
+            }
+            other => {
+                return Err(SolveError::Backend {
+                    backend: NAME.to_string(),
+                    message: format!(
+                        "master MILP ended with status {other} at iteration {}",
+                        run.stats.iterations
+                    ),
+                })
+            }
+        }
+        lb = lb.max(out.bound);
+        let Some(xm) = out.x else {
+            break Status::Other;
+        };
+        if xm.len() < total {
+            break Status::Other;
+        }
+        if run.converged(lb) {
+            break Status::Optimal;
+        }
+        let xn = xm[..n].to_vec();
+        let (mut new_cuts, _worst) = nl.violated_cuts(&xm, settings.cut_tol);
+        let mut accepted = false;
+        if new_cuts.is_empty() {
+            accepted = run.offer(xn.clone());
+        }
+        let key: Vec<i64> = int_cols.iter().map(|&j| xn[j].round() as i64).collect();
+        let fresh = visited.insert(key);
+        // A MILP master point accepted as incumbent needs no subproblem.
+        if fresh && !(nl.is_empty() && accepted) {
+            let fixed = subproblem::fixed(&lowered, &xn);
+            let sub = subproblem::solve(&fixed, &clarabel, run.time_left())?;
+            run.stats.relaxations += 1;
+            match sub.status {
+                SubStatus::Optimal { .. } => {
+                    let mut x = sub.x;
+                    for &j in &int_cols {
+                        x[j] = fixed.columns[j].lo;
+                    }
+                    new_cuts.extend(nl.cuts_at(&x, ACTIVE_TOL));
+                    run.offer(x);
+                }
+                SubStatus::Infeasible => {
+                    new_cuts.extend(infeasible_cuts(&nl, &fixed, &clarabel, &mut run)?);
+                    if pure_binary {
+                        new_cuts.push(no_good(&int_cols, &xn));
+                    }
+                }
+                SubStatus::Unbounded => break Status::Unbounded,
+                SubStatus::Failed(_) => {}
+            }
+        }
+        if options.verbose {
+            eprintln!(
+                "[{NAME}] it {:>3}  LB {:.8e}  UB {:.8e}  cuts {:>5} (+{})  master {:.3}s \
+                 ({} nodes)  total {:.3}s",
+                run.stats.iterations,
+                run.to_model(lb),
+                run.to_model(run.ub()),
+                run.stats.cuts,
+                new_cuts.len(),
+                master_secs,
+                out.nodes,
+                run.start.elapsed().as_secs_f64()
+            );
+        }
+        if run.converged(lb) {
+            break Status::Optimal;
+        }
+        if new_cuts.is_empty() {
+            // Nothing is violated at x̂ and ŷ's subproblem is solved: converged up to the cut
+            // tolerance. Any remaining (tiny) violation still gets its cut once.
+            let (strict, worst) = nl.violated_cuts(&xm, 0.0);
+            if strict.is_empty() || worst <= 1e-12 || run.best.is_some() {
+                break run.stalled(lb);
+            }
+            new_cuts = strict;
+        }
+        let added = master.add_cuts(&new_cuts)?;
+        run.stats.cuts += added as u64;
+        if added == 0 {
+            // Every cut was degenerate: the master would return the same point again.
+            break run.stalled(lb);
+        }
+    };
+    Ok(run.finish(status, lb))
+}
+
+/// Cuts for an infeasible `NLP(ŷ)`: the gradient cuts of the cones violated at the minimiser of
+/// the cone violation (no cuts if there are no cones or the feasibility problem fails).
+fn infeasible_cuts(
+    nl: &Nonlinear,
+    fixed: &Lowered,
+    clarabel: &Clarabel,
+    run: &mut Run<'_>,
+) -> Result<Vec<Cut>, SolveError> {
+    if nl.cones.is_empty() {
+        return Ok(Vec::new());
+    }
+    let feas = subproblem::feasibility(fixed);
+    let r = subproblem::solve(&feas, clarabel, run.time_left())?;
+    run.stats.relaxations += 1;
+    if !matches!(r.status, SubStatus::Optimal { .. }) {
+        return Ok(Vec::new());
+    }
+    let n = fixed.columns.len();
+    let x = &r.x[..n];
+    Ok(nl
+        .cones
+        .iter()
+        .filter(|c| {
+            let (t, e) = c.eval(x);
+            e > t
+        })
+        .filter_map(|c| c.gradient_cut(x))
+        .collect())
+}
+
+/// `Σ_{ŷⱼ=1} (1 − xⱼ) + Σ_{ŷⱼ=0} xⱼ ≥ 1` over the (binary) integer columns.
+fn no_good(int_cols: &[usize], x: &[f64]) -> Cut {
+    let mut ones = 0.0;
+    let coeffs = int_cols
+        .iter()
+        .map(|&j| {
+            if x[j].round() >= 1.0 {
+                ones += 1.0;
+                (j, -1.0)
+            } else {
+                (j, 1.0)
+            }
+        })
+        .collect();
+    Cut {
+        coeffs,
+        lo: 1.0 - ones,
+        hi: f64::INFINITY,
+    }
+}
+
+/// A model without integers (or with integrality relaxed): one Clarabel solve.
+fn continuous(run: Run<'_>, clarabel: &Clarabel) -> Result<Solution, SolveError> {
+    use modeling::Solver;
+    let mut o = run.options.clone();
+    o.relax_integrality = true;
+    if let Some(t) = run.time_left() {
+        o = o.time_limit(t);
+    }
+    let mut s = clarabel.solve(run.model, &o)?;
+    s.backend = NAME.to_string();
+    s.stats.seconds = run.start.elapsed().as_secs_f64();
+    Ok(s)
+}

@@ -1,0 +1,251 @@
+//! The MILP master on HiGHS: the presolved model's linear rows, bounds and integrality, the
+//! linear objective plus one epigraph column per objective square, and the cuts so far.
+//!
+//! ```text
+//! minimise   cᵀx + Σₖ ηₖ + offset
+//! subject to row_lo ≤ A x ≤ row_hi,  l ≤ x ≤ u,  x_I integer,  ηₖ ≥ 0,  cuts
+//! ```
+//!
+//! Loaded once; cuts are appended with `Highs_addRows` and the model is re-run (HiGHS keeps the
+//! loaded model; the incumbent is offered with `Highs_setSolution`). Its dual bound is a valid
+//! lower bound of the original problem because every cut is valid.
+
+use super::Cut;
+use crate::highs::{HighsModel, ModelStatus};
+use crate::Highs;
+use modeling::{Lowered, MilpForm, Options, SolveError};
+
+/// A new column for HiGHS: cost, bounds, entries.
+type ColSpec<'a> = (f64, f64, f64, &'a [(usize, f64)]);
+/// A new row for HiGHS: sides, entries.
+type RowSpec<'a> = (f64, f64, &'a [(usize, f64)]);
+
+/// How a master solve ended.
+#[derive(Clone, Debug)]
+pub(crate) struct MasterOutcome {
+    /// HiGHS's status.
+    pub status: ModelStatus,
+    /// The master point (all master columns), when HiGHS has a feasible one.
+    pub x: Option<Vec<f64>>,
+    /// HiGHS's dual bound of the master (offset included); `−∞` when unknown.
+    pub bound: f64,
+    /// Branch-and-bound nodes.
+    pub nodes: u64,
+}
+
+/// The master problem.
+pub(crate) struct Master {
+    h: HighsModel,
+    cols: usize,
+    integers: bool,
+    /// Bounds of every master column (for cleaning cuts).
+    col_lo: Vec<f64>,
+    col_hi: Vec<f64>,
+}
+
+fn backend(e: impl std::fmt::Display) -> SolveError {
+    SolveError::Backend {
+        backend: super::NAME.to_string(),
+        message: format!("master: {e}"),
+    }
+}
+
+impl Master {
+    /// Loads the linear part of `lowered` (its cones and quadratic objective are dropped) and
+    /// appends `epigraphs` columns with cost 1 and bounds `[0, ∞)`.
+    pub fn new(
+        lowered: &Lowered,
+        epigraphs: usize,
+        options: &Options,
+        heuristics: bool,
+    ) -> Result<Self, SolveError> {
+        let mut lin = lowered.clone();
+        lin.cones.clear();
+        lin.objective.q.clear();
+        let form = MilpForm::from_lowered(&lin)?;
+        let mut h = HighsModel::new().map_err(backend)?;
+        // The master is solved to a tighter gap than the outer loop's so its bound is sharp.
+        let mut o = options.clone();
+        o.node_limit = None;
+        o.time_limit = None;
+        o.verbose = false;
+        o.rel_gap = (options.rel_gap * 0.1).clamp(1e-9, 1e-4);
+        o.abs_gap = (options.abs_gap * 0.1).clamp(1e-10, 1e-6);
+        Highs::configure(&mut h, &o).map_err(backend)?;
+        h.pass_form(&form, true).map_err(backend)?;
+        if !heuristics {
+            // The incumbents come from the subproblems: HiGHS's sub-MIP heuristics (RINS, RENS)
+            // and its root heuristics would cost most of each master solve on small models.
+            for name in [
+                "mip_heuristic_run_rins",
+                "mip_heuristic_run_rens",
+                "mip_heuristic_run_root_reduced_cost",
+                "mip_heuristic_run_feasibility_jump",
+            ] {
+                // Tuning only: an option this HiGHS does not know is not an error.
+                let _ = h.set_bool_option(name, false);
+            }
+        }
+        let empty: &[(usize, f64)] = &[];
+        let eps: Vec<ColSpec<'_>> = (0..epigraphs)
+            .map(|_| (1.0, 0.0, f64::INFINITY, empty))
+            .collect();
+        h.add_cols(&eps).map_err(backend)?;
+        let cols = h.num_cols();
+        let integers = form.has_integers();
+        let mut col_lo = form.col_lo.clone();
+        let mut col_hi = form.col_hi.clone();
+        col_lo.resize(cols, 0.0);
+        col_hi.resize(cols, f64::INFINITY);
+        Ok(Master {
+            h,
+            cols,
+            integers,
+            col_lo,
+            col_hi,
+        })
+    }
+
+    /// Number of master columns (model columns, then epigraphs).
+    pub fn num_cols(&self) -> usize {
+        self.cols
+    }
+
+    /// Appends cuts as rows (cleaned first, see [`clean`]); returns how many were added.
+    pub fn add_cuts(&mut self, cuts: &[Cut]) -> Result<usize, SolveError> {
+        let cleaned: Vec<Cut> = cuts
+            .iter()
+            .filter_map(|c| clean(c, &self.col_lo, &self.col_hi))
+            .collect();
+        if cleaned.is_empty() {
+            return Ok(0);
+        }
+        let rows: Vec<RowSpec<'_>> = cleaned
+            .iter()
+            .map(|c| (c.lo, c.hi, c.coeffs.as_slice()))
+            .collect();
+        self.h.add_rows(&rows).map_err(backend)?;
+        Ok(cleaned.len())
+    }
+
+    /// Solves the master within `time_left` seconds, offering `start` (a full master point) as
+    /// the incumbent.
+    pub fn solve(
+        &mut self,
+        time_left: Option<f64>,
+        start: Option<&[f64]>,
+    ) -> Result<MasterOutcome, SolveError> {
+        // HiGHS may measure its limit on a clock that runs across re-solves: offset by it.
+        let limit = time_left.map_or(f64::INFINITY, |t| self.h.run_time().max(0.0) + t.max(0.0));
+        self.h
+            .set_double_option("time_limit", limit)
+            .map_err(backend)?;
+        if let Some(x) = start {
+            if x.len() == self.cols {
+                // A rejected start only costs the warm start.
+                let _ = self.h.set_solution(x);
+            }
+        }
+        let status = self.h.run().map_err(backend)?;
+        let (x, objective) = if self.h.has_feasible_point() {
+            let (x, _) = self.h.primal_solution().map_err(backend)?;
+            (Some(x), self.h.objective_value())
+        } else {
+            (None, f64::NAN)
+        };
+        let bound = match status {
+            // A continuous master (no integers) reports no MIP bound: its optimum is exact.
+            ModelStatus::Optimal if !self.integers => objective,
+            ModelStatus::Optimal => match self.h.mip_dual_bound() {
+                Some(b) if b.is_finite() => b.min(objective),
+                _ => objective,
+            },
+            _ if !self.integers => f64::NEG_INFINITY,
+            _ => self
+                .h
+                .mip_dual_bound()
+                .filter(|b| !b.is_nan())
+                .unwrap_or(f64::NEG_INFINITY),
+        };
+        Ok(MasterOutcome {
+            status,
+            x,
+            bound,
+            nodes: self.h.mip_node_count(),
+        })
+    }
+}
+
+/// A cut safe to hand to HiGHS: non-finite data drops the cut; a coefficient below
+/// `10⁻⁹·max|a|` (HiGHS would silently ignore it) is removed and its largest contribution over
+/// the column's bounds moved into the sides, which keeps the cut valid (it only relaxes it);
+/// if that column is unbounded the coefficient stays.
+pub(crate) fn clean(c: &Cut, lo: &[f64], hi: &[f64]) -> Option<Cut> {
+    if c.lo.is_nan()
+        || c.hi.is_nan()
+        || c.coeffs
+            .iter()
+            .any(|&(j, a)| !a.is_finite() || j >= lo.len())
+    {
+        return None;
+    }
+    let amax = c.coeffs.iter().fold(0.0f64, |m, &(_, a)| m.max(a.abs()));
+    if amax == 0.0 {
+        return None;
+    }
+    let tiny = 1e-9 * amax;
+    let mut out = Cut {
+        coeffs: Vec::with_capacity(c.coeffs.len()),
+        lo: c.lo,
+        hi: c.hi,
+    };
+    for &(j, a) in &c.coeffs {
+        let mag = lo[j].abs().max(hi[j].abs());
+        if a.abs() < tiny && mag.is_finite() {
+            let slack = a.abs() * mag;
+            out.hi += slack;
+            out.lo -= slack;
+        } else if a != 0.0 {
+            out.coeffs.push((j, a));
+        }
+    }
+    // A side within 10⁻¹² of 0 is rounding residue: snapped to 0 (a change far below any
+    // feasibility tolerance, which HiGHS would otherwise warn about).
+    if out.hi.abs() < 1e-12 {
+        out.hi = 0.0;
+    }
+    if out.lo.abs() < 1e-12 {
+        out.lo = 0.0;
+    }
+    (!out.coeffs.is_empty()).then_some(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tiny_coefficients_move_into_the_side() {
+        let c = Cut {
+            coeffs: vec![(0, 1.0), (1, 1e-12), (2, 1e-13)],
+            lo: f64::NEG_INFINITY,
+            hi: 2.0,
+        };
+        let lo = [0.0, -3.0, 0.0];
+        let hi = [1.0, 2.0, f64::INFINITY];
+        let d = clean(&c, &lo, &hi).unwrap();
+        // Column 1 removed (|a| ≤ 1e-9, bounded), column 2 kept (unbounded).
+        assert_eq!(d.coeffs, vec![(0, 1.0), (2, 1e-13)]);
+        assert!((d.hi - (2.0 + 3e-12)).abs() < 1e-15);
+        assert!(clean(
+            &Cut {
+                coeffs: vec![(0, f64::NAN)],
+                lo: 0.0,
+                hi: 1.0
+            },
+            &lo,
+            &hi
+        )
+        .is_none());
+    }
+}
