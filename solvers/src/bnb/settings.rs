@@ -233,13 +233,7 @@ mod tests {
     #[test]
     fn defaults_are_documented_values() {
         let s = BnbSettings::default();
-        assert_eq!(
-            s.branching,
-            BranchingRule::Pseudocost {
-                reliability: 1,
-                strong_candidates: 0
-            }
-        );
+        assert_eq!(s.branching, BranchingRule::reliability());
         assert_eq!(s.integrality_tol, 1e-6);
         assert_eq!(s.check_tol, 1e-6);
         assert!(s.presolve && s.node_propagation && s.rounding && s.repair);
