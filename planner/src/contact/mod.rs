@@ -25,12 +25,18 @@ pub const CHECK_TOLERANCE: f64 = 1e-5;
 /// A progress callback: the statistics of the receding plan just solved, and the number of plans.
 pub type ProgressFn = dyn Fn(&ContactSolve, usize);
 
+/// A model customisation: called with every declared model (and the receding plan's index) before
+/// it is solved, so a user can add variables, constraints or objective terms with the DSL without
+/// touching the planner (see `examples/custom_formulation.rs`).
+pub type CustomizeFn = dyn Fn(&mut ContactModel, usize) -> Result<(), PlannerError>;
+
 /// Plans footsteps, gait and yaw for a scenario (stage 1).
 pub struct ContactPlanner<'s> {
     solver: &'s dyn Solver,
     options: Options,
     formulation: ContactFormulation,
     progress: Option<&'s ProgressFn>,
+    customize: Option<&'s CustomizeFn>,
 }
 
 impl<'s> ContactPlanner<'s> {
@@ -42,6 +48,7 @@ impl<'s> ContactPlanner<'s> {
             options: Options::default(),
             formulation: ContactFormulation::default(),
             progress: None,
+            customize: None,
         }
     }
     /// Uses these solver options (time limit, threads, verbosity; the relative gap is taken from here).
@@ -52,6 +59,11 @@ impl<'s> ContactPlanner<'s> {
     /// Calls `progress(solve, plans)` after each receding plan is solved (for command-line progress).
     pub fn with_progress(mut self, progress: &'s ProgressFn) -> Self {
         self.progress = Some(progress);
+        self
+    }
+    /// Applies `customize` to every model before it is solved (and to exported models).
+    pub fn with_customization(mut self, customize: &'s CustomizeFn) -> Self {
+        self.customize = Some(customize);
         self
     }
     /// Uses this formulation.
@@ -77,7 +89,7 @@ impl<'s> ContactPlanner<'s> {
 
     /// The declared model of the first receding plan (for export, dumps and benchmarks).
     pub fn first_model(&self, scenario: &Scenario) -> Result<ContactModel, PlannerError> {
-        ContactModel::build(&self.first_input(scenario))
+        self.build(&self.first_input(scenario), 0)
     }
 
     /// The model of receding plan `k` (solving plans `0..k` first, since each starts where the
@@ -94,7 +106,15 @@ impl<'s> ContactPlanner<'s> {
             input.start = stance;
             input.start_yaw = yaw;
         }
-        ContactModel::build(&input)
+        self.build(&input, k)
+    }
+
+    fn build(&self, input: &PlanInput, plan: usize) -> Result<ContactModel, PlannerError> {
+        let mut cm = ContactModel::build(input)?;
+        if let Some(f) = self.customize {
+            f(&mut cm, plan)?;
+        }
+        Ok(cm)
     }
 
     fn solve_one(
@@ -102,7 +122,7 @@ impl<'s> ContactPlanner<'s> {
         input: &PlanInput,
         plan: usize,
     ) -> Result<(ContactModel, Solution), PlannerError> {
-        let cm = ContactModel::build(input)?;
+        let cm = self.build(input, plan)?;
         let sol = self.solver.solve(&cm.model, &self.options)?;
         let usable = matches!(sol.status, Status::Optimal | Status::AlmostOptimal)
             || (matches!(sol.status, Status::TimeLimit | Status::NodeLimit) && sol.has_point());
