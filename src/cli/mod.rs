@@ -93,8 +93,8 @@ pub enum Stage {
 /// Options shared by the commands that solve.
 #[derive(clap::Args, Clone, Debug)]
 pub struct SolveArgs {
-    /// Stage-1 backend.
-    #[arg(long, value_enum, default_value = "branch-and-bound")]
+    /// Stage-1 backend (outer approximation is the fastest measured on the planner's models).
+    #[arg(long, value_enum, default_value = "outer-approximation")]
     pub backend: Backend,
     /// Gait encoding of the stage-1 model.
     #[arg(long, value_enum, default_value = "patterns")]
