@@ -8,7 +8,8 @@ use planner::scenario::Scenario;
 use planner::Pipeline;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let scenario = Scenario::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/steps.json"))?;
+    let scenario =
+        Scenario::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/steps.json"))?;
     let (bnb, clarabel) = (solvers::BranchAndBound::new(), solvers::Clarabel::new());
     let plan = Pipeline::new(&bnb, &clarabel).run(&scenario)?;
     for s in &plan.contact_solves {
@@ -17,7 +18,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             s.plan, s.backend, s.status, s.objective, s.best_bound, s.nodes, s.seconds
         );
     }
-    let gait: Vec<String> = plan.phases.iter().map(|p| format!("{{{}}}", p.swing.join(","))).collect();
+    let gait: Vec<String> = plan
+        .phases
+        .iter()
+        .map(|p| format!("{{{}}}", p.swing.join(",")))
+        .collect();
     println!("gait ({} phases): {}", plan.phases.len(), gait.join(" "));
     println!(
         "robust motion: {} in {:.3} s ({} samples), min margin {:.4}",

@@ -314,6 +314,25 @@ impl Mul<Var> for LinExpr {
     }
 }
 
+impl Var {
+    /// `self ≤ rhs` as a constraint.
+    pub fn leq(self, rhs: impl Into<LinExpr>) -> crate::LinearConstraint {
+        LinExpr::from(self).leq(rhs)
+    }
+    /// `self ≥ rhs` as a constraint.
+    pub fn geq(self, rhs: impl Into<LinExpr>) -> crate::LinearConstraint {
+        LinExpr::from(self).geq(rhs)
+    }
+    /// `self = rhs` as a constraint.
+    pub fn equals(self, rhs: impl Into<LinExpr>) -> crate::LinearConstraint {
+        LinExpr::from(self).equals(rhs)
+    }
+    /// `lo ≤ self ≤ hi` as a constraint.
+    pub fn in_range(self, lo: f64, hi: f64) -> crate::LinearConstraint {
+        LinExpr::from(self).in_range(lo, hi)
+    }
+}
+
 // ---------- Var arithmetic ----------
 
 impl<T: Into<LinExpr>> Add<T> for Var {

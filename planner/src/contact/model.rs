@@ -138,6 +138,10 @@ pub struct ContactModel {
     pub delta: Vec<Var>,
     /// The yaw grid used.
     pub yaw_grid: YawGrid,
+    /// The fixed initial stance of this plan, one `[x, y, z]` per leg.
+    pub start: Vec<[f64; 3]>,
+    /// The trunk yaw of the initial stance.
+    pub start_yaw: f64,
 }
 
 impl ContactModel {
@@ -419,6 +423,8 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
         phase: gait.phase,
         delta,
         yaw_grid: grid,
+        start: input.start.clone(),
+        start_yaw: input.start_yaw,
     })
 }
 

@@ -1,0 +1,151 @@
+//! The runnable examples, run as tests: each example file is included as a module and its
+//! `run()` called; the summary it returns is checked (objectives agree across backends, every
+//! answer passes `Model::check`, customised plans obey their rules).
+
+#[allow(dead_code)]
+#[path = "../examples/dsl_tour.rs"]
+mod dsl_tour;
+
+#[allow(dead_code)]
+#[path = "../examples/swap_backend.rs"]
+mod swap_backend;
+
+#[allow(dead_code)]
+#[path = "../examples/custom_formulation.rs"]
+mod custom_formulation;
+
+use modeling::{ProblemClass, Status};
+
+#[test]
+fn dsl_tour_solves_and_checks_on_both_backends() {
+    let s = dsl_tour::run().expect("dsl_tour runs");
+    assert_eq!(s.class, ProblemClass::Misocp);
+    assert!(s
+        .model_dump
+        .contains("switch (switch, implication): z = 1 => x <= 3  [derived M+=7]"));
+    assert!(s.conic_dump.contains("switch <implication:bigM-upper> M=7"));
+    assert_eq!(s.solves.len(), 2);
+    for solve in &s.solves {
+        assert_eq!(solve.status, Status::Optimal, "{}", solve.backend);
+        assert!(
+            solve.violations.is_empty(),
+            "{}: {:?}",
+            solve.backend,
+            solve.violations
+        );
+        // z = 1, x = 3 (the implication binds), y = x on the first segment, w = x: −2.
+        assert!(
+            (solve.objective + 2.0).abs() < 1e-5,
+            "{}: {}",
+            solve.backend,
+            solve.objective
+        );
+        let [x, z, y, w] = solve.point;
+        assert!((x - 3.0).abs() < 1e-4 && (z - 1.0).abs() < 1e-6);
+        assert!((y - 3.0).abs() < 1e-4 && (w - 3.0).abs() < 1e-4);
+    }
+}
+
+#[test]
+fn swap_backend_agrees_across_backends() {
+    let s = swap_backend::run().expect("swap_backend runs");
+    let rows = |model: &str| -> Vec<&swap_backend::Row> {
+        s.rows.iter().filter(|r| r.model == model).collect()
+    };
+    let agree = |model: &str, backends: &[&str], rel: f64| {
+        let solved: Vec<_> = rows(model)
+            .into_iter()
+            .filter(|r| backends.contains(&r.backend.as_str()))
+            .collect();
+        assert_eq!(solved.len(), backends.len(), "{model}: {solved:?}");
+        for r in &solved {
+            assert_eq!(r.status, "optimal", "{model} on {}", r.backend);
+            assert_eq!(r.violations, Some(0), "{model} on {}", r.backend);
+        }
+        let reference = solved[0].objective;
+        for r in &solved {
+            assert!(
+                (r.objective - reference).abs() <= rel * reference.abs().max(1.0),
+                "{model}: {} gives {} against {reference}",
+                r.backend,
+                r.objective
+            );
+        }
+    };
+    agree(
+        "facility",
+        &[
+            "highs",
+            "good_lp",
+            "branch-and-bound",
+            "outer-approximation",
+        ],
+        1e-6,
+    );
+    agree(
+        "contact",
+        &["branch-and-bound", "outer-approximation"],
+        2e-4,
+    );
+    agree(
+        "motion",
+        &["clarabel", "branch-and-bound", "outer-approximation"],
+        1e-5,
+    );
+    for model in ["contact", "motion"] {
+        let highs = rows(model)
+            .into_iter()
+            .find(|r| r.backend == "highs")
+            .expect("a highs row");
+        assert_eq!(highs.status, "unsupported");
+        let message = highs.error.as_deref().unwrap_or("");
+        assert!(
+            message.contains("OuterApproximation") || message.contains("Clarabel"),
+            "{message}"
+        );
+    }
+    assert!(rows("facility").iter().all(|r| r.class == "MILP"));
+    assert!(rows("contact").iter().all(|r| r.class == "MIQP"));
+    assert!(rows("motion").iter().all(|r| r.class == "SOCP"));
+}
+
+#[test]
+fn custom_formulation_rules_are_obeyed_and_change_the_plan() {
+    let s = custom_formulation::run().expect("custom_formulation runs");
+    let get = |rule: &str| {
+        s.variants
+            .iter()
+            .find(|v| v.rule == rule)
+            .unwrap_or_else(|| panic!("variant {rule}"))
+    };
+    let (base, penalty, band, strip) = (
+        get("none"),
+        get("yaw-change penalty"),
+        get("yaw band"),
+        get("forbidden strip"),
+    );
+    // The unmodified plan breaks both hard rules, so they are not vacuous.
+    assert!(base.max_yaw_offset > custom_formulation::YAW_BAND + 1e-3);
+    assert!(base.feet_in_strip > 0);
+    // Rule 1: yaw changes shrink.
+    assert!(penalty.yaw_change_sq < base.yaw_change_sq - 1e-4);
+    assert!(penalty.max_yaw_offset < base.max_yaw_offset);
+    // Rule 2: every block's yaw stays in the band.
+    assert!(
+        band.max_yaw_offset <= custom_formulation::YAW_BAND + 1e-6,
+        "{band:?}"
+    );
+    // Rule 3: no foothold in the strip.
+    let (a, b) = custom_formulation::STRIP;
+    assert_eq!(strip.feet_in_strip, 0, "{strip:?}");
+    assert!(strip.foot_x.iter().all(|&x| x <= a + 1e-6 || x >= b - 1e-6));
+    // Adding a rule never lowers the optimum (each only adds terms or constraints).
+    for v in [penalty, band, strip] {
+        assert!(
+            v.objective >= base.objective - 1e-4 * base.objective.abs(),
+            "{}",
+            v.rule
+        );
+        assert_eq!(v.foot_x.len(), base.foot_x.len());
+    }
+}
