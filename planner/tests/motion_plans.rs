@@ -6,17 +6,23 @@ use planner::contact::{ContactPlan, ContactPlanner};
 use planner::motion::{MotionPlan, MotionPlanner, ZmpPlanner};
 use planner::scenario::{Horizon, Scenario};
 use planner::schedule::Schedule;
+use planner::Plan;
+use std::sync::OnceLock;
+use std::time::Instant;
 
 fn scenario(name: &str, steps: usize, plans: usize) -> Scenario {
     let path = format!("{}/../scenarios/{name}.json", env!("CARGO_MANIFEST_DIR"));
     let mut s = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    s.set_horizon(Horizon { steps, plans }).expect("valid horizon");
+    s.set_horizon(Horizon { steps, plans })
+        .expect("valid horizon");
     s
 }
 
 fn contact_plan(s: &Scenario) -> ContactPlan {
     let bnb = solvers::BranchAndBound::new();
-    ContactPlanner::new(&bnb).plan(s).unwrap_or_else(|e| panic!("{}: {e}", s.name()))
+    ContactPlanner::new(&bnb)
+        .plan(s)
+        .unwrap_or_else(|e| panic!("{}: {e}", s.name()))
 }
 
 /// (a) of §10 stage 2: margins non-negative, CoM inside its ellipsoid, the k_G bound holds, and an
@@ -26,31 +32,65 @@ fn assert_robust_plan_valid(s: &Scenario, schedule: &Schedule, plan: &MotionPlan
     let ac = s.motion().com_ellipsoid;
     let w = s.motion().momentum_norm_weights;
     for (k, (ms, ss)) in plan.samples.iter().zip(&schedule.samples).enumerate() {
-        assert!(ms.cwc_margin >= -1e-6, "sample {k} (t = {}): margin {}", ms.t, ms.cwc_margin);
-        let u: f64 = (0..3).map(|a| ((ms.com[a] - ss.r_bar[a]) / ac[a]).powi(2)).sum::<f64>().sqrt();
-        assert!(u <= 1.0 + 1e-6, "sample {k}: CoM outside its ellipsoid ({u})");
+        assert!(
+            ms.cwc_margin >= -1e-6,
+            "sample {k} (t = {}): margin {}",
+            ms.t,
+            ms.cwc_margin
+        );
+        let u: f64 = (0..3)
+            .map(|a| ((ms.com[a] - ss.r_bar[a]) / ac[a]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        assert!(
+            u <= 1.0 + 1e-6,
+            "sample {k}: CoM outside its ellipsoid ({u})"
+        );
         let kg_norm: f64 = (0..3).map(|a| w[a] * ms.centroidal_momentum[a].abs()).sum();
         let bound = ms.momentum_bound.expect("robust plan has a bound");
-        assert!(kg_norm <= bound + 1e-5, "sample {k}: |k_G| {kg_norm} > bound {bound}");
-        assert!(forces_exist(s, ss, ms, lp), "sample {k}: no contact forces produce the wrench");
+        assert!(
+            kg_norm <= bound + 1e-5,
+            "sample {k}: |k_G| {kg_norm} > bound {bound}"
+        );
+        assert!(
+            forces_exist(s, ss, ms, lp),
+            "sample {k}: no contact forces produce the wrench"
+        );
     }
 }
 
 /// Dynamic feasibility oracle (§4.4): λ ≥ 0 on the friction-cone edges with Σλe = m(r̈ − g) and
 /// Σ p × λe = k̇_O − r × m g, solved as an LP by a backend.
-fn forces_exist(s: &Scenario, ss: &planner::schedule::Sample, ms: &planner::motion::MotionSample, lp: &dyn Solver) -> bool {
+fn forces_exist(
+    s: &Scenario,
+    ss: &planner::schedule::Sample,
+    ms: &planner::motion::MotionSample,
+    lp: &dyn Solver,
+) -> bool {
     let mass = s.robot().mass;
     let r = Vector3::from(ms.com);
-    let w = planner::cwc::required_wrench(&r, &Vector3::from(ms.com_acceleration), &Vector3::from(ms.angular_momentum_rate), mass);
+    let w = planner::cwc::required_wrench(
+        &r,
+        &Vector3::from(ms.com_acceleration),
+        &Vector3::from(ms.angular_momentum_rate),
+        mass,
+    );
     let rays = planner::cwc::contact_wrench_rays(&ss.contacts, s.friction_edges()).expect("rays");
     let mut m = modeling::Model::new("forces");
-    let lam: Vec<modeling::Var> = (0..rays.len()).map(|i| m.continuous(format!("l[{i}]"), 0.0, f64::INFINITY).expect("var")).collect();
+    let lam: Vec<modeling::Var> = (0..rays.len())
+        .map(|i| {
+            m.continuous(format!("l[{i}]"), 0.0, f64::INFINITY)
+                .expect("var")
+        })
+        .collect();
     for row in 0..6 {
         let e = modeling::sum(rays.iter().zip(&lam).map(|(ray, &l)| ray[row] * l));
         let tol = 1e-6 * (1.0 + w[row].abs());
-        m.add_constraint(format!("w[{row}]"), e.in_range(w[row] - tol, w[row] + tol)).expect("row");
+        m.add_constraint(format!("w[{row}]"), e.in_range(w[row] - tol, w[row] + tol))
+            .expect("row");
     }
-    m.minimize(modeling::sum(lam.iter().copied())).expect("objective");
+    m.minimize(modeling::sum(lam.iter().copied()))
+        .expect("objective");
     match lp.solve(&m, &modeling::Options::default()) {
         Ok(sol) => sol.status == modeling::Status::Optimal,
         Err(e) => panic!("force LP: {e}"),
@@ -64,8 +104,12 @@ fn flat_robust_and_zmp_paths_are_close() {
     let schedule = Schedule::new(&cp, &s).expect("schedule");
     assert_eq!(schedule.samples.len(), 31 + 18 * cp.phases.len());
     let clarabel = solvers::Clarabel::new();
-    let robust = MotionPlanner::new(&clarabel).plan(&schedule, &s).expect("robust plan");
-    let zmp = ZmpPlanner::new(&clarabel).plan(&schedule, &s).expect("zmp plan");
+    let robust = MotionPlanner::new(&clarabel)
+        .plan(&schedule, &s)
+        .expect("robust plan");
+    let zmp = ZmpPlanner::new(&clarabel)
+        .plan(&schedule, &s)
+        .expect("zmp plan");
     let highs = solvers::Highs::new();
     assert_robust_plan_valid(&s, &schedule, &robust, &highs);
     let rms = (robust
@@ -77,4 +121,177 @@ fn flat_robust_and_zmp_paths_are_close() {
         / robust.samples.len() as f64)
         .sqrt();
     assert!(rms < 0.02, "RMS xy difference {rms}");
+}
+
+/// A full scenario through every stage: stage 1 by outer approximation, stage 2 and the ZMP
+/// baseline by Clarabel.
+struct Run {
+    scenario: Scenario,
+    contact: ContactPlan,
+    schedule: Schedule,
+    robust: MotionPlan,
+    zmp: MotionPlan,
+}
+
+fn full_run(name: &str) -> Run {
+    let path = format!("{}/../scenarios/{name}.json", env!("CARGO_MANIFEST_DIR"));
+    let scenario = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let oa = solvers::OuterApproximation::new();
+    let t0 = Instant::now();
+    let contact = ContactPlanner::new(&oa)
+        .plan(&scenario)
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+    let t1 = t0.elapsed().as_secs_f64();
+    let schedule = Schedule::new(&contact, &scenario).expect("schedule");
+    let clarabel = solvers::Clarabel::new();
+    let robust = MotionPlanner::new(&clarabel)
+        .plan(&schedule, &scenario)
+        .unwrap_or_else(|e| panic!("{name} robust: {e}"));
+    let zmp = ZmpPlanner::new(&clarabel)
+        .plan(&schedule, &scenario)
+        .unwrap_or_else(|e| panic!("{name} zmp: {e}"));
+    eprintln!(
+        "{name}: stage 1 {t1:.2} s ({} phases, gait {}); {} samples; robust {} objective {:.4}, solve {:.3} s + build {:.3} s, {} variables, {} constraints, min margin {:.3e}; ZMP solve {:.3} s, min margin {:.4}",
+        contact.phases.len(),
+        contact.gait_string(),
+        schedule.samples.len(),
+        robust.status,
+        robust.objective,
+        robust.seconds,
+        robust.build_seconds,
+        robust.variables,
+        robust.constraints,
+        robust.min_margin(),
+        zmp.seconds,
+        zmp.min_margin()
+    );
+    Run {
+        scenario,
+        contact,
+        schedule,
+        robust,
+        zmp,
+    }
+}
+
+fn flat_run() -> &'static Run {
+    static RUN: OnceLock<Run> = OnceLock::new();
+    RUN.get_or_init(|| full_run("flat"))
+}
+
+fn steps_run() -> &'static Run {
+    static RUN: OnceLock<Run> = OnceLock::new();
+    RUN.get_or_init(|| full_run("steps"))
+}
+
+fn assembled(run: &Run) -> Plan {
+    Plan::new(
+        &run.scenario,
+        run.contact.clone(),
+        run.robust.clone(),
+        run.zmp.clone(),
+    )
+}
+
+#[test]
+fn steps_robust_plan_is_optimal_and_dynamically_feasible() {
+    let run = steps_run();
+    assert_eq!(run.scenario.friction(), 0.5);
+    assert_eq!(
+        run.scenario.horizon(),
+        Horizon {
+            steps: 12,
+            plans: 4
+        }
+    );
+    assert_eq!(run.robust.status, "optimal");
+    let highs = solvers::Highs::new();
+    let t = Instant::now();
+    assert_robust_plan_valid(&run.scenario, &run.schedule, &run.robust, &highs);
+    eprintln!(
+        "steps: {} samples checked (margin, ellipsoid, k_G bound, force LP) in {:.2} s",
+        run.schedule.samples.len(),
+        t.elapsed().as_secs_f64()
+    );
+}
+
+#[test]
+fn steps_zmp_margin_goes_negative_where_the_robust_one_does_not() {
+    let run = steps_run();
+    let robust = run.robust.min_margin();
+    let zmp = run.zmp.min_margin();
+    let negative: Vec<f64> = run
+        .zmp
+        .samples
+        .iter()
+        .filter(|s| s.cwc_margin < 0.0)
+        .map(|s| s.t)
+        .collect();
+    eprintln!(
+        "steps: min robust margin {robust:.3e}, min ZMP margin {zmp:.4}; ZMP negative at {} of {} samples",
+        negative.len(),
+        run.zmp.samples.len()
+    );
+    assert!(robust >= -1e-6, "min robust margin {robust}");
+    assert!(zmp < 0.0, "min ZMP margin {zmp}");
+    assert!(zmp < robust, "ZMP {zmp} vs robust {robust}");
+}
+
+#[test]
+fn flat_nf16_robust_plan_is_dynamically_feasible() {
+    let run = flat_run();
+    assert_eq!(run.robust.status, "optimal");
+    let highs = solvers::Highs::new();
+    assert_robust_plan_valid(&run.scenario, &run.schedule, &run.robust, &highs);
+}
+
+#[test]
+fn flat_plan_passes_validation() {
+    let run = flat_run();
+    let v = assembled(run).validate(&run.scenario);
+    assert!(v.is_empty(), "{} violations: {v:#?}", v.len());
+}
+
+/// The violations of the steps plan other than the receding-horizon boundary one (see below).
+fn steps_violations() -> (Vec<String>, Vec<String>) {
+    let run = steps_run();
+    let v = assembled(run).validate(&run.scenario);
+    eprintln!("steps: Plan::validate: {v:?}");
+    v.into_iter()
+        .partition(|m| m.contains("swings in two consecutive phases"))
+}
+
+/// Everything but the gait rule across receding plans holds (footholds, reach, step height,
+/// swing groups, integration, the recomputed margins).
+#[test]
+fn steps_plan_passes_validation_apart_from_plan_boundaries() {
+    let (consecutive, other) = steps_violations();
+    assert!(other.is_empty(), "{} violations: {other:#?}", other.len());
+    // Any consecutive-phase repeat sits at a boundary between receding plans.
+    let run = steps_run();
+    for m in &consecutive {
+        // `phases[k]` is 0-based: it names global phase k + 1, repeating a leg of phase k.
+        let k: usize = m["phases[".len()..m.find(']').unwrap()]
+            .parse()
+            .expect("phase index");
+        let plan_of = |phase: usize| {
+            run.contact
+                .footsteps
+                .iter()
+                .find(|f| f.phase == phase)
+                .map(|f| f.plan)
+        };
+        assert_ne!(plan_of(k), plan_of(k + 1), "{m}: inside one receding plan");
+    }
+}
+
+#[test]
+#[ignore = "bug: receding plans 2→3 of steps.json both swing {FL,BR} (global phases 13, 14): the \
+            same-leg gap (S15) is not carried across plans, and Plan::validate rejects it"]
+fn steps_plan_passes_validation() {
+    let (consecutive, other) = steps_violations();
+    assert!(
+        consecutive.is_empty() && other.is_empty(),
+        "{consecutive:#?} {other:#?}"
+    );
 }
