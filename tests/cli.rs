@@ -404,9 +404,6 @@ fn check_accepts_plan_of_flat() {
 }
 
 #[test]
-#[ignore = "bug: `strider check` rejects the plan `strider plan scenarios/steps.json` writes with the default backend: \
-            `phases[13]: leg FL swings in two consecutive phases` (same for BR) — receding plans 1 and 2 meet with \
-            {FL,BR} {FL,BR}; the same-leg gap of FORMULATION.md S15 is not carried across plan boundaries"]
 fn check_accepts_plan_of_steps() {
     assert_check_accepts("steps");
 }
@@ -1315,9 +1312,6 @@ fn bad_arguments_exit_2() {
 }
 
 #[test]
-#[ignore = "bug: `strider plan scenarios/flat.json --time-limit inf` (and `--time-limit 1e300`) panics \
-            (exit 101, `cannot convert float seconds to Duration` from modeling/src/solver.rs:51 \
-            Options::time_limit); expected exit 2 naming --time-limit (or inf = no limit)"]
 fn time_limit_infinite_does_not_panic() {
     let tmp = Tmp::new("time-limit-inf");
     let r = strider([
@@ -1339,8 +1333,6 @@ fn time_limit_infinite_does_not_panic() {
 }
 
 #[test]
-#[ignore = "bug: `strider plan scenarios/flat.json --time-limit nan` exits 1 with `contact plan 0: no plan \
-            (time-limit)` (NaN is silently turned into 0 s); expected exit 2 naming --time-limit"]
 fn time_limit_nan_is_bad_input() {
     let tmp = Tmp::new("time-limit-nan");
     strider([
@@ -1358,8 +1350,6 @@ fn time_limit_nan_is_bad_input() {
 }
 
 #[test]
-#[ignore = "bug: a start yaw of 1e17 passes validation and then panics in stage 1 \
-            (planner/src/contact/yaw.rs:69, index out of bounds; exit 101); expected exit 2 naming start.yaw"]
 fn huge_start_yaw_is_bad_input() {
     let tmp = Tmp::new("huge-start-yaw");
     let mut v = scenario_value("flat");
@@ -1371,8 +1361,6 @@ fn huge_start_yaw_is_bad_input() {
 }
 
 #[test]
-#[ignore = "bug: a goal yaw of 1e308 passes validation; `strider plan` then exits 1 with \
-            `model: objective: non-finite coefficient -inf on yaw[4]`; expected exit 2 naming goal.yaw"]
 fn huge_goal_yaw_is_bad_input() {
     let tmp = Tmp::new("huge-goal-yaw");
     let mut v = scenario_value("flat");
@@ -1483,8 +1471,6 @@ fn check_rejects_malformed_plan_files() {
 }
 
 #[test]
-#[ignore = "bug: `strider check` accepts a plan whose motion.samples and zmp_baseline.samples are empty \
-            (prints `valid (... 0 motion samples)`, exit 0); expected exit 1 naming motion.samples"]
 fn check_rejects_plan_without_motion() {
     let r = check_edited_flat_plan("check-no-motion", |p| {
         p["motion"]["samples"] = json!([]);
@@ -1494,8 +1480,6 @@ fn check_rejects_plan_without_motion() {
 }
 
 #[test]
-#[ignore = "bug: `strider check` accepts a plan with footsteps[6].index set to 2 (a duplicate index that \
-            skips the reach and phase checks of that step), exit 0; expected exit 1 naming footsteps[6]"]
 fn check_rejects_wrong_footstep_index() {
     let r = check_edited_flat_plan("check-index", |p| {
         p["footsteps"][6]["index"] = json!(2);
@@ -1690,9 +1674,6 @@ fn help_for_every_command() {
 }
 
 #[test]
-#[ignore = "bug: when stdout is a closed pipe (`strider scenarios | head -1` on a long listing, \
-            `strider plan ... | head -3`), println! panics with `failed printing to stdout: Broken pipe` \
-            (exit 101, backtrace on stderr); expected a quiet exit"]
 fn closed_stdout_does_not_panic() {
     let (reader, writer) = std::io::pipe().expect("pipe");
     drop(reader);

@@ -47,8 +47,14 @@ impl Default for Options {
 
 impl Options {
     /// Sets the time limit in seconds.
+    /// `+∞` (or anything too large for a `Duration`) means no limit; NaN and negative values
+    /// are treated as 0 (stop at once) — callers that take user input should reject them first.
     pub fn time_limit(mut self, seconds: f64) -> Self {
-        self.time_limit = Some(Duration::from_secs_f64(seconds.max(0.0)));
+        self.time_limit = if seconds.is_nan() {
+            Some(Duration::ZERO)
+        } else {
+            Duration::try_from_secs_f64(seconds.max(0.0)).ok()
+        };
         self
     }
     /// Sets the relative gap.

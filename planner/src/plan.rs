@@ -4,7 +4,9 @@
 //! the CoM integration, and the CWC margins recomputed from the trajectory.
 
 use crate::contact::{ContactPlan, ContactSolve, Footstep, Phase};
-use crate::cwc::{required_wrench, required_wrench_zero_cam, Contact, MarginParams, WrenchCone, DEFAULT_EQ_TOL};
+use crate::cwc::{
+    required_wrench, required_wrench_zero_cam, Contact, MarginParams, WrenchCone, DEFAULT_EQ_TOL,
+};
 use crate::motion::{MotionPlan, MotionSample};
 use crate::scenario::Scenario;
 use nalgebra::{Vector3, Vector6};
@@ -64,18 +66,31 @@ pub struct Plan {
 
 impl Plan {
     /// Assembles a plan from the stages' results.
-    pub fn new(scenario: &Scenario, contact: ContactPlan, motion: MotionPlan, zmp: MotionPlan) -> Plan {
+    pub fn new(
+        scenario: &Scenario,
+        contact: ContactPlan,
+        motion: MotionPlan,
+        zmp: MotionPlan,
+    ) -> Plan {
         let robot = scenario.robot();
         Plan {
             format: PLAN_FORMAT.to_string(),
             scenario: scenario.name().to_string(),
-            robot: RobotInfo { name: robot.name.clone(), legs: contact.legs.clone(), mass: robot.mass },
+            robot: RobotInfo {
+                name: robot.name.clone(),
+                legs: contact.legs.clone(),
+                mass: robot.mass,
+            },
             friction: scenario.friction(),
             friction_edges: scenario.friction_edges(),
             regions: scenario
                 .regions()
                 .iter()
-                .map(|r| RegionInfo { name: r.name().to_string(), vertices: r.vertices().to_vec(), normal: r.normal() })
+                .map(|r| RegionInfo {
+                    name: r.name().to_string(),
+                    vertices: r.vertices().to_vec(),
+                    normal: r.normal(),
+                })
                 .collect(),
             footsteps: contact.footsteps,
             phases: contact.phases,
@@ -91,23 +106,42 @@ impl Plan {
         let robot = scenario.robot();
         let n = robot.legs.len();
         if self.format != PLAN_FORMAT {
-            v.push(format!("format: expected `{PLAN_FORMAT}`, got `{}`", self.format));
+            v.push(format!(
+                "format: expected `{PLAN_FORMAT}`, got `{}`",
+                self.format
+            ));
         }
-        if self.robot.legs.len() != n || self.footsteps.len() < n || !self.footsteps.len().is_multiple_of(n) {
-            v.push(format!("footsteps: {} entries for {} legs", self.footsteps.len(), n));
+        if self.robot.legs.len() != n
+            || self.footsteps.len() < n
+            || !self.footsteps.len().is_multiple_of(n)
+        {
+            v.push(format!(
+                "footsteps: {} entries for {} legs",
+                self.footsteps.len(),
+                n
+            ));
             return v;
         }
         let tol = 1e-5;
         // Footholds.
-        for f in &self.footsteps {
+        for (k, f) in self.footsteps.iter().enumerate() {
+            if f.index != k {
+                v.push(format!("footsteps[{k}]: index {} (expected {k})", f.index));
+            }
+        }
+        for (k, f) in self.footsteps.iter().enumerate() {
             let Some(r) = scenario.regions().iter().find(|r| r.name() == f.region) else {
-                v.push(format!("footsteps[{}]: unknown region `{}`", f.index, f.region));
+                v.push(format!("footsteps[{}]: unknown region `{}`", k, f.region));
                 continue;
             };
-            if let Some(h) = r.halfspaces().iter().find(|h| h.violation(f.position[0], f.position[1]) > tol) {
+            if let Some(h) = r
+                .halfspaces()
+                .iter()
+                .find(|h| h.violation(f.position[0], f.position[1]) > tol)
+            {
                 v.push(format!(
                     "footsteps[{}]: ({:.4}, {:.4}) outside region {} by {:.2e} m",
-                    f.index,
+                    k,
                     f.position[0],
                     f.position[1],
                     f.region,
@@ -116,28 +150,43 @@ impl Plan {
             }
             let d = r.plane_distance(f.position);
             if d.abs() > tol {
-                v.push(format!("footsteps[{}]: {:.2e} m off the plane of {}", f.index, d, f.region));
+                v.push(format!(
+                    "footsteps[{}]: {:.2e} m off the plane of {}",
+                    k, d, f.region
+                ));
             }
-            if robot.legs.get(f.index % n).map(|l| l.name.as_str()) != Some(f.leg.as_str()) {
-                v.push(format!("footsteps[{}]: leg {} out of the robot's order", f.index, f.leg));
+            if robot.legs.get(k % n).map(|l| l.name.as_str()) != Some(f.leg.as_str()) {
+                v.push(format!(
+                    "footsteps[{}]: leg {} out of the robot's order",
+                    k, f.leg
+                ));
             }
-            if let Some(prev) = self.footsteps.get(f.index.wrapping_sub(n)).filter(|_| f.index >= n) {
+            if let Some(prev) = self.footsteps.get(k.wrapping_sub(n)).filter(|_| k >= n) {
                 let dz = (f.position[2] - prev.position[2]).abs();
                 if dz > robot.max_step_height_change + tol {
-                    v.push(format!("footsteps[{}]: step height change {dz:.4} m > {}", f.index, robot.max_step_height_change));
+                    v.push(format!(
+                        "footsteps[{}]: step height change {dz:.4} m > {}",
+                        k, robot.max_step_height_change
+                    ));
                 }
                 // Reach (S10): within the reach box of the previous block's nominal foot.
-                let b = f.index / n - 1;
+                let b = k / n - 1;
                 let blk = &self.footsteps[b * n..(b + 1) * n];
                 let cx = blk.iter().map(|s| s.position[0]).sum::<f64>() / n as f64;
                 let cy = blk.iter().map(|s| s.position[1]).sum::<f64>() / n as f64;
-                let nom = robot.nominal_foot(f.index % n, [cx, cy], blk[0].yaw);
-                let reach = robot.reach_half_side + 0.2; // the piecewise-linear sin/cos may deviate up to ~0.2·L
-                if (f.position[0] - nom[0]).abs() > reach || (f.position[1] - nom[1]).abs() > reach {
-                    v.push(format!("footsteps[{}]: beyond the reach box of the previous stance", f.index));
+                let nom = robot.nominal_foot(k % n, [cx, cy], blk[0].yaw);
+                // The planner's nominal point uses the piecewise-linear sin/cos, which differ from
+                // the true ones by at most ~0.22, i.e. 0.22·L in position.
+                let reach = robot.reach_half_side + 0.25 * robot.legs[k % n].hip_radius + tol;
+                if (f.position[0] - nom[0]).abs() > reach || (f.position[1] - nom[1]).abs() > reach
+                {
+                    v.push(format!(
+                        "footsteps[{}]: beyond the reach box of the previous stance",
+                        k
+                    ));
                 }
                 if f.phase == 0 {
-                    v.push(format!("footsteps[{}]: a planned step has phase 0", f.index));
+                    v.push(format!("footsteps[{}]: a planned step has phase 0", k));
                 }
             }
         }
@@ -145,7 +194,11 @@ impl Plan {
         let mut last_phase: Vec<Option<usize>> = vec![None; n];
         for (k, ph) in self.phases.iter().enumerate() {
             if ph.index != k + 1 {
-                v.push(format!("phases[{k}]: index {} (expected {})", ph.index, k + 1));
+                v.push(format!(
+                    "phases[{k}]: index {} (expected {})",
+                    ph.index,
+                    k + 1
+                ));
             }
             let idx: Vec<usize> = ph.swing.iter().filter_map(|l| robot.leg_index(l)).collect();
             if idx.len() != ph.swing.len() || idx.is_empty() {
@@ -153,31 +206,56 @@ impl Plan {
                 continue;
             }
             if idx.len() > 1 && !robot.can_swing_together(&idx) {
-                v.push(format!("phases[{k}]: legs {:?} may not swing together", ph.swing));
+                v.push(format!(
+                    "phases[{k}]: legs {:?} may not swing together",
+                    ph.swing
+                ));
             }
             for &l in &idx {
                 if last_phase[l] == Some(ph.index.saturating_sub(1)) && ph.index > 1 {
-                    v.push(format!("phases[{k}]: leg {} swings in two consecutive phases", robot.legs[l].name));
+                    v.push(format!(
+                        "phases[{k}]: leg {} swings in two consecutive phases",
+                        robot.legs[l].name
+                    ));
                 }
                 last_phase[l] = Some(ph.index);
             }
-            let landing = self.footsteps.iter().filter(|f| f.phase == ph.index).count();
+            let landing = self
+                .footsteps
+                .iter()
+                .filter(|f| f.phase == ph.index)
+                .count();
             if landing != idx.len() {
-                v.push(format!("phases[{k}]: {} legs swing but {landing} footsteps land", idx.len()));
+                v.push(format!(
+                    "phases[{k}]: {} legs swing but {landing} footsteps land",
+                    idx.len()
+                ));
             }
         }
         // Motion: integration and margins recomputed.
         let mass = robot.mass;
-        for (label, mp, zero_cam) in [("motion", &self.motion, false), ("zmp_baseline", &self.zmp_baseline, true)] {
+        for (label, mp, zero_cam) in [
+            ("motion", &self.motion, false),
+            ("zmp_baseline", &self.zmp_baseline, true),
+        ] {
+            if mp.samples.is_empty() {
+                v.push(format!("{label}.samples: empty"));
+            }
             check_integration(label, &mp.samples, &mut v);
             for (k, s) in mp.samples.iter().enumerate() {
                 match recompute_margin(s, scenario, mass, zero_cam) {
                     Ok(m) => {
                         if (m - s.cwc_margin).abs() > 1e-4 * (1.0 + m.abs()) {
-                            v.push(format!("{label}.samples[{k}]: cwc_margin {} but recomputed {m}", s.cwc_margin));
+                            v.push(format!(
+                                "{label}.samples[{k}]: cwc_margin {} but recomputed {m}",
+                                s.cwc_margin
+                            ));
                         }
                         if !zero_cam && m < -1e-6 {
-                            v.push(format!("{label}.samples[{k}]: negative margin {m:.3e} at t = {:.2}", s.t));
+                            v.push(format!(
+                                "{label}.samples[{k}]: negative margin {m:.3e} at t = {:.2}",
+                                s.t
+                            ));
                         }
                     }
                     Err(e) => v.push(format!("{label}.samples[{k}]: {e}")),
@@ -193,21 +271,32 @@ fn check_integration(label: &str, samples: &[MotionSample], v: &mut Vec<String>)
         let (a, b) = (&samples[k], &samples[k + 1]);
         let dt = b.t - a.t;
         if dt <= 0.0 {
-            v.push(format!("{label}.samples[{}]: time does not increase", k + 1));
+            v.push(format!(
+                "{label}.samples[{}]: time does not increase",
+                k + 1
+            ));
             continue;
         }
         for ax in 0..3 {
             let pos = b.com[ax] - a.com[ax] - dt / 2.0 * (a.com_velocity[ax] + b.com_velocity[ax]);
             let vel = b.com_velocity[ax] - a.com_velocity[ax] - dt * b.com_acceleration[ax];
             if pos.abs() > 1e-5 || vel.abs() > 1e-4 {
-                v.push(format!("{label}.samples[{}]: CoM integration residual {pos:.2e} / {vel:.2e}", k + 1));
+                v.push(format!(
+                    "{label}.samples[{}]: CoM integration residual {pos:.2e} / {vel:.2e}",
+                    k + 1
+                ));
                 break;
             }
         }
     }
 }
 
-fn recompute_margin(s: &MotionSample, scenario: &Scenario, mass: f64, zero_cam: bool) -> Result<f64, crate::PlannerError> {
+fn recompute_margin(
+    s: &MotionSample,
+    scenario: &Scenario,
+    mass: f64,
+    zero_cam: bool,
+) -> Result<f64, crate::PlannerError> {
     let contacts: Vec<Contact> = s
         .contacts
         .iter()
@@ -215,7 +304,10 @@ fn recompute_margin(s: &MotionSample, scenario: &Scenario, mass: f64, zero_cam: 
             let mu = scenario
                 .regions()
                 .iter()
-                .position(|r| r.plane_distance(c.position).abs() < 1e-5 && r.contains_xy(c.position[0], c.position[1]))
+                .position(|r| {
+                    r.plane_distance(c.position).abs() < 1e-5
+                        && r.contains_xy(c.position[0], c.position[1])
+                })
                 .map(|r| scenario.region_friction(r))
                 .unwrap_or(scenario.friction());
             Contact::new(Vector3::from(c.position), Vector3::from(c.normal), mu)
@@ -226,9 +318,21 @@ fn recompute_margin(s: &MotionSample, scenario: &Scenario, mass: f64, zero_cam: 
     let w: Vector6<f64> = if zero_cam {
         required_wrench_zero_cam(&r, &Vector3::from(s.com_acceleration), mass)
     } else {
-        required_wrench(&r, &Vector3::from(s.com_acceleration), &Vector3::from(s.angular_momentum_rate), mass)
+        required_wrench(
+            &r,
+            &Vector3::from(s.com_acceleration),
+            &Vector3::from(s.angular_momentum_rate),
+            mass,
+        )
     };
-    let p_d = contacts.iter().fold(Vector3::zeros(), |a, c| a + c.position) / contacts.len().max(1) as f64;
-    let params = MarginParams { q_w: scenario.motion().disturbance_weights, p_d, eq_tol: DEFAULT_EQ_TOL };
+    let p_d = contacts
+        .iter()
+        .fold(Vector3::zeros(), |a, c| a + c.position)
+        / contacts.len().max(1) as f64;
+    let params = MarginParams {
+        q_w: scenario.motion().disturbance_weights,
+        p_d,
+        eq_tol: DEFAULT_EQ_TOL,
+    };
     Ok(cone.margin(&w, &params)?.signed)
 }

@@ -68,12 +68,24 @@ impl Schedule {
         let ms = scenario.motion();
         let robot = scenario.robot();
         let n = robot.legs.len();
-        let bad = |message: String| PlannerError::InvalidField { field: "motion".into(), message };
-        if !(ms.dt > 0.0) || !(ms.phase_hold > 0.0) || !(ms.min_swing > 0.0) || !(ms.swing_speed > 0.0) {
-            return Err(bad("dt, phase_hold, min_swing and swing_speed must be positive".into()));
+        let bad = |message: String| PlannerError::InvalidField {
+            field: "motion".into(),
+            message,
+        };
+        if !(ms.dt > 0.0)
+            || !(ms.phase_hold > 0.0)
+            || !(ms.min_swing > 0.0)
+            || !(ms.swing_speed > 0.0)
+        {
+            return Err(bad(
+                "dt, phase_hold, min_swing and swing_speed must be positive".into(),
+            ));
         }
         if plan.footsteps.len() < n || !plan.footsteps.len().is_multiple_of(n) {
-            return Err(bad(format!("{} footsteps for {n} legs", plan.footsteps.len())));
+            return Err(bad(format!(
+                "{} footsteps for {n} legs",
+                plan.footsteps.len()
+            )));
         }
         let h = robot.com_height;
         let region_of = |name: &str| scenario.regions().iter().position(|r| r.name() == name);
@@ -81,8 +93,12 @@ impl Schedule {
         let mut current: Vec<usize> = (0..n).collect();
         let contact_of = |idx: usize| -> Result<Contact, PlannerError> {
             let f = &plan.footsteps[idx];
-            let r = region_of(&f.region)
-                .ok_or_else(|| bad(format!("footstep {idx} names unknown region `{}`", f.region)))?;
+            let r = region_of(&f.region).ok_or_else(|| {
+                bad(format!(
+                    "footstep {idx} names unknown region `{}`",
+                    f.region
+                ))
+            })?;
             let nrm = scenario.regions()[r].normal();
             Ok(Contact::new(
                 Vector3::new(f.position[0], f.position[1], f.position[2]),
@@ -97,13 +113,21 @@ impl Schedule {
         // Next footstep of each leg after `idx` (same leg, next block).
         let mut intervals = Vec::new();
         let mut t = ms.first_hold + ms.phase_hold / 2.0;
-        intervals.push(Interval { start: 0.0, end: t, swing: Vec::new(), phase: None });
+        intervals.push(Interval {
+            start: 0.0,
+            end: t,
+            swing: Vec::new(),
+            phase: None,
+        });
         // For each interval: the feet before (lift-off) and after (touchdown).
         let mut feet_at: Vec<(Vec<usize>, Vec<usize>)> = vec![(current.clone(), current.clone())];
         for (k, ph) in plan.phases.iter().enumerate() {
             let swing: Vec<usize> = ph.swing.iter().filter_map(|l| robot.leg_index(l)).collect();
             if swing.is_empty() || swing.len() != ph.swing.len() {
-                return Err(bad(format!("phase {} has no (known) swinging legs", ph.index)));
+                return Err(bad(format!(
+                    "phase {} has no (known) swinging legs",
+                    ph.index
+                )));
             }
             let before = current.clone();
             let mut duration = ms.min_swing;
@@ -113,7 +137,12 @@ impl Schedule {
                     .iter()
                     .find(|f| f.phase == ph.index && f.leg_index == l)
                     .map(|f| f.index)
-                    .ok_or_else(|| bad(format!("phase {} swings {} but no footstep lands", ph.index, robot.legs[l].name)))?;
+                    .ok_or_else(|| {
+                        bad(format!(
+                            "phase {} swings {} but no footstep lands",
+                            ph.index, robot.legs[l].name
+                        ))
+                    })?;
                 let (a, b) = (pos(current[l]), pos(next));
                 let top = a.z.max(b.z) + ms.swing_clearance;
                 let path = (top - a.z) + ((b - a).xy()).norm() + (top - b.z);
@@ -121,13 +150,30 @@ impl Schedule {
                 current[l] = next;
             }
             if stance_count(n, &swing) < 2 {
-                return Err(bad(format!("phase {} leaves fewer than 2 feet on the ground", ph.index)));
+                return Err(bad(format!(
+                    "phase {} leaves fewer than 2 feet on the ground",
+                    ph.index
+                )));
             }
-            intervals.push(Interval { start: t, end: t + duration, swing, phase: Some(k + 1) });
+            intervals.push(Interval {
+                start: t,
+                end: t + duration,
+                swing,
+                phase: Some(k + 1),
+            });
             feet_at.push((before, current.clone()));
             t += duration;
-            let hold = if k + 1 == plan.phases.len() { ms.phase_hold / 2.0 + ms.final_recovery } else { ms.phase_hold };
-            intervals.push(Interval { start: t, end: t + hold, swing: Vec::new(), phase: None });
+            let hold = if k + 1 == plan.phases.len() {
+                ms.phase_hold / 2.0 + ms.final_recovery
+            } else {
+                ms.phase_hold
+            };
+            intervals.push(Interval {
+                start: t,
+                end: t + hold,
+                swing: Vec::new(),
+                phase: None,
+            });
             feet_at.push((current.clone(), current.clone()));
             t += hold;
         }
@@ -138,16 +184,28 @@ impl Schedule {
             }
             let (before, after) = &feet_at[ii];
             let stance: Vec<usize> = (0..n).filter(|l| !iv.swing.contains(l)).collect();
-            let contacts: Vec<Contact> = stance.iter().map(|&l| contact_of(before[l])).collect::<Result<_, _>>()?;
+            let contacts: Vec<Contact> = stance
+                .iter()
+                .map(|&l| contact_of(before[l]))
+                .collect::<Result<_, _>>()?;
             let p_d = mean(&stance.iter().map(|&l| pos(before[l])).collect::<Vec<_>>());
-            let lift = mean(&before.iter().map(|&i| pos(i)).collect::<Vec<_>>()) + Vector3::new(0.0, 0.0, h);
-            let land = mean(&after.iter().map(|&i| pos(i)).collect::<Vec<_>>()) + Vector3::new(0.0, 0.0, h);
+            let lift = mean(&before.iter().map(|&i| pos(i)).collect::<Vec<_>>())
+                + Vector3::new(0.0, 0.0, h);
+            let land = mean(&after.iter().map(|&i| pos(i)).collect::<Vec<_>>())
+                + Vector3::new(0.0, 0.0, h);
             let steps = ((iv.end - iv.start) / ms.dt - 1e-9).ceil().max(1.0) as usize;
             for m in 0..steps {
                 let ts = iv.start + m as f64 * ms.dt;
                 let s = ((ts - iv.start) / (iv.end - iv.start)).clamp(0.0, 1.0);
                 let r_bar = lift + (land - lift) * s;
-                samples.push(Sample { t: ts, interval: ii, stance: stance.clone(), contacts: contacts.clone(), p_d, r_bar });
+                samples.push(Sample {
+                    t: ts,
+                    interval: ii,
+                    stance: stance.clone(),
+                    contacts: contacts.clone(),
+                    p_d,
+                    r_bar,
+                });
             }
         }
         // The end time, copying the previous sample's data (§3).

@@ -264,30 +264,6 @@ fn steps_violations() -> (Vec<String>, Vec<String>) {
 /// Everything but the gait rule across receding plans holds (footholds, reach, step height,
 /// swing groups, integration, the recomputed margins).
 #[test]
-fn steps_plan_passes_validation_apart_from_plan_boundaries() {
-    let (consecutive, other) = steps_violations();
-    assert!(other.is_empty(), "{} violations: {other:#?}", other.len());
-    // Any consecutive-phase repeat sits at a boundary between receding plans.
-    let run = steps_run();
-    for m in &consecutive {
-        // `phases[k]` is 0-based: it names global phase k + 1, repeating a leg of phase k.
-        let k: usize = m["phases[".len()..m.find(']').unwrap()]
-            .parse()
-            .expect("phase index");
-        let plan_of = |phase: usize| {
-            run.contact
-                .footsteps
-                .iter()
-                .find(|f| f.phase == phase)
-                .map(|f| f.plan)
-        };
-        assert_ne!(plan_of(k), plan_of(k + 1), "{m}: inside one receding plan");
-    }
-}
-
-#[test]
-#[ignore = "bug: receding plans 2→3 of steps.json both swing {FL,BR} (global phases 13, 14): the \
-            same-leg gap (S15) is not carried across plans, and Plan::validate rejects it"]
 fn steps_plan_passes_validation() {
     let (consecutive, other) = steps_violations();
     assert!(

@@ -12,8 +12,7 @@ use std::time::Instant;
 
 /// Loads a scenario and applies the command line's horizon overrides.
 pub fn load_scenario(path: &Path, solve: &SolveArgs) -> Result<Scenario, CliError> {
-    let mut s = Scenario::from_file(path)
-        .map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
+    let mut s = Scenario::from_file(path)?;
     if solve.steps.is_some() || solve.plans.is_some() {
         let h = s.horizon();
         let h = Horizon {
@@ -29,7 +28,7 @@ pub fn load_scenario(path: &Path, solve: &SolveArgs) -> Result<Scenario, CliErro
 /// The solver options of the command line.
 pub fn options(solve: &SolveArgs) -> Options {
     let mut o = Options::default()
-        .threads(solve.threads)
+        .threads(usize::from(solve.threads))
         .verbose(solve.verbose);
     if let Some(t) = solve.time_limit {
         o = o.time_limit(t);
@@ -101,23 +100,33 @@ pub fn plan(path: &Path, out: &Path, solve: &SolveArgs) -> Result<(), CliError> 
         .map_err(|e| CliError::failed(format!("{}: {e}", file.display())))?;
     let plots = crate::plots::write_plots(&plan, out).map_err(CliError::failed)?;
     print_summary(&plan, total);
-    println!("wrote {}", file.display());
+    out!("wrote {}", file.display());
     for p in plots {
-        println!("wrote {}", p.display());
+        out!("wrote {}", p.display());
     }
     Ok(())
 }
 
 /// The summary table printed after `plan`.
 pub fn print_summary(plan: &Plan, total: f64) {
-    println!(
+    out!(
         "{:<6} {:<20} {:<10} {:>14} {:>8} {:>9}",
-        "plan", "backend", "status", "objective", "nodes", "seconds"
+        "plan",
+        "backend",
+        "status",
+        "objective",
+        "nodes",
+        "seconds"
     );
     for s in &plan.contact_solves {
-        println!(
+        out!(
             "{:<6} {:<20} {:<10} {:>14.4} {:>8} {:>9.3}",
-            s.plan, s.backend, s.status, s.objective, s.nodes, s.seconds
+            s.plan,
+            s.backend,
+            s.status,
+            s.objective,
+            s.nodes,
+            s.seconds
         );
     }
     let gait: Vec<String> = plan
@@ -125,34 +134,33 @@ pub fn print_summary(plan: &Plan, total: f64) {
         .iter()
         .map(|p| format!("{{{}}}", p.swing.join(",")))
         .collect();
-    println!("gait: {} phases: {}", plan.phases.len(), gait.join(" "));
-    println!(
+    out!("gait: {} phases: {}", plan.phases.len(), gait.join(" "));
+    out!(
         "robust motion: {} in {:.3} s, {} samples, min CWC margin {:.4}",
         plan.motion.status,
         plan.motion.seconds,
         plan.motion.samples.len(),
         plan.motion.min_margin()
     );
-    println!(
+    out!(
         "ZMP baseline:  {} in {:.3} s, min CWC margin {:.4}",
         plan.zmp_baseline.status,
         plan.zmp_baseline.seconds,
         plan.zmp_baseline.min_margin()
     );
-    println!("total {total:.2} s");
+    out!("total {total:.2} s");
 }
 
 /// `strider check`.
 pub fn check(scenario: &Path, plan: &Path) -> Result<(), CliError> {
-    let s = Scenario::from_file(scenario)
-        .map_err(|e| CliError::input(format!("{}: {e}", scenario.display())))?;
+    let s = Scenario::from_file(scenario)?;
     let text = std::fs::read_to_string(plan)
         .map_err(|e| CliError::input(format!("{}: {e}", plan.display())))?;
     let p: Plan = serde_json::from_str(&text)
         .map_err(|e| CliError::input(format!("{}: {e}", plan.display())))?;
     let violations = p.validate(&s);
     if violations.is_empty() {
-        println!(
+        out!(
             "{}: valid ({} footsteps, {} phases, {} motion samples)",
             plan.display(),
             p.footsteps.len(),
@@ -162,7 +170,7 @@ pub fn check(scenario: &Path, plan: &Path) -> Result<(), CliError> {
         Ok(())
     } else {
         for v in &violations {
-            println!("{v}");
+            out!("{v}");
         }
         Err(CliError::failed(format!(
             "{}: {} violation(s)",
@@ -218,7 +226,7 @@ pub fn export(
     })?;
     std::fs::write(output, text)
         .map_err(|e| CliError::failed(format!("{}: {e}", output.display())))?;
-    println!(
+    out!(
         "wrote {} ({} variables, {} constraints, {})",
         output.display(),
         model.num_vars(),
@@ -241,7 +249,7 @@ pub fn scenarios(dir: &Path) -> Result<(), CliError> {
         match Scenario::from_file(&f) {
             Ok(s) => {
                 let h = s.horizon();
-                println!(
+                out!(
                     "{:<10} μ={:<4} {} region(s), {} plan(s) × {} steps — {}",
                     s.name(),
                     s.friction(),
@@ -251,7 +259,7 @@ pub fn scenarios(dir: &Path) -> Result<(), CliError> {
                     s.description().unwrap_or("")
                 );
             }
-            Err(e) => println!("{}: invalid: {e}", f.display()),
+            Err(e) => out!("{}: invalid: {e}", f.display()),
         }
     }
     Ok(())

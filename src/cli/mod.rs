@@ -1,5 +1,13 @@
 //! Command-line parsing (clap) and dispatch.
 
+/// `println!` that ignores a closed stdout (`strider scenarios | head -1` must not panic).
+macro_rules! out {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
+
 mod bench;
 mod commands;
 
@@ -99,12 +107,12 @@ pub struct SolveArgs {
     /// Gait encoding of the stage-1 model.
     #[arg(long, value_enum, default_value = "patterns")]
     pub gait_encoding: GaitArg,
-    /// Time limit per solve, in seconds.
-    #[arg(long)]
+    /// Time limit per solve, in seconds (a positive number, or `inf`).
+    #[arg(long, value_parser = parse_time_limit)]
     pub time_limit: Option<f64>,
-    /// Solver threads.
-    #[arg(long, default_value_t = 1)]
-    pub threads: usize,
+    /// Solver threads (≥ 1).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u16).range(1..))]
+    pub threads: u16,
     /// Override `horizon.steps` (movable steps per plan).
     #[arg(long)]
     pub steps: Option<usize>,
@@ -172,6 +180,19 @@ enum Command {
         #[arg(long, default_value = "scenarios")]
         dir: PathBuf,
     },
+}
+
+/// `--time-limit`: a positive number of seconds, or `inf` for none.
+fn parse_time_limit(s: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .parse()
+        .map_err(|_| format!("`{s}` is not a number of seconds"))?;
+    if v.is_nan() || v <= 0.0 {
+        return Err(format!(
+            "`{s}`: the time limit must be a positive number of seconds (or inf)"
+        ));
+    }
+    Ok(v)
 }
 
 /// Parses the command line and runs the command.

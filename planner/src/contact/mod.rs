@@ -51,7 +51,8 @@ impl<'s> ContactPlanner<'s> {
             customize: None,
         }
     }
-    /// Uses these solver options (time limit, threads, verbosity; the relative gap is taken from here).
+    /// Uses these solver options (time limit, threads, verbosity; the relative gap is always the
+    /// scenario's `contact.mip_gap`).
     pub fn with_options(mut self, options: Options) -> Self {
         self.options = options;
         self
@@ -84,6 +85,7 @@ impl<'s> ContactPlanner<'s> {
             steps: scenario.horizon().steps,
             settings: scenario.contact(),
             formulation: self.formulation,
+            last_swing: Vec::new(),
         }
     }
 
@@ -102,9 +104,10 @@ impl<'s> ContactPlanner<'s> {
         let mut input = self.first_input(scenario);
         for p in 0..k {
             let (cm, sol) = self.solve_one(&input, p)?;
-            let (stance, yaw) = last_stance(&cm, &sol);
+            let (stance, yaw, swing) = last_stance(&cm, &sol);
             input.start = stance;
             input.start_yaw = yaw;
+            input.last_swing = swing;
         }
         self.build(&input, k)
     }
@@ -123,7 +126,10 @@ impl<'s> ContactPlanner<'s> {
         plan: usize,
     ) -> Result<(ContactModel, Solution), PlannerError> {
         let cm = self.build(input, plan)?;
-        let sol = self.solver.solve(&cm.model, &self.options)?;
+        // The relative gap is the scenario's `contact.mip_gap` (Decision 7: 1e-4 by default).
+        let mut options = self.options.clone();
+        options.rel_gap = input.settings.mip_gap;
+        let sol = self.solver.solve(&cm.model, &options)?;
         let usable = matches!(sol.status, Status::Optimal | Status::AlmostOptimal)
             || (matches!(sol.status, Status::TimeLimit | Status::NodeLimit) && sol.has_point());
         if !usable || !sol.has_point() {
@@ -247,9 +253,10 @@ impl<'s> ContactPlanner<'s> {
             if let (Some(cb), Some(last)) = (self.progress, solves.last()) {
                 cb(last, scenario.horizon().plans);
             }
-            let (stance, yaw) = last_stance(&cm, &sol);
+            let (stance, yaw, swing) = last_stance(&cm, &sol);
             input.start = stance;
             input.start_yaw = yaw;
+            input.last_swing = swing;
         }
         Ok(ContactPlan {
             legs,
@@ -260,13 +267,23 @@ impl<'s> ContactPlanner<'s> {
     }
 }
 
-/// The last stance (positions) and yaw of a solved plan.
-fn last_stance(cm: &ContactModel, sol: &Solution) -> (Vec<[f64; 3]>, f64) {
+/// The last stance (positions), yaw, and the legs of the last phase of a solved plan.
+fn last_stance(cm: &ContactModel, sol: &Solution) -> (Vec<[f64; 3]>, f64, Vec<usize>) {
     let n = cm.legs;
     let first = cm.steps - n;
     let stance = (first..cm.steps)
         .map(|i| cm.feet[i].map(|v| sol.value(v)))
         .collect();
     let yaw = cm.yaw.last().map(|&v| sol.value(v)).unwrap_or(0.0);
-    (stance, yaw)
+    let phases: Vec<i64> = cm
+        .phase
+        .iter()
+        .map(|e| e.eval(&sol.values).round() as i64)
+        .collect();
+    let last = phases.iter().copied().max().unwrap_or(0);
+    let swing = (0..cm.steps)
+        .filter(|&i| phases[i] == last)
+        .map(|i| i % n)
+        .collect();
+    (stance, yaw, swing)
 }

@@ -113,6 +113,10 @@ pub struct PlanInput<'a> {
     pub settings: &'a ContactSettings,
     /// Formulation switches.
     pub formulation: ContactFormulation,
+    /// Legs that swung in the last phase of the previous receding plan (empty for the first
+    /// plan). They may not swing in this plan's first phase (S15 across plans), and the
+    /// symmetry-breaking `T₁₁ = 1` (leg 0 first) applies to the first plan only.
+    pub last_swing: Vec<usize>,
 }
 
 /// The declared model of one plan and the handles needed to read a solution.
@@ -381,9 +385,9 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
     // MAX_PATTERNS per block) the matrix encoding is used instead.
     let gait = match fm.gait {
         GaitEncoding::Patterns if swing_patterns(robot, MAX_PATTERNS).is_some() => {
-            pattern_gait(&mut m, robot, nf, &delta, s)?
+            pattern_gait(&mut m, robot, nf, &delta, s, &input.last_swing)?
         }
-        _ => matrix_gait(&mut m, robot, nf, &delta, s, fm)?,
+        _ => matrix_gait(&mut m, robot, nf, &delta, s, fm, &input.last_swing)?,
     };
 
     // ---- objective J₁ (§2.4) ----
@@ -456,6 +460,7 @@ fn matrix_gait(
     delta: &[Var],
     s: &ContactSettings,
     fm: ContactFormulation,
+    last_swing: &[usize],
 ) -> Result<GaitPart, PlannerError> {
     let n = robot.legs.len();
     let blocks = nf / n;
@@ -495,8 +500,18 @@ fn matrix_gait(
         )?;
         gait.push(row);
     }
-    if let Some(Some(t11)) = gait.first().and_then(|r| r.first()) {
-        m.add_constraint("first", LinExpr::from(*t11).equals(1.0))?;
+    if last_swing.is_empty() {
+        // T₁₁ = 1: leg 0 swings first (symmetry breaking, first plan only).
+        if let Some(Some(t11)) = gait.first().and_then(|r| r.first()) {
+            m.add_constraint("first", LinExpr::from(*t11).equals(1.0))?;
+        }
+    } else {
+        // S15 across plans: a leg that swung last in the previous plan waits one phase.
+        for &l in last_swing {
+            if let Some(Some(t)) = gait.get(l).and_then(|r| r.first()) {
+                m.add_constraint(format!("carry[{}]", n + l), LinExpr::from(*t).equals(0.0))?;
+            }
+        }
     }
     let phase: Vec<LinExpr> = gait
         .iter()
@@ -638,6 +653,7 @@ fn pattern_gait(
     nf: usize,
     delta: &[Var],
     s: &ContactSettings,
+    last_swing: &[usize],
 ) -> Result<GaitPart, PlannerError> {
     let n = robot.legs.len();
     let blocks = nf / n;
@@ -659,8 +675,14 @@ fn pattern_gait(
             .iter()
             .enumerate()
             .map(|(p, pat)| {
-                // T₁₁ = 1: in the first block, leg 0 swings in the first group.
-                if blk == 0 && !pat[0].contains(&0) {
+                // First plan: T₁₁ = 1, leg 0 swings in the first group. Later plans: no leg
+                // that swung last in the previous plan is in the first group (S15 across plans).
+                let excluded = if last_swing.is_empty() {
+                    !pat[0].contains(&0)
+                } else {
+                    pat[0].iter().any(|l| last_swing.contains(l))
+                };
+                if blk == 0 && excluded {
                     Ok(None)
                 } else {
                     m.binary(format!("P[{b1},{p}]")).map(Some)

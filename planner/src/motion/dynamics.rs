@@ -18,17 +18,30 @@ const AXES: [&str; 3] = ["x", "y", "z"];
 pub(crate) fn vec3(m: &mut Model, name: &str, k: usize) -> Result<[Var; 3], ModelError> {
     let mut out = Vec::with_capacity(3);
     for a in AXES {
-        out.push(m.add_var(format!("{name}[{k}].{a}"), VarKind::Continuous, f64::NEG_INFINITY, f64::INFINITY)?);
+        out.push(m.add_var(
+            format!("{name}[{k}].{a}"),
+            VarKind::Continuous,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+        )?);
     }
     Ok([out[0], out[1], out[2]])
 }
 
 /// Declares the CoM variables, the integration rows, the boundary conditions and the ellipsoids.
-pub(crate) fn declare_com(m: &mut Model, schedule: &Schedule, ellipsoid: [f64; 3]) -> Result<Vec<ComVars>, ModelError> {
+pub(crate) fn declare_com(
+    m: &mut Model,
+    schedule: &Schedule,
+    ellipsoid: [f64; 3],
+) -> Result<Vec<ComVars>, ModelError> {
     let n = schedule.samples.len();
     let mut vars = Vec::with_capacity(n);
     for k in 0..n {
-        vars.push(ComVars { r: vec3(m, "r", k)?, rd: vec3(m, "rd", k)?, rdd: vec3(m, "rdd", k)? });
+        vars.push(ComVars {
+            r: vec3(m, "r", k)?,
+            rd: vec3(m, "rd", k)?,
+            rdd: vec3(m, "rdd", k)?,
+        });
     }
     for k in 0..n.saturating_sub(1) {
         let dt = schedule.samples[k + 1].t - schedule.samples[k].t;
@@ -38,18 +51,28 @@ pub(crate) fn declare_com(m: &mut Model, schedule: &Schedule, ellipsoid: [f64; 3
                 format!("trapezoid[{k}].{name}"),
                 (b.r[ax] - a.r[ax] - (dt / 2.0) * a.rd[ax] - (dt / 2.0) * b.rd[ax]).equals(0.0),
             )?;
-            m.add_constraint(format!("euler[{k}].{name}"), (b.rd[ax] - a.rd[ax] - dt * b.rdd[ax]).equals(0.0))?;
+            m.add_constraint(
+                format!("euler[{k}].{name}"),
+                (b.rd[ax] - a.rd[ax] - dt * b.rdd[ax]).equals(0.0),
+            )?;
         }
     }
     if let (Some(first), Some(last)) = (schedule.samples.first(), schedule.samples.last()) {
         for ax in 0..2 {
-            m.add_constraint(format!("start.{}", AXES[ax]), LinExpr::from(vars[0].r[ax]).equals(first.r_bar[ax]))?;
-            m.add_constraint(format!("end.{}", AXES[ax]), LinExpr::from(vars[n - 1].r[ax]).equals(last.r_bar[ax]))?;
+            m.add_constraint(
+                format!("start.{}", AXES[ax]),
+                LinExpr::from(vars[0].r[ax]).equals(first.r_bar[ax]),
+            )?;
+            m.add_constraint(
+                format!("end.{}", AXES[ax]),
+                LinExpr::from(vars[n - 1].r[ax]).equals(last.r_bar[ax]),
+            )?;
         }
     }
     for (k, s) in schedule.samples.iter().enumerate() {
-        let entries: Vec<LinExpr> =
-            (0..3).map(|ax| (1.0 / ellipsoid[ax]) * (vars[k].r[ax] - s.r_bar[ax])).collect();
+        let entries: Vec<LinExpr> = (0..3)
+            .map(|ax| (1.0 / ellipsoid[ax]) * (vars[k].r[ax] - s.r_bar[ax]))
+            .collect();
         m.add_soc(format!("ellipsoid[{k}]"), LinExpr::constant(1.0), entries)?;
     }
     Ok(vars)

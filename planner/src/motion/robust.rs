@@ -10,7 +10,9 @@
 
 use super::dynamics::{declare_com, vec3, ComVars};
 use super::trajectory::{ContactPoint, MotionPlan, MotionSample};
-use crate::cwc::{required_wrench, required_wrench_zero_cam, ConeCache, MarginParams, WrenchCone, DEFAULT_EQ_TOL};
+use crate::cwc::{
+    required_wrench, required_wrench_zero_cam, ConeCache, MarginParams, WrenchCone, DEFAULT_EQ_TOL,
+};
 use crate::error::PlannerError;
 use crate::scenario::Scenario;
 use crate::schedule::Schedule;
@@ -37,25 +39,43 @@ pub(crate) struct RobustModel {
 }
 
 /// The cones of every sample (shared by the cache).
-pub(crate) fn cones_of(schedule: &Schedule, scenario: &Scenario) -> Result<(ConeCache, Vec<usize>), PlannerError> {
+pub(crate) fn cones_of(
+    schedule: &Schedule,
+    scenario: &Scenario,
+) -> Result<(ConeCache, Vec<usize>), PlannerError> {
     let mut cache = ConeCache::new(scenario.friction_edges());
     let mut idx = Vec::with_capacity(schedule.samples.len());
     for (k, s) in schedule.samples.iter().enumerate() {
         if s.contacts.len() < 2 {
             return Err(PlannerError::InvalidField {
                 field: format!("schedule.samples[{k}]"),
-                message: format!("{} contact(s) at t = {:.2} s: at least 2 are needed", s.contacts.len(), s.t),
+                message: format!(
+                    "{} contact(s) at t = {:.2} s: at least 2 are needed",
+                    s.contacts.len(),
+                    s.t
+                ),
             });
         }
         cache.cone_for(&s.contacts)?;
         let key = crate::cwc::StanceKey::new(&s.contacts, scenario.friction_edges());
-        idx.push(cache.index_of(&key).ok_or_else(|| PlannerError::CwcNumerical { message: "cone cache lost an entry".into() })?);
+        idx.push(
+            cache
+                .index_of(&key)
+                .ok_or_else(|| PlannerError::CwcNumerical {
+                    message: "cone cache lost an entry".into(),
+                })?,
+        );
     }
     Ok((cache, idx))
 }
 
 fn cone_at(cache: &ConeCache, i: usize) -> Result<&WrenchCone, PlannerError> {
-    cache.get_index(i).map(|(_, c)| c).ok_or_else(|| PlannerError::CwcNumerical { message: "cone cache index".into() })
+    cache
+        .get_index(i)
+        .map(|(_, c)| c)
+        .ok_or_else(|| PlannerError::CwcNumerical {
+            message: "cone cache index".into(),
+        })
 }
 
 /// `w = (m r̈ − m g; k̇_O − r × m g)` as six affine expressions, `g = (0, 0, −g₀)`.
@@ -75,7 +95,11 @@ fn dot6(a: &[f64], w: &[LinExpr; 6]) -> LinExpr {
 }
 
 pub(crate) fn params(scenario: &Scenario, p_d: Vector3<f64>) -> MarginParams {
-    MarginParams { q_w: scenario.motion().disturbance_weights, p_d, eq_tol: DEFAULT_EQ_TOL }
+    MarginParams {
+        q_w: scenario.motion().disturbance_weights,
+        p_d,
+        eq_tol: DEFAULT_EQ_TOL,
+    }
 }
 
 fn contact_points(schedule: &Schedule, scenario: &Scenario, k: usize) -> Vec<ContactPoint> {
@@ -115,13 +139,21 @@ pub(crate) fn samples_of(
         let (ko, kdo, w) = match k_o {
             Some((ko, kdo)) => {
                 let (a, b) = (v3(&ko[k]), v3(&kdo[k]));
-                (a, b, required_wrench(&rv, &Vector3::from(rdd), &Vector3::from(b), mass))
+                (
+                    a,
+                    b,
+                    required_wrench(&rv, &Vector3::from(rdd), &Vector3::from(b), mass),
+                )
             }
             None => {
                 // Zero centroidal angular momentum (§4.5): k_O = m r × ṙ, k̇_O = m r × r̈.
                 let ko = mass * rv.cross(&Vector3::from(rd));
                 let kdo = mass * rv.cross(&Vector3::from(rdd));
-                ([ko.x, ko.y, ko.z], [kdo.x, kdo.y, kdo.z], required_wrench_zero_cam(&rv, &Vector3::from(rdd), mass))
+                (
+                    [ko.x, ko.y, ko.z],
+                    [kdo.x, kdo.y, kdo.z],
+                    required_wrench_zero_cam(&rv, &Vector3::from(rdd), mass),
+                )
             }
         };
         let kg = Vector3::from(ko) - mass * rv.cross(&Vector3::from(rd));
@@ -145,18 +177,31 @@ pub(crate) fn samples_of(
     Ok(out)
 }
 
-pub(crate) fn check_solution(model: &Model, sol: &Solution, stage: &'static str) -> Result<(), PlannerError> {
+pub(crate) fn check_solution(
+    model: &Model,
+    sol: &Solution,
+    stage: &'static str,
+) -> Result<(), PlannerError> {
     if !matches!(sol.status, Status::Optimal | Status::AlmostOptimal) || !sol.has_point() {
         let hint = match sol.status {
             Status::Infeasible => "the CoM cannot keep a non-negative margin inside its ellipsoid: widen `motion.com_ellipsoid` or check the footholds".to_string(),
             _ => format!("the {} backend stopped with {}", sol.backend, sol.status),
         };
-        return Err(PlannerError::NoPlan { stage, plan: 0, status: sol.status.to_string(), hint });
+        return Err(PlannerError::NoPlan {
+            stage,
+            plan: 0,
+            status: sol.status.to_string(),
+            hint,
+        });
     }
     let v = model.check(sol, MOTION_CHECK_TOLERANCE);
     if !v.is_empty() {
         let text: Vec<String> = v.iter().take(5).map(ToString::to_string).collect();
-        return Err(PlannerError::Unverified { stage, plan: 0, violations: text.join("; ") });
+        return Err(PlannerError::Unverified {
+            stage,
+            plan: 0,
+            violations: text.join("; "),
+        });
     }
     Ok(())
 }
@@ -164,7 +209,10 @@ pub(crate) fn check_solution(model: &Model, sol: &Solution, stage: &'static str)
 impl<'s> MotionPlanner<'s> {
     /// A planner solving through `solver` (a conic backend such as Clarabel).
     pub fn new(solver: &'s dyn Solver) -> Self {
-        MotionPlanner { solver, options: Options::default() }
+        MotionPlanner {
+            solver,
+            options: Options::default(),
+        }
     }
     /// Uses these solver options.
     pub fn with_options(mut self, options: Options) -> Self {
@@ -179,14 +227,27 @@ impl<'s> MotionPlanner<'s> {
     }
 
     /// Plans the robust motion.
-    pub fn plan(&self, schedule: &Schedule, scenario: &Scenario) -> Result<MotionPlan, PlannerError> {
+    pub fn plan(
+        &self,
+        schedule: &Schedule,
+        scenario: &Scenario,
+    ) -> Result<MotionPlan, PlannerError> {
         let t0 = Instant::now();
         let (cache, idx) = cones_of(schedule, scenario)?;
         let rm = build(schedule, scenario, &cache, &idx)?;
         let build_seconds = t0.elapsed().as_secs_f64();
         let sol = self.solver.solve(&rm.model, &self.options)?;
         check_solution(&rm.model, &sol, "motion")?;
-        let samples = samples_of(&sol, schedule, scenario, &cache, &idx, &rm.com, Some((&rm.k_o, &rm.kd_o)), Some(&rm.s))?;
+        let samples = samples_of(
+            &sol,
+            schedule,
+            scenario,
+            &cache,
+            &idx,
+            &rm.com,
+            Some((&rm.k_o, &rm.kd_o)),
+            Some(&rm.s),
+        )?;
         Ok(MotionPlan {
             seconds: sol.stats.seconds,
             build_seconds,
@@ -199,7 +260,12 @@ impl<'s> MotionPlanner<'s> {
     }
 }
 
-fn build(schedule: &Schedule, scenario: &Scenario, cache: &ConeCache, idx: &[usize]) -> Result<RobustModel, PlannerError> {
+fn build(
+    schedule: &Schedule,
+    scenario: &Scenario,
+    cache: &ConeCache,
+    idx: &[usize],
+) -> Result<RobustModel, PlannerError> {
     let ms = scenario.motion();
     let mass = scenario.robot().mass;
     let g0 = ms.gravity;
@@ -233,7 +299,10 @@ fn build(schedule: &Schedule, scenario: &Scenario, cache: &ConeCache, idx: &[usi
         let nu = cone.scalings(&params(scenario, s.p_d))?;
         for (i, row) in cone.inequalities().row_iter().enumerate() {
             let a: Vec<f64> = row.iter().copied().collect();
-            m.add_constraint(format!("cwc[{k},{i}]"), (dot6(&a, &w) + nu[i] * eps[k]).leq(0.0))?;
+            m.add_constraint(
+                format!("cwc[{k},{i}]"),
+                (dot6(&a, &w) + nu[i] * eps[k]).leq(0.0),
+            )?;
         }
         for (i, row) in cone.equalities().row_iter().enumerate() {
             let a: Vec<f64> = row.iter().copied().collect();
@@ -242,10 +311,15 @@ fn build(schedule: &Schedule, scenario: &Scenario, cache: &ConeCache, idx: &[usi
         // §4.3: the k_G bound for the 8 sign vectors.
         let rb = s.r_bar;
         for (q, sigma) in SIGNS.iter().enumerate() {
-            let om = Vector3::new(omega_w[0] * sigma[0], omega_w[1] * sigma[1], omega_w[2] * sigma[2]);
+            let om = Vector3::new(
+                omega_w[0] * sigma[0],
+                omega_w[1] * sigma[1],
+                omega_w[2] * sigma[2],
+            );
             // ω·(m r̄ × ṙ) = m ṙ·(ω × r̄)
             let c = om.cross(&rb);
-            let lin = s_b[k] - sum((0..3).map(|a| om[a] * k_o[k][a])) + mass * sum((0..3).map(|a| c[a] * com[k].rd[a]));
+            let lin = s_b[k] - sum((0..3).map(|a| om[a] * k_o[k][a]))
+                + mass * sum((0..3).map(|a| c[a] * com[k].rd[a]));
             // m A_cᵀ (ω × ṙ): rows of the skew matrix of ω, scaled by A_c (diagonal).
             let rd = &com[k].rd;
             let cross = [
@@ -253,17 +327,31 @@ fn build(schedule: &Schedule, scenario: &Scenario, cache: &ConeCache, idx: &[usi
                 om[2] * rd[0] - om[0] * rd[2],
                 om[0] * rd[1] - om[1] * rd[0],
             ];
-            let entries: Vec<LinExpr> = cross.into_iter().enumerate().map(|(a, e)| (mass * ac[a]) * e).collect();
+            let entries: Vec<LinExpr> = cross
+                .into_iter()
+                .enumerate()
+                .map(|(a, e)| (mass * ac[a]) * e)
+                .collect();
             m.add_soc(format!("kG[{k},{q}]"), lin, entries)?;
         }
     }
     let a = m.continuous("a", 0.0, f64::INFINITY)?;
-    let acc: Vec<LinExpr> = com.iter().flat_map(|c| c.rdd.iter().map(|&v| LinExpr::from(v))).collect();
+    let acc: Vec<LinExpr> = com
+        .iter()
+        .flat_map(|c| c.rdd.iter().map(|&v| LinExpr::from(v)))
+        .collect();
     m.add_soc("acceleration", a, acc)?;
-    let obj = ms.momentum_weight * sum(s_b.iter().copied()) - ms.margin_weight * sum(eps.iter().skip(1).copied())
+    let obj = ms.momentum_weight * sum(s_b.iter().copied())
+        - ms.margin_weight * sum(eps.iter().skip(1).copied())
         + ms.acceleration_weight * a;
     m.minimize(obj)?;
-    Ok(RobustModel { model: m, com, k_o, kd_o, s: s_b })
+    Ok(RobustModel {
+        model: m,
+        com,
+        k_o,
+        kd_o,
+        s: s_b,
+    })
 }
 
 /// The 8 sign vectors in the code's order (§4.3).

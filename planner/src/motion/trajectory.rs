@@ -68,6 +68,9 @@ pub struct MotionPlan {
 impl MotionPlan {
     /// The smallest signed margin over the samples.
     pub fn min_margin(&self) -> f64 {
-        self.samples.iter().map(|s| s.cwc_margin).fold(f64::INFINITY, f64::min)
+        self.samples
+            .iter()
+            .map(|s| s.cwc_margin)
+            .fold(f64::INFINITY, f64::min)
     }
 }

@@ -26,7 +26,10 @@ pub struct ZmpPlanner<'s> {
 impl<'s> ZmpPlanner<'s> {
     /// A planner solving through `solver` (Clarabel: the ellipsoids are cones).
     pub fn new(solver: &'s dyn Solver) -> Self {
-        ZmpPlanner { solver, options: Options::default() }
+        ZmpPlanner {
+            solver,
+            options: Options::default(),
+        }
     }
     /// Uses these solver options.
     pub fn with_options(mut self, options: Options) -> Self {
@@ -35,7 +38,11 @@ impl<'s> ZmpPlanner<'s> {
     }
 
     /// Plans the ZMP trajectory and scores it.
-    pub fn plan(&self, schedule: &Schedule, scenario: &Scenario) -> Result<MotionPlan, PlannerError> {
+    pub fn plan(
+        &self,
+        schedule: &Schedule,
+        scenario: &Scenario,
+    ) -> Result<MotionPlan, PlannerError> {
         let t0 = Instant::now();
         let ms = scenario.motion();
         let g0 = ms.gravity;
@@ -43,7 +50,8 @@ impl<'s> ZmpPlanner<'s> {
         let com = declare_com(&mut m, schedule, ms.com_ellipsoid)?;
         let mut obj = QuadExpr::new();
         for (k, s) in schedule.samples.iter().enumerate() {
-            let stance_z = s.contacts.iter().map(|c| c.position.z).sum::<f64>() / s.contacts.len().max(1) as f64;
+            let stance_z = s.contacts.iter().map(|c| c.position.z).sum::<f64>()
+                / s.contacts.len().max(1) as f64;
             let hc = s.r_bar.z - stance_z;
             for ax in 0..2 {
                 let z = com[k].r[ax] - (hc / g0) * com[k].rdd[ax];

@@ -162,6 +162,14 @@ impl Scenario {
         };
 
         let friction = json::positive(top.req("friction")?, "friction")?;
+        if friction > MAX_FRICTION {
+            return Err(PlannerError::InvalidField {
+                field: "friction".into(),
+                message: format!(
+                    "μ = {friction} is not a friction coefficient (0 < μ ≤ {MAX_FRICTION})"
+                ),
+            });
+        }
         let friction_edges = match top.opt("friction_edges") {
             None => DEFAULT_FRICTION_EDGES,
             Some(v) => {
@@ -478,10 +486,27 @@ fn optional_string(obj: &Obj<'_>, key: &str) -> Result<Option<String>, PlannerEr
         .transpose()
 }
 
+/// Largest accepted friction coefficient.
+pub const MAX_FRICTION: f64 = 100.0;
+
+/// Largest accepted |yaw| (rad): the planner works with the yaw as a continuous angle, so a
+/// value of many turns is almost certainly a unit mistake.
+pub const MAX_ABS_YAW: f64 = 4.0 * std::f64::consts::PI;
+
 fn pose(obj: &Obj<'_>) -> Result<TrunkPose, PlannerError> {
+    let path = obj.path_of("yaw");
+    let yaw = json::number(obj.req("yaw")?, &path)?;
+    if yaw.abs() > MAX_ABS_YAW {
+        return Err(PlannerError::InvalidField {
+            field: path,
+            message: format!(
+                "yaw {yaw} rad is more than two turns (|yaw| ≤ 4π); give it in radians"
+            ),
+        });
+    }
     Ok(TrunkPose {
         position: json::point::<2>(obj.req("position")?, &obj.path_of("position"))?,
-        yaw: json::number(obj.req("yaw")?, &obj.path_of("yaw"))?,
+        yaw,
     })
 }
 

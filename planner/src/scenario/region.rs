@@ -93,6 +93,15 @@ impl Region {
         let vpath = js::join(path, "vertices");
         if let Some(mu) = friction {
             js::check_positive(mu, &js::join(path, "friction"))?;
+            if mu > super::MAX_FRICTION {
+                return Err(js::invalid(
+                    &js::join(path, "friction"),
+                    format!(
+                        "μ = {mu} is not a friction coefficient (0 < μ ≤ {})",
+                        super::MAX_FRICTION
+                    ),
+                ));
+            }
         }
         let n = vertices.len();
         if n < 3 {
