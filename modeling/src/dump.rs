@@ -382,9 +382,7 @@ impl ConicForm {
             let kind = if self.integrality[j] { "int" } else { "cont" };
             let _ = writeln!(s, "  {j} {} {kind}", self.col_names[j]);
         }
-        let q: Vec<(usize, usize, f64)> = self
-            .p
-            .triplets();
+        let q: Vec<(usize, usize, f64)> = self.p.triplets();
         objective_lines(
             &mut s,
             &self.col_names,

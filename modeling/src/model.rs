@@ -528,7 +528,8 @@ impl Model {
         let name = name.into();
         self.reserve_name(&name)?;
         let mark = self.vars.len();
-        let sel = SegmentSelection::new(self, &name, x, y, segments, formulation).inspect_err(|_| self.rollback_vars(mark))?;
+        let sel = SegmentSelection::new(self, &name, x, y, segments, formulation)
+            .inspect_err(|_| self.rollback_vars(mark))?;
         self.push_constraint(name, None, ConstraintKind::Segment(sel.clone()))?;
         Ok(sel)
     }
@@ -558,7 +559,8 @@ impl Model {
         let name = name.into();
         self.reserve_name(&name)?;
         let mark = self.vars.len();
-        let sq = IntegerSquare::new(self, &name, e.into(), lo, hi).inspect_err(|_| self.rollback_vars(mark))?;
+        let sq = IntegerSquare::new(self, &name, e.into(), lo, hi)
+            .inspect_err(|_| self.rollback_vars(mark))?;
         let tau = sq.tau;
         self.push_constraint(name, None, ConstraintKind::IntegerSquare(sq))?;
         Ok(tau)

@@ -32,7 +32,13 @@ impl modeling::Solver for NoSolver {
 }
 
 fn flat_model(steps: usize) -> ContactModel {
-    flat_model_with(steps, ContactFormulation { gait: GaitEncoding::Matrix, ..ContactFormulation::default() })
+    flat_model_with(
+        steps,
+        ContactFormulation {
+            gait: GaitEncoding::Matrix,
+            ..ContactFormulation::default()
+        },
+    )
 }
 
 fn flat_model_with(steps: usize, f: ContactFormulation) -> ContactModel {

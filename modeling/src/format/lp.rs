@@ -45,11 +45,24 @@ pub fn lp_names(names: &[String]) -> Vec<String> {
     names
         .iter()
         .map(|n| {
-            let mut base: String =
-                n.chars().map(|c| if c.is_ascii_alphanumeric() || LP_NAME_CHARS.contains(c) { c } else { '_' }).collect();
-            let starts_bad = base.chars().next().is_none_or(|c| c.is_ascii_digit() || c == '.');
-            let looks_numeric = base.starts_with(['e', 'E']) && base[1..].chars().all(|c| c.is_ascii_digit());
-            let reserved = ["free", "inf", "infinity"].contains(&base.to_ascii_lowercase().as_str());
+            let mut base: String = n
+                .chars()
+                .map(|c| {
+                    if c.is_ascii_alphanumeric() || LP_NAME_CHARS.contains(c) {
+                        c
+                    } else {
+                        '_'
+                    }
+                })
+                .collect();
+            let starts_bad = base
+                .chars()
+                .next()
+                .is_none_or(|c| c.is_ascii_digit() || c == '.');
+            let looks_numeric =
+                base.starts_with(['e', 'E']) && base[1..].chars().all(|c| c.is_ascii_digit());
+            let reserved =
+                ["free", "inf", "infinity"].contains(&base.to_ascii_lowercase().as_str());
             if starts_bad || looks_numeric || reserved {
                 base.insert(0, '_');
             }
@@ -72,7 +85,11 @@ pub fn write_lp(form: &MilpForm) -> String {
     let row_names = lp_names(&form.row_names);
     let mut s = String::new();
     let _ = writeln!(s, "\\ strider model {}", form.name);
-    for (safe, orig) in names.iter().zip(&form.col_names).chain(row_names.iter().zip(&form.row_names)) {
+    for (safe, orig) in names
+        .iter()
+        .zip(&form.col_names)
+        .chain(row_names.iter().zip(&form.row_names))
+    {
         if safe != orig {
             let _ = writeln!(s, "\\ name {safe} = {orig}");
         }

@@ -48,13 +48,18 @@ impl IntegerSquare {
         hi: f64,
     ) -> Result<Self> {
         model.validate_lin(name, &expr)?;
-        let bad = |m: String| ModelError::InvalidIntegerSquare { context: name.to_string(), message: m };
+        let bad = |m: String| ModelError::InvalidIntegerSquare {
+            context: name.to_string(),
+            message: m,
+        };
         if !lo.is_finite() || !hi.is_finite() || lo > hi {
             return Err(bad(format!("needs a finite range, got [{lo}, {hi}]")));
         }
         // Check the span in floating point before any integer conversion can saturate.
         if hi.floor() - lo.ceil() > MAX_SPAN as f64 {
-            return Err(bad(format!("integer range [{lo}, {hi}] is longer than {MAX_SPAN}")));
+            return Err(bad(format!(
+                "integer range [{lo}, {hi}] is longer than {MAX_SPAN}"
+            )));
         }
         let (l, h) = (lo.ceil() as i64, hi.floor() as i64);
         if l > h {

@@ -268,7 +268,10 @@ mod tests {
     #[test]
     fn pseudocost_initialises_with_most_fractional_then_uses_history() {
         let c = vec![cand(0, 0.45), cand(1, 0.2)];
-        let rule = BranchingRule::Pseudocost { reliability: 1, strong_candidates: 0 };
+        let rule = BranchingRule::Pseudocost {
+            reliability: 1,
+            strong_candidates: 0,
+        };
         let mut pc = Pseudocosts::new(2);
         assert_eq!(
             select(rule, &c, 0.0, &mut pc, &mut no_probe),
