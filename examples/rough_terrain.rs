@@ -10,8 +10,8 @@ use planner::Pipeline;
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let scenario =
         Scenario::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/steps.json"))?;
-    let (bnb, clarabel) = (solvers::BranchAndBound::new(), solvers::Clarabel::new());
-    let plan = Pipeline::new(&bnb, &clarabel).run(&scenario)?;
+    let (oa, clarabel) = (solvers::OuterApproximation::new(), solvers::Clarabel::new());
+    let plan = Pipeline::new(&oa, &clarabel).run(&scenario)?;
     for s in &plan.contact_solves {
         println!(
             "contact plan {}: {} {} objective {:.4} bound {:.4} nodes {} in {:.3} s",

@@ -209,6 +209,13 @@ pub struct Capabilities {
 }
 
 impl Capabilities {
+    /// Every problem class (the mixed-integer engines, which solve continuous models at the root).
+    pub fn all() -> Self {
+        use ProblemClass::*;
+        Capabilities {
+            classes: vec![Lp, Milp, Qp, Miqp, Socp, Misocp],
+        }
+    }
     /// True if `class` is accepted.
     pub fn supports(&self, class: ProblemClass) -> bool {
         self.classes.contains(&class)

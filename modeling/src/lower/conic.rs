@@ -217,19 +217,6 @@ impl ConicForm {
     }
     /// The stored (minimisation) objective at `x`.
     pub fn min_objective(&self, x: &[f64]) -> f64 {
-        let lin: f64 = self.q.iter().zip(x).map(|(c, x)| c * x).sum();
-        let quad: f64 = self
-            .p
-            .triplets()
-            .iter()
-            .map(|&(i, j, v)| {
-                if i == j {
-                    0.5 * v * x[i] * x[i]
-                } else {
-                    v * x[i] * x[j]
-                }
-            })
-            .sum();
-        lin + quad + self.offset
+        super::quadratic_objective(&self.q, &self.p.triplets(), self.offset, x)
     }
 }

@@ -141,19 +141,7 @@ impl MilpForm {
     }
     /// The stored (minimisation) objective at `x`.
     pub fn min_objective(&self, x: &[f64]) -> f64 {
-        let lin: f64 = self.c.iter().zip(x).map(|(c, x)| c * x).sum();
-        let quad: f64 = self
-            .q
-            .iter()
-            .map(|&(i, j, q)| {
-                if i == j {
-                    0.5 * q * x[i] * x[i]
-                } else {
-                    q * x[i] * x[j]
-                }
-            })
-            .sum();
-        lin + quad + self.offset
+        super::quadratic_objective(&self.c, &self.q, self.offset, x)
     }
     /// The model's objective at `x` (sign restored for maximisation).
     pub fn model_objective(&self, x: &[f64]) -> f64 {

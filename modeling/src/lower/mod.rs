@@ -198,20 +198,30 @@ impl LoweredObjective {
     }
     /// The value of the stored minimisation objective at `x`.
     pub fn min_value(&self, x: &[f64]) -> f64 {
-        let lin: f64 = self.c.iter().zip(x).map(|(c, x)| c * x).sum();
-        let quad: f64 = self
-            .q
-            .iter()
-            .map(|&(i, j, q)| {
-                if i == j {
-                    0.5 * q * x[i] * x[i]
-                } else {
-                    q * x[i] * x[j]
-                }
-            })
-            .sum();
-        lin + quad + self.offset
+        quadratic_objective(&self.c, &self.q, self.offset, x)
     }
+}
+
+/// `cᵀx + ½xᵀQx + offset` with `Q` as upper-triangle triplets (`i ≤ j`).
+pub(crate) fn quadratic_objective(
+    c: &[f64],
+    q: &[(usize, usize, f64)],
+    offset: f64,
+    x: &[f64],
+) -> f64 {
+    let get = |k: usize| x.get(k).copied().unwrap_or(f64::NAN);
+    let lin: f64 = c.iter().zip(x).map(|(c, x)| c * x).sum();
+    let quad: f64 = q
+        .iter()
+        .map(|&(i, j, v)| {
+            if i == j {
+                0.5 * v * get(i) * get(i)
+            } else {
+                v * get(i) * get(j)
+            }
+        })
+        .sum();
+    lin + quad + offset
 }
 
 /// A model after every reformulation pass: columns, linear rows, cones, objective.

@@ -49,7 +49,7 @@ pub use relaxation_clarabel::{ClarabelRelaxation, ClarabelRelaxationFactory};
 pub use settings::{BnbSettings, BranchingRule, ChildOrder, DiveRule};
 
 use crate::relaxation::RelaxationFactory;
-use modeling::{Capabilities, Model, Options, ProblemClass, Solution, SolveError, Solver};
+use modeling::{Capabilities, Model, Options, Solution, SolveError, Solver};
 
 /// Branch-and-bound on continuous relaxations (name `branch-and-bound`).
 ///
@@ -123,16 +123,7 @@ impl Solver for BranchAndBound {
     }
 
     fn capabilities(&self) -> Capabilities {
-        Capabilities {
-            classes: vec![
-                ProblemClass::Lp,
-                ProblemClass::Milp,
-                ProblemClass::Qp,
-                ProblemClass::Miqp,
-                ProblemClass::Socp,
-                ProblemClass::Misocp,
-            ],
-        }
+        Capabilities::all()
     }
 
     fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {

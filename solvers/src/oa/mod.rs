@@ -41,7 +41,7 @@ mod subproblem;
 mod tests;
 
 use crate::presolve::PresolveSettings;
-use modeling::{Capabilities, Model, Options, ProblemClass, Solution, SolveError, Solver};
+use modeling::{Capabilities, Model, Options, Solution, SolveError, Solver};
 
 /// Backend name.
 pub const NAME: &str = "outer-approximation";
@@ -140,16 +140,7 @@ impl Solver for OuterApproximation {
     }
 
     fn capabilities(&self) -> Capabilities {
-        Capabilities {
-            classes: vec![
-                ProblemClass::Lp,
-                ProblemClass::Milp,
-                ProblemClass::Qp,
-                ProblemClass::Miqp,
-                ProblemClass::Socp,
-                ProblemClass::Misocp,
-            ],
-        }
+        Capabilities::all()
     }
 
     fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {
