@@ -5,6 +5,7 @@
 use super::*;
 use crate::relaxation::Relaxation;
 use crate::Clarabel;
+use modeling::ProblemClass;
 use modeling::{
     lower, square, Activation, LinExpr, Lowered, ModelError, Segment, SegmentFormulation, Status,
     Var, VarKind,
