@@ -50,13 +50,19 @@ pub(crate) fn check_objective(model: &Model, sense: ObjectiveSense, e: &QuadExpr
         blocks.entry(r).or_default().push(i);
     }
     let vars: Vec<usize> = idx.keys().copied().collect();
-    for members in blocks.values() {
+    // Each term belongs to the block of its first variable: group them in one pass.
+    let mut block_terms: IndexMap<usize, Vec<(usize, usize, f64)>> = IndexMap::new();
+    for ((a, b), q) in &terms {
+        let (i, j) = (idx[&a.index()], idx[&b.index()]);
+        let r = find(&mut parent, i);
+        block_terms.entry(r).or_default().push((i, j, *q));
+    }
+    for (root, members) in &blocks {
         let n = members.len();
         let pos: IndexMap<usize, usize> =
             members.iter().enumerate().map(|(k, &i)| (i, k)).collect();
         let mut h = vec![0.0; n * n];
-        for ((a, b), q) in &terms {
-            let (i, j) = (idx[&a.index()], idx[&b.index()]);
+        for &(i, j, q) in block_terms.get(root).map(Vec::as_slice).unwrap_or(&[]) {
             if let (Some(&pi), Some(&pj)) = (pos.get(&i), pos.get(&j)) {
                 if pi == pj {
                     h[pi * n + pi] += sign * q;
