@@ -256,3 +256,53 @@ fn random_miqps_round_trip() {
         assert!(!back.q.is_empty(), "{}: the Hessian survives", m.name());
     }
 }
+
+/// The LP writer's output (names made LP-safe) read by HiGHS's LP reader solves to the same
+/// optimum as the model passed directly, for every library problem HiGHS takes.
+#[test]
+fn library_problems_written_as_lp_solve_the_same_in_highs() {
+    let highs = solvers::Highs::new();
+    let opts = Options::default();
+    let mut solved = 0;
+    for p in library() {
+        let class = p.model.class();
+        if !highs.capabilities().supports(class) {
+            continue;
+        }
+        let direct = highs
+            .solve(&p.model, &opts)
+            .unwrap_or_else(|e| panic!("{}: direct solve: {e}", p.name));
+        let text = p
+            .model
+            .to_lp()
+            .unwrap_or_else(|e| panic!("{}: to_lp: {e}", p.name));
+        let path =
+            std::env::temp_dir().join(format!("strider_lp_{}_{}.lp", std::process::id(), p.name));
+        std::fs::write(&path, &text).expect("write LP file");
+        let from_file = solvers::Highs::read_and_solve_file(&path, &opts)
+            .unwrap_or_else(|e| panic!("{}: HiGHS reading the LP file: {e}\n{text}", p.name));
+        let _ = std::fs::remove_file(&path);
+        assert_eq!(direct.status, from_file.status, "{}: status", p.name);
+        if direct.status == Status::Optimal {
+            // The file holds the minimisation form: a maximised model's optimum comes back negated.
+            let sign = if MilpForm::from_model(&p.model)
+                .map(|f| f.negated)
+                .unwrap_or(false)
+            {
+                -1.0
+            } else {
+                1.0
+            };
+            let tol = if p.model.has_integers() { 1e-4 } else { 1e-6 };
+            assert!(
+                close(direct.objective, sign * from_file.objective, tol),
+                "{}: direct {} vs LP file {}",
+                p.name,
+                direct.objective,
+                sign * from_file.objective
+            );
+        }
+        solved += 1;
+    }
+    assert!(solved >= 20, "{solved} problems solved through LP files");
+}

@@ -1,7 +1,8 @@
 //! CPLEX LP writer.
 //!
 //! Objective `cᵀx + ½xᵀQx + offset` is written as `obj: c·x + [ Q_ii x_i ^ 2 + 2 Q_ij x_i * x_j ] / 2
-//! + offset`; ranges as `lo <= a·x <= hi`; bounds explicitly unless `[0, +∞)`; integer columns
+//! + offset`; a range `lo ≤ a·x ≤ hi` as two rows `name#lo`, `name#hi` (readers disagree on double
+//! inequalities); bounds explicitly unless `[0, +∞)`; integer columns
 //! under `General`, binaries under `Binary`.
 
 use crate::dump::exact_num as num;
@@ -82,13 +83,40 @@ pub fn lp_names(names: &[String]) -> Vec<String> {
 /// column or row is listed in a comment at the top (`\ name LP_NAME = ORIGINAL`).
 pub fn write_lp(form: &MilpForm) -> String {
     let names = &lp_names(&form.col_names);
-    let row_names = lp_names(&form.row_names);
+    // LP readers disagree on `lo <= a·x <= hi` (HiGHS rejects it): a range becomes two rows,
+    // `name#lo` and `name#hi`.
+    let rows = crate::dump::row_coeffs(&form.a);
+    let mut orig_rows: Vec<String> = Vec::new();
+    let mut bodies: Vec<String> = Vec::new();
+    for i in 0..form.num_rows() {
+        let body = linear(names, &rows[i]);
+        let (lo, hi) = (form.row_lo[i], form.row_hi[i]);
+        let orig = &form.row_names[i];
+        let mut push = |name: String, line: String| {
+            orig_rows.push(name);
+            bodies.push(line);
+        };
+        if lo == hi {
+            push(orig.clone(), format!("{body} = {}", lp_num(hi)));
+        } else if lo == f64::NEG_INFINITY && hi == f64::INFINITY {
+            push(orig.clone(), format!("{body} >= -inf"));
+        } else if lo == f64::NEG_INFINITY {
+            push(orig.clone(), format!("{body} <= {}", lp_num(hi)));
+        } else if hi == f64::INFINITY {
+            push(orig.clone(), format!("{body} >= {}", lp_num(lo)));
+        } else {
+            push(format!("{orig}#lo"), format!("{body} >= {}", lp_num(lo)));
+            push(format!("{orig}#hi"), format!("{body} <= {}", lp_num(hi)));
+        }
+    }
+    let row_names = lp_names(&orig_rows);
+    let row_lines: Vec<(String, String)> = row_names.iter().cloned().zip(bodies).collect();
     let mut s = String::new();
     let _ = writeln!(s, "\\ strider model {}", form.name);
     for (safe, orig) in names
         .iter()
         .zip(&form.col_names)
-        .chain(row_names.iter().zip(&form.row_names))
+        .chain(row_names.iter().zip(&orig_rows))
     {
         if safe != orig {
             let _ = writeln!(s, "\\ name {safe} = {orig}");
@@ -150,22 +178,7 @@ pub fn write_lp(form: &MilpForm) -> String {
     }
     let _ = writeln!(s, " obj: {obj}");
     let _ = writeln!(s, "Subject To");
-    let rows = crate::dump::row_coeffs(&form.a);
-    for i in 0..form.num_rows() {
-        let body = linear(names, &rows[i]);
-        let (lo, hi) = (form.row_lo[i], form.row_hi[i]);
-        let n = &row_names[i];
-        let line = if lo == hi {
-            format!("{body} = {}", lp_num(hi))
-        } else if lo == f64::NEG_INFINITY && hi == f64::INFINITY {
-            format!("{body} >= -inf")
-        } else if lo == f64::NEG_INFINITY {
-            format!("{body} <= {}", lp_num(hi))
-        } else if hi == f64::INFINITY {
-            format!("{body} >= {}", lp_num(lo))
-        } else {
-            format!("{} <= {body} <= {}", lp_num(lo), lp_num(hi))
-        };
+    for (n, line) in &row_lines {
         let _ = writeln!(s, " {n}: {line}");
     }
     let _ = writeln!(s, "Bounds");
