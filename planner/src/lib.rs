@@ -14,6 +14,7 @@
 //! - [`plan`]: the plan file of PLAN_FORMAT.md and its independent validation.
 //! - [`pipeline`]: all stages end to end (§0).
 //! - [`cwc`]: contact wrench cones (friction-cone rays, double description, margin of §4.1–4.2).
+#![warn(missing_docs)]
 
 // Index loops over parallel per-leg / per-sample arrays read more plainly than zips, and
 // `!(x > 0.0)` is the deliberate NaN-rejecting form of a positivity check.

@@ -13,6 +13,7 @@
 //! [`presolve`] (bound tightening, big-M coefficient tightening, node propagation) is shared by
 //! the two mixed-integer engines. [`relaxation`] is the interface between branch-and-bound and the
 //! continuous solver it runs on.
+#![warn(missing_docs)]
 
 pub mod bnb;
 pub mod clarabel_backend;
