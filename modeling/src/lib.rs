@@ -39,7 +39,6 @@
 //! Written by hand because no crate does this: the DSL, its reformulations, and the lowerings.
 //! (good_lp, the closest crate, has no cones, implications or provenance; see DESIGN.md.)
 #![warn(missing_docs)]
-
 // Lowering and writers walk parallel arrays (names, bounds, kinds) by index; index loops say that
 // more plainly than zipped iterators.
 #![allow(clippy::needless_range_loop)]

@@ -15,7 +15,6 @@
 //! - [`pipeline`]: all stages end to end (§0).
 //! - [`cwc`]: contact wrench cones (friction-cone rays, double description, margin of §4.1–4.2).
 #![warn(missing_docs)]
-
 // Index loops over parallel per-leg / per-sample arrays read more plainly than zips, and
 // `!(x > 0.0)` is the deliberate NaN-rejecting form of a positivity check.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]

@@ -607,3 +607,33 @@ fn flat_nf8_plain_formulation_has_the_same_optimum() {
         assert_eq!(plain.gait_string(), strong.gait_string());
     }
 }
+
+/// The optional "no empty phases" rows (matrix encoding) remove only dominated gaits: the first
+/// steps plan keeps its optimum on both backends.
+#[test]
+fn no_empty_phases_keeps_the_optimum() {
+    let s = with_horizon(scenario("steps"), 12, 1);
+    let (_, full) = solved("steps");
+    let f = ContactFormulation {
+        gait: GaitEncoding::Matrix,
+        no_empty_phases: true,
+        ..ContactFormulation::default()
+    };
+    let oa = solvers::OuterApproximation::new();
+    let p = plan_with(&s, &oa, f);
+    assert_same_objective(
+        "no empty phases vs default",
+        p.solves[0].objective,
+        full.solves[0].objective,
+    );
+    // Phases are used without holes.
+    let mut used: Vec<usize> = p
+        .footsteps
+        .iter()
+        .filter(|f| f.phase > 0)
+        .map(|f| f.phase)
+        .collect();
+    used.sort_unstable();
+    used.dedup();
+    assert_eq!(used, (1..=used.len()).collect::<Vec<_>>());
+}

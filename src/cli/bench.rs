@@ -55,6 +55,14 @@ fn variants(full: bool) -> Vec<(&'static str, ContactFormulation)> {
                 ..plain
             },
         ));
+        v.push((
+            "matrix + no empty phases",
+            ContactFormulation {
+                gait: GaitEncoding::Matrix,
+                no_empty_phases: true,
+                ..strong
+            },
+        ));
     }
     v
 }

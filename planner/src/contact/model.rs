@@ -50,6 +50,9 @@ pub struct ContactFormulation {
     pub beta_sum_equality: bool,
     /// Fix `T` to 0 outside each block's phase window.
     pub phase_windows: bool,
+    /// Matrix encoding: a phase may only be used if the one before it is (`Σ_i T_{i,k+1} ≤
+    /// n·Σ_i T_{i,k}`); removes solutions with empty phases, which are never optimal.
+    pub no_empty_phases: bool,
     /// Formulation of the sin/cos segment selections.
     pub segments: SegmentFormulation,
     /// Gait encoding: the paper's transition matrix or per-block swing patterns.
@@ -72,6 +75,7 @@ impl Default for ContactFormulation {
             exact_terrain_square: true,
             beta_sum_equality: true,
             phase_windows: true,
+            no_empty_phases: false,
             segments: SegmentFormulation::BigM,
             gait: GaitEncoding::Patterns,
         }
@@ -86,6 +90,7 @@ impl ContactFormulation {
             exact_terrain_square: false,
             beta_sum_equality: false,
             phase_windows: false,
+            no_empty_phases: false,
             segments: SegmentFormulation::BigM,
             gait: GaitEncoding::Matrix,
         }
@@ -510,6 +515,18 @@ fn matrix_gait(
         for &l in last_swing {
             if let Some(Some(t)) = gait.get(l).and_then(|r| r.first()) {
                 m.add_constraint(format!("carry[{}]", n + l), LinExpr::from(*t).equals(0.0))?;
+            }
+        }
+    }
+    if fm.no_empty_phases {
+        for k in 0..nt.saturating_sub(1) {
+            let now = sum(gait.iter().filter_map(|row| row[k]));
+            let next = sum(gait.iter().filter_map(|row| row[k + 1]));
+            if !next.is_empty() {
+                m.add_constraint(
+                    format!("no_empty[{}]", k + 1),
+                    (next - (n as f64) * now).leq(0.0),
+                )?;
             }
         }
     }
