@@ -53,7 +53,7 @@ struct Handles {
     selectors: Vec<Var>,
 }
 
-/// The README snippet, line for line (with the one correction noted at `switch`).
+/// The README snippet, line for line.
 fn declare() -> Result<(Model, Handles), ModelError> {
     let mut m = Model::new("tutorial");
     // Variables are Copy handles; names are structured and unique.
@@ -70,7 +70,6 @@ fn declare() -> Result<(Model, Handles), ModelError> {
 
     // z = 1 ⇒ x ≤ 3. M is derived from the bounds of x (here M = 7) and shown in the dump;
     // an unbounded x would be an error naming x and the implication.
-    // (`Var` has no `leq`: a single variable is turned into an expression first.)
     m.add_implication("switch", z, Activation::OnOne, x.leq(3.0))?;
 
     // A piecewise-linear function y = f(x) with one binary per segment.

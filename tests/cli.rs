@@ -3,7 +3,7 @@
 //!
 //! - `plan` on every scenario of `scenarios/` writes `plan.json` and the five SVGs, and `check`
 //!   accepts the result; the two stage-1 backends agree on flat;
-//! - `plan.json` has every field of `../shared/PLAN_FORMAT.md`;
+//! - `plan.json` has every field of `docs/PLAN_FORMAT.md`;
 //! - malformed scenarios (fixtures in `tests/fixtures/`, and one-field edits of `flat.json`
 //!   generated here) give exit code 2 and a message naming the field;
 //! - `check` rejects tampered and malformed plans; `export`, `scenarios`, `--help`; an infeasible

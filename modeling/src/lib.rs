@@ -28,7 +28,8 @@
 //!   (second-order, rotated second-order); named, grouped by name prefix.
 //! - Reformulations, each one file in `reform/` (a "bridge"):
 //!   [`Implication`] (big-M derived one-sidedly from bounds), [`SegmentSelection`] (big-M or
-//!   convex-combination formulation), [`Product`] (exact `binary × binary`, `binary × bounded`).
+//!   convex-combination formulation), [`Product`] (exact `binary × binary`, `binary × bounded`),
+//!   [`IntegerSquare`] (exact `e²` of an integer-valued `e` by secant rows).
 //! - Lowering (`lower/`): [`Lowered`] rows/cones with [`Provenance`], then [`MilpForm`] (HiGHS
 //!   shape) or [`ConicForm`] (Clarabel shape).
 //! - Canonical text dumps ([`Model::dump`], [`MilpForm::dump`], [`ConicForm::dump`]) for snapshot

@@ -2,7 +2,7 @@
 //!
 //! Aceituno-Cabezas et al., "A Mixed-Integer Convex Optimization Framework for Robust Multilegged
 //! Robot Locomotion Planning over Challenging Terrain", IROS 2017. The mathematics, constants and
-//! project decisions are in `shared/FORMULATION.md`; section numbers (§2, S13, §4.2, …) in the
+//! project decisions are in `docs/FORMULATION.md`; section numbers (§2, S13, §4.2, …) in the
 //! module docs refer to it.
 //!
 //! Modules:

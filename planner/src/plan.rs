@@ -5,7 +5,8 @@
 
 use crate::contact::{ContactPlan, ContactSolve, Footstep, Phase};
 use crate::cwc::{
-    required_wrench, required_wrench_zero_cam, Contact, MarginParams, WrenchCone, DEFAULT_EQ_TOL,
+    required_wrench_with_gravity, required_wrench_zero_cam_with_gravity, Contact, MarginParams,
+    WrenchCone, DEFAULT_EQ_TOL,
 };
 use crate::motion::{MotionPlan, MotionSample};
 use crate::scenario::Scenario;
@@ -232,6 +233,54 @@ impl Plan {
                 ));
             }
         }
+        // Motion: the samples follow the schedule of these footsteps and phases (times, stance
+        // feet), and the robust CoM stays in its ellipsoid about the nominal CoM.
+        let contact = ContactPlan {
+            legs: self.robot.legs.clone(),
+            footsteps: self.footsteps.clone(),
+            phases: self.phases.clone(),
+            solves: self.contact_solves.clone(),
+        };
+        match crate::schedule::Schedule::new(&contact, scenario) {
+            Ok(schedule) => {
+                let ac = scenario.motion().com_ellipsoid;
+                for (label, mp) in [
+                    ("motion", &self.motion),
+                    ("zmp_baseline", &self.zmp_baseline),
+                ] {
+                    if mp.samples.len() != schedule.samples.len() {
+                        v.push(format!(
+                            "{label}.samples: {} samples, the schedule of these phases has {}",
+                            mp.samples.len(),
+                            schedule.samples.len()
+                        ));
+                        continue;
+                    }
+                    for (k, (s, want)) in mp.samples.iter().zip(&schedule.samples).enumerate() {
+                        let same_feet = s.contacts.len() == want.contacts.len()
+                            && s.contacts.iter().zip(&want.contacts).all(|(c, w)| {
+                                (0..3).all(|a| (c.position[a] - w.position[a]).abs() <= 1e-9)
+                            });
+                        if (s.t - want.t).abs() > 1e-9 || !same_feet {
+                            v.push(format!("{label}.samples[{k}]: time or stance feet differ from the schedule"));
+                            break;
+                        }
+                        if label == "motion" {
+                            let u: f64 = (0..3)
+                                .map(|a| ((s.com[a] - want.r_bar[a]) / ac[a]).powi(2))
+                                .sum::<f64>()
+                                .sqrt();
+                            if u > 1.0 + 1e-4 {
+                                v.push(format!(
+                                    "{label}.samples[{k}]: CoM outside its ellipsoid ({u:.4})"
+                                ));
+                            }
+                        }
+                    }
+                }
+            }
+            Err(e) => v.push(format!("phases: {e}")),
+        }
         // Motion: integration and margins recomputed.
         let mass = robot.mass;
         for (label, mp, zero_cam) in [
@@ -316,13 +365,19 @@ fn recompute_margin(
     let cone = WrenchCone::from_contacts(&contacts, scenario.friction_edges())?;
     let r = Vector3::from(s.com);
     let w: Vector6<f64> = if zero_cam {
-        required_wrench_zero_cam(&r, &Vector3::from(s.com_acceleration), mass)
+        required_wrench_zero_cam_with_gravity(
+            &r,
+            &Vector3::from(s.com_acceleration),
+            mass,
+            scenario.motion().gravity,
+        )
     } else {
-        required_wrench(
+        required_wrench_with_gravity(
             &r,
             &Vector3::from(s.com_acceleration),
             &Vector3::from(s.angular_momentum_rate),
             mass,
+            scenario.motion().gravity,
         )
     };
     let p_d = contacts

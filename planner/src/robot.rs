@@ -304,7 +304,8 @@ impl Robot {
 
     /// Checks a robot built by hand: at least 3 legs with unique non-empty names, finite positive
     /// radii, finite angles, finite positive constants, swing sets of valid distinct leg indices
-    /// that leave at least one leg in stance. Errors name the field (`legs[2].name`).
+    /// that leave at least two legs in stance, a yaw change per cycle in (0, π]. Errors name the
+    /// field (`legs[2].name`).
     pub fn validate(&self) -> Result<(), PlannerError> {
         self.validate_at("")
     }
@@ -329,6 +330,12 @@ impl Robot {
             &field("max_step_height_change"),
         )?;
         js::check_positive(self.max_yaw_change, &field("max_yaw_change"))?;
+        if self.max_yaw_change > std::f64::consts::PI {
+            return Err(js::invalid(
+                &field("max_yaw_change"),
+                "must be at most π per cycle",
+            ));
+        }
         js::check_positive(self.mass, &field("mass"))?;
         for (k, &x) in self.inertia.iter().enumerate() {
             js::check_positive(x, &js::index(&field("inertia"), k))?;
@@ -357,10 +364,10 @@ impl Robot {
                     ));
                 }
             }
-            if set.len() >= self.legs.len() {
+            if set.len() + 2 > self.legs.len() {
                 return Err(js::invalid(
                     &set_path,
-                    "a swing set must leave at least one leg in stance",
+                    "a swing set must leave at least two legs in stance (a single foot has no wrench cone)",
                 ));
             }
         }

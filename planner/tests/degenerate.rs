@@ -124,16 +124,18 @@ fn hand_built_trot_schedules_and_plans() {
 
 #[test]
 fn a_phase_swinging_three_of_four_legs_is_rejected_by_name() {
-    let s = flat_scenario(THREE_SWING_DOG);
-    let robot = s.robot();
-    let three: Vec<usize> = ["FL", "FR", "BL"]
-        .iter()
-        .map(|l| robot.leg_index(l).unwrap())
-        .collect();
-    assert!(
-        robot.can_swing_together(&three),
-        "the robot allows the group"
+    // A robot whose swing set would leave one foot down is rejected when it is loaded ...
+    let text = format!(
+        r#"{{ "name": "degenerate", "robot": {THREE_SWING_DOG}, "friction": 1.0, "regions": {REGION},
+              "start": {{ "position": [0.0, 0.0], "yaw": 0.0 }},
+              "goal": {{ "position": [1.0, 0.0], "yaw": 0.0 }},
+              "horizon": {{ "steps": 4, "plans": 1 }} }}"#
     );
+    let e = Scenario::from_json_str(&text).expect_err("swing set of 3 of 4 legs");
+    assert!(e.to_string().contains("robot.swing_sets[0]"), "{e}");
+    assert!(e.to_string().contains("two legs in stance"), "{e}");
+    // ... and a hand-made contact plan that swings three legs is rejected by the schedule.
+    let s = flat_scenario("\"littledog\"");
     let plan = hand_plan(&s, &[&["FL", "FR", "BL"], &["BR"]]);
     let msg = schedule_error(&plan, &s);
     assert!(msg.contains("phase 1"), "{msg}");
@@ -226,13 +228,19 @@ fn zero_or_vanishing_holds_give_a_schedule_error() {
             phase_hold,
             ..MotionSettings::default()
         })
-        .expect("holds may be zero in the settings");
+        .expect("a tiny positive hold passes the settings");
         let plan = hand_plan(&s, TROT);
         schedule_error(&plan, &s)
     };
-    // phase_hold = 0: the holds between swings would have no length.
-    let msg = plan_for(1.5, 0.0);
-    assert!(msg.contains("phase_hold"), "{msg}");
+    // phase_hold = 0 is rejected by the settings, naming the field.
+    let mut s = flat_scenario("\"littledog\"");
+    let e = s
+        .set_motion(MotionSettings {
+            phase_hold: 0.0,
+            ..MotionSettings::default()
+        })
+        .expect_err("phase_hold 0");
+    assert!(e.to_string().contains("motion.phase_hold"), "{e}");
     // A hold far below a sample period: the hold after the first swing (interval 2) is empty.
     let msg = plan_for(1.5, 1e-12);
     assert!(

@@ -6,8 +6,8 @@
 //! |---|---|---|
 //! | [`Highs`] | LP, MILP, convex QP | HiGHS 1.16 through `highs-sys`; refuses MIQP and cones with `Unsupported` |
 //! | [`Clarabel`] | LP, QP, SOCP | interior point; continuous only (or the relaxation on request) |
-//! | [`BranchAndBound`] | MILP, MIQP, MISOCP | ours, on Clarabel (or HiGHS) relaxations |
-//! | [`OuterApproximation`] | MIQP, MISOCP | ours: HiGHS MILP master + tangent / SOC cuts, Clarabel subproblems |
+//! | [`BranchAndBound`] | MILP, MIQP, MISOCP (continuous classes: the root) | ours, on Clarabel (or HiGHS) relaxations |
+//! | [`OuterApproximation`] | MILP, MIQP, MISOCP (continuous classes: one Clarabel solve) | ours: HiGHS MILP master + tangent / SOC cuts, Clarabel subproblems |
 //! | [`GoodLp`] | LP, MILP | good_lp with the pure-Rust microlp solver: an independent check |
 //!
 //! [`presolve`] (bound tightening, big-M coefficient tightening, node propagation) is shared by

@@ -63,9 +63,10 @@ pub struct ContactFormulation {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum GaitEncoding {
     /// The paper's `N_f × N_t` transition matrix `T` (S14–S16).
-    #[default]
     Matrix,
-    /// One binary per movable block and admissible ordered partition of its legs (Decision 8).
+    /// One binary per movable block and admissible ordered partition of its legs (Decision 8);
+    /// the default (fastest measured).
+    #[default]
     Patterns,
 }
 
@@ -200,6 +201,12 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
             zh = zh.max(v[2]);
         }
     }
+    // The start stance may sit a hair off its plane (explicit feet, or a previous plan's
+    // solution): its heights join the height range so that `dz` can absorb it.
+    for p in &input.start {
+        zl = zl.min(p[2]);
+        zh = zh.max(p[2]);
+    }
 
     // ---- yaw per block (S2, S3) ----
     let grid = YawGrid::new(input.start_yaw, blocks, robot.max_yaw_change);
@@ -236,13 +243,19 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
                 LinExpr::from(sp).leq(partners),
             )?;
         }
-        // S6: octagon.
+        // S6: octagon. It must stay a redundant tightening: each side's radius is raised to the
+        // support of the piecewise-linear (cos, sin) curve in its direction when `ρ` is smaller
+        // (the curve's corners are (±1, ±(π/2 − 1)) and (±(π/2 − 1), ±1)).
         let sides = s.octagon_sides;
+        let corner = std::f64::consts::FRAC_PI_2 - 1.0;
         for k in 0..sides {
             let a = 2.0 * std::f64::consts::PI * k as f64 / sides as f64;
+            let (ca, sa) = (a.cos(), a.sin());
+            let support = ca.abs() + corner * sa.abs();
+            let support = support.max(corner * ca.abs() + sa.abs());
             m.add_constraint(
                 format!("octagon[{b},{k}]"),
-                (a.cos() * c + a.sin() * sn).leq(s.octagon_radius),
+                (ca * c + sa * sn).leq(s.octagon_radius.max(support)),
             )?;
         }
         // S11: yaw rate.
@@ -444,6 +457,38 @@ struct GaitPart {
     cost: QuadExpr,
 }
 
+/// Groups of 3 or more legs that may not swing together although every smaller subset may
+/// (empty for LittleDog and the hexapod); enumerated for robots of at most 12 legs.
+fn minimal_forbidden_groups(robot: &Robot) -> Vec<Vec<usize>> {
+    let n = robot.legs.len();
+    if n > 12 {
+        return Vec::new();
+    }
+    let mut out = Vec::new();
+    for mask in 1u32..(1u32 << n) {
+        if mask.count_ones() < 3 {
+            continue;
+        }
+        let g: Vec<usize> = (0..n).filter(|b| mask & (1 << b) != 0).collect();
+        if robot.can_swing_together(&g) {
+            continue;
+        }
+        let all_smaller_allowed = (0..g.len()).all(|skip| {
+            let sub: Vec<usize> = g
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| *i != skip)
+                .map(|(_, &l)| l)
+                .collect();
+            robot.can_swing_together(&sub)
+        });
+        if all_smaller_allowed {
+            out.push(g);
+        }
+    }
+    out
+}
+
 /// The smallest number of phases a block needs: legs / largest swing group.
 fn phases_per_block(robot: &Robot) -> usize {
     let n = robot.legs.len();
@@ -552,6 +597,27 @@ fn matrix_gait(
             format!("gap[{j}]"),
             (phase[i].clone() - phase[i - n].clone()).geq(2.0),
         )?;
+    }
+    // S16 beyond pairs: a group whose pairs may all swing together but which is not allowed as a
+    // whole (overlapping swing sets) gets `Σ_{l∈G} T_lk ≤ |G| − 1`.
+    let groups = minimal_forbidden_groups(robot);
+    for blk in 0..blocks {
+        for g in &groups {
+            for k in 0..nt {
+                let ts: Option<Vec<Var>> = g.iter().map(|&l| gait[blk * n + l][k]).collect();
+                if let Some(ts) = ts {
+                    let name = g
+                        .iter()
+                        .map(|&l| (n + blk * n + l).to_string())
+                        .collect::<Vec<_>>()
+                        .join(",");
+                    m.add_constraint(
+                        format!("swing_group[{name},{}]", k + 1),
+                        sum(ts.iter().copied()).leq(g.len() as f64 - 1.0),
+                    )?;
+                }
+            }
+        }
     }
     for blk in 0..blocks {
         for &(a, bb) in &robot.forbidden_pairs() {

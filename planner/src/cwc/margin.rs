@@ -233,7 +233,18 @@ pub fn required_wrench(
     kdot_o: &Vector3<f64>,
     mass: f64,
 ) -> Vector6<f64> {
-    let g = Vector3::new(0.0, 0.0, -G0);
+    required_wrench_with_gravity(com, com_acc, kdot_o, mass, G0)
+}
+
+/// [`required_wrench`] with gravity `g₀` given (the scenario's `motion.gravity`).
+pub fn required_wrench_with_gravity(
+    com: &Vector3<f64>,
+    com_acc: &Vector3<f64>,
+    kdot_o: &Vector3<f64>,
+    mass: f64,
+    g0: f64,
+) -> Vector6<f64> {
+    let g = Vector3::new(0.0, 0.0, -g0);
     let f = mass * (com_acc - g);
     let tau = kdot_o - com.cross(&(mass * g));
     Vector6::new(f.x, f.y, f.z, tau.x, tau.y, tau.z)
@@ -247,6 +258,16 @@ pub fn required_wrench_zero_cam(
     mass: f64,
 ) -> Vector6<f64> {
     required_wrench(com, com_acc, &(mass * com.cross(com_acc)), mass)
+}
+
+/// [`required_wrench_zero_cam`] with gravity `g₀` given.
+pub fn required_wrench_zero_cam_with_gravity(
+    com: &Vector3<f64>,
+    com_acc: &Vector3<f64>,
+    mass: f64,
+    g0: f64,
+) -> Vector6<f64> {
+    required_wrench_with_gravity(com, com_acc, &(mass * com.cross(com_acc)), mass, g0)
 }
 
 #[cfg(test)]

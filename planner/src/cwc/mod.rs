@@ -42,7 +42,8 @@ mod test_support;
 pub use cache::{ConeCache, StanceKey};
 pub use cone::{WrenchCone, CHECK_TOL, MIN_LENGTH_SCALE, RANK_TOL, ZERO_TOL};
 pub use margin::{
-    required_wrench, required_wrench_zero_cam, CwcMargin, MarginParams, DEFAULT_EQ_TOL,
-    DEFAULT_Q_W, G0,
+    required_wrench, required_wrench_with_gravity, required_wrench_zero_cam,
+    required_wrench_zero_cam_with_gravity, CwcMargin, MarginParams, DEFAULT_EQ_TOL, DEFAULT_Q_W,
+    G0,
 };
 pub use rays::{contact_wrench_rays, wrench_of_force, Contact, NORMAL_UNIT_TOL};

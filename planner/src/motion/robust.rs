@@ -11,7 +11,8 @@
 use super::dynamics::{declare_com, vec3, ComVars};
 use super::trajectory::{ContactPoint, MotionPlan, MotionSample};
 use crate::cwc::{
-    required_wrench, required_wrench_zero_cam, ConeCache, MarginParams, WrenchCone, DEFAULT_EQ_TOL,
+    required_wrench_with_gravity, required_wrench_zero_cam_with_gravity, ConeCache, MarginParams,
+    WrenchCone, DEFAULT_EQ_TOL,
 };
 use crate::error::PlannerError;
 use crate::scenario::Scenario;
@@ -131,6 +132,7 @@ pub(crate) fn samples_of(
     bound: Option<&[Var]>,
 ) -> Result<Vec<MotionSample>, PlannerError> {
     let mass = scenario.robot().mass;
+    let g0 = scenario.motion().gravity;
     let v3 = |v: &[Var; 3]| [sol.value(v[0]), sol.value(v[1]), sol.value(v[2])];
     let mut out = Vec::with_capacity(schedule.samples.len());
     for (k, s) in schedule.samples.iter().enumerate() {
@@ -142,7 +144,13 @@ pub(crate) fn samples_of(
                 (
                     a,
                     b,
-                    required_wrench(&rv, &Vector3::from(rdd), &Vector3::from(b), mass),
+                    required_wrench_with_gravity(
+                        &rv,
+                        &Vector3::from(rdd),
+                        &Vector3::from(b),
+                        mass,
+                        g0,
+                    ),
                 )
             }
             None => {
@@ -152,7 +160,7 @@ pub(crate) fn samples_of(
                 (
                     [ko.x, ko.y, ko.z],
                     [kdo.x, kdo.y, kdo.z],
-                    required_wrench_zero_cam(&rv, &Vector3::from(rdd), mass),
+                    required_wrench_zero_cam_with_gravity(&rv, &Vector3::from(rdd), mass, g0),
                 )
             }
         };

@@ -164,7 +164,7 @@ impl MotionSettings {
         let f = |k: &str| js::join(path, k);
         js::check_positive(self.dt, &f("dt"))?;
         non_negative(self.first_hold, &f("first_hold"))?;
-        non_negative(self.phase_hold, &f("phase_hold"))?;
+        js::check_positive(self.phase_hold, &f("phase_hold"))?;
         js::check_positive(self.min_swing, &f("min_swing"))?;
         js::check_positive(self.swing_speed, &f("swing_speed"))?;
         non_negative(self.swing_clearance, &f("swing_clearance"))?;
