@@ -223,25 +223,18 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
             m.add_segment_selection(format!("sin_sel[{b}]"), th, sn, &grid.sin, fm.segments)?;
         // S4: a cos segment needs an overlapping sin segment and vice versa.
         let pairs = grid.overlapping();
-        for (q, &cq) in cs.selectors.iter().enumerate() {
-            let partners = sum(pairs
-                .iter()
-                .filter(|(a, _)| *a == q)
-                .map(|&(_, p)| ss.selectors[p]));
-            m.add_constraint(
-                format!("sector[{b}].cos[{q}]"),
-                LinExpr::from(cq).leq(partners),
-            )?;
-        }
-        for (p, &sp) in ss.selectors.iter().enumerate() {
-            let partners = sum(pairs
-                .iter()
-                .filter(|(_, b2)| *b2 == p)
-                .map(|&(q, _)| cs.selectors[q]));
-            m.add_constraint(
-                format!("sector[{b}].sin[{p}]"),
-                LinExpr::from(sp).leq(partners),
-            )?;
+        let swapped: Vec<(usize, usize)> = pairs.iter().map(|&(q, p)| (p, q)).collect();
+        for (tag, own, other, links) in [
+            ("cos", &cs.selectors, &ss.selectors, &pairs),
+            ("sin", &ss.selectors, &cs.selectors, &swapped),
+        ] {
+            for (q, &v) in own.iter().enumerate() {
+                let partners = sum(links
+                    .iter()
+                    .filter(|(a, _)| *a == q)
+                    .map(|&(_, p)| other[p]));
+                m.add_constraint(format!("sector[{b}].{tag}[{q}]"), v.leq(partners))?;
+            }
         }
         // S6: octagon. It must stay a redundant tightening: each side's radius is raised to the
         // support of the piecewise-linear (cos, sin) curve in its direction when `ρ` is smaller
