@@ -563,14 +563,8 @@ impl HighsModel {
         if rows.is_empty() {
             return Ok(first);
         }
-        let lo = rows
-            .iter()
-            .map(|r| self.bound(CALL, r.0))
-            .collect::<Result<Vec<_>, _>>()?;
-        let hi = rows
-            .iter()
-            .map(|r| self.bound(CALL, r.1))
-            .collect::<Result<Vec<_>, _>>()?;
+        let lo = self.bounds(CALL, &rows.iter().map(|r| r.0).collect::<Vec<_>>())?;
+        let hi = self.bounds(CALL, &rows.iter().map(|r| r.1).collect::<Vec<_>>())?;
         let vectors: Vec<&[(usize, f64)]> = rows.iter().map(|r| r.2).collect();
         let c = Compressed::from_vectors(CALL, &vectors, self.num_cols())?;
         // SAFETY: `lo`, `hi`, `starts` have one entry per new row; `index`/`values` hold
@@ -604,14 +598,8 @@ impl HighsModel {
         if let Some(c) = cost.iter().find(|c| !c.is_finite()) {
             return Err(HighsError::new(CALL, format!("cost {c}")));
         }
-        let lo = cols
-            .iter()
-            .map(|c| self.bound(CALL, c.1))
-            .collect::<Result<Vec<_>, _>>()?;
-        let hi = cols
-            .iter()
-            .map(|c| self.bound(CALL, c.2))
-            .collect::<Result<Vec<_>, _>>()?;
+        let lo = self.bounds(CALL, &cols.iter().map(|c| c.1).collect::<Vec<_>>())?;
+        let hi = self.bounds(CALL, &cols.iter().map(|c| c.2).collect::<Vec<_>>())?;
         let vectors: Vec<&[(usize, f64)]> = cols.iter().map(|c| c.3).collect();
         let c = Compressed::from_vectors(CALL, &vectors, self.num_rows())?;
         // SAFETY: `cost`, `lo`, `hi`, `starts` have one entry per new column; `index`/`values`
