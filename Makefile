@@ -1,5 +1,7 @@
 # strider: `make test` and `make demo` install the system packages the build needs, then run cargo.
 # highs-sys compiles the bundled HiGHS with cmake and generates its bindings with bindgen (libclang).
+# deps asks dpkg whether the packages themselves are installed: a file check once matched
+# libclang-cpp.so and skipped libclang-dev, which bindgen needs.
 SHELL := /bin/bash
 CARGO ?= cargo
 PACKAGES := cmake libclang-dev g++
@@ -8,9 +10,17 @@ PACKAGES := cmake libclang-dev g++
 
 deps:
 	@missing=""; \
-	command -v cmake >/dev/null 2>&1 || missing="$$missing cmake"; \
-	command -v g++ >/dev/null 2>&1 || missing="$$missing g++"; \
-	ls /usr/lib/llvm-*/lib/libclang*.so* /usr/lib/x86_64-linux-gnu/libclang*.so* >/dev/null 2>&1 || missing="$$missing libclang-dev"; \
+	if command -v dpkg-query >/dev/null 2>&1; then \
+	  for p in $(PACKAGES); do \
+	    dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	  done; \
+	else \
+	  command -v cmake >/dev/null 2>&1 || missing="$$missing cmake"; \
+	  command -v g++ >/dev/null 2>&1 || missing="$$missing g++"; \
+	  ls /usr/lib/llvm-*/lib/libclang.so* /usr/lib/llvm-*/lib/libclang-[0-9]*.so* \
+	     /usr/lib/x86_64-linux-gnu/libclang.so* /usr/lib/x86_64-linux-gnu/libclang-[0-9]*.so* \
+	     /usr/lib64/libclang.so* >/dev/null 2>&1 || missing="$$missing libclang-dev"; \
+	fi; \
 	if [ -n "$$missing" ]; then \
 	  if [ "$$(id -u)" = "0" ] && command -v apt-get >/dev/null 2>&1; then \
 	    echo "installing:$$missing"; \
