@@ -45,6 +45,15 @@ pub enum PlannerError {
         /// What to try.
         hint: String,
     },
+    /// Receding planning stopped making progress toward the goal (issue 10, part 7); `report`
+    /// names the position reached, the distance left and the regions no foot reached.
+    #[error("contact plan {plan}: goal not reached: {report}")]
+    Stalled {
+        /// The receding plan (0-based) that made no progress.
+        plan: usize,
+        /// The [`crate::plan::Shortfall`] as text.
+        report: String,
+    },
     /// A solution failed the independent check in the original model.
     #[error("{stage} plan {plan}: the solver's answer violates the model: {violations}")]
     Unverified {

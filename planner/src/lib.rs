@@ -12,7 +12,8 @@
 //! - [`schedule`]: the gait as timed support intervals and samples (§3).
 //! - [`motion`]: stage 2, the CWC-robust CoM / angular-momentum SOCP (§4.4) and the ZMP baseline (§5).
 //! - [`plan`]: the plan file of PLAN_FORMAT.md and its independent validation.
-//! - [`pipeline`]: all stages end to end (§0).
+//! - [`pipeline`]: all stages end to end (§0), with the goal and stall rules of the receding horizon.
+//! - [`limits`]: the bounds on every size and magnitude that input controls.
 //! - [`cwc`]: contact wrench cones (friction-cone rays, double description, margin of §4.1–4.2).
 #![warn(missing_docs)]
 // Index loops over parallel per-leg / per-sample arrays read more plainly than zips, and
@@ -22,6 +23,7 @@
 pub mod contact;
 pub mod cwc;
 pub mod error;
+pub mod limits;
 pub mod motion;
 pub mod pipeline;
 pub mod plan;

@@ -1,11 +1,30 @@
-//! The end-to-end pipeline of FORMULATION.md §0: stage 1 (all receding plans) → schedule →
+//! The end-to-end pipeline of FORMULATION.md §0: stage 1 (receding plans) → schedule →
 //! stage 2 (robust SOCP) → ZMP baseline → [`Plan`].
+//!
+//! Receding plans stop early (issue 10, part 7). After plan `k` the trunk position is the
+//! centroid of the last stance (S7) and its distance to the goal trunk position (the centroid of
+//! the goal stance) is `d_k`, with `d_{−1}` taken at the start stance:
+//!
+//! - `d_k ≤` [`limits::GOAL_TOLERANCE`]: the goal is reached, no further plan is solved;
+//! - else `d_{k−1} − d_k <` [`limits::STALL_PROGRESS`]: a stall (the robot marks time, e.g. at a
+//!   gap or a beam no foot can use). Replanning stops and the run fails with
+//!   [`PlannerError::Stalled`], unless [`Pipeline::allow_partial`] is set, in which case the
+//!   partial plan is completed by stage 2 and flagged `goal_reached: false`;
+//! - if every plan of `horizon.plans` is solved without reaching the goal, the plan is flagged
+//!   `goal_reached: false` with the reason `horizon-ended` (no error: the horizon is the budget the
+//!   scenario asked for, e.g. flat.json's 16 steps towards a goal 3 m away).
+//!
+//! The report ([`Shortfall`]) names the plan, the position reached, the distance left and up to
+//! three regions near the way that no foot of the last stance stands on, ordered by their
+//! distance (in the plane) to the segment from the trunk to the goal, then by their distance to
+//! the nearest foot.
 
 use crate::contact::{ContactFormulation, ContactPlanner, ProgressFn};
 use crate::error::PlannerError;
+use crate::limits;
 use crate::motion::{MotionPlanner, ZmpPlanner};
-use crate::plan::Plan;
-use crate::scenario::Scenario;
+use crate::plan::{NearRegion, Plan, Shortfall, StopReason};
+use crate::scenario::{Region, Scenario};
 use crate::schedule::Schedule;
 use modeling::{Options, Solver};
 
@@ -21,10 +40,13 @@ pub struct Pipeline<'s> {
     pub formulation: ContactFormulation,
     /// Called after each receding stage-1 plan (solve statistics, number of plans).
     pub progress: Option<&'s ProgressFn>,
+    /// On a stall, complete and return the partial plan (flagged `goal_reached: false`) instead
+    /// of failing with [`PlannerError::Stalled`].
+    pub allow_partial: bool,
 }
 
 impl<'s> Pipeline<'s> {
-    /// A pipeline with default options and formulation.
+    /// A pipeline with default options and formulation (a stall is an error).
     pub fn new(contact_solver: &'s dyn Solver, motion_solver: &'s dyn Solver) -> Self {
         Pipeline {
             contact_solver,
@@ -32,6 +54,7 @@ impl<'s> Pipeline<'s> {
             options: Options::default(),
             formulation: ContactFormulation::default(),
             progress: None,
+            allow_partial: false,
         }
     }
 
@@ -43,7 +66,17 @@ impl<'s> Pipeline<'s> {
         if let Some(p) = self.progress {
             planner = planner.with_progress(p);
         }
-        let contact = planner.plan(scenario)?;
+        let mut tracker = GoalTracker::new(scenario);
+        let contact = planner.plan_until(scenario, &mut |k, stance| tracker.after_plan(k, stance))?;
+        let shortfall = tracker.shortfall(scenario);
+        if let Some(s) = &shortfall {
+            if s.reason == StopReason::Stalled && !self.allow_partial {
+                return Err(PlannerError::Stalled {
+                    plan: s.plan,
+                    report: s.to_string(),
+                });
+            }
+        }
         let schedule = Schedule::new(&contact, scenario)?;
         let motion = MotionPlanner::new(self.motion_solver)
             .with_options(self.options.clone())
@@ -51,6 +84,201 @@ impl<'s> Pipeline<'s> {
         let zmp = ZmpPlanner::new(self.motion_solver)
             .with_options(self.options.clone())
             .plan(&schedule, scenario)?;
-        Ok(Plan::new(scenario, contact, motion, zmp))
+        let mut plan = Plan::new(scenario, contact, motion, zmp);
+        plan.goal_reached = shortfall.is_none();
+        plan.shortfall = shortfall;
+        Ok(plan)
+    }
+}
+
+/// The goal and stall rules of the module docs, fed the last stance after every receding plan.
+#[derive(Clone, Debug)]
+pub struct GoalTracker {
+    goal: [f64; 2],
+    /// Distance before the last plan, distance after it.
+    before: f64,
+    after: f64,
+    /// Last plan seen and its last stance.
+    plan: Option<usize>,
+    stance: Vec<[f64; 3]>,
+    reason: Option<StopReason>,
+    plans: usize,
+}
+
+/// The trunk position of a stance: its centroid in the plane (S7).
+pub fn trunk_of(stance: &[[f64; 3]]) -> [f64; 2] {
+    let n = stance.len().max(1) as f64;
+    let (x, y) = stance
+        .iter()
+        .fold((0.0, 0.0), |(x, y), p| (x + p[0], y + p[1]));
+    [x / n, y / n]
+}
+
+fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+impl GoalTracker {
+    /// A tracker at the start stance of `scenario`.
+    pub fn new(scenario: &Scenario) -> Self {
+        let goal = trunk_of(&scenario.goal_stance());
+        let stance = scenario.start_stance();
+        let d = dist(trunk_of(&stance), goal);
+        GoalTracker {
+            goal,
+            before: d,
+            after: d,
+            plan: None,
+            stance,
+            reason: None,
+            plans: scenario.horizon().plans,
+        }
+    }
+
+    /// Records plan `k`'s last stance; `false` when replanning should stop.
+    pub fn after_plan(&mut self, k: usize, stance: &[[f64; 3]]) -> bool {
+        self.before = self.after;
+        self.after = dist(trunk_of(stance), self.goal);
+        self.plan = Some(k);
+        self.stance = stance.to_vec();
+        if self.after <= limits::GOAL_TOLERANCE {
+            self.reason = None;
+            return false;
+        }
+        if self.before - self.after < limits::STALL_PROGRESS {
+            self.reason = Some(StopReason::Stalled);
+            return false;
+        }
+        if k + 1 >= self.plans {
+            self.reason = Some(StopReason::HorizonEnded);
+        }
+        true
+    }
+
+    /// Whether the goal is reached after the plans seen so far.
+    pub fn goal_reached(&self) -> bool {
+        self.after <= limits::GOAL_TOLERANCE
+    }
+
+    /// The report when the goal was not reached (`None` when it was, or before any plan).
+    pub fn shortfall(&self, scenario: &Scenario) -> Option<Shortfall> {
+        if self.goal_reached() {
+            return None;
+        }
+        let plan = self.plan?;
+        let reason = self.reason.unwrap_or(StopReason::HorizonEnded);
+        let trunk = trunk_of(&self.stance);
+        Some(Shortfall {
+            reason,
+            plan,
+            position: trunk,
+            distance: self.after,
+            progress: self.before - self.after,
+            regions: near_regions(scenario.regions(), &self.stance, trunk, self.goal, 3),
+        })
+    }
+}
+
+/// Up to `max` regions that no foot of `stance` stands on, nearest the segment `from → to` first
+/// (then nearest the feet).
+pub fn near_regions(
+    regions: &[Region],
+    stance: &[[f64; 3]],
+    from: [f64; 2],
+    to: [f64; 2],
+    max: usize,
+) -> Vec<NearRegion> {
+    let mut out: Vec<NearRegion> = regions
+        .iter()
+        .filter(|r| {
+            !stance.iter().any(|p| {
+                r.contains_xy(p[0], p[1])
+                    && r.plane_distance(*p).abs() <= crate::scenario::START_FOOT_PLANE_TOL
+            })
+        })
+        .map(|r| NearRegion {
+            name: r.name().to_string(),
+            from_path: polygon_segment_distance(r, from, to),
+            from_feet: stance
+                .iter()
+                .map(|p| polygon_segment_distance(r, [p[0], p[1]], [p[0], p[1]]))
+                .fold(f64::INFINITY, f64::min),
+        })
+        .collect();
+    out.sort_by(|a, b| {
+        a.from_path
+            .total_cmp(&b.from_path)
+            .then(a.from_feet.total_cmp(&b.from_feet))
+    });
+    out.truncate(max);
+    out
+}
+
+fn point_segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 > 0.0 {
+        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    dist(p, [a[0] + t * dx, a[1] + t * dy])
+}
+
+fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+}
+
+/// Whether the closed segments `ab` and `cd` properly cross (touching counts via the distances).
+fn segments_cross(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
+    let (d1, d2) = (cross(c, d, a), cross(c, d, b));
+    let (d3, d4) = (cross(a, b, c), cross(a, b, d));
+    d1 * d2 < 0.0 && d3 * d4 < 0.0
+}
+
+/// Distance in the plane from a region's polygon to the segment `a → b` (0 if they meet).
+fn polygon_segment_distance(r: &Region, a: [f64; 2], b: [f64; 2]) -> f64 {
+    if r.contains_xy(a[0], a[1]) || r.contains_xy(b[0], b[1]) {
+        return 0.0;
+    }
+    let v = r.vertices();
+    let mut best = f64::INFINITY;
+    for k in 0..v.len() {
+        let (c, d) = (
+            [v[k][0], v[k][1]],
+            [v[(k + 1) % v.len()][0], v[(k + 1) % v.len()][1]],
+        );
+        if segments_cross(a, b, c, d) {
+            return 0.0;
+        }
+        best = best
+            .min(point_segment_distance(a, c, d))
+            .min(point_segment_distance(b, c, d))
+            .min(point_segment_distance(c, a, b));
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn point_and_segment_distances() {
+        assert!((point_segment_distance([0.0, 1.0], [-1.0, 0.0], [1.0, 0.0]) - 1.0).abs() < 1e-12);
+        assert!((point_segment_distance([3.0, 0.0], [-1.0, 0.0], [1.0, 0.0]) - 2.0).abs() < 1e-12);
+        assert!((point_segment_distance([3.0, 4.0], [0.0, 0.0], [0.0, 0.0]) - 5.0).abs() < 1e-12);
+        assert!(segments_cross(
+            [0.0, -1.0],
+            [0.0, 1.0],
+            [-1.0, 0.0],
+            [1.0, 0.0]
+        ));
+        assert!(!segments_cross(
+            [0.0, 0.5],
+            [0.0, 1.0],
+            [-1.0, 0.0],
+            [1.0, 0.0]
+        ));
     }
 }

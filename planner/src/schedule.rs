@@ -177,6 +177,22 @@ impl Schedule {
             feet_at.push((current.clone(), current.clone()));
             t += hold;
         }
+        // Bound the samples before allocating them: a swing's time grows with the step's length,
+        // so far-apart footholds (e.g. a plan file with huge coordinates) would ask for billions.
+        let count = intervals.iter().fold(1.0f64, |a, iv| {
+            a + ((iv.end - iv.start) / ms.dt - 1e-9).ceil().max(1.0)
+        });
+        if !(count <= crate::limits::MAX_SAMPLES as f64) {
+            return Err(PlannerError::InvalidField {
+                field: "schedule".into(),
+                message: format!(
+                    "these footsteps and motion.dt = {} s give {count:.3e} motion samples over \
+                     {t:.3e} s, more than the limit of {} (planner::limits::MAX_SAMPLES)",
+                    ms.dt,
+                    crate::limits::MAX_SAMPLES
+                ),
+            });
+        }
         let mut samples = Vec::new();
         for (ii, iv) in intervals.iter().enumerate() {
             if !(iv.end - iv.start > 1e-9) {

@@ -68,7 +68,7 @@ fn print_progress(s: &ContactSolve, plans: usize) {
 }
 
 /// `strider plan`.
-pub fn plan(path: &Path, out: &Path, solve: &SolveArgs) -> Result<(), CliError> {
+pub fn plan(path: &Path, out: &Path, allow_partial: bool, solve: &SolveArgs) -> Result<(), CliError> {
     let scenario = load_scenario(path, solve)?;
     let h = scenario.horizon();
     eprintln!(
@@ -87,6 +87,7 @@ pub fn plan(path: &Path, out: &Path, solve: &SolveArgs) -> Result<(), CliError> 
         options: options(solve),
         formulation: formulation(solve),
         progress: Some(&progress),
+        allow_partial,
     };
     let t0 = Instant::now();
     let plan = pipeline.run(&scenario)?;
@@ -148,16 +149,23 @@ pub fn print_summary(plan: &Plan, total: f64) {
         plan.zmp_baseline.seconds,
         plan.zmp_baseline.min_margin()
     );
+    match &plan.shortfall {
+        None if plan.goal_reached => out!("goal reached: yes"),
+        None => out!("goal reached: no"),
+        Some(s) => out!("goal reached: no ({}): {s}", s.reason),
+    }
     out!("total {total:.2} s");
 }
 
 /// `strider check`.
 pub fn check(scenario: &Path, plan: &Path) -> Result<(), CliError> {
     let s = Scenario::from_file(scenario)?;
-    let text = std::fs::read_to_string(plan)
-        .map_err(|e| CliError::input(format!("{}: {e}", plan.display())))?;
-    let p: Plan = serde_json::from_str(&text)
-        .map_err(|e| CliError::input(format!("{}: {e}", plan.display())))?;
+    let p = Plan::from_file(plan).map_err(|e| match e {
+        planner::PlannerError::InvalidField { field, message } => {
+            CliError::input(format!("{}: {field}: {message}", plan.display()))
+        }
+        other => CliError::from(other),
+    })?;
     let violations = p.validate(&s);
     if violations.is_empty() {
         out!(

@@ -133,6 +133,10 @@ enum Command {
         /// Output directory.
         #[arg(long, default_value = "out")]
         out: PathBuf,
+        /// When replanning stalls short of the goal, still write the partial plan (flagged
+        /// `goal_reached: false`) and exit 0 instead of exiting 1.
+        #[arg(long)]
+        allow_partial: bool,
         #[command(flatten)]
         solve: SolveArgs,
     },
@@ -201,8 +205,9 @@ pub fn run() -> Result<(), CliError> {
         Command::Plan {
             scenario,
             out,
+            allow_partial,
             solve,
-        } => commands::plan(&scenario, &out, &solve),
+        } => commands::plan(&scenario, &out, allow_partial, &solve),
         Command::Check { scenario, plan } => commands::check(&scenario, &plan),
         Command::Export {
             scenario,

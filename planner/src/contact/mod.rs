@@ -113,6 +113,16 @@ impl<'s> ContactPlanner<'s> {
     }
 
     fn build(&self, input: &PlanInput, plan: usize) -> Result<ContactModel, PlannerError> {
+        // Bound the model before declaring it (planner::limits).
+        let edges: Vec<usize> = input.regions.iter().map(|r| r.halfspaces().len()).collect();
+        crate::limits::ContactModelSize::estimate(
+            input.robot,
+            &edges,
+            input.steps,
+            input.settings.octagon_sides,
+            self.formulation.gait == GaitEncoding::Matrix,
+        )
+        .check(input.steps, input.regions.len())?;
         let mut cm = ContactModel::build(input)?;
         if let Some(f) = self.customize {
             f(&mut cm, plan)?;
@@ -159,6 +169,17 @@ impl<'s> ContactPlanner<'s> {
 
     /// Plans every receding plan of `scenario` and merges them.
     pub fn plan(&self, scenario: &Scenario) -> Result<ContactPlan, PlannerError> {
+        self.plan_until(scenario, &mut |_, _| true)
+    }
+
+    /// Plans receding plans of `scenario` one after another and merges them, calling
+    /// `keep_going(plan, last_stance)` after each; planning stops early when it returns `false`
+    /// (the pipeline's goal and stall rules), else after `horizon.plans` plans.
+    pub fn plan_until(
+        &self,
+        scenario: &Scenario,
+        keep_going: &mut dyn FnMut(usize, &[[f64; 3]]) -> bool,
+    ) -> Result<ContactPlan, PlannerError> {
         let robot = scenario.robot();
         let n = robot.legs.len();
         let legs: Vec<String> = robot.legs.iter().map(|l| l.name.clone()).collect();
@@ -254,9 +275,13 @@ impl<'s> ContactPlanner<'s> {
                 cb(last, scenario.horizon().plans);
             }
             let (stance, yaw, swing) = last_stance(&cm, &sol);
+            let more = keep_going(plan, &stance);
             input.start = stance;
             input.start_yaw = yaw;
             input.last_swing = swing;
+            if !more {
+                break;
+            }
         }
         Ok(ContactPlan {
             legs,

@@ -10,8 +10,8 @@ use std::fmt;
 
 use crate::error::PlannerError;
 
-/// Largest accepted magnitude of a coordinate, in metres; keeps every geometric product finite.
-pub(crate) const MAX_COORDINATE: f64 = 1.0e6;
+/// Largest accepted magnitude of a coordinate, in metres ([`crate::limits::MAX_COORDINATE`]).
+pub(crate) const MAX_COORDINATE: f64 = crate::limits::MAX_COORDINATE;
 
 /// Parses JSON text strictly: syntax errors, numbers out of range and duplicate keys become
 /// [`PlannerError::Json`] with serde's line and column.

@@ -35,6 +35,7 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use serde_json::{json, Map, Value};
 
 use crate::error::PlannerError;
+use crate::limits;
 use crate::robot::Robot;
 use json::Obj;
 
@@ -121,6 +122,7 @@ impl Scenario {
     /// Reads, parses and validates a scenario file.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Scenario, PlannerError> {
         let path = path.as_ref();
+        limits::check_file_size(path, limits::MAX_SCENARIO_BYTES)?;
         let text = std::fs::read_to_string(path).map_err(|e| PlannerError::Io {
             path: path.display().to_string(),
             message: e.to_string(),
@@ -149,7 +151,13 @@ impl Scenario {
                 ),
                 ))
             }
-            Value::Object(_) => (Robot::from_json_value(robot_value, "robot")?, None),
+            Value::Object(o) => {
+                // Bound the leg count before the robot loader iterates over legs and swing sets.
+                if let Some(Value::Array(legs)) = o.get("legs") {
+                    limits::check_count("robot.legs", "legs", legs.len(), limits::MAX_LEGS)?;
+                }
+                (Robot::from_json_value(robot_value, "robot")?, None)
+            }
             other => {
                 return Err(json::invalid(
                     "robot",
@@ -161,6 +169,7 @@ impl Scenario {
             }
         };
 
+        limits::check_count("robot.legs", "legs", robot.num_legs(), limits::MAX_LEGS)?;
         let friction = json::positive(top.req("friction")?, "friction")?;
         if friction > MAX_FRICTION {
             return Err(PlannerError::InvalidField {
@@ -180,8 +189,14 @@ impl Scenario {
                         format!("must be >= 3, found {n}"),
                     ));
                 }
-                usize::try_from(n)
-                    .map_err(|_| json::invalid("friction_edges", format!("{n} is too large")))?
+                let n = usize::try_from(n).unwrap_or(usize::MAX);
+                limits::check_count(
+                    "friction_edges",
+                    "friction-cone edges",
+                    n,
+                    limits::MAX_FRICTION_EDGES,
+                )?;
+                n
             }
         };
 
@@ -189,6 +204,12 @@ impl Scenario {
         if regions_json.is_empty() {
             return Err(json::invalid("regions", "at least one region is required"));
         }
+        limits::check_count(
+            "regions",
+            "regions",
+            regions_json.len(),
+            limits::MAX_REGIONS,
+        )?;
         let mut regions: Vec<Region> = Vec::with_capacity(regions_json.len());
         for (i, rv) in regions_json.iter().enumerate() {
             let rpath = json::index("regions", i);
@@ -201,7 +222,9 @@ impl Scenario {
                 ));
             }
             let vpath = r.path_of("vertices");
-            let vertices = json::array(r.req("vertices")?, &vpath)?
+            let vjson = json::array(r.req("vertices")?, &vpath)?;
+            limits::check_count(&vpath, "vertices", vjson.len(), limits::MAX_VERTICES)?;
+            let vertices = vjson
                 .iter()
                 .enumerate()
                 .map(|(k, v)| json::point::<3>(v, &json::index(&vpath, k)))
@@ -233,12 +256,11 @@ impl Scenario {
             None => 1,
             Some(v) => json::integer(v, "horizon.plans")?,
         };
-        let to_usize = |n: u64, field: &str| {
-            usize::try_from(n).map_err(|_| json::invalid(field, format!("{n} is too large")))
-        };
+        // Saturate: anything beyond usize is beyond the limits checked next.
+        let to_usize = |n: u64| usize::try_from(n).unwrap_or(usize::MAX);
         let horizon = Horizon {
-            steps: to_usize(steps, "horizon.steps")?,
-            plans: to_usize(plans, "horizon.plans")?,
+            steps: to_usize(steps),
+            plans: to_usize(plans),
         };
         check_horizon(&horizon, &robot)?;
 
@@ -252,6 +274,7 @@ impl Scenario {
             Some(v) => settings::from_value(v, "motion")?,
         };
         motion.validate("motion")?;
+        check_work(&robot, &regions, &horizon, &contact, &motion)?;
 
         let (start_stance, start_regions) = resolve_start(&robot, &regions, &start)?;
         let (goal_stance, goal_regions) = resolve_goal(&robot, &regions, &goal, &start_stance);
@@ -447,6 +470,7 @@ impl Scenario {
     /// Replaces the stage-1 settings after validating them (errors at `contact.*`).
     pub fn set_contact(&mut self, contact: ContactSettings) -> Result<(), PlannerError> {
         contact.validate("contact")?;
+        check_work(&self.robot, &self.regions, &self.horizon, &contact, &self.motion)?;
         self.contact = contact;
         Ok(())
     }
@@ -454,6 +478,7 @@ impl Scenario {
     /// Replaces the stage-2 settings after validating them (errors at `motion.*`).
     pub fn set_motion(&mut self, motion: MotionSettings) -> Result<(), PlannerError> {
         motion.validate("motion")?;
+        check_work(&self.robot, &self.regions, &self.horizon, &self.contact, &motion)?;
         self.motion = motion;
         Ok(())
     }
@@ -461,6 +486,7 @@ impl Scenario {
     /// Replaces the horizon after validating it (errors at `horizon.*`).
     pub fn set_horizon(&mut self, horizon: Horizon) -> Result<(), PlannerError> {
         check_horizon(&horizon, &self.robot)?;
+        check_work(&self.robot, &self.regions, &horizon, &self.contact, &self.motion)?;
         self.horizon = horizon;
         Ok(())
     }
@@ -563,6 +589,43 @@ fn check_horizon(h: &Horizon, robot: &Robot) -> Result<(), PlannerError> {
         return Err(json::invalid(
             "horizon.plans",
             format!("must be >= 1, found {}", h.plans),
+        ));
+    }
+    limits::check_count(
+        "horizon.steps",
+        "movable steps per plan",
+        h.steps,
+        limits::MAX_STEPS,
+    )?;
+    limits::check_count("horizon.plans", "plans", h.plans, limits::MAX_PLANS)?;
+    Ok(())
+}
+
+/// The work a scenario asks for, bounded before anything is built: the estimated stage-1 model
+/// size (the larger of the two gait encodings) and the estimated number of motion samples.
+fn check_work(
+    robot: &Robot,
+    regions: &[Region],
+    h: &Horizon,
+    contact: &ContactSettings,
+    motion: &MotionSettings,
+) -> Result<(), PlannerError> {
+    let edges: Vec<usize> = regions.iter().map(|r| r.halfspaces().len()).collect();
+    for matrix in [false, true] {
+        limits::ContactModelSize::estimate(robot, &edges, h.steps, contact.octagon_sides, matrix)
+            .check(h.steps, regions.len())?;
+    }
+    let samples = limits::max_samples_estimate(robot, motion, h.steps.saturating_mul(h.plans));
+    if !(samples <= limits::MAX_SAMPLES as f64) {
+        return Err(json::invalid(
+            "horizon",
+            format!(
+                "{} plan(s) of {} steps with motion.dt = {} s could need up to {samples:.0} motion                  samples, more than the limit of {} (planner::limits::MAX_SAMPLES): plan fewer                  steps or plans, or raise motion.dt",
+                h.plans,
+                h.steps,
+                motion.dt,
+                limits::MAX_SAMPLES
+            ),
         ));
     }
     Ok(())

@@ -80,6 +80,12 @@ impl ContactSettings {
                 format!("must be >= 3, found {}", self.octagon_sides),
             ));
         }
+        crate::limits::check_count(
+            &f("octagon_sides"),
+            "sides",
+            self.octagon_sides,
+            crate::limits::MAX_OCTAGON_SIDES,
+        )?;
         non_negative(self.mip_gap, &f("mip_gap"))?;
         if self.mip_gap >= 1.0 {
             return Err(js::invalid(

@@ -1,0 +1,209 @@
+//! Bounds on every size and magnitude that input controls (issue 10, part 3), and the goal / stall
+//! rules of the receding horizon (part 7). All limits live here, as named constants, so the loaders,
+//! the planners and the documentation (`scenarios/README.md`, "Limits") agree.
+//!
+//! Contract: an input beyond a limit is rejected **before** anything proportional to the offending
+//! number is allocated or iterated, with [`PlannerError::InvalidField`] naming the field and the
+//! limit (exit code 2 in the CLI). The work done for an accepted input is then bounded by these
+//! numbers and by the file size.
+//!
+//! Model size (stage 1, FORMULATION.md §2.3): [`ContactModelSize::estimate`] counts, without
+//! building anything, the binaries and lowered rows of one receding plan from the formulation's
+//! structure. With `N_f` movable steps, `n` legs, `B = N_f / n` blocks, regions with `h_r` edges,
+//! `σ` yaw segments per function and block, and `s` octagon sides:
+//!
+//! - binaries: `N_f (R + 2)` (S13 region choice, S17 up/down) `+ 2 B σ` (S3 segments) + the gait
+//!   (`N_f²` entries of T for the matrix encoding, `B · patterns` for the pattern encoding);
+//! - rows: `N_f (Σ_r (h_r + 2) + 11)` (S9–S13, S17) `+ B (s + 2 + 10 σ)` (S3, S4, S6, S11) + the
+//!   gait (`8 N_f² + N_f² · forbidden pairs` rows bound the matrix encoding's S14–S16, S18).
+//!
+//! The counts are upper estimates: a test compares them with the lowered models of the library
+//! scenarios (`estimate ≥ actual`). The budgets [`MAX_MODEL_BINARIES`] and [`MAX_MODEL_ROWS`] sit two
+//! orders of magnitude above `steps.json` (measured: see `scenarios/README.md`).
+//!
+//! The bound on motion samples is enforced twice: at scenario load with an upper estimate of the
+//! schedule's duration ([`max_samples_estimate`]), and exactly in `Schedule::new` before the
+//! samples are allocated (the path a `plan.json` with huge coordinates takes in `strider check`).
+
+use crate::error::PlannerError;
+use crate::robot::Robot;
+
+/// Largest scenario or robot file read (bytes): checked from the file's metadata before reading.
+pub const MAX_SCENARIO_BYTES: u64 = 16 << 20;
+/// Largest plan file read (bytes): a plan at every other limit stays below this.
+pub const MAX_PLAN_BYTES: u64 = 256 << 20;
+/// Largest |coordinate| (m) of any position in a scenario or plan (vertices, start, goal, feet).
+pub const MAX_COORDINATE: f64 = 1.0e4;
+/// Most legs of a robot.
+pub const MAX_LEGS: usize = 12;
+/// Most movable footsteps per receding plan (`horizon.steps`).
+pub const MAX_STEPS: usize = 64;
+/// Most receding plans (`horizon.plans`).
+pub const MAX_PLANS: usize = 100;
+/// Most safe regions of a scenario.
+pub const MAX_REGIONS: usize = 2000;
+/// Most vertices of one region.
+pub const MAX_VERTICES: usize = 1000;
+/// Most edges of the linearised friction cone (`friction_edges`).
+pub const MAX_FRICTION_EDGES: usize = 16;
+/// Most sides of the yaw polygon (`contact.octagon_sides`).
+pub const MAX_OCTAGON_SIDES: usize = 64;
+/// Most samples of a motion schedule (stage 2, and each trajectory of a plan file).
+pub const MAX_SAMPLES: usize = 100_000;
+/// Most binaries of one stage-1 model (estimated before building).
+pub const MAX_MODEL_BINARIES: usize = 20_000;
+/// Most lowered rows of one stage-1 model (estimated before building).
+pub const MAX_MODEL_ROWS: usize = 250_000;
+
+/// The goal counts as reached when the trunk (the stance centroid, S7) is within this distance
+/// (m, in the plane) of the goal trunk position; no further receding plans are solved.
+pub const GOAL_TOLERANCE: f64 = 0.01;
+/// A receding plan that brings the trunk less than this much (m) closer to the goal is a stall:
+/// replanning stops and the goal is reported as not reached.
+pub const STALL_PROGRESS: f64 = 0.01;
+
+/// `PlannerError::InvalidField` for a count beyond its limit.
+pub fn too_many(field: &str, what: &str, found: usize, limit: usize) -> PlannerError {
+    PlannerError::InvalidField {
+        field: field.to_string(),
+        message: format!("{found} {what} exceeds the limit of {limit} (planner::limits)"),
+    }
+}
+
+/// Checks a count against its limit, naming `field`.
+pub fn check_count(field: &str, what: &str, found: usize, limit: usize) -> Result<(), PlannerError> {
+    if found > limit {
+        Err(too_many(field, what, found, limit))
+    } else {
+        Ok(())
+    }
+}
+
+/// Checks a coordinate: finite and `|x| ≤` [`MAX_COORDINATE`], naming `field`.
+pub fn check_coordinate(x: f64, field: &str) -> Result<(), PlannerError> {
+    if !x.is_finite() || x.abs() > MAX_COORDINATE {
+        return Err(PlannerError::InvalidField {
+            field: field.to_string(),
+            message: format!(
+                "coordinate {x} is out of range (|x| <= {MAX_COORDINATE:e} m, planner::limits::MAX_COORDINATE)"
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// Checks a file's size from its metadata before it is read.
+pub fn check_file_size(path: &std::path::Path, limit: u64) -> Result<(), PlannerError> {
+    match std::fs::metadata(path) {
+        Ok(m) if m.is_file() && m.len() > limit => Err(PlannerError::InvalidField {
+            field: path.display().to_string(),
+            message: format!(
+                "the file has {} bytes, more than the limit of {limit} bytes (planner::limits)",
+                m.len()
+            ),
+        }),
+        // Missing files, directories and the like are reported by the read that follows.
+        _ => Ok(()),
+    }
+}
+
+/// The estimated size of one stage-1 model (see the module docs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ContactModelSize {
+    /// Binary variables.
+    pub binaries: usize,
+    /// Lowered rows.
+    pub rows: usize,
+}
+
+impl ContactModelSize {
+    /// The estimate for `steps` movable steps of `robot` over regions with `edges[r]` edges each,
+    /// with the matrix (`matrix_gait = true`) or the pattern gait encoding and `octagon_sides`.
+    /// Saturating arithmetic: any input gives a number, never an overflow.
+    pub fn estimate(
+        robot: &Robot,
+        edges: &[usize],
+        steps: usize,
+        octagon_sides: usize,
+        matrix_gait: bool,
+    ) -> ContactModelSize {
+        let n = robot.legs.len().max(1);
+        let blocks = steps / n;
+        let regions = edges.len();
+        // Yaw segments per function and block (S3): the grid spans 2·Δ rounded out to multiples
+        // of π, with two breakpoints per grid point.
+        let delta = robot.max_yaw_change.abs().min(std::f64::consts::PI) * blocks as f64;
+        let sigma = 2 * ((2.0 * delta / std::f64::consts::PI).ceil() as usize + 2);
+        let region_rows: usize = edges
+            .iter()
+            .fold(0usize, |a, &h| a.saturating_add(h.saturating_add(2)));
+        let sq = steps.saturating_mul(steps);
+        let pairs = n.saturating_mul(n);
+        let (gait_bin, gait_rows) = if matrix_gait {
+            (sq, sq.saturating_mul(8usize.saturating_add(pairs)))
+        } else {
+            let patterns = crate::contact::swing_patterns(robot, crate::contact::MAX_PATTERNS)
+                .map(|p| p.len())
+                .unwrap_or(crate::contact::MAX_PATTERNS);
+            (
+                blocks.saturating_mul(patterns),
+                blocks
+                    .saturating_mul(patterns)
+                    .saturating_mul(4)
+                    .saturating_add(sq.saturating_mul(8)),
+            )
+        };
+        let binaries = steps
+            .saturating_mul(regions.saturating_add(2))
+            .saturating_add(blocks.saturating_mul(2 * sigma))
+            .saturating_add(gait_bin);
+        let rows = steps
+            .saturating_mul(region_rows.saturating_add(11))
+            .saturating_add(blocks.saturating_mul(
+                octagon_sides.saturating_add(2).saturating_add(10 * sigma),
+            ))
+            .saturating_add(gait_rows);
+        ContactModelSize { binaries, rows }
+    }
+
+    /// Checks the estimate against [`MAX_MODEL_BINARIES`] and [`MAX_MODEL_ROWS`].
+    pub fn check(&self, steps: usize, regions: usize) -> Result<(), PlannerError> {
+        if self.binaries > MAX_MODEL_BINARIES || self.rows > MAX_MODEL_ROWS {
+            return Err(PlannerError::InvalidField {
+                field: "horizon.steps".into(),
+                message: format!(
+                    "the stage-1 model of {steps} steps over {regions} region(s) would have about \
+                     {} binaries and {} rows, more than the limits of {MAX_MODEL_BINARIES} binaries \
+                     and {MAX_MODEL_ROWS} rows (planner::limits): plan fewer steps per plan, or use \
+                     fewer regions or fewer vertices",
+                    self.binaries, self.rows
+                ),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// An upper estimate of the number of motion samples of `total_steps` planned steps (FORMULATION.md
+/// §3): at most one phase per step, each swing at most `max(min_swing, path / swing_speed)` with
+/// the longest path the reach and shape boxes allow (`2·clearance + Δz_max + √2 (reach + shape +
+/// L/4)` per axis pair), then a hold of `phase_hold`; plus the first and last holds.
+pub fn max_samples_estimate(
+    robot: &Robot,
+    motion: &crate::scenario::MotionSettings,
+    total_steps: usize,
+) -> f64 {
+    let l_max = robot.legs.iter().map(|l| l.hip_radius).fold(0.0, f64::max);
+    let path = 2.0 * motion.swing_clearance
+        + robot.max_step_height_change
+        + std::f64::consts::SQRT_2
+            * (robot.reach_half_side + robot.shape_half_side + 0.25 * l_max);
+    let swing = motion.min_swing.max(path / motion.swing_speed);
+    let k = total_steps as f64;
+    let duration = motion.first_hold
+        + motion.phase_hold
+        + motion.final_recovery
+        + k * (swing + motion.phase_hold);
+    // Each interval contributes ⌈length / dt⌉ ≤ length / dt + 1 samples; 2k + 1 intervals, + 1 end.
+    duration / motion.dt + 2.0 * k + 2.0
+}
