@@ -14,12 +14,13 @@
 //!
 //! - binaries: `N_f (R + 2)` (S13 region choice, S17 up/down) `+ 2 B σ` (S3 segments) + the gait
 //!   (`N_f²` entries of T for the matrix encoding, `B · patterns` for the pattern encoding);
-//! - rows: `N_f (Σ_r (h_r + 2) + 11)` (S9–S13, S17) `+ B (s + 2 + 10 σ)` (S3, S4, S6, S11) + the
-//!   gait (`8 N_f² + N_f² · forbidden pairs` rows bound the matrix encoding's S14–S16, S18).
+//! - rows: `N_f (Σ_r (h_r + 2) + 12)` (S9–S13, S17) `+ B (s + 2 + 4 σ)` (S3, S4, S6, S11) + the
+//!   gait (`(4 + n/2) N_f²` for the matrix encoding's S14–S16, S18; `4 n N_f` for the patterns).
 //!
-//! The counts are upper estimates: a test compares them with the lowered models of the library
-//! scenarios (`estimate ≥ actual`). The budgets [`MAX_MODEL_BINARIES`] and [`MAX_MODEL_ROWS`] sit two
-//! orders of magnitude above `steps.json` (measured: see `scenarios/README.md`).
+//! The counts are upper estimates, fitted to the lowered models: a test checks
+//! `actual ≤ estimate ≤ 6 · actual` on every library scenario, both robots, 1–3 blocks and both
+//! gait encodings. The budgets [`MAX_MODEL_BINARIES`] and [`MAX_MODEL_ROWS`] sit about two orders
+//! of magnitude above one plan of `steps.json` (measured: 192 binaries, 641 rows).
 //!
 //! The bound on motion samples is enforced twice: at scenario load with an upper estimate of the
 //! schedule's duration ([`max_samples_estimate`]), and exactly in `Schedule::new` before the
@@ -53,7 +54,7 @@ pub const MAX_SAMPLES: usize = 100_000;
 /// Most binaries of one stage-1 model (estimated before building).
 pub const MAX_MODEL_BINARIES: usize = 20_000;
 /// Most lowered rows of one stage-1 model (estimated before building).
-pub const MAX_MODEL_ROWS: usize = 250_000;
+pub const MAX_MODEL_ROWS: usize = 100_000;
 
 /// The goal counts as reached when the trunk (the stance centroid, S7) is within this distance
 /// (m, in the plane) of the goal trunk position; no further receding plans are solved.
@@ -138,19 +139,15 @@ impl ContactModelSize {
             .iter()
             .fold(0usize, |a, &h| a.saturating_add(h.saturating_add(2)));
         let sq = steps.saturating_mul(steps);
-        let pairs = n.saturating_mul(n);
         let (gait_bin, gait_rows) = if matrix_gait {
-            (sq, sq.saturating_mul(8usize.saturating_add(pairs)))
+            (sq, sq.saturating_mul(4 + n / 2))
         } else {
             let patterns = crate::contact::swing_patterns(robot, crate::contact::MAX_PATTERNS)
                 .map(|p| p.len())
                 .unwrap_or(crate::contact::MAX_PATTERNS);
             (
                 blocks.saturating_mul(patterns),
-                blocks
-                    .saturating_mul(patterns)
-                    .saturating_mul(4)
-                    .saturating_add(sq.saturating_mul(8)),
+                steps.saturating_mul(n).saturating_mul(4),
             )
         };
         let binaries = steps
@@ -158,9 +155,9 @@ impl ContactModelSize {
             .saturating_add(blocks.saturating_mul(2 * sigma))
             .saturating_add(gait_bin);
         let rows = steps
-            .saturating_mul(region_rows.saturating_add(11))
+            .saturating_mul(region_rows.saturating_add(12))
             .saturating_add(blocks.saturating_mul(
-                octagon_sides.saturating_add(2).saturating_add(10 * sigma),
+                octagon_sides.saturating_add(2).saturating_add(4 * sigma),
             ))
             .saturating_add(gait_rows);
         ContactModelSize { binaries, rows }
@@ -206,4 +203,111 @@ pub fn max_samples_estimate(
         + k * (swing + motion.phase_hold);
     // Each interval contributes ⌈length / dt⌉ ≤ length / dt + 1 samples; 2k + 1 intervals, + 1 end.
     duration / motion.dt + 2.0 * k + 2.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::{ContactFormulation, ContactModel, GaitEncoding, PlanInput};
+    use crate::scenario::Scenario;
+
+    fn library(name: &str) -> Scenario {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../scenarios")
+            .join(format!("{name}.json"));
+        Scenario::from_file(path).expect("library scenario loads")
+    }
+
+    /// Builds and lowers the first stage-1 model; returns (binaries, rows) actually generated.
+    fn actual(s: &Scenario, robot: &Robot, steps: usize, gait: GaitEncoding) -> (usize, usize) {
+        let n = robot.legs.len();
+        let start: Vec<[f64; 3]> = robot
+            .nominal_stance([0.0, 0.0], 0.0)
+            .into_iter()
+            .map(|[x, y]| [x, y, 0.0])
+            .collect();
+        let goal: Vec<[f64; 3]> = start.iter().map(|p| [p[0] + 1.0, p[1], 0.0]).collect();
+        assert_eq!(start.len(), n);
+        let input = PlanInput {
+            robot,
+            regions: s.regions(),
+            start,
+            start_yaw: 0.0,
+            goal,
+            goal_yaw: 0.0,
+            steps,
+            settings: s.contact(),
+            formulation: ContactFormulation {
+                gait,
+                ..ContactFormulation::default()
+            },
+            last_swing: Vec::new(),
+        };
+        let cm = ContactModel::build(&input).expect("model builds");
+        let form = modeling::MilpForm::from_model(&cm.model).expect("model lowers");
+        let binaries = form.integrality.iter().filter(|&&b| b).count();
+        (binaries, form.row_lo.len())
+    }
+
+    /// The estimate is an upper bound of the lowered model on every library scenario, both gait
+    /// encodings and both robots; prints the measured sizes that calibrate the budgets.
+    #[test]
+    fn estimate_bounds_the_lowered_model() {
+        let mut checked = 0;
+        for name in ["flat", "steps", "blocks", "tilted"] {
+            let s = library(name);
+            for robot in [Robot::littledog(), Robot::hexapod()] {
+                let n = robot.legs.len();
+                for steps in [n, 2 * n, 3 * n] {
+                    for gait in [GaitEncoding::Patterns, GaitEncoding::Matrix] {
+                        let (bin, rows) = actual(&s, &robot, steps, gait);
+                        let edges: Vec<usize> =
+                            s.regions().iter().map(|r| r.halfspaces().len()).collect();
+                        let est = ContactModelSize::estimate(
+                            &robot,
+                            &edges,
+                            steps,
+                            s.contact().octagon_sides,
+                            gait == GaitEncoding::Matrix,
+                        );
+                        eprintln!(
+                            "{name:<7} {:<9} steps {steps:>2} {gait:?}: binaries {bin} (estimate {}), rows {rows} (estimate {})",
+                            robot.name, est.binaries, est.rows
+                        );
+                        assert!(
+                            est.binaries >= bin && est.rows >= rows,
+                            "{name} {} {steps} {gait:?}: estimate {est:?} below actual ({bin}, {rows})",
+                            robot.name
+                        );
+                        // Not absurdly loose either: within a factor 6 of the actual size.
+                        assert!(
+                            est.binaries <= 6 * bin.max(1) && est.rows <= 6 * rows.max(1),
+                            "{name} {} {steps} {gait:?}: estimate {est:?} far above actual ({bin}, {rows})",
+                            robot.name
+                        );
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(checked, 4 * 2 * 3 * 2);
+    }
+
+    #[test]
+    fn estimate_saturates_instead_of_overflowing() {
+        let robot = Robot::littledog();
+        let est = ContactModelSize::estimate(&robot, &[usize::MAX, 4], usize::MAX, 8, true);
+        assert_eq!(est.rows, usize::MAX);
+        assert!(est.check(usize::MAX, 2).is_err());
+    }
+
+    #[test]
+    fn library_scenarios_are_far_inside_the_limits() {
+        for name in ["flat", "steps", "blocks", "tilted"] {
+            let s = library(name);
+            let h = s.horizon();
+            let est = max_samples_estimate(s.robot(), s.motion(), h.steps * h.plans);
+            assert!(est < MAX_SAMPLES as f64 / 10.0, "{name}: {est} samples");
+        }
+    }
 }
