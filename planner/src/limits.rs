@@ -72,7 +72,12 @@ pub fn too_many(field: &str, what: &str, found: usize, limit: usize) -> PlannerE
 }
 
 /// Checks a count against its limit, naming `field`.
-pub fn check_count(field: &str, what: &str, found: usize, limit: usize) -> Result<(), PlannerError> {
+pub fn check_count(
+    field: &str,
+    what: &str,
+    found: usize,
+    limit: usize,
+) -> Result<(), PlannerError> {
     if found > limit {
         Err(too_many(field, what, found, limit))
     } else {
@@ -156,9 +161,9 @@ impl ContactModelSize {
             .saturating_add(gait_bin);
         let rows = steps
             .saturating_mul(region_rows.saturating_add(12))
-            .saturating_add(blocks.saturating_mul(
-                octagon_sides.saturating_add(2).saturating_add(4 * sigma),
-            ))
+            .saturating_add(
+                blocks.saturating_mul(octagon_sides.saturating_add(2).saturating_add(4 * sigma)),
+            )
             .saturating_add(gait_rows);
         ContactModelSize { binaries, rows }
     }
@@ -193,8 +198,7 @@ pub fn max_samples_estimate(
     let l_max = robot.legs.iter().map(|l| l.hip_radius).fold(0.0, f64::max);
     let path = 2.0 * motion.swing_clearance
         + robot.max_step_height_change
-        + std::f64::consts::SQRT_2
-            * (robot.reach_half_side + robot.shape_half_side + 0.25 * l_max);
+        + std::f64::consts::SQRT_2 * (robot.reach_half_side + robot.shape_half_side + 0.25 * l_max);
     let swing = motion.min_swing.max(path / motion.swing_speed);
     let k = total_steps as f64;
     let duration = motion.first_hold

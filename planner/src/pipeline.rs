@@ -67,7 +67,8 @@ impl<'s> Pipeline<'s> {
             planner = planner.with_progress(p);
         }
         let mut tracker = GoalTracker::new(scenario);
-        let contact = planner.plan_until(scenario, &mut |k, stance| tracker.after_plan(k, stance))?;
+        let contact =
+            planner.plan_until(scenario, &mut |k, stance| tracker.after_plan(k, stance))?;
         let shortfall = tracker.shortfall(scenario);
         if let Some(s) = &shortfall {
             if s.reason == StopReason::Stalled && !self.allow_partial {

@@ -18,9 +18,9 @@ use crate::cwc::{
     required_wrench_with_gravity, required_wrench_zero_cam_with_gravity, Contact, MarginParams,
     WrenchCone, DEFAULT_EQ_TOL,
 };
-use crate::motion::{MotionPlan, MotionSample};
 use crate::error::PlannerError;
 use crate::limits;
+use crate::motion::{MotionPlan, MotionSample};
 use crate::scenario::Scenario;
 use nalgebra::{Vector3, Vector6};
 use serde::{Deserialize, Serialize};
@@ -241,7 +241,12 @@ impl Plan {
     /// vertices, samples per trajectory and contacts per sample (≤ legs), and every position.
     pub fn check_limits(&self) -> Result<(), PlannerError> {
         use limits::{check_coordinate, check_count};
-        check_count("robot.legs", "legs", self.robot.legs.len(), limits::MAX_LEGS)?;
+        check_count(
+            "robot.legs",
+            "legs",
+            self.robot.legs.len(),
+            limits::MAX_LEGS,
+        )?;
         let max_steps = limits::MAX_LEGS + limits::MAX_PLANS * limits::MAX_STEPS;
         check_count("footsteps", "footsteps", self.footsteps.len(), max_steps)?;
         check_count("phases", "phases", self.phases.len(), max_steps)?;
@@ -251,7 +256,12 @@ impl Plan {
             self.contact_solves.len(),
             limits::MAX_PLANS,
         )?;
-        check_count("regions", "regions", self.regions.len(), limits::MAX_REGIONS)?;
+        check_count(
+            "regions",
+            "regions",
+            self.regions.len(),
+            limits::MAX_REGIONS,
+        )?;
         for (i, r) in self.regions.iter().enumerate() {
             let path = format!("regions[{i}].vertices");
             check_count(&path, "vertices", r.vertices.len(), limits::MAX_VERTICES)?;
@@ -266,7 +276,10 @@ impl Plan {
                 check_coordinate(x, &format!("footsteps[{i}].position[{a}]"))?;
             }
         }
-        for (label, mp) in [("motion", &self.motion), ("zmp_baseline", &self.zmp_baseline)] {
+        for (label, mp) in [
+            ("motion", &self.motion),
+            ("zmp_baseline", &self.zmp_baseline),
+        ] {
             let path = format!("{label}.samples");
             check_count(&path, "samples", mp.samples.len(), limits::MAX_SAMPLES)?;
             for (k, smp) in mp.samples.iter().enumerate() {

@@ -68,7 +68,12 @@ fn print_progress(s: &ContactSolve, plans: usize) {
 }
 
 /// `strider plan`.
-pub fn plan(path: &Path, out: &Path, allow_partial: bool, solve: &SolveArgs) -> Result<(), CliError> {
+pub fn plan(
+    path: &Path,
+    out: &Path,
+    allow_partial: bool,
+    solve: &SolveArgs,
+) -> Result<(), CliError> {
     let scenario = load_scenario(path, solve)?;
     let h = scenario.horizon();
     eprintln!(

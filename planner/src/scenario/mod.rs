@@ -470,7 +470,13 @@ impl Scenario {
     /// Replaces the stage-1 settings after validating them (errors at `contact.*`).
     pub fn set_contact(&mut self, contact: ContactSettings) -> Result<(), PlannerError> {
         contact.validate("contact")?;
-        check_work(&self.robot, &self.regions, &self.horizon, &contact, &self.motion)?;
+        check_work(
+            &self.robot,
+            &self.regions,
+            &self.horizon,
+            &contact,
+            &self.motion,
+        )?;
         self.contact = contact;
         Ok(())
     }
@@ -478,7 +484,13 @@ impl Scenario {
     /// Replaces the stage-2 settings after validating them (errors at `motion.*`).
     pub fn set_motion(&mut self, motion: MotionSettings) -> Result<(), PlannerError> {
         motion.validate("motion")?;
-        check_work(&self.robot, &self.regions, &self.horizon, &self.contact, &motion)?;
+        check_work(
+            &self.robot,
+            &self.regions,
+            &self.horizon,
+            &self.contact,
+            &motion,
+        )?;
         self.motion = motion;
         Ok(())
     }
@@ -486,7 +498,13 @@ impl Scenario {
     /// Replaces the horizon after validating it (errors at `horizon.*`).
     pub fn set_horizon(&mut self, horizon: Horizon) -> Result<(), PlannerError> {
         check_horizon(&horizon, &self.robot)?;
-        check_work(&self.robot, &self.regions, &horizon, &self.contact, &self.motion)?;
+        check_work(
+            &self.robot,
+            &self.regions,
+            &horizon,
+            &self.contact,
+            &self.motion,
+        )?;
         self.horizon = horizon;
         Ok(())
     }
@@ -620,7 +638,9 @@ fn check_work(
         return Err(json::invalid(
             "horizon",
             format!(
-                "{} plan(s) of {} steps with motion.dt = {} s could need up to {samples:.0} motion                  samples, more than the limit of {} (planner::limits::MAX_SAMPLES): plan fewer                  steps or plans, or raise motion.dt",
+                "{} plan(s) of {} steps with motion.dt = {} s could need up to {samples:.0} motion \
+                 samples, more than the limit of {} (planner::limits::MAX_SAMPLES): plan fewer \
+                 steps or plans, or raise motion.dt",
                 h.plans,
                 h.steps,
                 motion.dt,
