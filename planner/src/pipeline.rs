@@ -264,6 +264,68 @@ fn polygon_segment_distance(r: &Region, a: [f64; 2], b: [f64; 2]) -> f64 {
 mod tests {
     use super::*;
 
+    fn data(name: &str) -> Scenario {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../tests/data")
+            .join(name);
+        Scenario::from_file(path).expect("test scenario loads")
+    }
+
+    fn shifted(stance: &[[f64; 3]], dx: f64) -> Vec<[f64; 3]> {
+        stance.iter().map(|p| [p[0] + dx, p[1], p[2]]).collect()
+    }
+
+    #[test]
+    fn tracker_detects_a_stall_and_names_the_unreached_region() {
+        let s = data("gap.json");
+        let start = s.start_stance();
+        let mut t = GoalTracker::new(&s);
+        assert!(t.after_plan(0, &shifted(&start, 0.2)), "0.2 m of progress");
+        assert!(t.shortfall(&s).is_some());
+        // The same stance again (5 mm of progress): a stall.
+        assert!(!t.after_plan(1, &shifted(&start, 0.205)));
+        let sf = t.shortfall(&s).expect("a shortfall");
+        assert_eq!(sf.reason, StopReason::Stalled);
+        assert_eq!(sf.plan, 1);
+        let trunk = trunk_of(&shifted(&start, 0.205));
+        assert_eq!(sf.position, trunk);
+        assert!((sf.distance - (1.2 - trunk[0]).hypot(trunk[1])).abs() < 1e-12);
+        assert!((sf.progress - 0.005).abs() < 1e-9);
+        // Only `far` has no foot on it; its edge is at x = 0.7, the front feet at 0.2 + x_FL.
+        assert_eq!(sf.regions.len(), 1);
+        assert_eq!(sf.regions[0].name, "far");
+        assert_eq!(sf.regions[0].from_path, 0.0);
+        let front = start.iter().map(|p| p[0]).fold(f64::MIN, f64::max) + 0.205;
+        assert!((sf.regions[0].from_feet - (0.7 - front)).abs() < 1e-9);
+        let text = sf.to_string();
+        assert!(text.contains("no progress toward the goal in plan 1"), "{text}");
+        assert!(text.contains("far ("), "{text}");
+    }
+
+    #[test]
+    fn tracker_stops_at_the_goal() {
+        let s = data("near_goal.json");
+        let mut t = GoalTracker::new(&s);
+        assert!(!t.after_plan(0, &s.goal_stance()), "at the goal: stop");
+        assert!(t.goal_reached());
+        assert!(t.shortfall(&s).is_none());
+    }
+
+    #[test]
+    fn tracker_reports_a_horizon_that_ends_short() {
+        let s = data("near_goal.json");
+        let start = s.start_stance();
+        let mut t = GoalTracker::new(&s);
+        for k in 0..5 {
+            assert!(t.after_plan(k, &shifted(&start, 0.03 * (k + 1) as f64)));
+        }
+        let sf = t.shortfall(&s).expect("0.05 m short");
+        assert_eq!(sf.reason, StopReason::HorizonEnded);
+        assert_eq!(sf.plan, 4);
+        assert!((sf.distance - 0.05).abs() < 1e-9);
+        assert!(sf.regions.is_empty(), "the only region has feet on it");
+    }
+
     #[test]
     fn point_and_segment_distances() {
         assert!((point_segment_distance([0.0, 1.0], [-1.0, 0.0], [1.0, 0.0]) - 1.0).abs() < 1e-12);
