@@ -485,7 +485,26 @@ fn allow_partial_writes_a_flagged_plan_that_check_accepts() {
         data("gap.json").as_os_str(),
         file.as_os_str(),
     ])
-    .expect(0, &["valid"]);
+    .expect(0, &["valid", "goal reached: no (stalled)"]);
+    // A tampered shortfall (distance) or flag is caught by check.
+    let mut bad = p.clone();
+    bad["shortfall"]["distance"] = json!(0.1);
+    let file = tmp.write_json("bad_distance.json", &bad);
+    strider(&[
+        OsStr::new("check"),
+        data("gap.json").as_os_str(),
+        file.as_os_str(),
+    ])
+    .expect(1, &["shortfall: position", "m from the goal"]);
+    let mut bad = p.clone();
+    bad["goal_reached"] = json!(true);
+    let file = tmp.write_json("bad_flag.json", &bad);
+    strider(&[
+        OsStr::new("check"),
+        data("gap.json").as_os_str(),
+        file.as_os_str(),
+    ])
+    .expect(1, &["shortfall: present although goal_reached is true"]);
 }
 
 #[test]
@@ -522,4 +541,14 @@ fn replanning_stops_when_the_goal_is_reached() {
         file.as_os_str(),
     ])
     .expect(0, &["valid"]);
+    // `goal_reached: false` at the goal is caught.
+    let mut bad = p.clone();
+    bad["goal_reached"] = json!(false);
+    let file = tmp.write_json("bad_flag.json", &bad);
+    strider(&[
+        OsStr::new("check"),
+        data("near_goal.json").as_os_str(),
+        file.as_os_str(),
+    ])
+    .expect(1, &["goal_reached: false, but the last stance's trunk is"]);
 }

@@ -298,7 +298,10 @@ mod tests {
         let front = start.iter().map(|p| p[0]).fold(f64::MIN, f64::max) + 0.205;
         assert!((sf.regions[0].from_feet - (0.7 - front)).abs() < 1e-9);
         let text = sf.to_string();
-        assert!(text.contains("no progress toward the goal in plan 1"), "{text}");
+        assert!(
+            text.contains("no progress toward the goal in plan 1"),
+            "{text}"
+        );
         assert!(text.contains("far ("), "{text}");
     }
 

@@ -482,6 +482,35 @@ impl Plan {
             }
             Err(e) => v.push(format!("phases: {e}")),
         }
+        // Goal: the flag and the shortfall agree with the last stance. (`goal_reached: true` far
+        // from the goal is not flagged: it is the default of files written before the field.)
+        let last = &self.footsteps[self.footsteps.len() - n..];
+        let positions: Vec<[f64; 3]> = last.iter().map(|f| f.position).collect();
+        let trunk = crate::pipeline::trunk_of(&positions);
+        let goal = crate::pipeline::trunk_of(&scenario.goal_stance());
+        let d = (trunk[0] - goal[0]).hypot(trunk[1] - goal[1]);
+        if !self.goal_reached && d <= limits::GOAL_TOLERANCE {
+            v.push(format!(
+                "goal_reached: false, but the last stance's trunk is {d:.4} m from the goal (≤ {} m)",
+                limits::GOAL_TOLERANCE
+            ));
+        }
+        match &self.shortfall {
+            Some(_) if self.goal_reached => {
+                v.push("shortfall: present although goal_reached is true".to_string())
+            }
+            Some(sf) => {
+                let off = (sf.position[0] - trunk[0]).hypot(sf.position[1] - trunk[1]);
+                if off > 1e-6 || (sf.distance - d).abs() > 1e-6 {
+                    v.push(format!(
+                        "shortfall: position ({:.4}, {:.4}) and distance {:.4} m, but the last \
+                         stance's trunk is at ({:.4}, {:.4}), {d:.4} m from the goal",
+                        sf.position[0], sf.position[1], sf.distance, trunk[0], trunk[1]
+                    ));
+                }
+            }
+            None => {}
+        }
         // Motion: integration and margins recomputed.
         let mass = robot.mass;
         for (label, mp, zero_cam) in [

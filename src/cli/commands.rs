@@ -180,6 +180,11 @@ pub fn check(scenario: &Path, plan: &Path) -> Result<(), CliError> {
             p.phases.len(),
             p.motion.samples.len()
         );
+        match &p.shortfall {
+            Some(sf) => out!("goal reached: no ({}): {sf}", sf.reason),
+            None if !p.goal_reached => out!("goal reached: no"),
+            None => {}
+        }
         Ok(())
     } else {
         for v in &violations {
