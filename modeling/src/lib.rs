@@ -70,5 +70,8 @@ pub use reform::implication::{Activation, BigM, Implication};
 pub use reform::integer_square::IntegerSquare;
 pub use reform::product::Product;
 pub use reform::segment::{Segment, SegmentFormulation, SegmentSelection};
-pub use solver::{Capabilities, Options, Solution, SolveError, Solver, Stats, Status};
+pub use solver::{
+    gap_closed, gap_tolerance, relative_gap, Capabilities, Options, Solution, SolveError, Solver,
+    Stats, Status,
+};
 pub use variable::{Var, VarData, VarKind};

@@ -102,6 +102,9 @@ pub enum Status {
     Unbounded,
     /// Infeasible or unbounded, not told apart.
     InfeasibleOrUnbounded,
+    /// Infeasible to reduced accuracy only (Clarabel's `AlmostPrimalInfeasible`, or a search
+    /// whose only unexplored parts were such nodes): probably infeasible, not certified.
+    AlmostInfeasible,
     /// Stopped by the time limit (a solution is present if an incumbent was found).
     TimeLimit,
     /// Stopped by the node or iteration limit.
@@ -121,6 +124,7 @@ impl Status {
             Status::Infeasible => "infeasible",
             Status::Unbounded => "unbounded",
             Status::InfeasibleOrUnbounded => "infeasible-or-unbounded",
+            Status::AlmostInfeasible => "almost-infeasible",
             Status::TimeLimit => "time-limit",
             Status::NodeLimit => "node-limit",
             Status::NumericalError => "numerical-error",
@@ -195,9 +199,73 @@ impl Solution {
     pub fn values_of(&self, vars: &[Var]) -> Vec<f64> {
         vars.iter().map(|&v| self.value(v)).collect()
     }
-    /// Relative gap `|objective − best_bound| / max(1, |objective|)` (NaN if either is missing).
+    /// Relative gap [`relative_gap`]`(objective, best_bound)` (NaN if either is missing).
     pub fn gap(&self) -> f64 {
-        (self.objective - self.best_bound).abs() / self.objective.abs().max(1.0)
+        relative_gap(self.objective, self.best_bound)
+    }
+}
+
+/// **The** relative optimality gap of the workspace: `|ub − lb| / max(1, |ub|)` for an
+/// incumbent value `ub` and a proven bound `lb` (both in the same sense). NaN if either is NaN;
+/// `+∞` if exactly one is infinite. Every engine (branch-and-bound, outer approximation, the
+/// HiGHS backend's check of HiGHS's answer) and [`Solution::gap`] use it, together with
+/// [`gap_closed`].
+pub fn relative_gap(ub: f64, lb: f64) -> f64 {
+    if ub == lb {
+        return 0.0;
+    }
+    (ub - lb).abs() / ub.abs().max(1.0)
+}
+
+/// The largest `|ub − lb|` that counts as closed at incumbent value `ub`:
+/// `max(abs_gap, rel_gap · max(1, |ub|))` (negative gaps count as 0).
+pub fn gap_tolerance(ub: f64, options: &Options) -> f64 {
+    options
+        .abs_gap
+        .max(options.rel_gap * ub.abs().max(1.0))
+        .max(0.0)
+}
+
+/// True when the gap between incumbent `ub` and bound `lb` is closed under `options`:
+/// `|ub − lb| ≤ abs_gap` or [`relative_gap`]`(ub, lb) ≤ rel_gap`, i.e.
+/// `|ub − lb| ≤ `[`gap_tolerance`]`(ub)`. False when either value is not finite.
+pub fn gap_closed(ub: f64, lb: f64, options: &Options) -> bool {
+    ub.is_finite() && lb.is_finite() && (ub - lb).abs() <= gap_tolerance(ub, options)
+}
+
+#[cfg(test)]
+mod gap_tests {
+    use super::*;
+
+    #[test]
+    fn one_definition_of_the_gap() {
+        let o = Options::default().rel_gap(0.1).abs_gap(0.0);
+        // |ub| < 1: the denominator is 1.
+        assert_eq!(relative_gap(0.05, -0.04), 0.09);
+        assert!(gap_closed(0.05, -0.04, &o));
+        assert!(!gap_closed(0.05, -0.06, &o));
+        // |ub| > 1: relative to |ub|.
+        assert!((relative_gap(-20.0, -21.5) - 0.075).abs() < 1e-15);
+        assert!(gap_closed(-20.0, -21.5, &o));
+        assert!(!gap_closed(-20.0, -22.5, &o));
+        // abs_gap alone closes it.
+        assert!(gap_closed(
+            100.0,
+            50.0,
+            &Options::default().rel_gap(0.0).abs_gap(60.0)
+        ));
+        assert!(!gap_closed(f64::INFINITY, 0.0, &o));
+        assert!(!gap_closed(1.0, f64::NAN, &o));
+        assert!(relative_gap(1.0, f64::NAN).is_nan());
+        let s = Solution {
+            status: Status::Optimal,
+            values: vec![],
+            objective: 0.5,
+            best_bound: 0.25,
+            stats: Stats::default(),
+            backend: String::new(),
+        };
+        assert_eq!(s.gap(), 0.25);
     }
 }
 

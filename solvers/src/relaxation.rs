@@ -1,6 +1,13 @@
 //! The interface between branch-and-bound and the continuous solver it runs on: a relaxation is
 //! built once per worker from the lowered model and re-solved with changed column bounds (nodes
 //! are bound changes, not model copies).
+//!
+//! Contract of a [`RelaxResult`]: `Infeasible` and `Unbounded` are *proofs* (the engine prunes
+//! on them); a solver that only reached reduced accuracy says `AlmostInfeasible` /
+//! `AlmostUnbounded` (never proofs: branch-and-bound keeps such a node's parent bound in its
+//! global bound). `bound` is a valid lower bound of the node — the dual objective, which for a
+//! reduced-accuracy solve may lie below the primal `objective` — and is what the engine prunes
+//! and reports with.
 
 use modeling::{Lowered, SolveError};
 
@@ -13,6 +20,10 @@ pub enum RelaxStatus {
     Infeasible,
     /// Proven unbounded (the relaxation of a bounded MIP never should be).
     Unbounded,
+    /// Infeasible to reduced accuracy only (Clarabel's `AlmostPrimalInfeasible`): not a proof.
+    AlmostInfeasible,
+    /// Unbounded to reduced accuracy only (Clarabel's `AlmostDualInfeasible`): not a proof.
+    AlmostUnbounded,
     /// Numerical failure or anything else; the message says what.
     Failed(String),
 }
@@ -24,8 +35,12 @@ pub struct RelaxResult {
     pub status: RelaxStatus,
     /// Primal point (one value per column) when `Optimal`.
     pub x: Vec<f64>,
-    /// Objective of the **minimisation form** (`Lowered::objective`, offset included).
+    /// Objective of the **minimisation form** (`Lowered::objective`, offset included) at `x`.
     pub objective: f64,
+    /// A valid lower bound of the relaxation in the same form: the dual objective (for an exact
+    /// solve it equals `objective` up to the solver's tolerance; after a reduced-accuracy solve
+    /// it can be lower). NaN without a point.
+    pub bound: f64,
     /// True when the solver only reached reduced accuracy.
     pub almost: bool,
     /// Solver iterations.
@@ -36,6 +51,11 @@ pub struct RelaxResult {
 pub trait Relaxation {
     /// Solves the relaxation with column bounds `lo`, `hi` (one entry per column).
     fn solve(&mut self, lo: &[f64], hi: &[f64]) -> RelaxResult;
+    /// Every later solve stops by `deadline` (`None`: no deadline); a solve stopped by it
+    /// returns `Failed`. The default ignores the deadline (for solvers without a time limit).
+    fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {
+        let _ = deadline;
+    }
 }
 
 /// Builds relaxations for a lowered model (one per worker).

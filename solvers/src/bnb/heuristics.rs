@@ -142,6 +142,7 @@ mod tests {
                     status: RelaxStatus::Infeasible,
                     x: vec![],
                     objective: f64::NAN,
+                    bound: f64::NAN,
                     almost: false,
                     iterations: 1,
                 };
@@ -154,6 +155,7 @@ mod tests {
             RelaxResult {
                 status: RelaxStatus::Optimal,
                 objective: -x.iter().sum::<f64>(),
+                bound: -x.iter().sum::<f64>(),
                 x,
                 almost: false,
                 iterations: 1,

@@ -43,6 +43,8 @@ mod stats;
 mod tree;
 
 #[cfg(test)]
+mod honesty_tests;
+#[cfg(test)]
 mod tests;
 
 pub use relaxation_clarabel::{ClarabelRelaxation, ClarabelRelaxationFactory};

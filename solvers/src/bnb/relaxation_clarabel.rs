@@ -24,7 +24,10 @@
 //! Only a finite bound on a column side without a row (a continuous column tightened by
 //! propagation from ±∞) forces a rebuild of the solver with that row added; rows, once added,
 //! stay. The objective reported is `Lowered::objective` at the full point (offset included),
-//! in minimisation form.
+//! in minimisation form; `bound` is Clarabel's dual objective shifted by the same constant
+//! (the safe bound after a reduced-accuracy solve). Status mapping: see [`relax_status`]
+//! (`AlmostPrimalInfeasible` / `AlmostDualInfeasible` are never proofs). A deadline set with
+//! [`Relaxation::set_deadline`] becomes each solve's Clarabel time limit.
 
 use crate::clarabel_backend;
 use crate::relaxation::{RelaxResult, RelaxStatus, Relaxation, RelaxationFactory};
@@ -233,6 +236,8 @@ pub struct ClarabelRelaxation {
     q_vals: Vec<f64>,
     p_vals: Vec<f64>,
     fixed: Vec<Option<f64>>,
+    /// Solves stop by this instant ([`Relaxation::set_deadline`]).
+    deadline: Option<std::time::Instant>,
 }
 
 impl ClarabelRelaxation {
@@ -262,6 +267,7 @@ impl ClarabelRelaxation {
             q_vals: Vec::new(),
             p_vals: Vec::new(),
             fixed: Vec::new(),
+            deadline: None,
         };
         if !l.columns.is_empty() {
             r.solver = Some(r.make_solver()?);
@@ -292,6 +298,7 @@ impl ClarabelRelaxation {
             status,
             x,
             objective,
+            bound: objective,
             almost: false,
             iterations,
         }
@@ -460,20 +467,39 @@ impl Relaxation for ClarabelRelaxation {
                 0,
             );
         }
+        // The deadline: what is left of it is this solve's time limit (Clarabel checks it
+        // every iteration and answers `MaxTime`).
+        let limit = match self.deadline {
+            Some(d) => d
+                .saturating_duration_since(std::time::Instant::now())
+                .as_secs_f64()
+                .min(self.cfg.time_limit.unwrap_or(f64::INFINITY)),
+            None => self.cfg.time_limit.unwrap_or(f64::INFINITY),
+        };
+        if limit <= 0.0 {
+            return Self::result(
+                RelaxStatus::Failed("deadline passed".into()),
+                Vec::new(),
+                f64::NAN,
+                0,
+            );
+        }
+        if solver.settings().time_limit != limit {
+            let mut st = solver.settings().clone();
+            st.time_limit = limit;
+            if let Err(e) = solver.update_settings(st) {
+                return Self::result(
+                    RelaxStatus::Failed(format!("clarabel time limit update failed: {e}")),
+                    Vec::new(),
+                    f64::NAN,
+                    0,
+                );
+            }
+        }
         solver.solve();
         let sol = &solver.solution;
         let iterations = u64::from(sol.iterations);
-        let (status, almost) = match sol.status {
-            SolverStatus::Solved => (RelaxStatus::Optimal, false),
-            SolverStatus::AlmostSolved => (RelaxStatus::Optimal, true),
-            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
-                (RelaxStatus::Infeasible, false)
-            }
-            SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => {
-                (RelaxStatus::Unbounded, false)
-            }
-            other => (RelaxStatus::Failed(format!("clarabel: {other:?}")), false),
-        };
+        let (status, almost) = relax_status(sol.status);
         if status != RelaxStatus::Optimal {
             return Self::result(status, Vec::new(), f64::NAN, iterations);
         }
@@ -484,13 +510,45 @@ impl Relaxation for ClarabelRelaxation {
             }
         }
         let objective = self.lowered.objective.min_value(&x);
+        // Clarabel's objectives are of the substituted problem (fixed columns and the offset
+        // moved out); the difference to `objective` is that constant. The bound is the dual
+        // objective (weak duality), which after a reduced-accuracy solve may be well below the
+        // primal value.
+        let shift = objective - sol.obj_val;
+        let bound = if sol.obj_val_dual.is_finite() && shift.is_finite() {
+            objective.min(sol.obj_val_dual + shift)
+        } else if almost {
+            f64::NEG_INFINITY
+        } else {
+            objective
+        };
         RelaxResult {
             status,
             x,
             objective,
+            bound,
             almost,
             iterations,
         }
+    }
+
+    fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {
+        self.deadline = deadline;
+    }
+}
+
+/// Clarabel's status as a relaxation status and whether the answer is of reduced accuracy.
+/// Only `Solved`, `PrimalInfeasible` and `DualInfeasible` are certificates; the `Almost*`
+/// infeasibility statuses are reported as such (never as proofs), everything else as `Failed`.
+pub(crate) fn relax_status(s: SolverStatus) -> (RelaxStatus, bool) {
+    match s {
+        SolverStatus::Solved => (RelaxStatus::Optimal, false),
+        SolverStatus::AlmostSolved => (RelaxStatus::Optimal, true),
+        SolverStatus::PrimalInfeasible => (RelaxStatus::Infeasible, false),
+        SolverStatus::AlmostPrimalInfeasible => (RelaxStatus::AlmostInfeasible, true),
+        SolverStatus::DualInfeasible => (RelaxStatus::Unbounded, false),
+        SolverStatus::AlmostDualInfeasible => (RelaxStatus::AlmostUnbounded, true),
+        other => (RelaxStatus::Failed(format!("clarabel: {other:?}")), false),
     }
 }
 
@@ -617,6 +675,55 @@ mod tests {
         assert_eq!(res.iterations, 0);
         let res = r.solve(&lo[1..], &hi);
         assert!(matches!(res.status, RelaxStatus::Failed(_)));
+        Ok(())
+    }
+
+    /// Guards: `AlmostPrimalInfeasible` / `AlmostDualInfeasible` were mapped to the proofs
+    /// `Infeasible` / `Unbounded` (B&B pruned on them, or declared the MIP unbounded).
+    #[test]
+    fn almost_infeasibility_is_not_a_proof() {
+        use SolverStatus::*;
+        assert_eq!(relax_status(Solved), (RelaxStatus::Optimal, false));
+        assert_eq!(relax_status(AlmostSolved), (RelaxStatus::Optimal, true));
+        assert_eq!(
+            relax_status(PrimalInfeasible),
+            (RelaxStatus::Infeasible, false)
+        );
+        assert_eq!(
+            relax_status(DualInfeasible),
+            (RelaxStatus::Unbounded, false)
+        );
+        assert_eq!(
+            relax_status(AlmostPrimalInfeasible),
+            (RelaxStatus::AlmostInfeasible, true)
+        );
+        assert_eq!(
+            relax_status(AlmostDualInfeasible),
+            (RelaxStatus::AlmostUnbounded, true)
+        );
+        for s in [MaxIterations, MaxTime, NumericalError, InsufficientProgress] {
+            assert!(matches!(relax_status(s).0, RelaxStatus::Failed(_)));
+        }
+    }
+
+    /// Guards: a deadline in the past must stop the solve (strong branching and repair solves
+    /// had no deadline).
+    #[test]
+    fn a_passed_deadline_stops_the_solve() -> Result<(), ModelError> {
+        let l = lower(&model()?)?;
+        let mut r =
+            ClarabelRelaxation::new(&l, ClarabelRelaxationFactory::default()).expect("builds");
+        let lo: Vec<f64> = l.columns.iter().map(|c| c.lo).collect();
+        let hi: Vec<f64> = l.columns.iter().map(|c| c.hi).collect();
+        assert_eq!(r.solve(&lo, &hi).status, RelaxStatus::Optimal);
+        r.set_deadline(Some(std::time::Instant::now()));
+        assert!(matches!(r.solve(&lo, &hi).status, RelaxStatus::Failed(_)));
+        r.set_deadline(None);
+        let res = r.solve(&lo, &hi);
+        assert_eq!(res.status, RelaxStatus::Optimal);
+        // An exact solve: the dual bound equals the primal objective to the tolerance.
+        assert!(res.bound <= res.objective + 1e-12);
+        assert!(res.objective - res.bound < 1e-6 * (1.0 + res.objective.abs()));
         Ok(())
     }
 }

@@ -14,11 +14,31 @@
 //!       branch (most fractional / pseudocost / reliability) ─► two children
 //! ```
 //!
-//! Pruning uses `z_inc − z ≤ max(abs_gap, rel_gap·|z_inc|)`. The returned `best_bound` is the
-//! smallest bound of any open or dropped node (or the incumbent when nothing is open), so the
-//! reported gap is honest also after a limit. A node whose relaxation fails numerically with no
-//! integer left to split is dropped with its parent's bound: the answer is `Optimal` only if the
-//! gap still closes, else `NumericalError` (with the incumbent, if any).
+//! Pruning uses the workspace's one gap definition, `z_inc − z ≤ max(abs_gap,
+//! rel_gap·max(1, |z_inc|))` ([`modeling::gap_tolerance`]). A node's bound is its relaxation's
+//! `bound` (the dual objective — below the primal value after a reduced-accuracy solve), never
+//! less than its parent's. The returned `best_bound` is the smallest bound of any open or
+//! dropped node (or the incumbent when nothing is open), so the reported gap is honest also
+//! after a limit.
+//!
+//! What is a proof and what is not:
+//!
+//! - `Infeasible` relaxations are pruned; `AlmostInfeasible` (reduced accuracy) and
+//!   `AlmostUnbounded` ones are not proofs: like a failed relaxation the node is split on its
+//!   first free integer, and with none left dropped with its parent's bound, which stays in the
+//!   global bound.
+//! - A proven `Unbounded` relaxation ends the search: `Unbounded` with the incumbent as its
+//!   point when there is one (or for a continuous model); without one the feasibility problem
+//!   (objective 0) decides: a feasible point makes it `Unbounded` (that point attached), a proof
+//!   of infeasibility `Infeasible`, anything else `InfeasibleOrUnbounded`.
+//! - At the end, with the gap closed over every open and dropped node: `Optimal` if every
+//!   bound used came from an exact solve, `AlmostOptimal` if some came from reduced-accuracy
+//!   solves. Closed only when the almost-infeasible nodes are left out: `AlmostOptimal` (with the
+//!   honest, open `best_bound`). Otherwise `NumericalError` with the incumbent. Without an
+//!   incumbent: `NumericalError` after failures, `AlmostInfeasible` if only almost-infeasible
+//!   nodes were dropped, else `Infeasible`.
+//! - Limits: the time limit is a deadline for every relaxation solve (node, strong-branching
+//!   probe, repair, dive), so the search stops within one interior-point iteration of it.
 
 use super::branching::{self, Candidate, Choice, Probe, Pseudocosts};
 use super::heuristics;
@@ -64,6 +84,12 @@ struct Search<'a> {
     start: Instant,
     /// Smallest bound of the nodes dropped after numerical failures.
     dropped_bound: f64,
+    /// Smallest bound of the nodes dropped as infeasible to reduced accuracy only.
+    almost_bound: f64,
+    /// True once a bound or a pruning decision rested on a reduced-accuracy solve.
+    uncertain: bool,
+    /// The time limit as an instant.
+    deadline: Option<Instant>,
     next_id: u64,
     root_objective: Option<f64>,
     root_almost: bool,
@@ -97,7 +123,9 @@ pub(crate) fn solve(
             }
         }
     }
-    let relax = factory.build(&work)?;
+    let deadline = options.time_limit.and_then(|t| start.checked_add(t));
+    let mut relax = factory.build(&work)?;
+    relax.set_deadline(deadline);
     let integer_cols: Vec<usize> = work
         .columns
         .iter()
@@ -125,6 +153,7 @@ pub(crate) fn solve(
     let mut extra = Counters::default();
     if presolve_changed && settings.report_unpresolved_root {
         let mut r = factory.build(&original)?;
+        r.set_deadline(deadline);
         let lo: Vec<f64> = original.columns.iter().map(|c| c.lo).collect();
         let hi: Vec<f64> = original.columns.iter().map(|c| c.hi).collect();
         let res = r.solve(&lo, &hi);
@@ -152,12 +181,41 @@ pub(crate) fn solve(
         progress,
         start,
         dropped_bound: f64::INFINITY,
+        almost_bound: f64::INFINITY,
+        uncertain: false,
+        deadline,
         next_id: 0,
         root_objective: None,
         root_almost: false,
     };
     let outcome = search.run();
-    Ok(search.finish(outcome, unpresolved_root, presolve_ran))
+    let mut sol = search.finish(outcome, unpresolved_root, presolve_ran);
+    if sol.status == Status::InfeasibleOrUnbounded {
+        // A proven unbounded relaxation without an incumbent: the model is unbounded if it is
+        // feasible. Tell the two apart with the feasibility problem (objective 0, which cannot
+        // be unbounded) in the time that is left.
+        let mut feas = model.clone();
+        feas.minimize(modeling::LinExpr::constant(0.0))?;
+        let mut o = options.clone();
+        if let Some(d) = deadline {
+            o.time_limit = Some(d.saturating_duration_since(Instant::now()));
+        }
+        let f = solve(&feas, &o, settings, factory)?;
+        sol.status = match f.status {
+            Status::Optimal | Status::AlmostOptimal if f.has_point() => {
+                sol.values = f.values;
+                sol.objective = model.objective_value(&sol.values);
+                Status::Unbounded
+            }
+            Status::Infeasible => Status::Infeasible,
+            _ => Status::InfeasibleOrUnbounded,
+        };
+        sol.stats.nodes += f.stats.nodes;
+        sol.stats.relaxations += f.stats.relaxations;
+        sol.stats.iterations += f.stats.iterations;
+        sol.stats.seconds = start.elapsed().as_secs_f64();
+    }
+    Ok(sol)
 }
 
 /// The loop's result: stopped by a limit, unbounded, or complete.
@@ -176,12 +234,9 @@ impl Search<'_> {
         }
     }
 
-    /// The pruning tolerance at incumbent value `inc`.
+    /// The pruning tolerance at incumbent value `inc` ([`modeling::gap_tolerance`]).
     fn gap_tol(&self, inc: f64) -> f64 {
-        self.options
-            .abs_gap
-            .max(self.options.rel_gap * inc.abs())
-            .max(0.0)
+        modeling::gap_tolerance(inc, self.options)
     }
 
     /// True if a node with lower bound `bound` cannot improve the incumbent enough.
@@ -201,9 +256,7 @@ impl Search<'_> {
     }
 
     fn time_up(&self) -> bool {
-        self.options
-            .time_limit
-            .is_some_and(|t| self.start.elapsed() >= t)
+        self.deadline.is_some_and(|d| Instant::now() >= d)
     }
 
     fn new_id(&mut self) -> u64 {
@@ -226,7 +279,12 @@ impl Search<'_> {
 
     /// The global lower bound: open nodes, dropped nodes and `extra` (a node in process).
     fn global_bound(&self, extra: f64) -> f64 {
-        let b = self.open.min_bound().min(self.dropped_bound).min(extra);
+        let b = self
+            .open
+            .min_bound()
+            .min(self.dropped_bound)
+            .min(self.almost_bound)
+            .min(extra);
         match &self.incumbent {
             Some(inc) => b.min(inc.obj),
             None => b,
@@ -402,10 +460,27 @@ impl Search<'_> {
             RelaxStatus::Optimal => {}
             RelaxStatus::Infeasible => return None,
             RelaxStatus::Unbounded => return Some(Outcome::Unbounded),
+            RelaxStatus::AlmostInfeasible => {
+                let msg = format!("node {}: infeasible to reduced accuracy only", node.id);
+                self.progress.message(&msg);
+                self.split_failed(&node, link, lo, hi, true);
+                return None;
+            }
+            RelaxStatus::AlmostUnbounded => {
+                let msg = format!("node {}: unbounded to reduced accuracy only", node.id);
+                self.progress.message(&msg);
+                self.split_failed(&node, link, lo, hi, false);
+                return None;
+            }
             RelaxStatus::Failed(msg) => {
+                if self.time_up() {
+                    // Stopped by the deadline: the node stays open (its bound is kept).
+                    self.open.push(node);
+                    return Some(Outcome::Stopped(Stop::Time));
+                }
                 let msg = format!("node {}: relaxation failed ({msg})", node.id);
                 self.progress.message(&msg);
-                self.split_failed(&node, link, lo, hi);
+                self.split_failed(&node, link, lo, hi, false);
                 return None;
             }
         }
@@ -414,7 +489,16 @@ impl Search<'_> {
         for ((v, &l), &h) in r.x.iter_mut().zip(lo.iter()).zip(hi.iter()) {
             *v = v.max(l).min(h);
         }
-        let bound = r.objective.max(node.bound);
+        // The dual bound, never the primal value of a reduced-accuracy solve.
+        let relax_bound = if r.bound.is_nan() {
+            f64::NEG_INFINITY
+        } else {
+            r.bound
+        };
+        let bound = relax_bound.max(node.bound);
+        if r.almost {
+            self.uncertain = true;
+        }
         if is_root {
             self.root_objective = Some(r.objective);
             self.root_almost = r.almost;
@@ -475,8 +559,14 @@ impl Search<'_> {
         let mut solves = 0u64;
         let mut iters = 0u64;
         let mut failed = 0u64;
+        let mut almost = false;
+        let deadline = self.deadline;
         let relax = self.relax.as_mut();
         let mut probe = |c: &Candidate, up: bool| {
+            if deadline.is_some_and(|d| Instant::now() >= d) {
+                // No probe after the deadline: the rule falls back on what it knows.
+                return Probe::Failed;
+            }
             let (l0, h0) = (lo[c.col], hi[c.col]);
             if up {
                 lo[c.col] = c.value.ceil();
@@ -488,9 +578,17 @@ impl Search<'_> {
             hi[c.col] = h0;
             solves += 1;
             iters += r.iterations;
+            let child = if r.bound.is_nan() {
+                bound
+            } else {
+                r.bound.max(bound)
+            };
             match r.status {
-                RelaxStatus::Optimal if r.objective.max(bound) >= cutoff => Probe::Infeasible,
-                RelaxStatus::Optimal => Probe::Objective(r.objective.max(bound)),
+                RelaxStatus::Optimal if child >= cutoff => {
+                    almost |= r.almost;
+                    Probe::Infeasible
+                }
+                RelaxStatus::Optimal => Probe::Objective(child),
                 RelaxStatus::Infeasible => Probe::Infeasible,
                 _ => {
                     failed += 1;
@@ -508,6 +606,7 @@ impl Search<'_> {
         self.counters.relaxations += solves;
         self.counters.iterations += iters;
         self.counters.failed += failed;
+        self.uncertain |= almost;
         match choice {
             Choice::Branch(i) => cands.get(i).copied(),
             Choice::NodeInfeasible => None,
@@ -564,17 +663,24 @@ impl Search<'_> {
         self.open.push(preferred);
     }
 
-    /// A node whose relaxation failed: split the first integer column with a non-trivial domain
-    /// at its midpoint, or drop the node (keeping its bound) when none is left.
+    /// A node whose relaxation failed (or was infeasible to reduced accuracy only, `almost`):
+    /// split the first integer column with a non-trivial domain at its midpoint, or drop the
+    /// node (keeping its bound in `dropped_bound`, or `almost_bound` when `almost`) when none is
+    /// left.
     fn split_failed(
         &mut self,
         node: &Node,
         link: Option<std::rc::Rc<tree::Link>>,
         lo: &[f64],
         hi: &[f64],
+        almost: bool,
     ) {
         let Some(&j) = self.integer_cols.iter().find(|&&j| lo[j] < hi[j]) else {
-            self.dropped_bound = self.dropped_bound.min(node.bound);
+            if almost {
+                self.almost_bound = self.almost_bound.min(node.bound);
+            } else {
+                self.dropped_bound = self.dropped_bound.min(node.bound);
+            }
             return;
         };
         let mid = match (lo[j].is_finite(), hi[j].is_finite()) {
@@ -615,25 +721,39 @@ impl Search<'_> {
     ) -> Solution {
         self.log(true, f64::INFINITY);
         let bound = self.global_bound(f64::INFINITY);
+        let closed = |b: f64, inc: &Incumbent| modeling::gap_closed(inc.obj, b, self.options);
         let status = match outcome {
-            Outcome::Unbounded => Status::Unbounded,
+            Outcome::Unbounded if self.incumbent.is_some() || self.integer_cols.is_empty() => {
+                Status::Unbounded
+            }
+            Outcome::Unbounded => Status::InfeasibleOrUnbounded,
             Outcome::Stopped(Stop::Time) => Status::TimeLimit,
             Outcome::Stopped(Stop::Nodes) => Status::NodeLimit,
             Outcome::Complete => match &self.incumbent {
-                Some(inc) if inc.obj - bound <= self.gap_tol(inc.obj) => {
-                    if self.integer_cols.is_empty() && self.root_almost {
+                Some(inc) if closed(bound, inc) => {
+                    if self.uncertain || (self.integer_cols.is_empty() && self.root_almost) {
                         Status::AlmostOptimal
                     } else {
                         Status::Optimal
                     }
                 }
+                Some(inc) if self.dropped_bound >= f64::INFINITY => {
+                    // Open only through almost-infeasible nodes.
+                    let without = self.open.min_bound().min(inc.obj);
+                    if closed(without, inc) {
+                        Status::AlmostOptimal
+                    } else {
+                        Status::NumericalError
+                    }
+                }
                 Some(_) => Status::NumericalError,
                 None if self.dropped_bound < f64::INFINITY => Status::NumericalError,
+                None if self.almost_bound < f64::INFINITY => Status::AlmostInfeasible,
                 None => Status::Infeasible,
             },
         };
         let mut sol = match (&self.incumbent, status) {
-            (_, Status::Unbounded) | (None, _) => Solution::without_point(status, NAME),
+            (None, _) | (_, Status::InfeasibleOrUnbounded) => Solution::without_point(status, NAME),
             (Some(inc), _) => Solution {
                 status,
                 values: inc.x.clone(),
@@ -643,7 +763,11 @@ impl Search<'_> {
                 backend: NAME.to_string(),
             },
         };
-        if !matches!(status, Status::Infeasible | Status::Unbounded) && bound.is_finite() {
+        if !matches!(
+            status,
+            Status::Infeasible | Status::Unbounded | Status::AlmostInfeasible
+        ) && bound.is_finite()
+        {
             sol.best_bound = self.to_model(bound);
         }
         let root = self.root_objective.map(|v| self.to_model(v));

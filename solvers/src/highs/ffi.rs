@@ -27,6 +27,14 @@
 //! count. [`HighsModel::run`] therefore resets the calling thread's scheduler when the requested
 //! count differs from the one it was created with. New instances default to one thread,
 //! `parallel = off`, `random_seed = 0` and no output (deterministic and silent).
+//!
+//! Deadlines: [`HighsModel::set_deadline`] installs a user callback (`Highs_setCallback`) on the
+//! simplex, IPM, QP and MIP interrupt hooks (`kHighsCallbackMipInterrupt`, …) that sets
+//! `user_interrupt` once the wall clock passes the deadline; the run then ends with
+//! `kHighsModelStatusInterrupt` ([`ModelStatus::Interrupt`]) and keeps its incumbent. Unlike
+//! HiGHS's `time_limit` option this is measured on our clock, so a caller's limit holds across
+//! re-solves and set-up work. The deadline lives in a heap cell owned by the instance (its
+//! address is what HiGHS holds), so moving a `HighsModel` keeps the pointer valid.
 
 use super::status::ModelStatus;
 use highs_sys as sys;
@@ -35,6 +43,7 @@ use std::cell::Cell;
 use std::ffi::{c_void, CString};
 use std::path::Path;
 use std::ptr::{self, NonNull};
+use std::time::Instant;
 
 /// An error reported by (or detected before calling) the HiGHS C API.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -197,9 +206,34 @@ impl Compressed {
 pub struct HighsModel {
     ptr: NonNull<c_void>,
     inf: f64,
+    /// The deadline read by the interrupt callback (boxed: HiGHS holds its address).
+    deadline: Box<Cell<Option<Instant>>>,
+    /// True once the callback is installed.
+    callback_set: bool,
     threads: i32,
     max_cols: usize,
     max_rows: usize,
+}
+
+/// The interrupt callback of [`HighsModel::set_deadline`]: sets `user_interrupt` once the
+/// deadline in `data` has passed.
+unsafe extern "C" fn deadline_callback(
+    _callback_type: std::os::raw::c_int,
+    _message: *const std::os::raw::c_char,
+    _data_out: *const sys::HighsCallbackDataOut,
+    data_in: *mut sys::HighsCallbackDataIn,
+    data: *mut c_void,
+) {
+    if data.is_null() || data_in.is_null() {
+        return;
+    }
+    // SAFETY: `data` is the `Cell<Option<Instant>>` registered by `set_deadline`, alive for the
+    // instance's lifetime; it is only read here.
+    let deadline = unsafe { (*(data as *const Cell<Option<Instant>>)).get() };
+    if deadline.is_some_and(|d| Instant::now() >= d) {
+        // SAFETY: HiGHS passes a valid, writable `HighsCallbackDataIn` to interrupt callbacks.
+        unsafe { (*data_in).user_interrupt = 1 };
+    }
 }
 
 impl std::fmt::Debug for HighsModel {
@@ -236,6 +270,8 @@ impl HighsModel {
         let mut h = HighsModel {
             ptr,
             inf,
+            deadline: Box::new(Cell::new(None)),
+            callback_set: false,
             threads: 0,
             max_cols: 0,
             max_rows: 0,
@@ -833,6 +869,36 @@ impl HighsModel {
     }
 
     // ------------------------------------------------------------------ solving
+
+    /// Every later run is interrupted once the wall clock passes `deadline` (`None`: no
+    /// deadline); an interrupted run ends with [`ModelStatus::Interrupt`]. See the module docs.
+    pub fn set_deadline(&mut self, deadline: Option<Instant>) -> Result<(), HighsError> {
+        self.deadline.set(deadline);
+        if deadline.is_none() || self.callback_set {
+            return Ok(());
+        }
+        let data: *const Cell<Option<Instant>> = &*self.deadline;
+        // SAFETY: valid instance; `data` points into a box owned by `self` that lives as long
+        // as the instance (dropped after `Highs_destroy` in `Drop`, never reallocated), and the
+        // callback only reads it through a shared reference on the calling thread (runs are
+        // synchronous and the instance is not `Sync`).
+        let s = unsafe {
+            sys::Highs_setCallback(self.raw(), Some(deadline_callback), data as *mut c_void)
+        };
+        self.check("Highs_setCallback", s)?;
+        for ty in [
+            sys::kHighsCallbackSimplexInterrupt,
+            sys::kHighsCallbackIpmInterrupt,
+            sys::kHighsCallbackMipInterrupt,
+            sys::kHighsCallbackQpInterrupt,
+        ] {
+            // SAFETY: valid instance and a callback type HiGHS defines.
+            let s = unsafe { sys::Highs_startCallback(self.raw(), ty) };
+            self.check("Highs_startCallback", s)?;
+        }
+        self.callback_set = true;
+        Ok(())
+    }
 
     /// Solves the held model and returns HiGHS's model status. An `Err` means HiGHS failed
     /// without a meaningful status (load, model, presolve, solve or postsolve error, or a

@@ -21,7 +21,12 @@
 //! Options: `threads` (default 1) with `parallel = off` for one thread, `random_seed` from
 //! [`Options::seed`], `time_limit`, `mip_rel_gap`, `mip_abs_gap`, `mip_max_nodes` from the node
 //! limit, `output_flag` from `verbose`. Statistics: wall-clock seconds, MIP nodes, simplex + IPM +
-//! QP iterations. Status mapping: see [`ModelStatus`]; when HiGHS answers
+//! QP iterations. The time limit is also a deadline on our clock ([`HighsModel::set_deadline`],
+//! the `kHighsCallbackMipInterrupt` family of callbacks): an interrupted run is
+//! [`Status::TimeLimit`] with its incumbent. A MIP that HiGHS calls optimal is reported
+//! `Optimal` only if [`modeling::gap_closed`] agrees for its objective and dual bound (HiGHS
+//! measures its relative gap against `|ub|`, which is stricter for `|ub| < 1`, so this normally
+//! holds); otherwise `AlmostOptimal`. Status mapping: see [`ModelStatus`]; when HiGHS answers
 //! `kUnboundedOrInfeasible`, a feasibility run (zero objective) tells the two apart: a feasible
 //! model whose objective is unbounded or infeasible is unbounded.
 //!
@@ -137,14 +142,16 @@ impl Highs {
         for j in 0..h.num_cols() {
             integral |= h.is_integer(j)?;
         }
-        let status = h.run()?;
+        let deadline = options.time_limit.and_then(|t| start.checked_add(t));
+        h.set_deadline(deadline)?;
+        let status = interrupted_is_time_limit(h.run()?, deadline);
         if status == ModelStatus::UnboundedOrInfeasible {
             return Ok(finish(
                 Solution::without_point(Status::InfeasibleOrUnbounded, NAME),
                 start,
             ));
         }
-        extract(&h, status, false, integral, start)
+        extract(&h, status, false, integral, options, start)
     }
 }
 
@@ -216,22 +223,50 @@ fn restore(v: f64, negated: bool) -> f64 {
     }
 }
 
+/// A run interrupted by our deadline callback after the deadline is a time limit.
+fn interrupted_is_time_limit(status: ModelStatus, deadline: Option<Instant>) -> ModelStatus {
+    match (status, deadline) {
+        (ModelStatus::Interrupt, Some(d)) if Instant::now() >= d => ModelStatus::TimeLimit,
+        _ => status,
+    }
+}
+
+/// The status to report for a MIP run that HiGHS called `status`, with incumbent `ub` and dual
+/// bound `lb` (minimisation form): `Optimal` only when [`modeling::gap_closed`] holds.
+fn honest_mip_status(st: Status, ub: f64, lb: Option<f64>, options: &Options) -> Status {
+    match (st, lb) {
+        (Status::Optimal, Some(lb)) if !modeling::gap_closed(ub, lb, options) => {
+            Status::AlmostOptimal
+        }
+        _ => st,
+    }
+}
+
 /// Reads status, point, objective, bound and statistics of the last run of `h`.
 fn extract(
     h: &HighsModel,
     status: ModelStatus,
     negated: bool,
     integral: bool,
+    options: &Options,
     start: Instant,
 ) -> Result<Solution, SolveError> {
-    let st = status.to_status().map_err(|message| SolveError::Backend {
+    let mut st = status.to_status().map_err(|message| SolveError::Backend {
         backend: NAME.into(),
         message,
     })?;
+    if integral && st == Status::Optimal && h.has_feasible_point() {
+        let lb = h.mip_dual_bound().filter(|b| !b.is_nan());
+        st = honest_mip_status(st, h.objective_value(), lb, options);
+    }
     let mut sol = Solution::without_point(st, NAME);
     let may_have_point = matches!(
         st,
-        Status::Optimal | Status::TimeLimit | Status::NodeLimit | Status::Other
+        Status::Optimal
+            | Status::AlmostOptimal
+            | Status::TimeLimit
+            | Status::NodeLimit
+            | Status::Other
     );
     if may_have_point && h.has_feasible_point() {
         let (x, _) = h.primal_solution()?;
@@ -285,13 +320,24 @@ fn solve_without_columns(form: &MilpForm, start: Instant) -> Solution {
 }
 
 /// Tells infeasible from unbounded by solving the feasibility problem (objective zero).
-fn disambiguate(form: &MilpForm, integral: bool, options: &Options) -> Result<Status, SolveError> {
+fn disambiguate(
+    form: &MilpForm,
+    integral: bool,
+    options: &Options,
+    deadline: Option<Instant>,
+) -> Result<Status, SolveError> {
     let mut feas = form.clone();
     feas.c.iter_mut().for_each(|c| *c = 0.0);
     feas.q.clear();
     feas.offset = 0.0;
     let mut h = HighsModel::new()?;
     Highs::configure(&mut h, options)?;
+    if let Some(d) = deadline {
+        // The remaining time only (HiGHS's own `time_limit` counts from this run's start).
+        let left = d.saturating_duration_since(Instant::now()).as_secs_f64();
+        h.set_double_option("time_limit", left)?;
+    }
+    h.set_deadline(deadline)?;
     h.pass_form(&feas, integral)?;
     Ok(match h.run()? {
         ModelStatus::Optimal => Status::Unbounded,
@@ -337,16 +383,18 @@ impl Highs {
         let integral = form.has_integers() && !options.relax_integrality;
         let mut h = HighsModel::new()?;
         Highs::configure(&mut h, options)?;
+        let deadline = options.time_limit.and_then(|t| start.checked_add(t));
+        h.set_deadline(deadline)?;
         h.pass_form(form, integral)?;
-        let status = h.run()?;
+        let status = interrupted_is_time_limit(h.run()?, deadline);
         if status == ModelStatus::UnboundedOrInfeasible {
-            let st = disambiguate(form, integral, options)?;
+            let st = disambiguate(form, integral, options, deadline)?;
             let mut s = Solution::without_point(st, NAME);
             s.stats.nodes = if integral { h.mip_node_count() } else { 0 };
             s.stats.iterations = h.iteration_count();
             return Ok(finish(s, start));
         }
-        extract(&h, status, form.negated, integral, start)
+        extract(&h, status, form.negated, integral, options, start)
     }
 }
 

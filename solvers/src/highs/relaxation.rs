@@ -3,7 +3,9 @@
 //! The relaxation of a lowered model without cones is `min cᵀx + ½xᵀQx + offset` over its rows
 //! and the node's column bounds, integrality dropped. One HiGHS instance is built per worker and
 //! kept: a node only changes column bounds ([`HighsModel::set_all_col_bounds`]) before the next
-//! run, so HiGHS restarts dual simplex from the previous optimal basis (warm start).
+//! run, so HiGHS restarts dual simplex from the previous optimal basis (warm start). Simplex
+//! answers are exact (`bound = objective`); a deadline ([`Relaxation::set_deadline`]) interrupts
+//! a run through HiGHS's callback and gives `Failed`.
 
 use super::{Highs, HighsModel, ModelStatus};
 use crate::relaxation::{RelaxResult, RelaxStatus, Relaxation, RelaxationFactory};
@@ -61,6 +63,7 @@ impl HighsRelaxation {
             status: RelaxStatus::Failed(message),
             x: Vec::new(),
             objective: f64::NAN,
+            bound: f64::NAN,
             almost: false,
             iterations: 0,
         }
@@ -97,6 +100,7 @@ impl Relaxation for HighsRelaxation {
                     status: RelaxStatus::Optimal,
                     x,
                     objective: self.h.objective_value(),
+                    bound: self.h.objective_value(),
                     almost: false,
                     iterations: 0,
                 },
@@ -106,6 +110,7 @@ impl Relaxation for HighsRelaxation {
                 status: RelaxStatus::Optimal,
                 x: Vec::new(),
                 objective: self.h.objective_value(),
+                bound: self.h.objective_value(),
                 almost: false,
                 iterations: 0,
             },
@@ -113,6 +118,7 @@ impl Relaxation for HighsRelaxation {
                 status: RelaxStatus::Infeasible,
                 x: Vec::new(),
                 objective: f64::INFINITY,
+                bound: f64::INFINITY,
                 almost: false,
                 iterations: 0,
             },
@@ -120,6 +126,7 @@ impl Relaxation for HighsRelaxation {
                 status: RelaxStatus::Unbounded,
                 x: Vec::new(),
                 objective: f64::NEG_INFINITY,
+                bound: f64::NEG_INFINITY,
                 almost: false,
                 iterations: 0,
             },
@@ -127,5 +134,10 @@ impl Relaxation for HighsRelaxation {
         };
         out.iterations = iterations;
         out
+    }
+
+    fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {
+        // A failure to install the callback only loses the deadline, never the answer.
+        let _ = self.h.set_deadline(deadline);
     }
 }
