@@ -17,7 +17,8 @@
 //! |---|---|
 //! | `Solved` | `Optimal` |
 //! | `AlmostSolved` | `AlmostOptimal` (never `Optimal`) |
-//! | `PrimalInfeasible`, `AlmostPrimalInfeasible` | `Infeasible` |
+//! | `PrimalInfeasible` | `Infeasible` |
+//! | `AlmostPrimalInfeasible` | `AlmostInfeasible` (never `Infeasible`: not certified) |
 //! | `DualInfeasible`, `AlmostDualInfeasible` | `Unbounded` |
 //! | `MaxIterations` | `NodeLimit` (the iteration limit) |
 //! | `MaxTime` | `TimeLimit` |
@@ -169,12 +170,14 @@ pub(crate) fn backend_error(message: String) -> SolveError {
 }
 
 /// Maps every Clarabel status to a [`Status`] (see the module table). `AlmostSolved` is
-/// `AlmostOptimal`, never `Optimal`.
+/// `AlmostOptimal`, never `Optimal`; `AlmostPrimalInfeasible` is `AlmostInfeasible`, never
+/// `Infeasible`.
 pub(crate) fn map_status(s: SolverStatus) -> Status {
     match s {
         SolverStatus::Solved => Status::Optimal,
         SolverStatus::AlmostSolved => Status::AlmostOptimal,
-        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => Status::Infeasible,
+        SolverStatus::PrimalInfeasible => Status::Infeasible,
+        SolverStatus::AlmostPrimalInfeasible => Status::AlmostInfeasible,
         SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => Status::Unbounded,
         SolverStatus::MaxIterations => Status::NodeLimit,
         SolverStatus::MaxTime => Status::TimeLimit,
@@ -315,7 +318,7 @@ mod tests {
         assert_eq!(map_status(AlmostSolved), Status::AlmostOptimal);
         assert_ne!(map_status(AlmostSolved), Status::Optimal);
         assert_eq!(map_status(PrimalInfeasible), Status::Infeasible);
-        assert_eq!(map_status(AlmostPrimalInfeasible), Status::Infeasible);
+        assert_eq!(map_status(AlmostPrimalInfeasible), Status::AlmostInfeasible);
         assert_eq!(map_status(DualInfeasible), Status::Unbounded);
         assert_eq!(map_status(AlmostDualInfeasible), Status::Unbounded);
         assert_eq!(map_status(MaxIterations), Status::NodeLimit);

@@ -10,8 +10,14 @@
 //! - 200 random MILPs with general integers, binaries and continuous variables: `Highs`, `GoodLp`
 //!   and `BranchAndBound` must agree within the gap (`|a − highs| ≤ 1e-4·max(1, |highs|) + 1e-6`).
 //!
-//! Every answer must be `Optimal` and pass `Model::check(&sol, 1e-6)`. A test collects all
-//! mismatches before failing, so its message lists every disagreeing instance.
+//! - 90 spoiled instances (`random::flawed`: parity rows, box-infeasible rows, free rays): every
+//!   backend must report `Infeasible` / `Unbounded` as constructed (and as enumeration finds).
+//!
+//! Every answer to a feasible instance must be `Optimal` (or `AlmostOptimal`, when
+//! branch-and-bound solved a node only to reduced accuracy — honest, and its objective must agree
+//! all the same), satisfy the shared gap test `modeling::gap_closed` when `Optimal`, and pass
+//! `Model::check(&sol, 1e-6)`. A test collects all mismatches before failing, so its message
+//! lists every disagreeing instance.
 
 mod problems;
 
@@ -83,7 +89,9 @@ fn check_against(
         }
     };
     let s = reference.abs().max(1.0);
-    if sol.status != Status::Optimal {
+    // `AlmostOptimal` (some node solved only to reduced accuracy) is an honest answer; its
+    // objective must agree all the same.
+    if !matches!(sol.status, Status::Optimal | Status::AlmostOptimal) {
         fails.push(format!(
             "{} on {}: status {} (objective {}), reference {reference}",
             engine.name(),
@@ -102,6 +110,17 @@ fn check_against(
             m.name(),
             sol.objective,
             sol.objective - reference
+        ));
+    }
+    if sol.status == Status::Optimal
+        && !modeling::gap_closed(sol.objective, sol.best_bound, &Options::default())
+    {
+        fails.push(format!(
+            "{} on {}: optimal with an open gap (objective {}, bound {})",
+            engine.name(),
+            m.name(),
+            sol.objective,
+            sol.best_bound
         ));
     }
     let v = m.check(&sol, 1e-6);
@@ -324,4 +343,153 @@ fn generators_are_deterministic_and_feasible() {
             assert!(!leaf.has_integers());
         }
     }
+}
+
+/// What enumeration says about a spoiled instance: `Infeasible` when every leaf is infeasible,
+/// `Unbounded` when some leaf is unbounded (its point plus the ray), `Err` otherwise. A leaf
+/// whose rows over the fixed binaries alone fail (a parity row) is infeasible by evaluation;
+/// the others are solved by Clarabel and must be proven (not `AlmostInfeasible`).
+fn enumerate_status(inst: &Instance) -> Result<Status, String> {
+    let clarabel = solvers::Clarabel::new();
+    let ints = inst.integral();
+    let k = ints.len();
+    assert!(k <= 12, "{}: {k} binaries", inst.name);
+    let mut unbounded = false;
+    for mask in 0u64..(1u64 << k) {
+        let fix: Vec<f64> = (0..k).map(|b| ((mask >> b) & 1) as f64).collect();
+        let mut point = vec![0.0; inst.n()];
+        for (b, &j) in ints.iter().enumerate() {
+            point[j] = fix[b];
+        }
+        let violated = inst.rows.iter().any(|(a, lo, hi)| {
+            let v = a.eval(&point);
+            a.coeffs.iter().all(|(j, _)| ints.contains(j)) && (v < lo - 1e-9 || v > hi + 1e-9)
+        });
+        if violated {
+            continue;
+        }
+        let leaf = inst.model(Some(&fix)).map_err(|e| e.to_string())?;
+        let sol = clarabel
+            .solve(&leaf, &Options::default())
+            .map_err(|e| format!("{}: leaf {mask:b}: {e}", inst.name))?;
+        match sol.status {
+            Status::Infeasible => {}
+            Status::Unbounded => unbounded = true,
+            other => return Err(format!("{}: leaf {mask:b}: Clarabel {other}", inst.name)),
+        }
+    }
+    Ok(if unbounded {
+        Status::Unbounded
+    } else {
+        Status::Infeasible
+    })
+}
+
+/// 90 spoiled instances (30 each of MIQP, MISOCP, MILP; a third each integer-infeasible by a
+/// parity row, box-infeasible, and unbounded by a free ray — see `random::flawed`). Every
+/// backend must answer the status the construction gives (`Infeasible`, or `Unbounded` —
+/// `InfeasibleOrUnbounded` is accepted there as honest but weaker and counted); for binary
+/// instances enumeration (Clarabel leaves) must agree with the construction, and for MILPs
+/// HiGHS and good_lp answer too. An `Unbounded` answer with a point must pass `Model::check`.
+#[test]
+fn random_infeasible_and_unbounded_instances_are_reported_honestly() {
+    use random::Flaw;
+    let bnb = solvers::BranchAndBound::new();
+    let oa = solvers::OuterApproximation::new();
+    let highs = solvers::Highs::new();
+    let good = solvers::GoodLp::new();
+    let mut fails = Vec::new();
+    let mut weak = 0usize;
+    let mut counts = [0usize; 3];
+    let t0 = Instant::now();
+    for i in 0..90u64 {
+        let family = i % 3;
+        let flaw = [Flaw::Parity, Flaw::Box, Flaw::Unbounded][((i / 3) % 3) as usize];
+        let seed = 50_000 + i;
+        let base = match family {
+            0 => random::miqp(seed, 2 + (i % 3) as usize, 2 + (i % 5) as usize),
+            1 => random::misocp(seed, 2 + (i % 3) as usize, 2 + (i % 4) as usize),
+            _ => random::milp(
+                seed,
+                2 + (i % 3) as usize,
+                1 + (i % 3) as usize,
+                2 + (i % 4) as usize,
+            ),
+        };
+        let inst = random::flawed(&base, flaw, seed ^ 0x5eed);
+        let expected = match flaw {
+            Flaw::Unbounded => Status::Unbounded,
+            _ => Status::Infeasible,
+        };
+        counts[((i / 3) % 3) as usize] += 1;
+        let m = match inst.model(None) {
+            Ok(m) => m,
+            Err(e) => {
+                fails.push(format!("{}: model: {e}", inst.name));
+                continue;
+            }
+        };
+        if family != 2 {
+            match enumerate_status(&inst) {
+                Ok(s) if s == expected => {}
+                Ok(s) => fails.push(format!("{}: enumeration says {s}", inst.name)),
+                Err(e) => fails.push(format!("reference: {e}")),
+            }
+        }
+        let mut engines: Vec<&dyn Solver> = vec![&bnb, &oa];
+        if family == 2 {
+            engines.push(&highs);
+            engines.push(&good);
+        }
+        for e in engines {
+            let sol = match e.solve(&m, &Options::default()) {
+                Ok(s) => s,
+                Err(err) => {
+                    fails.push(format!("{} on {}: error {err}", e.name(), inst.name));
+                    continue;
+                }
+            };
+            let ok = sol.status == expected
+                || (expected == Status::Unbounded && sol.status == Status::InfeasibleOrUnbounded);
+            if !ok {
+                fails.push(format!(
+                    "{} on {}: {} (expected {expected})",
+                    e.name(),
+                    inst.name,
+                    sol.status
+                ));
+            }
+            if sol.status == Status::InfeasibleOrUnbounded {
+                weak += 1;
+            }
+            if sol.status == Status::Infeasible && sol.has_point() {
+                fails.push(format!(
+                    "{} on {}: infeasible with a point",
+                    e.name(),
+                    inst.name
+                ));
+            }
+            if sol.status == Status::Unbounded && sol.has_point() {
+                let v = m.check(&sol, 1e-6);
+                if !v.is_empty() {
+                    fails.push(format!(
+                        "{} on {}: point violates {v:?}",
+                        e.name(),
+                        inst.name
+                    ));
+                }
+            }
+        }
+    }
+    finish(
+        "90 spoiled instances",
+        &fails,
+        format!(
+            "{} parity, {} box, {} unbounded; {weak} answers infeasible-or-unbounded; {:.1}s",
+            counts[0],
+            counts[1],
+            counts[2],
+            t0.elapsed().as_secs_f64()
+        ),
+    );
 }

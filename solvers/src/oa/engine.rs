@@ -30,15 +30,16 @@ struct Run<'a> {
     settings: &'a OaSettings,
     original: Lowered,
     start: Instant,
+    /// The time limit as an instant.
+    deadline: Option<Instant>,
     stats: Stats,
     best: Option<Incumbent>,
 }
 
 impl Run<'_> {
     fn time_left(&self) -> Option<f64> {
-        self.options
-            .time_limit
-            .map(|d| (d.as_secs_f64() - self.start.elapsed().as_secs_f64()).max(0.0))
+        self.deadline
+            .map(|d| d.saturating_duration_since(Instant::now()).as_secs_f64())
     }
 
     fn out_of_time(&self) -> bool {
@@ -80,27 +81,25 @@ impl Run<'_> {
         self.best.as_ref().map_or(f64::INFINITY, |b| b.obj)
     }
 
+    /// The workspace's gap test ([`modeling::gap_closed`]) for the incumbent and `lb`.
     fn converged(&self, lb: f64) -> bool {
-        let ub = self.ub();
-        if !ub.is_finite() || !lb.is_finite() {
-            return false;
-        }
-        let gap = ub - lb;
-        gap <= self.options.abs_gap || gap <= self.options.rel_gap * ub.abs().max(1.0)
+        modeling::gap_closed(self.ub(), lb, self.options)
     }
 
-    /// The status when the loop cannot make progress: `Optimal` if the gap is within 100 times
-    /// the tolerance (the cut tolerance limits how far it closes), else `NumericalError`.
+    /// The status when the loop cannot make progress: `Optimal` only if the gap is closed;
+    /// `AlmostOptimal` if it is within 100 times the tolerance (the cut tolerance limits how
+    /// far it closes); else `NumericalError`. The incumbent and the proven bound are returned
+    /// either way, so the reported gap is the true one.
     fn stalled(&self, lb: f64) -> Status {
         let ub = self.ub();
         if !ub.is_finite() || !lb.is_finite() {
             return Status::NumericalError;
         }
-        let gap = ub - lb;
-        let tol =
-            (100.0 * self.options.rel_gap * ub.abs().max(1.0)).max(100.0 * self.options.abs_gap);
-        if gap <= tol {
-            Status::Optimal
+        if self.converged(lb) {
+            return Status::Optimal;
+        }
+        if ub - lb <= 100.0 * modeling::gap_tolerance(ub, self.options) {
+            Status::AlmostOptimal
         } else {
             Status::NumericalError
         }
@@ -162,6 +161,7 @@ pub(crate) fn run(
         settings,
         original,
         start,
+        deadline: options.time_limit.and_then(|t| start.checked_add(t)),
         stats: Stats::default(),
         best: None,
     };
@@ -201,6 +201,8 @@ pub(crate) fn run(
     match root.status {
         SubStatus::Infeasible => return Ok(run.finish(Status::Infeasible, f64::NAN)),
         SubStatus::Unbounded => relaxation_unbounded = true,
+        // Not a proof: the master decides.
+        SubStatus::AlmostInfeasible => {}
         SubStatus::Optimal { .. } => {
             run.stats.root_bound_presolved = Some(run.to_model(root.objective));
             if !settings.root_bound_before_presolve {
@@ -247,7 +249,17 @@ pub(crate) fn run(
         run.stats.iterations += 1;
         let warm = run.best.as_ref().map(|b| nl.extend_point(&b.x, total));
         let t_master = Instant::now();
-        let out = master.solve(run.time_left(), warm.as_deref())?;
+        let out = match master.solve(run.deadline, warm.as_deref()) {
+            Ok(out) => out,
+            // A failed master keeps the incumbent (and the bound so far).
+            Err(e) if run.best.is_some() => {
+                if options.verbose {
+                    eprintln!("[{NAME}] {e}; stopping with the incumbent");
+                }
+                break Status::NumericalError;
+            }
+            Err(e) => return Err(e),
+        };
         let master_secs = t_master.elapsed().as_secs_f64();
         run.stats.nodes += out.nodes;
         match out.status {
@@ -274,6 +286,18 @@ pub(crate) fn run(
                     run.offer(x[..n].to_vec());
                 }
                 break Status::TimeLimit;
+            }
+            other if run.best.is_some() => {
+                // An unexpected answer: stop honestly, keeping the incumbent and the bound.
+                if options.verbose {
+                    eprintln!(
+                        "[{NAME}] master MILP ended with status {other} at iteration {}; \
+                         stopping with the incumbent",
+                        run.stats.iterations
+                    );
+                }
+                lb = lb.max(out.bound);
+                break Status::NumericalError;
             }
             other => {
                 return Err(SolveError::Backend {
@@ -322,6 +346,11 @@ pub(crate) fn run(
                     if pure_binary {
                         new_cuts.push(no_good(&int_cols, &xn));
                     }
+                }
+                SubStatus::AlmostInfeasible => {
+                    // Not a proof: the cone cuts at the feasibility minimiser are valid anyway,
+                    // but a no-good cut would exclude ŷ for good.
+                    new_cuts.extend(infeasible_cuts(&nl, &fixed, &clarabel, &mut run)?);
                 }
                 SubStatus::Unbounded => break Status::Unbounded,
                 SubStatus::Failed(_) => {}
@@ -426,4 +455,44 @@ fn continuous(run: Run<'_>, clarabel: &Clarabel) -> Result<Solution, SolveError>
     s.backend = NAME.to_string();
     s.stats.seconds = run.start.elapsed().as_secs_f64();
     Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use modeling::LinExpr;
+
+    /// Guards: OA returned `Optimal` when it stalled with a gap up to 100× the tolerance.
+    #[test]
+    fn a_stall_is_optimal_only_within_the_tolerance() -> Result<(), Box<dyn std::error::Error>> {
+        let mut m = Model::new("stall");
+        let x = m.continuous("x", 0.0, 20.0)?;
+        m.minimize(LinExpr::from(x))?;
+        let options = Options::default().rel_gap(1e-4).abs_gap(1e-6);
+        let settings = OaSettings::default();
+        let run = Run {
+            model: &m,
+            options: &options,
+            settings: &settings,
+            original: modeling::lower(&m)?,
+            start: Instant::now(),
+            deadline: None,
+            stats: Stats::default(),
+            best: Some(Incumbent {
+                x: vec![10.0],
+                obj: 10.0,
+            }),
+        };
+        // Tolerance at ub = 10: max(1e-6, 1e-4 · 10) = 1e-3.
+        assert_eq!(run.stalled(10.0 - 0.9e-3), Status::Optimal);
+        assert_eq!(run.stalled(10.0 - 50e-3), Status::AlmostOptimal);
+        assert_eq!(run.stalled(10.0 - 0.5), Status::NumericalError);
+        assert_eq!(run.stalled(f64::NEG_INFINITY), Status::NumericalError);
+        // The final solution carries the proven bound, not the incumbent.
+        let s = run.finish(Status::AlmostOptimal, 9.95);
+        assert_eq!(s.status, Status::AlmostOptimal);
+        assert_eq!(s.best_bound, 9.95);
+        assert!((s.gap() - 0.005).abs() < 1e-12);
+        Ok(())
+    }
 }

@@ -14,6 +14,7 @@ use super::Cut;
 use crate::highs::{HighsModel, ModelStatus};
 use crate::Highs;
 use modeling::{Lowered, MilpForm, Options, SolveError};
+use std::time::Instant;
 
 /// A new column for HiGHS: cost, bounds, entries.
 type ColSpec<'a> = (f64, f64, f64, &'a [(usize, f64)]);
@@ -41,6 +42,9 @@ pub(crate) struct Master {
     /// Bounds of every master column (for cleaning cuts).
     col_lo: Vec<f64>,
     col_hi: Vec<f64>,
+    /// Master solves so far (for the test seam).
+    #[cfg(test)]
+    solves: u64,
 }
 
 fn backend(e: impl std::fmt::Display) -> SolveError {
@@ -103,6 +107,8 @@ impl Master {
             integers,
             col_lo,
             col_hi,
+            #[cfg(test)]
+            solves: 0,
         })
     }
 
@@ -128,25 +134,45 @@ impl Master {
         Ok(cleaned.len())
     }
 
-    /// Solves the master within `time_left` seconds, offering `start` (a full master point) as
-    /// the incumbent.
+    /// Solves the master by `deadline`, offering `start` (a full master point) as the
+    /// incumbent. The deadline is enforced by HiGHS's interrupt callback (an interrupted run is
+    /// reported as `TimeLimit`), with HiGHS's own `time_limit` as a second guard.
     pub fn solve(
         &mut self,
-        time_left: Option<f64>,
+        deadline: Option<Instant>,
         start: Option<&[f64]>,
     ) -> Result<MasterOutcome, SolveError> {
+        #[cfg(test)]
+        {
+            self.solves += 1;
+            if let Some(status) = hook::injected(self.solves) {
+                return Ok(MasterOutcome {
+                    status,
+                    x: None,
+                    bound: f64::NEG_INFINITY,
+                    nodes: 0,
+                });
+            }
+        }
+        let time_left = deadline.map(|d| d.saturating_duration_since(Instant::now()).as_secs_f64());
         // HiGHS may measure its limit on a clock that runs across re-solves: offset by it.
         let limit = time_left.map_or(f64::INFINITY, |t| self.h.run_time().max(0.0) + t.max(0.0));
         self.h
             .set_double_option("time_limit", limit)
             .map_err(backend)?;
+        self.h.set_deadline(deadline).map_err(backend)?;
         if let Some(x) = start {
             if x.len() == self.cols {
                 // A rejected start only costs the warm start.
                 let _ = self.h.set_solution(x);
             }
         }
-        let status = self.h.run().map_err(backend)?;
+        let status = match self.h.run().map_err(backend)? {
+            ModelStatus::Interrupt if deadline.is_some_and(|d| Instant::now() >= d) => {
+                ModelStatus::TimeLimit
+            }
+            s => s,
+        };
         let (x, objective) = if self.h.has_feasible_point() {
             let (x, _) = self.h.primal_solution().map_err(backend)?;
             (Some(x), self.h.objective_value())
@@ -218,6 +244,28 @@ pub(crate) fn clean(c: &Cut, lo: &[f64], hi: &[f64]) -> Option<Cut> {
         out.lo = 0.0;
     }
     (!out.coeffs.is_empty()).then_some(out)
+}
+
+/// A test seam: a per-thread hook that replaces the status of the `k`-th master solve (a
+/// mocked HiGHS answer, e.g. an unexpected `kUnknown`).
+#[cfg(test)]
+pub(crate) mod hook {
+    use crate::highs::ModelStatus;
+    use std::cell::Cell;
+
+    thread_local! {
+        static AT: Cell<Option<(u64, ModelStatus)>> = const { Cell::new(None) };
+    }
+
+    /// From the `k`-th master solve of this thread's next run on, answer `status`.
+    pub(crate) fn set(at: Option<(u64, ModelStatus)>) {
+        AT.with(|c| c.set(at));
+    }
+
+    pub(super) fn injected(solve: u64) -> Option<ModelStatus> {
+        AT.with(|c| c.get())
+            .and_then(|(k, s)| (solve >= k).then_some(s))
+    }
 }
 
 #[cfg(test)]

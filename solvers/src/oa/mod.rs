@@ -34,6 +34,8 @@
 //! [`Status::TimeLimit`]: modeling::Status::TimeLimit
 
 mod engine;
+#[cfg(test)]
+mod honesty_tests;
 mod master;
 mod nonlinear;
 mod subproblem;

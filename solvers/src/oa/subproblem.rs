@@ -22,6 +22,9 @@ pub(crate) enum SubStatus {
     },
     /// Proven infeasible.
     Infeasible,
+    /// Infeasible to reduced accuracy only (Clarabel's `AlmostPrimalInfeasible`): not a proof,
+    /// so no no-good cut may be derived from it.
+    AlmostInfeasible,
     /// Proven unbounded.
     Unbounded,
     /// Anything else (limits, numerical trouble).
@@ -45,6 +48,14 @@ pub(crate) fn solve(
     clarabel: &Clarabel,
     time_left: Option<f64>,
 ) -> Result<SubResult, SolveError> {
+    #[cfg(test)]
+    if let Some(status) = hook::injected(l) {
+        return Ok(SubResult {
+            status,
+            x: Vec::new(),
+            objective: f64::NAN,
+        });
+    }
     let form = ConicForm::from_lowered(l);
     let mut opts = Options::default();
     if let Some(t) = time_left {
@@ -55,6 +66,7 @@ pub(crate) fn solve(
         Status::Optimal => SubStatus::Optimal { almost: false },
         Status::AlmostOptimal => SubStatus::Optimal { almost: true },
         Status::Infeasible => SubStatus::Infeasible,
+        Status::AlmostInfeasible => SubStatus::AlmostInfeasible,
         Status::Unbounded => SubStatus::Unbounded,
         s => SubStatus::Failed(s),
     };
@@ -122,4 +134,29 @@ pub(crate) fn feasibility(l: &Lowered) -> Lowered {
 fn add_term(a: &mut AffineRow, j: usize, v: f64) {
     a.coeffs.push((j, v));
     a.coeffs.sort_by_key(|&(k, _)| k);
+}
+
+/// A test seam: a per-thread hook that replaces the answer of [`solve`] for chosen problems
+/// (used to inject `AlmostInfeasible` subproblems).
+#[cfg(test)]
+pub(crate) mod hook {
+    use super::SubStatus;
+    use modeling::Lowered;
+    use std::cell::RefCell;
+
+    /// Decides, per problem, whether to answer with a status instead of solving.
+    pub(crate) type Hook = Box<dyn Fn(&Lowered) -> Option<SubStatus>>;
+
+    thread_local! {
+        static HOOK: RefCell<Option<Hook>> = const { RefCell::new(None) };
+    }
+
+    /// Installs (or with `None` removes) the hook of this thread.
+    pub(crate) fn set(h: Option<Hook>) {
+        HOOK.with(|c| *c.borrow_mut() = h);
+    }
+
+    pub(super) fn injected(l: &Lowered) -> Option<SubStatus> {
+        HOOK.with(|c| c.borrow().as_ref().and_then(|h| h(l)))
+    }
 }

@@ -567,3 +567,72 @@ pub fn integral_vars(m: &Model) -> Vec<Var> {
         .filter(|&v| m.var_data(v).is_some_and(|d| d.kind != VarKind::Continuous))
         .collect()
 }
+
+/// How [`flawed`] spoils a feasible, bounded instance.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Flaw {
+    /// Integer infeasible, relaxation feasible in the row itself: `Σ_{j∈S} 2·v_j = 2k + 1` over
+    /// a random set `S` of integral variables (`0 ≤ k < |S|`, so `v = (2k+1)/(2|S|)` solves it
+    /// fractionally).
+    Parity,
+    /// Infeasible over the box: `a·v ≥ max_box(a·v) + 1` for a random affine `a`.
+    Box,
+    /// Unbounded: a new continuous `u ≥ 0` with cost −1 in one row `u + a·v ≥ c` that never
+    /// bounds it above (the known point extended by a large enough `u` stays feasible).
+    Unbounded,
+}
+
+/// `base` spoiled by `flaw` (deterministic per `seed`); the name gets a suffix. Infeasible for
+/// [`Flaw::Parity`] and [`Flaw::Box`], unbounded for [`Flaw::Unbounded`], by construction.
+pub fn flawed(base: &Instance, flaw: Flaw, seed: u64) -> Instance {
+    let mut rng = Rng::new(seed);
+    let mut inst = base.clone();
+    let n = inst.n();
+    match flaw {
+        Flaw::Parity => {
+            let ints = inst.integral();
+            let pool = if ints.is_empty() {
+                (0..n).collect()
+            } else {
+                ints
+            };
+            let mut set: Vec<usize> = pool.iter().copied().filter(|_| rng.chance(0.6)).collect();
+            if set.is_empty() {
+                set.push(pool[0]);
+            }
+            let k = rng.int(0, set.len() as i64 - 1) as f64;
+            let rhs = 2.0 * k + 1.0;
+            let a = Affine {
+                coeffs: set.iter().map(|&j| (j, 2.0)).collect(),
+                constant: 0.0,
+            };
+            inst.rows.push((a, rhs, rhs));
+            inst.name = format!("{}-parity", base.name);
+        }
+        Flaw::Box => {
+            let a = random_affine(&mut rng, n, 0.6, 3.0, 0.0, &[]);
+            let max: f64 = a
+                .coeffs
+                .iter()
+                .map(|&(j, c)| (c * inst.bounds[j].0).max(c * inst.bounds[j].1))
+                .sum();
+            inst.rows.push((a, max + 1.0, f64::INFINITY));
+            inst.name = format!("{}-box", base.name);
+        }
+        Flaw::Unbounded => {
+            let a = random_affine(&mut rng, n, 0.5, 2.0, 2.0, &[]);
+            let c = rng.coef(-2.0, 2.0);
+            let u = n;
+            inst.kinds.push(Kind::Cont);
+            inst.bounds.push((0.0, f64::INFINITY));
+            let u0 = (c - a.eval(&inst.known)).max(0.0);
+            inst.known.push(u0);
+            let mut row = a;
+            row.coeffs.push((u, 1.0));
+            inst.rows.push((row, c, f64::INFINITY));
+            inst.linear.coeffs.push((u, -1.0));
+            inst.name = format!("{}-unbounded", base.name);
+        }
+    }
+    inst
+}
