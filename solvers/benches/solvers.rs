@@ -14,6 +14,11 @@
 //! the root bound before and after presolve, the status and the objective. Every solve has a time
 //! limit (default 60 s), so a row may end in `time-limit`. Nothing is asserted on time.
 //!
+//! A second table measures how well time limits hold: each engine on a model that outlasts the
+//! limit (`random::miqp(7080, 40, 80)` for branch-and-bound and outer approximation, the 4 × 30
+//! market split for HiGHS and branch-and-bound) with limits 0.5 s and 2 s; printed: the wall
+//! clock at return, the overrun, and whether it is within `5 % + 50 ms`.
+//!
 //! Environment: `STRIDER_BENCH_RUNS`, `STRIDER_BENCH_TIME_LIMIT` (seconds), `STRIDER_BENCH_MAX`
 //! (largest size to run; default 80). Run without `--bench` (e.g. `cargo test --benches`), the
 //! binary does one quick pass on the smallest sizes only.
@@ -242,6 +247,7 @@ fn main() {
             r.gap
         );
     }
+    time_limit_table(bench_mode);
     println!();
     println!("fastest optimal backend per family and size:");
     let mut keys: Vec<(&str, usize)> = rows.iter().map(|r| (r.family, r.size)).collect();
@@ -254,6 +260,46 @@ fn main() {
         match best {
             Some(r) => println!("  {f} {n}: {} ({:.3}s)", r.backend, r.median),
             None => println!("  {f} {n}: no backend proved optimality within the limit"),
+        }
+    }
+}
+
+/// How well time limits hold (see the module docs); in quick mode only the 0.5 s limit.
+fn time_limit_table(bench_mode: bool) {
+    let miqp = random::miqp(7_080, 40, 80).model(None).expect("miqp");
+    let split = random::market_split(4, 30, 3).expect("market split");
+    let bnb = solvers::BranchAndBound::new();
+    let oa = solvers::OuterApproximation::new();
+    let highs = solvers::Highs::new();
+    let cases: [(&Model, &dyn Solver); 4] = [
+        (&miqp, &bnb),
+        (&miqp, &oa),
+        (&split, &highs),
+        (&split, &bnb),
+    ];
+    let limits: &[f64] = if bench_mode { &[0.5, 2.0] } else { &[0.5] };
+    println!();
+    println!("| model | backend | limit s | returned after s | overrun ms | within 5 % + 50 ms | status |");
+    println!("|---|---|---:|---:|---:|---|---|");
+    for &limit in limits {
+        for (m, b) in cases {
+            let t = std::time::Instant::now();
+            let status = match b.solve(m, &Options::default().time_limit(limit)) {
+                Ok(s) => s.status.to_string(),
+                Err(e) => format!("error: {e}"),
+            };
+            let elapsed = t.elapsed().as_secs_f64();
+            println!(
+                "| {} | {} | {limit} | {elapsed:.3} | {:.0} | {} | {status} |",
+                m.name(),
+                b.name(),
+                (elapsed - limit) * 1e3,
+                if elapsed <= limit * 1.05 + 0.05 {
+                    "yes"
+                } else {
+                    "no"
+                }
+            );
         }
     }
 }

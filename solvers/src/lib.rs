@@ -10,6 +10,34 @@
 //! | [`OuterApproximation`] | MILP, MIQP, MISOCP (continuous classes: one Clarabel solve) | ours: HiGHS MILP master + tangent / SOC cuts, Clarabel subproblems |
 //! | [`GoodLp`] | LP, MILP | good_lp with the pure-Rust microlp solver: an independent check |
 //!
+//! ## Statuses and the gap
+//!
+//! One gap definition for the whole workspace: [`modeling::relative_gap`]`(ub, lb) =
+//! |ub − lb| / max(1, |ub|)`, and the gap is closed when `|ub − lb| ≤ max(abs_gap, rel_gap ·
+//! max(1, |ub|))` ([`modeling::gap_closed`]). Branch-and-bound prunes and stops with it, outer
+//! approximation stops with it, and the HiGHS backend checks HiGHS's answer against it.
+//! Engines report what they proved, nothing more:
+//!
+//! | status | means |
+//! |---|---|
+//! | `Optimal` | an incumbent and a proven bound with the gap closed, every bound from an exact solve |
+//! | `AlmostOptimal` | the gap is closed but some bound (or pruning) came from a reduced-accuracy solve, or it is closed only if almost-infeasible nodes are infeasible, or outer approximation stalled within 100× the tolerance, or HiGHS called a MIP optimal with the gap open |
+//! | `Infeasible` / `Unbounded` | proven (for B&B, an unbounded relaxation without incumbent is settled by a feasibility solve) |
+//! | `AlmostInfeasible` | infeasible to reduced accuracy only (Clarabel's `AlmostPrimalInfeasible`; B&B when only such nodes remained) |
+//! | `InfeasibleOrUnbounded` | one of the two, not told apart |
+//! | `TimeLimit` / `NodeLimit` | a limit stopped the search; the incumbent (if any) and the honest bound are returned |
+//! | `NumericalError` | the gap could not be closed for numerical reasons (failed or almost-unbounded nodes, a stalled outer approximation, an unexpected master status); the incumbent and the honest bound are returned |
+//!
+//! `AlmostPrimalInfeasible` and `AlmostDualInfeasible` relaxations are never proofs: B&B keeps
+//! such a node's parent bound in its global bound, and outer approximation derives no no-good
+//! cut from an almost-infeasible subproblem. Node bounds are dual objectives (safe after a
+//! reduced-accuracy solve). Time limits are deadlines on every solve: Clarabel gets the time
+//! left as its `time_limit` (B&B nodes, strong-branching probes, repairs, dives; OA
+//! subproblems), HiGHS is interrupted by a callback (`kHighsCallbackMipInterrupt` and the LP/QP
+//! interrupt hooks, [`highs::HighsModel::set_deadline`]). HiGHS checks the callback between its
+//! own steps, so a long root-node step can still run past the deadline (measured in
+//! `BENCHMARKS.md`).
+//!
 //! [`presolve`] (bound tightening, big-M coefficient tightening, node propagation) is shared by
 //! the two mixed-integer engines. [`relaxation`] is the interface between branch-and-bound and the
 //! continuous solver it runs on.

@@ -173,11 +173,11 @@ fn almost_infeasible_nodes_are_not_proofs() -> TestResult {
     // Maximisation: the bound covers the true optimum (which has z_k = 1), or is unknown (NaN:
     // the root itself was such a node).
     assert!(
-        !(s.best_bound < best(None) - 1e-6),
+        s.best_bound.is_nan() || s.best_bound >= best(None) - 1e-6,
         "bound {}",
         s.best_bound
     );
-    assert!(!(s.gap() <= 1e-3));
+    assert!(s.gap().is_nan() || s.gap() > 1e-3);
     Ok(())
 }
 
@@ -196,7 +196,7 @@ fn an_almost_unbounded_node_keeps_the_incumbent() -> TestResult {
         s.objective
     );
     assert!(
-        !(s.best_bound < best(None) - 1e-6),
+        s.best_bound.is_nan() || s.best_bound >= best(None) - 1e-6,
         "bound {}",
         s.best_bound
     );

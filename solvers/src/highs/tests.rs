@@ -4,7 +4,7 @@
 use super::*;
 use crate::relaxation::RelaxationFactory;
 use modeling::format::mps::write_mps;
-use modeling::{square, Cone, Model, Options, Solver, Status, VarKind};
+use modeling::{square, Cone, LinExpr, Model, Options, Solver, Status, VarKind};
 use std::path::PathBuf;
 
 const TOL: f64 = 1e-6;
@@ -583,4 +583,65 @@ fn solve_form_refuses_miqp_forms_and_solves_the_others() {
         .solve_form(&MilpForm::from_model(&milp_max()).unwrap(), &opts())
         .unwrap();
     assert!(close(s.objective, 20.0));
+}
+
+/// Guards: the HiGHS backend reported HiGHS's `Optimal` without checking the gap under the
+/// workspace's one definition (`modeling::gap_closed`): an open gap is `AlmostOptimal`.
+#[test]
+fn optimal_is_reported_only_with_the_gap_closed() {
+    let o = Options::default().rel_gap(1e-4).abs_gap(1e-6);
+    assert_eq!(
+        super::honest_mip_status(Status::Optimal, 10.0, Some(10.0 - 5e-4), &o),
+        Status::Optimal
+    );
+    assert_eq!(
+        super::honest_mip_status(Status::Optimal, 10.0, Some(9.9), &o),
+        Status::AlmostOptimal
+    );
+    // |ub| < 1: HiGHS's |ub|-relative gap is stricter than ours, so its optimum stays optimal.
+    assert_eq!(
+        super::honest_mip_status(Status::Optimal, 0.01, Some(0.01 - 5e-5), &o),
+        Status::Optimal
+    );
+    assert_eq!(
+        super::honest_mip_status(Status::TimeLimit, 10.0, Some(0.0), &o),
+        Status::TimeLimit
+    );
+}
+
+/// A deadline in the past interrupts a MIP run through the callback: `TimeLimit`, quickly.
+#[test]
+fn deadline_callback_interrupts_a_mip() -> Result<(), Box<dyn std::error::Error>> {
+    let mut m = Model::new("split");
+    let x = m.binary_vec("x", 30)?;
+    let mut g = 7u64;
+    for i in 0..4 {
+        let a: Vec<f64> = (0..30)
+            .map(|_| {
+                g = g
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                ((g >> 33) % 100) as f64
+            })
+            .collect();
+        let rhs = (a.iter().sum::<f64>() / 2.0).floor();
+        m.add_constraint(
+            format!("r{i}"),
+            modeling::sum(x.iter().zip(&a).map(|(&v, &c)| c * v)).equals(rhs),
+        )?;
+    }
+    m.minimize(modeling::sum(x.iter().map(|&v| LinExpr::from(v))))?;
+    let form = modeling::MilpForm::from_model(&m)?;
+    let mut h = HighsModel::new()?;
+    h.pass_form(&form, true)?;
+    h.set_deadline(Some(
+        std::time::Instant::now() + std::time::Duration::from_millis(200),
+    ))?;
+    let t = std::time::Instant::now();
+    let status = h.run()?;
+    let secs = t.elapsed().as_secs_f64();
+    println!("interrupted after {secs:.3} s: {status}");
+    assert_eq!(status, ModelStatus::Interrupt);
+    assert!(secs < 2.0, "{secs}");
+    Ok(())
 }

@@ -79,7 +79,7 @@ fn almost_infeasible_subproblem_adds_no_no_good() -> Result<(), Box<dyn std::err
     let s = OuterApproximation::default().solve(&m, &Options::default())?;
     // The bound is valid: never above the true optimum.
     assert!(
-        !(s.best_bound > opt + 1e-6 * opt.abs().max(1.0)),
+        s.best_bound.is_nan() || s.best_bound <= opt + 1e-6 * opt.abs().max(1.0),
         "bound {} above the optimum {opt} ({:?})",
         s.best_bound,
         s.status

@@ -16,9 +16,19 @@
 //!    Clarabel. A solution `x*` that passes [`Model::check`] in the original model is an
 //!    incumbent (`UB`), and the cuts at `x*` make the master exact at `ŷ`. An infeasible
 //!    `NLP(ŷ)` adds the cuts at the minimiser of the cone violation, and for pure-binary
-//!    models the no-good cut `Σ_{ŷ=1}(1 − x) + Σ_{ŷ=0} x ≥ 1`.
-//! 5. Repeat until `UB − LB ≤ max(abs_gap, rel_gap·max(1, |UB|))`. Cuts are appended to the
-//!    loaded HiGHS model (`Highs_addRows`) and the master re-run with the incumbent offered.
+//!    models the no-good cut `Σ_{ŷ=1}(1 − x) + Σ_{ŷ=0} x ≥ 1` — only for a *proven*
+//!    infeasibility: an `AlmostPrimalInfeasible` subproblem gets the (valid) cone cuts but no
+//!    no-good, so `ŷ` is never excluded on a reduced-accuracy answer.
+//! 5. Repeat until the gap is closed ([`modeling::gap_closed`]: `UB − LB ≤ max(abs_gap,
+//!    rel_gap·max(1, |UB|))`). Cuts are appended to the loaded HiGHS model (`Highs_addRows`)
+//!    and the master re-run with the incumbent offered.
+//!
+//! Honest endings: a loop that stalls (no violated cut, nothing new) is `Optimal` only with the
+//! gap closed, `AlmostOptimal` within 100× the tolerance, else `NumericalError`; an unexpected
+//! master status or a failed master run keeps the incumbent and ends with `NumericalError`
+//! (without an incumbent it is an error naming the status); every answer carries the proven
+//! `LB` as `best_bound`. The time limit is a deadline: HiGHS's interrupt callback stops the
+//! master, Clarabel solves get the time left.
 //!
 //! Exact at convergence: `LB ≤ optimum ≤ UB`. If the master picks an already solved `ŷ` and no
 //! cut is violated at `x̂`, then `x̂` is feasible within the cut tolerance and the master value

@@ -636,3 +636,21 @@ pub fn flawed(base: &Instance, flaw: Flaw, seed: u64) -> Instance {
     }
     inst
 }
+
+/// A market-split MILP (Cornuéjols–Dawande): `Σ_j a_ij x_j = ⌊Σ_j a_ij / 2⌋` for `rows` rows
+/// over `cols` binaries with `a_ij ∈ 0..=99`, and a small random cost. Hard for LP-based
+/// branch and bound already at 4 × 30 (used where a solve must outlast a time limit).
+pub fn market_split(rows: usize, cols: usize, seed: u64) -> Result<Model, ModelError> {
+    let mut rng = Rng::new(seed);
+    let mut m = Model::new(format!("market-split-{rows}x{cols}"));
+    let x = m.binary_vec("x", cols)?;
+    for i in 0..rows {
+        let a: Vec<f64> = (0..cols).map(|_| rng.int(0, 99) as f64).collect();
+        let rhs = (a.iter().sum::<f64>() / 2.0).floor();
+        let e = modeling::sum(x.iter().zip(&a).map(|(&v, &c)| c * v));
+        m.add_constraint(format!("split{i}"), e.equals(rhs))?;
+    }
+    let cost = modeling::sum(x.iter().map(|&v| rng.uniform(0.0, 1.0) * v));
+    m.minimize(cost)?;
+    Ok(m)
+}
