@@ -39,10 +39,11 @@ pub(crate) struct Progress {
     header_done: bool,
 }
 
-/// `|a − b| / max(1, |a|)` (∞ when either is not finite).
+/// The workspace's gap [`modeling::relative_gap`] `|a − b| / max(1, |a|)` for the log (∞ when
+/// either is not finite).
 pub(crate) fn rel_gap(incumbent: f64, bound: f64) -> f64 {
     if incumbent.is_finite() && bound.is_finite() {
-        (incumbent - bound).abs() / incumbent.abs().max(1.0)
+        modeling::relative_gap(incumbent, bound)
     } else {
         f64::INFINITY
     }
