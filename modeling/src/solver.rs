@@ -92,9 +92,11 @@ impl Options {
 /// How a solve ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Status {
-    /// Proven optimal (within the gap for mixed-integer problems).
+    /// Proven optimal (for mixed-integer problems: the gap is closed under [`gap_closed`]).
     Optimal,
-    /// Optimal to reduced accuracy (Clarabel's `Almost*`); the point is usable but not certified.
+    /// Optimal to reduced accuracy (Clarabel's `AlmostSolved`, or a mixed-integer search whose
+    /// proof rests on reduced-accuracy solves); the point is usable but not certified, and
+    /// `best_bound` is what was proven.
     AlmostOptimal,
     /// Proven infeasible.
     Infeasible,
