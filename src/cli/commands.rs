@@ -212,6 +212,7 @@ pub fn export(
     let text = match format {
         Format::Lp => model.to_lp(),
         Format::Mps => model.to_mps(),
+        Format::Cbf => model.to_cbf(),
         Format::Text => match stage {
             Stage::Contact => modeling::MilpForm::from_model(&model)
                 .map(|f| format!("{}\n{}", model.dump(), f.dump())),
@@ -221,7 +222,7 @@ pub fn export(
     }
     .map_err(|e| {
         CliError::failed(format!(
-            "{e} (the motion model has cones: use --format text)"
+            "{e} (the motion model has cones: use --format cbf or text)"
         ))
     })?;
     std::fs::write(output, text)

@@ -10,6 +10,7 @@ macro_rules! out {
 
 mod bench;
 mod commands;
+mod solve;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
@@ -85,6 +86,8 @@ pub enum Format {
     Lp,
     /// Free MPS (QUADOBJ for quadratic objectives).
     Mps,
+    /// The Conic Benchmark Format (cones kept; a quadratic objective as an epigraph cone).
+    Cbf,
     /// The canonical text dump of the model and its lowered form.
     Text,
 }
@@ -162,6 +165,32 @@ enum Command {
         #[command(flatten)]
         solve: SolveArgs,
     },
+    /// Solve any model file (MPS, LP or CBF) with any backend; print status, objective, bound, gap, nodes, time.
+    Solve {
+        /// Model file: `.mps` (QUADOBJ/QMATRIX), `.lp` (CPLEX LP) or `.cbf` (Conic Benchmark Format).
+        file: PathBuf,
+        /// Backend (default by problem class: highs for LP/MILP/QP, clarabel for SOCP, outer-approximation for MIQP/MISOCP).
+        #[arg(long, value_enum)]
+        backend: Option<solve::SolveBackend>,
+        /// File format, when the extension does not tell.
+        #[arg(long, value_enum)]
+        format: Option<solve::InputFormat>,
+        /// Time limit in seconds (a positive number, or `inf`).
+        #[arg(long, value_parser = parse_time_limit)]
+        time_limit: Option<f64>,
+        /// Relative optimality gap for mixed-integer problems (default 1e-4).
+        #[arg(long, value_parser = parse_gap)]
+        gap: Option<f64>,
+        /// Solver threads (≥ 1).
+        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u16).range(1..))]
+        threads: u16,
+        /// Print the solver's progress log.
+        #[arg(long)]
+        verbose: bool,
+        /// Write the solution (values by variable name) as JSON.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
     /// List the scenario library with descriptions.
     Scenarios {
         /// Directory of scenario files.
@@ -195,6 +224,15 @@ fn parse_time_limit(s: &str) -> Result<f64, String> {
     Ok(v)
 }
 
+/// `--gap`: a relative gap in `[0, 1)`.
+fn parse_gap(s: &str) -> Result<f64, String> {
+    let v: f64 = s.parse().map_err(|_| format!("`{s}` is not a number"))?;
+    if !(0.0..1.0).contains(&v) {
+        return Err(format!("`{s}`: the gap must be a number in [0, 1)"));
+    }
+    Ok(v)
+}
+
 /// Parses the command line and runs the command.
 pub fn run() -> Result<(), CliError> {
     match Cli::parse().command {
@@ -212,6 +250,25 @@ pub fn run() -> Result<(), CliError> {
             output,
             solve,
         } => commands::export(&scenario, stage, plan, format, &output, &solve),
+        Command::Solve {
+            file,
+            backend,
+            format,
+            time_limit,
+            gap,
+            threads,
+            verbose,
+            output,
+        } => solve::run(&solve::SolveCommand {
+            file: &file,
+            format,
+            backend,
+            time_limit,
+            gap,
+            threads: usize::from(threads),
+            verbose,
+            output: output.as_deref(),
+        }),
         Command::Scenarios { dir } => commands::scenarios(&dir),
         Command::Bench { quick, runs, dir } => bench::run(quick, runs.max(1), &dir),
     }

@@ -7,7 +7,8 @@
 
 use crate::dump::exact_num as num;
 use crate::lower::MilpForm;
-use crate::model::Model;
+use crate::model::{Model, ObjectiveSense};
+use crate::variable::VarKind;
 use std::fmt::Write;
 
 fn lp_num(v: f64) -> String {
@@ -216,4 +217,911 @@ impl Model {
     pub fn to_lp(&self) -> crate::Result<String> {
         Ok(write_lp(&MilpForm::from_model(self)?))
     }
+}
+
+// ------------------------------------------------------------------------------------------
+// Reader
+// ------------------------------------------------------------------------------------------
+
+#[derive(Clone, Debug, PartialEq)]
+enum Tok {
+    Num(f64),
+    Name(String),
+    /// `+ - * ^ [ ] / :`, `<=` (also `<`, `=<`), `>=` (also `>`, `=>`), `=`, `->`.
+    Op(&'static str),
+}
+
+#[derive(Clone, Debug)]
+struct Token {
+    tok: Tok,
+    line: usize,
+    /// First token of its line.
+    starts_line: bool,
+}
+
+fn lp_err(line: usize, message: impl Into<String>) -> crate::ModelError {
+    super::parse_error("LP", line, message)
+}
+
+fn is_name_start(c: char) -> bool {
+    c.is_ascii_alphabetic() || "_!\"#$%&();?@'{}|~".contains(c)
+}
+
+fn is_name_char(c: char) -> bool {
+    c.is_ascii_alphanumeric() || "_.!\"#$%&()/,;?@'{}|~".contains(c)
+}
+
+/// Tokens and the comment lines (`\ ...`, text after the backslash) with their line numbers.
+fn tokenize(text: &str) -> crate::Result<(Vec<Token>, Vec<String>)> {
+    let mut toks = Vec::new();
+    let mut comments = Vec::new();
+    for (ln0, line) in text.lines().enumerate() {
+        let ln = ln0 + 1;
+        let chars: Vec<char> = line.chars().collect();
+        let mut k = 0;
+        let mut first = true;
+        while k < chars.len() {
+            let c = chars[k];
+            if c.is_whitespace() {
+                k += 1;
+                continue;
+            }
+            if c == '\\' {
+                comments.push(chars[k + 1..].iter().collect::<String>());
+                break;
+            }
+            let start = k;
+            let tok = if c.is_ascii_digit()
+                || (c == '.' && chars.get(k + 1).is_some_and(|d| d.is_ascii_digit()))
+            {
+                while k < chars.len() && (chars[k].is_ascii_digit() || chars[k] == '.') {
+                    k += 1;
+                }
+                if k < chars.len() && (chars[k] == 'e' || chars[k] == 'E') {
+                    let mut e = k + 1;
+                    if e < chars.len() && (chars[e] == '+' || chars[e] == '-') {
+                        e += 1;
+                    }
+                    if e < chars.len() && chars[e].is_ascii_digit() {
+                        while e < chars.len() && chars[e].is_ascii_digit() {
+                            e += 1;
+                        }
+                        k = e;
+                    }
+                }
+                let s: String = chars[start..k].iter().collect();
+                Tok::Num(
+                    s.parse()
+                        .map_err(|_| lp_err(ln, format!("`{s}` is not a number")))?,
+                )
+            } else if is_name_start(c) {
+                while k < chars.len() && is_name_char(chars[k]) {
+                    k += 1;
+                }
+                Tok::Name(chars[start..k].iter().collect())
+            } else {
+                let next = chars.get(k + 1).copied();
+                let (op, len) = match (c, next) {
+                    ('<', Some('=')) | ('=', Some('<')) => ("<=", 2),
+                    ('>', Some('=')) | ('=', Some('>')) => (">=", 2),
+                    ('-', Some('>')) => ("->", 2),
+                    ('<', _) => ("<=", 1),
+                    ('>', _) => (">=", 1),
+                    ('=', _) => ("=", 1),
+                    ('+', _) => ("+", 1),
+                    ('-', _) => ("-", 1),
+                    ('*', _) => ("*", 1),
+                    ('^', _) => ("^", 1),
+                    ('[', _) => ("[", 1),
+                    (']', _) => ("]", 1),
+                    ('/', _) => ("/", 1),
+                    (':', _) => (":", 1),
+                    _ => return Err(lp_err(ln, format!("unexpected character `{c}`"))),
+                };
+                k += len;
+                Tok::Op(op)
+            };
+            toks.push(Token {
+                tok,
+                line: ln,
+                starts_line: first,
+            });
+            first = false;
+        }
+    }
+    Ok((toks, comments))
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Section {
+    Objective(ObjectiveSense),
+    Constraints,
+    Bounds,
+    General,
+    Binary,
+    End,
+}
+
+/// Variables and rows as read, before the model is built.
+#[derive(Default)]
+struct LpData {
+    vars: indexmap::IndexMap<String, LpVar>,
+    rows: Vec<LpRow>,
+    obj_lin: Vec<(usize, f64)>,
+    obj_quad: Vec<(usize, usize, f64)>,
+    obj_const: f64,
+    sense: ObjectiveSense,
+}
+
+struct LpVar {
+    lo: f64,
+    hi: f64,
+    lo_set: bool,
+    hi_set: bool,
+    kind: VarKind,
+    line: usize,
+}
+
+struct LpRow {
+    name: String,
+    terms: Vec<(usize, f64)>,
+    lo: f64,
+    hi: f64,
+}
+
+impl LpData {
+    fn var(&mut self, name: &str, line: usize) -> usize {
+        if let Some(j) = self.vars.get_index_of(name) {
+            return j;
+        }
+        self.vars.insert(
+            name.to_string(),
+            LpVar {
+                lo: 0.0,
+                hi: f64::INFINITY,
+                lo_set: false,
+                hi_set: false,
+                kind: VarKind::Continuous,
+                line,
+            },
+        );
+        self.vars.len() - 1
+    }
+}
+
+struct Parser {
+    toks: Vec<Token>,
+    pos: usize,
+    last_line: usize,
+}
+
+fn infinite_name(s: &str) -> bool {
+    s.eq_ignore_ascii_case("inf") || s.eq_ignore_ascii_case("infinity")
+}
+
+impl Parser {
+    fn peek(&self) -> Option<&Token> {
+        self.toks.get(self.pos)
+    }
+    fn peek_at(&self, k: usize) -> Option<&Token> {
+        self.toks.get(self.pos + k)
+    }
+    fn line(&self) -> usize {
+        self.peek().map_or(self.last_line, |t| t.line)
+    }
+    fn bump(&mut self) -> Option<Token> {
+        let t = self.toks.get(self.pos).cloned();
+        self.pos += 1;
+        t
+    }
+    fn is_op(&self, op: &str) -> bool {
+        matches!(self.peek(), Some(Token { tok: Tok::Op(o), .. }) if *o == op)
+    }
+    /// A section keyword at the current token (which must start a line and not be a label):
+    /// the section and how many tokens it spans.
+    fn section(&self) -> Option<(Section, usize)> {
+        let t = self.peek()?;
+        if !t.starts_line {
+            return None;
+        }
+        let Tok::Name(w) = &t.tok else { return None };
+        if matches!(
+            self.peek_at(1),
+            Some(Token {
+                tok: Tok::Op(":"),
+                ..
+            })
+        ) {
+            return None;
+        }
+        let w = w.to_ascii_lowercase();
+        let next = match self.peek_at(1) {
+            Some(Token {
+                tok: Tok::Name(n),
+                line,
+                ..
+            }) if *line == t.line => Some(n.to_ascii_lowercase()),
+            _ => None,
+        };
+        let sec = match w.as_str() {
+            "minimize" | "minimise" | "minimum" | "min" => {
+                (Section::Objective(ObjectiveSense::Minimize), 1)
+            }
+            "maximize" | "maximise" | "maximum" | "max" => {
+                (Section::Objective(ObjectiveSense::Maximize), 1)
+            }
+            "subject" if next.as_deref() == Some("to") => (Section::Constraints, 2),
+            "such" if next.as_deref() == Some("that") => (Section::Constraints, 2),
+            "st" | "s.t." | "st." => (Section::Constraints, 1),
+            "bounds" | "bound" => (Section::Bounds, 1),
+            "general" | "generals" | "gen" | "integer" | "integers" => (Section::General, 1),
+            "binary" | "binaries" | "bin" => (Section::Binary, 1),
+            "end" => (Section::End, 1),
+            _ => return None,
+        };
+        Some(sec)
+    }
+    /// Sections this reader refuses, with the reason.
+    fn unsupported_section(&self) -> Option<&'static str> {
+        let t = self.peek()?;
+        if !t.starts_line {
+            return None;
+        }
+        let Tok::Name(w) = &t.tok else { return None };
+        if matches!(
+            self.peek_at(1),
+            Some(Token {
+                tok: Tok::Op(":"),
+                ..
+            })
+        ) {
+            return None;
+        }
+        match w.to_ascii_lowercase().as_str() {
+            "semi" | "semis" | "semi-continuous" => {
+                Some("semi-continuous variables are not supported")
+            }
+            "sos" => Some("SOS constraints are not supported"),
+            "lazy" => Some("lazy constraints are not supported"),
+            "user" => Some("user cuts are not supported"),
+            "pwlobj" | "general_constraints" | "genconstraints" => {
+                Some("general (nonlinear) constraints are not supported")
+            }
+            _ => None,
+        }
+    }
+    fn at_section(&self) -> bool {
+        self.section().is_some() || self.unsupported_section().is_some()
+    }
+    /// A signed number or ±inf.
+    fn number(&mut self, what: &str) -> crate::Result<f64> {
+        let line = self.line();
+        let mut sign = 1.0;
+        while self.is_op("+") || self.is_op("-") {
+            if self.is_op("-") {
+                sign = -sign;
+            }
+            self.bump();
+        }
+        match self.bump().map(|t| t.tok) {
+            Some(Tok::Num(v)) => Ok(sign * if v >= 1e30 { f64::INFINITY } else { v }),
+            Some(Tok::Name(n)) if infinite_name(&n) => Ok(sign * f64::INFINITY),
+            Some(t) => Err(lp_err(
+                line,
+                format!("{what}: expected a number, found {}", describe(&t)),
+            )),
+            None => Err(lp_err(line, format!("{what}: unexpected end of file"))),
+        }
+    }
+    /// A linear expression (and, where `quad` is allowed, `[ … ]` or `[ … ] / 2` parts) up to a
+    /// comparison operator, a section keyword or the end. Returns the constant as well.
+    fn expression(
+        &mut self,
+        data: &mut LpData,
+        what: &str,
+        quad: Option<&mut Vec<(usize, usize, f64)>>,
+    ) -> crate::Result<(Vec<(usize, f64)>, f64)> {
+        let mut terms = Vec::new();
+        let mut constant = 0.0;
+        let mut quad = quad;
+        loop {
+            if self.at_section() || self.peek().is_none() {
+                break;
+            }
+            if self.is_op("<=") || self.is_op(">=") || self.is_op("=") {
+                break;
+            }
+            // A label `name:` starts the next constraint (expressions cannot contain `:`).
+            if matches!(
+                self.peek_at(1),
+                Some(Token {
+                    tok: Tok::Op(":"),
+                    ..
+                })
+            ) && !terms.is_empty()
+            {
+                break;
+            }
+            let line = self.line();
+            let mut sign = 1.0;
+            while self.is_op("+") || self.is_op("-") {
+                if self.is_op("-") {
+                    sign = -sign;
+                }
+                self.bump();
+            }
+            let mut coef = sign;
+            let mut has_num = false;
+            if let Some(Token {
+                tok: Tok::Num(v), ..
+            }) = self.peek()
+            {
+                coef *= *v;
+                has_num = true;
+                self.bump();
+                if self.is_op("*") {
+                    self.bump();
+                }
+            }
+            match self.peek().map(|t| t.tok.clone()) {
+                Some(Tok::Op("[")) => {
+                    let line = self.line();
+                    self.bump();
+                    let Some(q) = quad.as_deref_mut() else {
+                        return Err(lp_err(
+                            line,
+                            format!("{what}: quadratic terms are only supported in the objective"),
+                        ));
+                    };
+                    let mut part = Vec::new();
+                    self.quadratic(data, &mut part)?;
+                    let mut scale = coef;
+                    if self.is_op("/") {
+                        self.bump();
+                        let d = self.number("the divisor after `]`")?;
+                        if d == 0.0 || !d.is_finite() {
+                            return Err(lp_err(line, "`[ … ] / d` needs a finite non-zero d"));
+                        }
+                        scale /= d;
+                    }
+                    q.extend(part.into_iter().map(|(i, j, v)| (i, j, v * scale)));
+                }
+                Some(Tok::Name(n)) if !(has_num && infinite_name(&n)) => {
+                    if self.at_section() {
+                        return Err(lp_err(
+                            line,
+                            format!("{what}: dangling sign or coefficient before `{n}`"),
+                        ));
+                    }
+                    self.bump();
+                    if self.is_op("^") || self.is_op("*") {
+                        return Err(lp_err(
+                            line,
+                            format!("{what}: quadratic term outside `[ … ]`"),
+                        ));
+                    }
+                    let j = data.var(&n, line);
+                    terms.push((j, coef));
+                }
+                _ if has_num => constant += coef,
+                Some(t) => {
+                    return Err(lp_err(line, format!("{what}: unexpected {}", describe(&t))));
+                }
+                None => return Err(lp_err(line, format!("{what}: unexpected end of file"))),
+            }
+        }
+        Ok((terms, constant))
+    }
+    /// The inside of `[ … ]` up to and including `]`: `c x ^ 2` and `c x * y` terms.
+    fn quadratic(
+        &mut self,
+        data: &mut LpData,
+        out: &mut Vec<(usize, usize, f64)>,
+    ) -> crate::Result<()> {
+        loop {
+            let line = self.line();
+            if self.is_op("]") {
+                self.bump();
+                return Ok(());
+            }
+            let mut coef = 1.0;
+            while self.is_op("+") || self.is_op("-") {
+                if self.is_op("-") {
+                    coef = -coef;
+                }
+                self.bump();
+            }
+            if let Some(Token {
+                tok: Tok::Num(v), ..
+            }) = self.peek()
+            {
+                coef *= *v;
+                self.bump();
+            }
+            let a = match self.bump().map(|t| t.tok) {
+                Some(Tok::Name(n)) => data.var(&n, line),
+                Some(t) => {
+                    return Err(lp_err(
+                        line,
+                        format!(
+                            "quadratic term: expected a variable, found {}",
+                            describe(&t)
+                        ),
+                    ))
+                }
+                None => return Err(lp_err(line, "quadratic term: unexpected end of file")),
+            };
+            if self.is_op("^") {
+                self.bump();
+                let p = self.number("exponent")?;
+                if p != 2.0 {
+                    return Err(lp_err(
+                        line,
+                        format!("exponent {p}: only `^ 2` is supported"),
+                    ));
+                }
+                out.push((a, a, coef));
+            } else if self.is_op("*") {
+                self.bump();
+                let b = match self.bump().map(|t| t.tok) {
+                    Some(Tok::Name(n)) => data.var(&n, line),
+                    _ => {
+                        return Err(lp_err(
+                            line,
+                            "quadratic term: expected a variable after `*`",
+                        ))
+                    }
+                };
+                out.push((a, b, coef));
+            } else {
+                return Err(lp_err(
+                    line,
+                    "quadratic term: expected `^ 2` or `* variable` (linear terms go outside `[ … ]`)",
+                ));
+            }
+        }
+    }
+    fn comparison(&mut self, what: &str) -> crate::Result<&'static str> {
+        let line = self.line();
+        match self.bump().map(|t| t.tok) {
+            Some(Tok::Op(o)) if o == "<=" || o == ">=" || o == "=" => Ok(o),
+            Some(Tok::Op("->")) => Err(lp_err(line, "indicator constraints are not supported")),
+            Some(t) => Err(lp_err(
+                line,
+                format!("{what}: expected <=, >= or =, found {}", describe(&t)),
+            )),
+            None => Err(lp_err(line, format!("{what}: unexpected end of file"))),
+        }
+    }
+}
+
+fn describe(t: &Tok) -> String {
+    match t {
+        Tok::Num(v) => format!("number {v}"),
+        Tok::Name(n) => format!("`{n}`"),
+        Tok::Op(o) => format!("`{o}`"),
+    }
+}
+
+fn sides(op: &str, rhs: f64) -> (f64, f64) {
+    match op {
+        "<=" => (f64::NEG_INFINITY, rhs),
+        ">=" => (rhs, f64::INFINITY),
+        _ => (rhs, rhs),
+    }
+}
+
+fn parse_constraints(p: &mut Parser, data: &mut LpData) -> crate::Result<()> {
+    while p.peek().is_some() && !p.at_section() {
+        let line = p.line();
+        let mut name = None;
+        if let (
+            Some(Token {
+                tok: Tok::Name(n), ..
+            }),
+            Some(Token {
+                tok: Tok::Op(":"), ..
+            }),
+        ) = (p.peek(), p.peek_at(1))
+        {
+            name = Some(n.clone());
+            p.bump();
+            p.bump();
+        }
+        let what = format!("constraint `{}`", name.as_deref().unwrap_or("(unnamed)"));
+        // `lo <= expr <= hi` (a number, then a comparison).
+        let mut k = 0;
+        while matches!(
+            p.peek_at(k),
+            Some(Token {
+                tok: Tok::Op("+" | "-"),
+                ..
+            })
+        ) {
+            k += 1;
+        }
+        let ranged = matches!(
+            p.peek_at(k),
+            Some(Token {
+                tok: Tok::Num(_),
+                ..
+            })
+        ) && matches!(
+            p.peek_at(k + 1),
+            Some(Token {
+                tok: Tok::Op("<=" | ">=" | "="),
+                ..
+            })
+        );
+        let (terms, lo, hi) = if ranged {
+            let first = p.number(&what)?;
+            let op1 = p.comparison(&what)?;
+            let (terms, c) = p.expression(data, &what, None)?;
+            let op2 = p.comparison(&what)?;
+            let second = p.number(&what)?;
+            if op1 != op2 || op1 == "=" {
+                return Err(lp_err(
+                    line,
+                    format!("{what}: a ranged constraint needs `lo <= expr <= hi` (or `>=` twice)"),
+                ));
+            }
+            let (lo, hi) = if op1 == "<=" {
+                (first, second)
+            } else {
+                (second, first)
+            };
+            (terms, lo - c, hi - c)
+        } else {
+            let (terms, c) = p.expression(data, &what, None)?;
+            if terms.is_empty() && c == 0.0 {
+                return Err(lp_err(line, format!("{what}: empty expression")));
+            }
+            let op = p.comparison(&what)?;
+            let rhs = p.number(&what)?;
+            let (lo, hi) = sides(op, rhs - c);
+            (terms, lo, hi)
+        };
+        if lo.is_nan() || hi.is_nan() || lo > hi || lo == f64::INFINITY || hi == f64::NEG_INFINITY {
+            return Err(lp_err(line, format!("{what}: empty range [{lo}, {hi}]")));
+        }
+        let name = name.unwrap_or_else(|| format!("R{}", data.rows.len() + 1));
+        data.rows.push(LpRow {
+            name,
+            terms,
+            lo,
+            hi,
+        });
+    }
+    Ok(())
+}
+
+fn parse_bounds(p: &mut Parser, data: &mut LpData) -> crate::Result<()> {
+    while p.peek().is_some() && !p.at_section() {
+        let line = p.line();
+        let value_first = {
+            let mut k = 0;
+            while matches!(
+                p.peek_at(k),
+                Some(Token {
+                    tok: Tok::Op("+" | "-"),
+                    ..
+                })
+            ) {
+                k += 1;
+            }
+            match p.peek_at(k) {
+                Some(Token {
+                    tok: Tok::Num(_), ..
+                }) => true,
+                Some(Token {
+                    tok: Tok::Name(n), ..
+                }) => k > 0 && infinite_name(n),
+                _ => false,
+            }
+        };
+        let set = |data: &mut LpData, j: usize, op: &str, v: f64, var_left: bool| {
+            let b = &mut data.vars[j];
+            // `x op v` with the variable on the left, or `v op x`.
+            let op = match (op, var_left) {
+                ("<=", false) => ">=",
+                (">=", false) => "<=",
+                (o, _) => o,
+            };
+            match op {
+                "<=" => {
+                    b.hi = v;
+                    b.hi_set = true;
+                }
+                ">=" => {
+                    b.lo = v;
+                    b.lo_set = true;
+                }
+                _ => {
+                    b.lo = v;
+                    b.hi = v;
+                    b.lo_set = true;
+                    b.hi_set = true;
+                }
+            }
+        };
+        if value_first {
+            let v = p.number("bound")?;
+            let op = p.comparison("bound")?;
+            let j = match p.bump().map(|t| t.tok) {
+                Some(Tok::Name(n)) => data.var(&n, line),
+                _ => {
+                    return Err(lp_err(
+                        line,
+                        "bound: expected a variable after the comparison",
+                    ))
+                }
+            };
+            set(data, j, op, v, false);
+            if p.is_op("<=") || p.is_op(">=") || p.is_op("=") {
+                let op2 = p.comparison("bound")?;
+                let w = p.number("bound")?;
+                set(data, j, op2, w, true);
+            }
+        } else {
+            let j = match p.bump().map(|t| t.tok) {
+                Some(Tok::Name(n)) => data.var(&n, line),
+                Some(t) => {
+                    return Err(lp_err(
+                        line,
+                        format!("bound: expected a variable, found {}", describe(&t)),
+                    ))
+                }
+                None => break,
+            };
+            if let Some(Token {
+                tok: Tok::Name(w), ..
+            }) = p.peek()
+            {
+                if w.eq_ignore_ascii_case("free") {
+                    p.bump();
+                    let b = &mut data.vars[j];
+                    b.lo = f64::NEG_INFINITY;
+                    b.hi = f64::INFINITY;
+                    b.lo_set = true;
+                    b.hi_set = true;
+                    continue;
+                }
+            }
+            let op = p.comparison("bound")?;
+            let v = p.number("bound")?;
+            set(data, j, op, v, true);
+        }
+    }
+    Ok(())
+}
+
+fn parse_names(p: &mut Parser, data: &mut LpData, kind: VarKind) -> crate::Result<()> {
+    while p.peek().is_some() && !p.at_section() {
+        let line = p.line();
+        match p.bump().map(|t| t.tok) {
+            Some(Tok::Name(n)) => {
+                let j = data.var(&n, line);
+                data.vars[j].kind = kind;
+            }
+            Some(t) => {
+                return Err(lp_err(
+                    line,
+                    format!("expected a variable name, found {}", describe(&t)),
+                ))
+            }
+            None => break,
+        }
+    }
+    Ok(())
+}
+
+/// Reads CPLEX LP text into a [`Model`].
+///
+/// Sections (keywords case-insensitive, at the start of a line): `Minimize`/`Maximize` (also
+/// `min`, `max`, `minimum`, …) with an optional `name:` label, linear terms, a constant, and
+/// quadratic terms `[ a x ^ 2 + b x * y ] / 2` (or without `/ 2`); `Subject To` (`st`, `s.t.`,
+/// `such that`) with `name: expr (<=|>=|=) rhs` and ranges `lo <= expr <= hi` (unnamed rows are
+/// `R1, R2, …`); `Bounds` (`x <= 4`, `-1 <= x <= 4`, `x = 3`, `x free`, `x >= -inf`);
+/// `General`/`Generals`/`Integers`; `Binary`/`Binaries`; `End`. `\` starts a comment. Default
+/// bounds are `[0, +∞)`; a binary is `[0, 1]` within any bounds given.
+///
+/// Files written by [`write_lp`] come back as their model: the `\ name LP = ORIGINAL` comments
+/// restore the original names, a range written as the pair `name#lo`, `name#hi` becomes one
+/// range row again, and the `\ the model maximises` comment restores the maximisation.
+///
+/// Rejected with an error naming the line: semi-continuous variables, SOS, indicator and lazy
+/// constraints, user cuts, quadratic constraints, an upper bound below the lower bound (e.g.
+/// `x <= -1` with the default lower bound 0), an undeclared section and malformed terms.
+pub fn read_lp(text: &str) -> crate::Result<Model> {
+    let (toks, comments) = tokenize(text)?;
+    let last_line = text.lines().count().max(1);
+    let mut p = Parser {
+        toks,
+        pos: 0,
+        last_line,
+    };
+    let mut data = LpData::default();
+    let mut seen_objective = false;
+    let mut ended = false;
+    while p.peek().is_some() {
+        let line = p.line();
+        if let Some(msg) = p.unsupported_section() {
+            return Err(lp_err(line, msg));
+        }
+        let Some((sec, len)) = p.section() else {
+            let t = p.peek().map(|t| describe(&t.tok)).unwrap_or_default();
+            return Err(lp_err(
+                line,
+                format!("expected a section (Minimize, Maximize, Subject To, Bounds, General, Binary, End), found {t}"),
+            ));
+        };
+        for _ in 0..len {
+            p.bump();
+        }
+        match sec {
+            Section::Objective(sense) => {
+                if seen_objective {
+                    return Err(lp_err(line, "a second objective section"));
+                }
+                seen_objective = true;
+                data.sense = sense;
+                if let (
+                    Some(Token {
+                        tok: Tok::Name(_), ..
+                    }),
+                    Some(Token {
+                        tok: Tok::Op(":"), ..
+                    }),
+                ) = (p.peek(), p.peek_at(1))
+                {
+                    p.bump();
+                    p.bump();
+                }
+                let mut quad = Vec::new();
+                let (lin, c) = p.expression(&mut data, "objective", Some(&mut quad))?;
+                if p.is_op("<=") || p.is_op(">=") || p.is_op("=") {
+                    return Err(lp_err(p.line(), "objective: unexpected comparison"));
+                }
+                data.obj_lin = lin;
+                data.obj_quad = quad;
+                data.obj_const = c;
+            }
+            Section::Constraints => parse_constraints(&mut p, &mut data)?,
+            Section::Bounds => parse_bounds(&mut p, &mut data)?,
+            Section::General => parse_names(&mut p, &mut data, VarKind::Integer)?,
+            Section::Binary => parse_names(&mut p, &mut data, VarKind::Binary)?,
+            Section::End => {
+                ended = true;
+                break;
+            }
+        }
+    }
+    if ended {
+        if let Some(t) = p.peek() {
+            return Err(lp_err(
+                t.line,
+                format!("text after End: {}", describe(&t.tok)),
+            ));
+        }
+    }
+    build_lp_model(data, &comments)
+}
+
+fn build_lp_model(mut data: LpData, comments: &[String]) -> crate::Result<Model> {
+    // strider's own comments: original names and the maximisation.
+    let mut rename: indexmap::IndexMap<String, String> = indexmap::IndexMap::new();
+    let mut model_name = String::from("lp");
+    let mut negated = false;
+    for c in comments {
+        let c = c.trim();
+        if let Some(rest) = c.strip_prefix("name ") {
+            if let Some((safe, orig)) = rest.split_once(" = ") {
+                let orig = orig.trim();
+                if !orig.is_empty() && !orig.contains(char::is_whitespace) {
+                    rename.insert(safe.trim().to_string(), orig.to_string());
+                }
+            }
+        } else if let Some(rest) = c.strip_prefix("strider model ") {
+            if !rest.trim().is_empty() && !rest.contains(char::is_whitespace) {
+                model_name = rest.trim().to_string();
+            }
+        } else if c.starts_with("the model maximises; this file minimises the negated objective") {
+            negated = true;
+        }
+    }
+    let mut model = Model::new(model_name);
+    let mut vars = Vec::with_capacity(data.vars.len());
+    for (name, v) in &mut data.vars {
+        let line = v.line;
+        if v.kind == VarKind::Binary {
+            if !v.lo_set {
+                v.lo = 0.0;
+            }
+            if !v.hi_set {
+                v.hi = 1.0;
+            }
+            v.lo = v.lo.max(0.0);
+            v.hi = v.hi.min(1.0);
+        }
+        if v.lo > v.hi || v.lo == f64::INFINITY || v.hi == f64::NEG_INFINITY {
+            let default = if v.lo_set {
+                ""
+            } else {
+                " (the default lower bound)"
+            };
+            return Err(lp_err(
+                line,
+                format!(
+                    "variable `{name}`: empty bounds [{}, {}]{default}",
+                    v.lo, v.hi
+                ),
+            ));
+        }
+        let wanted = rename.get(name).cloned().unwrap_or_else(|| name.clone());
+        let var = match model.add_var(wanted, v.kind, v.lo, v.hi) {
+            Ok(x) => x,
+            Err(crate::ModelError::DuplicateName { .. }) => {
+                model.add_var(name.clone(), v.kind, v.lo, v.hi)?
+            }
+            Err(e) => return Err(e),
+        };
+        vars.push(var);
+    }
+    let expr = |terms: &[(usize, f64)]| {
+        crate::LinExpr::from_terms(terms.iter().map(|&(j, a)| (vars[j], a)))
+    };
+    let mut k = 0;
+    while k < data.rows.len() {
+        let r = &data.rows[k];
+        let name = rename
+            .get(&r.name)
+            .cloned()
+            .unwrap_or_else(|| r.name.clone());
+        let (lo, mut hi, mut name) = (r.lo, r.hi, name);
+        // The writer's `name#lo` (>=), `name#hi` (<=) pair is one range row.
+        if let (Some(base), Some(next)) = (name.strip_suffix("#lo"), data.rows.get(k + 1)) {
+            let next_name = rename
+                .get(&next.name)
+                .cloned()
+                .unwrap_or_else(|| next.name.clone());
+            if next_name == format!("{base}#hi")
+                && canonical_terms(&next.terms) == canonical_terms(&r.terms)
+                && hi == f64::INFINITY
+                && next.lo == f64::NEG_INFINITY
+            {
+                hi = next.hi;
+                name = base.to_string();
+                k += 1;
+            }
+        }
+        let c = crate::LinearConstraint::range(expr(&r.terms), lo, hi);
+        match model.add_constraint(name.clone(), c.clone()) {
+            Ok(_) => {}
+            Err(crate::ModelError::DuplicateName { .. }) if name != r.name => {
+                model.add_constraint(r.name.clone(), c)?;
+            }
+            Err(e) => return Err(e),
+        }
+        k += 1;
+    }
+    let sign = if negated { -1.0 } else { 1.0 };
+    let mut obj = crate::QuadExpr::from(crate::LinExpr::constant(sign * data.obj_const));
+    let mut lin = crate::LinExpr::new();
+    for &(j, a) in &data.obj_lin {
+        lin.add_term(vars[j], sign * a);
+    }
+    obj = obj + crate::QuadExpr::from(lin);
+    for &(i, j, a) in &data.obj_quad {
+        obj.add_quad_term(vars[i], vars[j], sign * a);
+    }
+    let sense = match (data.sense, negated) {
+        (ObjectiveSense::Minimize, true) => ObjectiveSense::Maximize,
+        (s, _) => s,
+    };
+    model.set_objective(sense, obj)?;
+    Ok(model)
+}
+
+fn canonical_terms(t: &[(usize, f64)]) -> Vec<(usize, f64)> {
+    crate::lower::canonical(t.to_vec())
 }

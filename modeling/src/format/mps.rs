@@ -184,9 +184,17 @@ fn parse_num(tok: &str, line: usize) -> Result<f64> {
     })
 }
 
-/// Reads free MPS text into a [`MilpForm`] (rows in file order, columns in first-appearance
-/// order). Supports the sections the writer emits plus `OBJSENSE MAX`; bound types
-/// `UP LO FX FR MI PL BV LI UI`.
+/// Reads free MPS text (or fixed MPS whose names have no spaces) into a [`MilpForm`] (rows in
+/// file order, columns in first-appearance order).
+///
+/// Sections `NAME`, `OBJSENSE` (`MAX`/`MAXIMIZE` on the same or the next line), `ROWS`,
+/// `COLUMNS` (integer `MARKER`s), `RHS` (on the objective row: the negated offset), `RANGES`
+/// (`E` rows: `[b, b + |R|]` for `R ≥ 0`, `[b + R, b]` for `R < 0`), `BOUNDS`, `QUADOBJ` (one
+/// triangle) and `QMATRIX` (the full symmetric matrix; the lower triangle is dropped), `ENDATA`.
+/// Bound types `UP LO FX FR MI PL BV LI UI`; the bound-set name may be omitted. Conventions: a
+/// negative `UP` on a column whose lower bound was not set makes the lower bound −∞; an
+/// integer column with no `BOUNDS` entry is binary. Semi-continuous bounds (`SC`, `SI`) are
+/// rejected with an error naming the column.
 pub fn read_mps(text: &str) -> Result<MilpForm> {
     let err = |line: usize, message: String| ModelError::Parse {
         format: "MPS",
@@ -203,6 +211,7 @@ pub fn read_mps(text: &str) -> Result<MilpForm> {
     let mut lo: Vec<f64> = Vec::new();
     let mut hi: Vec<f64> = Vec::new();
     let mut bounded: Vec<bool> = Vec::new();
+    let mut lo_set: Vec<bool> = Vec::new();
     let mut trip: Vec<(usize, usize, f64)> = Vec::new();
     let mut q: Vec<(usize, usize, f64)> = Vec::new();
     let mut rhs: IndexMap<String, f64> = IndexMap::new();
@@ -254,6 +263,7 @@ pub fn read_mps(text: &str) -> Result<MilpForm> {
             lo.push(0.0);
             hi.push(f64::INFINITY);
             bounded.push(false);
+            lo_set.push(false);
             j
         };
         match section {
@@ -328,45 +338,79 @@ pub fn read_mps(text: &str) -> Result<MilpForm> {
                 }
             }
             "BOUNDS" => {
-                if toks.len() < 3 {
+                let btype = toks[0].to_ascii_uppercase();
+                let needs_value = matches!(btype.as_str(), "UP" | "UI" | "LO" | "LI" | "FX");
+                // The bound-set name may be omitted (`UP x 4`, `FR x`): then the column is the
+                // second field.
+                let omitted = if needs_value {
+                    toks.len() == 3 && cols.contains_key(toks[1]) && !cols.contains_key(toks[2])
+                } else {
+                    toks.len() == 2
+                };
+                let (ci, vi) = if omitted { (1, 2) } else { (2, 3) };
+                if toks.len() <= ci {
                     return Err(err(
                         ln,
                         "BOUNDS entry needs a type, a set name and a column".into(),
                     ));
                 }
                 let j = *cols
-                    .get(toks[2])
-                    .ok_or_else(|| err(ln, format!("unknown column `{}`", toks[2])))?;
-                let val = || toks.get(3).map(|t| parse_num(t, ln)).transpose();
-                match toks[0].to_ascii_uppercase().as_str() {
+                    .get(toks[ci])
+                    .ok_or_else(|| err(ln, format!("unknown column `{}`", toks[ci])))?;
+                let val = || toks.get(vi).map(|t| parse_num(t, ln)).transpose();
+                let need = |v: Option<f64>| {
+                    v.ok_or_else(|| err(ln, format!("bound type {btype} needs a value")))
+                };
+                match btype.as_str() {
                     "UP" | "UI" => {
-                        let v = val()?.ok_or_else(|| err(ln, "UP needs a value".into()))?;
+                        let v = need(val()?)?;
+                        // A negative upper bound on a column whose lower bound is still the
+                        // default 0 makes the lower bound −∞ (the convention of CPLEX and HiGHS).
+                        if v < 0.0 && lo[j] == 0.0 && !lo_set[j] {
+                            lo[j] = f64::NEG_INFINITY;
+                        }
                         hi[j] = v;
-                        if toks[0].eq_ignore_ascii_case("UI") {
+                        if btype == "UI" {
                             integ[j] = true;
                         }
                     }
                     "LO" | "LI" => {
-                        lo[j] = val()?.ok_or_else(|| err(ln, "LO needs a value".into()))?;
-                        if toks[0].eq_ignore_ascii_case("LI") {
+                        lo[j] = need(val()?)?;
+                        lo_set[j] = true;
+                        if btype == "LI" {
                             integ[j] = true;
                         }
                     }
                     "FX" => {
-                        let v = val()?.ok_or_else(|| err(ln, "FX needs a value".into()))?;
+                        let v = need(val()?)?;
                         lo[j] = v;
                         hi[j] = v;
+                        lo_set[j] = true;
                     }
                     "FR" => {
                         lo[j] = f64::NEG_INFINITY;
                         hi[j] = f64::INFINITY;
+                        lo_set[j] = true;
                     }
-                    "MI" => lo[j] = f64::NEG_INFINITY,
+                    "MI" => {
+                        lo[j] = f64::NEG_INFINITY;
+                        lo_set[j] = true;
+                    }
                     "PL" => hi[j] = f64::INFINITY,
                     "BV" => {
                         lo[j] = 0.0;
                         hi[j] = 1.0;
                         integ[j] = true;
+                        lo_set[j] = true;
+                    }
+                    "SC" | "SI" => {
+                        return Err(err(
+                            ln,
+                            format!(
+                                "bound type {btype} (semi-continuous column `{}`) is not supported",
+                                toks[ci]
+                            ),
+                        ))
                     }
                     other => return Err(err(ln, format!("unknown bound type `{other}`"))),
                 }
@@ -425,7 +469,13 @@ pub fn read_mps(text: &str) -> Result<MilpForm> {
         row_lo.push(l);
         row_hi.push(h);
     }
-    // Integer columns without explicit bounds: [0, +∞) here (the writer always writes them).
+    // Integer columns (between MARKERs) without any BOUNDS entry are binary, the MPS convention
+    // of CPLEX, HiGHS and MIPLIB (the writer always writes an integer column's bounds).
+    for j in 0..cols.len() {
+        if integ[j] && !bounded[j] {
+            hi[j] = 1.0;
+        }
+    }
     let sign = if maximize { -1.0 } else { 1.0 };
     q.sort_by_key(|&(i, j, _)| (i, j));
     let row_names: Vec<String> = rows.keys().cloned().collect();
@@ -448,4 +498,9 @@ pub fn read_mps(text: &str) -> Result<MilpForm> {
             .collect(),
         row_names,
     })
+}
+
+/// Reads free MPS text into a [`Model`] ([`read_mps`], then [`super::milp_to_model`]).
+pub fn read_mps_model(text: &str) -> Result<Model> {
+    super::milp_to_model(&read_mps(text)?)
 }
