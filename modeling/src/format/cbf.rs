@@ -16,7 +16,7 @@
 //! [`Cone::rotated_soc`] (`2uv ≥ ‖e‖²`) and `Q` is [`Cone::soc`], so cones map one to one.
 //!
 //! **Reading** ([`read_cbf`]): variables are named `x0, x1, …` (or by the `#v J NAME` comments
-//! this writer leaves), linear rows `c<i>` (`i` = the row's index), cones `cone<i>` (first row)
+//! this writer leaves; the model by `# strider model NAME`, else `cbf`), linear rows `c<i>` (`i` = the row's index), cones `cone<i>` (first row)
 //! or `vcone<j>` (a cone over a variable block). A linear row with a single variable
 //! (`a·x_j + b ∈ L+/L-/L=`) becomes a bound of `x_j` — CBF has no other way to state bounds —
 //! unless that would empty the bound interval, when it stays a row. The heads of a `Q` block
@@ -75,13 +75,15 @@ impl Domain {
             "L=" => Domain::Zero,
             "Q" => Domain::Soc,
             "QR" => Domain::RotatedSoc,
-            "EXP" | "EXP*" => return Err(parse_error(
-                "CBF",
-                line,
-                format!(
+            "EXP" | "EXP*" => {
+                return Err(parse_error(
+                    "CBF",
+                    line,
+                    format!(
                     "exponential cone domain `{tok}` is not supported (only F, L+, L-, L=, Q, QR)"
                 ),
-            )),
+                ))
+            }
             t if t.contains("POW") => {
                 return Err(parse_error(
                     "CBF",
@@ -296,6 +298,7 @@ fn index(tok: &str, line: usize, what: &str, n: usize) -> Result<usize> {
 /// Reads CBF text into a [`Model`] (see the module docs for the mapping and what is rejected).
 pub fn read_cbf(text: &str) -> Result<Model> {
     let mut names: IndexMap<usize, String> = IndexMap::new();
+    let mut model_name = String::from("cbf");
     let mut raw = Vec::new();
     for (k, l) in text.lines().enumerate() {
         let t = l.trim();
@@ -305,6 +308,13 @@ pub fn read_cbf(text: &str) -> Result<Model> {
                 if let Ok(j) = f[0].parse::<usize>() {
                     names.insert(j, f[1].to_string());
                 }
+            }
+            continue;
+        }
+        if let Some(rest) = t.strip_prefix("# strider model ") {
+            let rest = rest.trim();
+            if !rest.is_empty() && !rest.contains(char::is_whitespace) {
+                model_name = rest.to_string();
             }
             continue;
         }
@@ -440,6 +450,7 @@ pub fn read_cbf(text: &str) -> Result<Model> {
     let var_blocks = var_blocks.unwrap_or_default();
     let con_blocks = con_blocks.unwrap_or_default();
     build_model(
+        &model_name,
         &names,
         sense,
         &var_blocks,
@@ -454,6 +465,7 @@ pub fn read_cbf(text: &str) -> Result<Model> {
 
 #[allow(clippy::too_many_arguments)]
 fn build_model(
+    model_name: &str,
     names: &IndexMap<usize, String>,
     sense: ObjectiveSense,
     var_blocks: &[(Domain, usize)],
@@ -537,7 +549,7 @@ fn build_model(
     for &j in ints {
         is_int[j] = true;
     }
-    let mut model = Model::new("cbf");
+    let mut model = Model::new(model_name);
     let mut vars: Vec<Var> = Vec::with_capacity(n);
     for j in 0..n {
         let name = names

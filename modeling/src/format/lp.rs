@@ -524,6 +524,7 @@ impl Parser {
         let mut terms = Vec::new();
         let mut constant = 0.0;
         let mut quad = quad;
+        let mut first = true;
         loop {
             if self.at_section() || self.peek().is_none() {
                 break;
@@ -544,12 +545,22 @@ impl Parser {
             }
             let line = self.line();
             let mut sign = 1.0;
+            let mut signed = false;
             while self.is_op("+") || self.is_op("-") {
                 if self.is_op("-") {
                     sign = -sign;
                 }
+                signed = true;
                 self.bump();
             }
+            if !signed && !first {
+                let t = self.peek().map(|t| describe(&t.tok)).unwrap_or_default();
+                return Err(lp_err(
+                    line,
+                    format!("{what}: expected `+` or `-` before {t}"),
+                ));
+            }
+            first = false;
             let mut coef = sign;
             let mut has_num = false;
             if let Some(Token {
@@ -562,6 +573,28 @@ impl Parser {
                 if self.is_op("*") {
                     self.bump();
                 }
+            }
+            if self.is_op("->") {
+                return Err(lp_err(line, "indicator constraints are not supported"));
+            }
+            let ends = self.peek().is_none()
+                || self.at_section()
+                || self.is_op("<=")
+                || self.is_op(">=")
+                || self.is_op("=")
+                || matches!(
+                    self.peek_at(1),
+                    Some(Token {
+                        tok: Tok::Op(":"),
+                        ..
+                    })
+                );
+            if ends {
+                if has_num {
+                    constant += coef;
+                    continue;
+                }
+                return Err(lp_err(line, format!("{what}: dangling sign at the end")));
             }
             match self.peek().map(|t| t.tok.clone()) {
                 Some(Tok::Op("[")) => {
@@ -587,12 +620,6 @@ impl Parser {
                     q.extend(part.into_iter().map(|(i, j, v)| (i, j, v * scale)));
                 }
                 Some(Tok::Name(n)) if !(has_num && infinite_name(&n)) => {
-                    if self.at_section() {
-                        return Err(lp_err(
-                            line,
-                            format!("{what}: dangling sign or coefficient before `{n}`"),
-                        ));
-                    }
                     self.bump();
                     if self.is_op("^") || self.is_op("*") {
                         return Err(lp_err(
