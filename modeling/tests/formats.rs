@@ -394,11 +394,8 @@ fn cbf_round_trip_keeps_cones_bounds_and_the_epigraph() {
     let v = m.continuous("v", -1.0, 0.0).expect("v");
     let k = m.integer("k", -2.0, 3.0).expect("k");
     let w = m.continuous("w", 0.5, 0.5).expect("w");
-    m.add_cone(
-        "ball",
-        Cone::soc(t, vec![u - 1.0, v.into(), (2.0 * k).into()]),
-    )
-    .expect("soc");
+    m.add_cone("ball", Cone::soc(t, vec![u - 1.0, v.into(), 2.0 * k]))
+        .expect("soc");
     m.add_cone("rot", Cone::rotated_soc(t, w + 1.0, vec![u.into()]))
         .expect("rsoc");
     m.add_constraint("sum", (u + v + k).in_range(-1.0, 2.0))

@@ -1137,7 +1137,7 @@ fn build_lp_model(mut data: LpData, comments: &[String]) -> crate::Result<Model>
     for &(j, a) in &data.obj_lin {
         lin.add_term(vars[j], sign * a);
     }
-    obj = obj + crate::QuadExpr::from(lin);
+    obj += crate::QuadExpr::from(lin);
     for &(i, j, a) in &data.obj_quad {
         obj.add_quad_term(vars[i], vars[j], sign * a);
     }

@@ -107,7 +107,7 @@ pub fn milp_to_model(form: &MilpForm) -> Result<Model> {
             lin.add_term(vars[j], sign * c);
         }
     }
-    obj = obj + QuadExpr::from(lin);
+    obj += QuadExpr::from(lin);
     for &(i, j, v) in &form.q {
         let coef = if i == j { 0.5 * v } else { v };
         obj.add_quad_term(vars[i], vars[j], sign * coef);
