@@ -456,3 +456,76 @@ fn cbf_round_trip_keeps_cones_bounds_and_the_epigraph() {
     let back2 = read_cbf(&again).expect("reads");
     assert_eq!(back2.to_cbf().expect("to_cbf"), again);
 }
+
+// --------------------------------------------------------------------------- robustness
+
+mod mutations {
+    use super::*;
+    use proptest::prelude::*;
+
+    const MPS: &str = "NAME b\nROWS\n N obj\n G r\n E e\nCOLUMNS\n \
+        MARKER 'MARKER' 'INTORG'\n i obj 1 r 1\n MARKER 'MARKER' 'INTEND'\n x obj 1 r 1 e 1\n\
+        RHS\n RHS r 1 e 4\nRANGES\n RNG e -3\nBOUNDS\n UP BND x -2\nQUADOBJ\n x x 2\nENDATA\n";
+
+    /// `text` with up to four edits: a byte replaced by one of the formats' special characters,
+    /// deleted, or a line duplicated.
+    fn mutate(text: &str, edits: &[(usize, u8, u8)]) -> String {
+        let mut b: Vec<u8> = text.bytes().collect();
+        const CHARS: &[u8] = b" \n-+:[]^*/<=>0123456789.eEQRLF#\\";
+        for &(pos, op, c) in edits {
+            if b.is_empty() {
+                break;
+            }
+            let p = pos % b.len();
+            match op % 3 {
+                0 => b[p] = CHARS[c as usize % CHARS.len()],
+                1 => {
+                    b.remove(p);
+                }
+                _ => {
+                    let end = b[p..]
+                        .iter()
+                        .position(|&x| x == b'\n')
+                        .map_or(b.len(), |e| p + e);
+                    let line: Vec<u8> = b[p..end].to_vec();
+                    b.splice(p..p, line);
+                }
+            }
+        }
+        String::from_utf8_lossy(&b).into_owned()
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+        /// Mutated files give a model or an error, never a panic.
+        #[test]
+        fn readers_never_panic(edits in proptest::collection::vec((0usize..4000, 0u8..3, 0u8..64), 1..5)) {
+            let _ = read_lp(&mutate(LP, &edits));
+            let _ = read_cbf(&mutate(CBF, &edits));
+            let _ = read_mps(&mutate(MPS, &edits));
+            let _ = read_mps_model(&mutate(MPS, &edits));
+        }
+    }
+}
+
+#[test]
+fn lp_reader_accepts_what_highs_writes() {
+    // Keywords anywhere on a line, an empty row `c: = 0`, empty `semi` and `sos` sections.
+    let m = read_lp("Minimize a subject to a >= 1 bounds a <= 4 end").expect("one line");
+    assert_eq!(bounds(&m, "a"), (0.0, 4.0));
+    assert_eq!(m.num_constraints(), 1);
+    let text = "\\ File written by HiGHS .lp file handler\nmin\n obj: -1 x1 +2 x2\nst\n \
+                con1: +1 x1 +1 x2 <= +4\n con2: = +0\nbounds\n x1 = 0\nbin\n x1\ngen\nsemi\nsos\nend\n";
+    let m = read_lp(text).expect("HiGHS output");
+    assert_eq!(m.num_constraints(), 2);
+    assert_eq!(kind(&m, "x1"), VarKind::Binary);
+    assert_eq!(bounds(&m, "x1"), (0.0, 0.0));
+    match &m.constraint_by_name("con2").expect("row").kind {
+        ConstraintKind::Linear(l) => assert_eq!((l.expr.len(), l.lo, l.hi), (0, 0.0, 0.0)),
+        other => panic!("{other:?}"),
+    }
+    // A semi-continuous section with entries is refused.
+    let (_, l, msg) = parse_line(read_lp("min\n x\nst\n c: x >= 1\nsemi\n x\nend\n").unwrap_err());
+    assert_eq!(l, 5);
+    assert!(msg.contains("semi-continuous"), "{msg}");
+}

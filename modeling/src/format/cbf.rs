@@ -51,7 +51,7 @@ use indexmap::IndexMap;
 use std::fmt::Write;
 
 /// Largest number of variables or rows the reader accepts (a guard against absurd headers).
-pub const MAX_DIMENSION: usize = 50_000_000;
+pub const MAX_DIMENSION: usize = 10_000_000;
 
 /// Name of the epigraph variable the writer adds for a quadratic objective.
 pub const EPIGRAPH_NAME: &str = "_objective_epigraph";

@@ -235,8 +235,6 @@ enum Tok {
 struct Token {
     tok: Tok,
     line: usize,
-    /// First token of its line.
-    starts_line: bool,
 }
 
 fn lp_err(line: usize, message: impl Into<String>) -> crate::ModelError {
@@ -259,7 +257,6 @@ fn tokenize(text: &str) -> crate::Result<(Vec<Token>, Vec<String>)> {
         let ln = ln0 + 1;
         let chars: Vec<char> = line.chars().collect();
         let mut k = 0;
-        let mut first = true;
         while k < chars.len() {
             let c = chars[k];
             if c.is_whitespace() {
@@ -321,12 +318,7 @@ fn tokenize(text: &str) -> crate::Result<(Vec<Token>, Vec<String>)> {
                 k += len;
                 Tok::Op(op)
             };
-            toks.push(Token {
-                tok,
-                line: ln,
-                starts_line: first,
-            });
-            first = false;
+            toks.push(Token { tok, line: ln });
         }
     }
     Ok((toks, comments))
@@ -421,9 +413,6 @@ impl Parser {
     /// the section and how many tokens it spans.
     fn section(&self) -> Option<(Section, usize)> {
         let t = self.peek()?;
-        if !t.starts_line {
-            return None;
-        }
         let Tok::Name(w) = &t.tok else { return None };
         if matches!(
             self.peek_at(1),
@@ -464,9 +453,6 @@ impl Parser {
     /// Sections this reader refuses, with the reason.
     fn unsupported_section(&self) -> Option<&'static str> {
         let t = self.peek()?;
-        if !t.starts_line {
-            return None;
-        }
         let Tok::Name(w) = &t.tok else { return None };
         if matches!(
             self.peek_at(1),
@@ -800,9 +786,6 @@ fn parse_constraints(p: &mut Parser, data: &mut LpData) -> crate::Result<()> {
             (terms, lo - c, hi - c)
         } else {
             let (terms, c) = p.expression(data, &what, None)?;
-            if terms.is_empty() && c == 0.0 {
-                return Err(lp_err(line, format!("{what}: empty expression")));
-            }
             let op = p.comparison(&what)?;
             let rhs = p.number(&what)?;
             let (lo, hi) = sides(op, rhs - c);
@@ -944,7 +927,7 @@ fn parse_names(p: &mut Parser, data: &mut LpData, kind: VarKind) -> crate::Resul
 
 /// Reads CPLEX LP text into a [`Model`].
 ///
-/// Sections (keywords case-insensitive, at the start of a line): `Minimize`/`Maximize` (also
+/// Sections (keywords case-insensitive, anywhere but before a `:` label): `Minimize`/`Maximize` (also
 /// `min`, `max`, `minimum`, …) with an optional `name:` label, linear terms, a constant, and
 /// quadratic terms `[ a x ^ 2 + b x * y ] / 2` (or without `/ 2`); `Subject To` (`st`, `s.t.`,
 /// `such that`) with `name: expr (<=|>=|=) rhs` and ranges `lo <= expr <= hi` (unnamed rows are
@@ -956,8 +939,9 @@ fn parse_names(p: &mut Parser, data: &mut LpData, kind: VarKind) -> crate::Resul
 /// restore the original names, a range written as the pair `name#lo`, `name#hi` becomes one
 /// range row again, and the `\ the model maximises` comment restores the maximisation.
 ///
-/// Rejected with an error naming the line: semi-continuous variables, SOS, indicator and lazy
-/// constraints, user cuts, quadratic constraints, an upper bound below the lower bound (e.g.
+/// An empty constraint (`c: = 0`, as HiGHS writes them) is a row without terms; empty `semi`
+/// and `sos` sections are skipped. Rejected with an error naming the line: semi-continuous
+/// variables, SOS, indicator and lazy constraints, user cuts, quadratic constraints, an upper bound below the lower bound (e.g.
 /// `x <= -1` with the default lower bound 0), an undeclared section and malformed terms.
 pub fn read_lp(text: &str) -> crate::Result<Model> {
     let (toks, comments) = tokenize(text)?;
@@ -973,6 +957,17 @@ pub fn read_lp(text: &str) -> crate::Result<Model> {
     while p.peek().is_some() {
         let line = p.line();
         if let Some(msg) = p.unsupported_section() {
+            // An empty section (HiGHS writes `semi` and `sos` headers with nothing under them)
+            // is harmless; one with entries is refused.
+            p.bump();
+            while p.is_op("-")
+                || matches!(p.peek(), Some(Token { tok: Tok::Name(n), .. }) if n.eq_ignore_ascii_case("continuous") || n.eq_ignore_ascii_case("constraints") || n.eq_ignore_ascii_case("cuts"))
+            {
+                p.bump();
+            }
+            if p.peek().is_none() || p.at_section() {
+                continue;
+            }
             return Err(lp_err(line, msg));
         }
         let Some((sec, len)) = p.section() else {
