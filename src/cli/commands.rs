@@ -222,7 +222,7 @@ pub fn export(
     }
     .map_err(|e| {
         CliError::failed(format!(
-            "{e} (the motion model has cones: use --format cbf or text)"
+            "{e} (the motion model has cones: use --format cbf or --format text)"
         ))
     })?;
     std::fs::write(output, text)
