@@ -55,6 +55,18 @@ pub enum PlannerError {
         /// The first violations.
         violations: String,
     },
+    // --- scenario generation (generate/) ---
+    /// A scenario generator could not build a scenario whose goal is reachable (its witness walk
+    /// fails); the message says where.
+    #[error("generate {family} --seed {seed}: {message}")]
+    Generate {
+        /// The family.
+        family: String,
+        /// The seed.
+        seed: u64,
+        /// What failed.
+        message: String,
+    },
     // --- contact wrench cones (cwc/) ---
     /// A contact handed to the wrench-cone code is invalid (non-finite position, normal not a unit
     /// vector or not pointing up, friction not positive); `which` names it, e.g. `contact 2`.

@@ -13,6 +13,8 @@
 //! - [`motion`]: stage 2, the CWC-robust CoM / angular-momentum SOCP (§4.4) and the ZMP baseline (§5).
 //! - [`plan`]: the plan file of PLAN_FORMAT.md and its independent validation.
 //! - [`pipeline`]: all stages end to end (§0).
+//! - [`generate`]: generated scenarios by family and seed (stairs, stones, gap, beam, slope, turn,
+//!   rubble, mixed), each with a witness walk that shows the goal is reachable; PNG height maps.
 //! - [`cwc`]: contact wrench cones (friction-cone rays, double description, margin of §4.1–4.2).
 #![warn(missing_docs)]
 // Index loops over parallel per-leg / per-sample arrays read more plainly than zips, and
@@ -22,6 +24,7 @@
 pub mod contact;
 pub mod cwc;
 pub mod error;
+pub mod generate;
 pub mod motion;
 pub mod pipeline;
 pub mod plan;

@@ -10,6 +10,7 @@ macro_rules! out {
 
 mod bench;
 mod commands;
+mod generate;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
@@ -180,6 +181,32 @@ enum Command {
         #[arg(long, default_value = "scenarios")]
         dir: PathBuf,
     },
+    /// Write a generated scenario (stairs, stones, gap, beam, slope, turn, rubble, mixed); --list shows the parameters.
+    Generate {
+        /// Terrain family (see --list).
+        family: Option<String>,
+        /// Seed of the random generator (the same seed gives the same file).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// A family parameter, KEY=VALUE (repeatable).
+        #[arg(long = "param", value_name = "KEY=VALUE")]
+        params: Vec<String>,
+        /// Robot the scenario is built for: littledog or hexapod.
+        #[arg(long, default_value = "littledog")]
+        robot: String,
+        /// Scenario file to write.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Write the terrain as a 16-bit PNG height map (beside the scenario) instead of regions.
+        #[arg(long)]
+        heightmap: bool,
+        /// Height-map resolution in metres per pixel.
+        #[arg(long, default_value_t = 0.005)]
+        resolution: f64,
+        /// List the families with their parameters, defaults and ranges.
+        #[arg(long)]
+        list: bool,
+    },
 }
 
 /// `--time-limit`: a positive number of seconds, or `inf` for none.
@@ -214,5 +241,24 @@ pub fn run() -> Result<(), CliError> {
         } => commands::export(&scenario, stage, plan, format, &output, &solve),
         Command::Scenarios { dir } => commands::scenarios(&dir),
         Command::Bench { quick, runs, dir } => bench::run(quick, runs.max(1), &dir),
+        Command::Generate {
+            family,
+            seed,
+            params,
+            robot,
+            output,
+            heightmap,
+            resolution,
+            list,
+        } => generate::run(&generate::GenerateArgs {
+            family: family.as_deref(),
+            seed,
+            params: &params,
+            robot: &robot,
+            output: output.as_deref(),
+            heightmap,
+            resolution,
+            list,
+        }),
     }
 }

@@ -100,6 +100,7 @@ const TOP_KEYS: &[&str] = &[
     "name",
     "description",
     "source",
+    "generator",
     "robot",
     "friction",
     "friction_edges",
@@ -137,6 +138,14 @@ impl Scenario {
         let name = json::name(top.req("name")?, "name")?;
         let description = optional_string(&top, "description")?;
         let source = optional_string(&top, "source")?;
+        if let Some(g) = top.opt("generator") {
+            if !g.is_object() {
+                return Err(json::invalid(
+                    "generator",
+                    format!("expected an object (family, seed, params), found {}", json::describe(g)),
+                ));
+            }
+        }
 
         let robot_value = top.req("robot")?;
         let (robot, robot_preset) = match robot_value {
