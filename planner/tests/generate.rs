@@ -25,7 +25,10 @@ fn every_family_and_seed_loads_and_has_a_checked_witness_walk() {
                 let g = match generate(fam.name, seed, &Params::new(), &robot) {
                     Ok(g) => g,
                     Err(e) => {
-                        failures.push(format!("{} seed {seed} robot {}: {e}", fam.name, robot.name));
+                        failures.push(format!(
+                            "{} seed {seed} robot {}: {e}",
+                            fam.name, robot.name
+                        ));
                         continue;
                     }
                 };
@@ -34,20 +37,38 @@ fn every_family_and_seed_loads_and_has_a_checked_witness_walk() {
                     .unwrap_or_else(|e| panic!("{} seed {seed}: reload: {e}", fam.name));
                 assert_eq!(again, g.scenario);
                 let problems = verify_witness(&again, &g.witness);
-                assert!(problems.is_empty(), "{} seed {seed}: {problems:?}", fam.name);
-                assert!(g.witness.len() >= 2, "{} seed {seed}: walk of {} poses", fam.name, g.witness.len());
+                assert!(
+                    problems.is_empty(),
+                    "{} seed {seed}: {problems:?}",
+                    fam.name
+                );
+                assert!(
+                    g.witness.len() >= 2,
+                    "{} seed {seed}: walk of {} poses",
+                    fam.name,
+                    g.witness.len()
+                );
                 let h = again.horizon();
                 let legs = robot.num_legs();
                 let blocks = g.witness.len() - 1;
                 assert_eq!(h.steps % legs, 0);
-                assert!(h.plans * h.steps / legs > blocks, "{}: horizon {h:?} vs {blocks} blocks", fam.name);
+                assert!(
+                    h.plans * h.steps / legs > blocks,
+                    "{}: horizon {h:?} vs {blocks} blocks",
+                    fam.name
+                );
                 assert_eq!(g.json["generator"]["family"], fam.name);
                 assert_eq!(g.json["generator"]["seed"], seed);
                 count += 1;
             }
         }
     }
-    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
     assert_eq!(count, 2 * 8 * 12);
 }
 
@@ -59,7 +80,11 @@ fn same_seed_gives_identical_json_and_different_seeds_differ() {
         let b = generate(fam.name, 7, &Params::new(), &robot).expect("seed 7 again");
         assert_eq!(a.to_json_string(), b.to_json_string(), "{}", fam.name);
         let c = generate(fam.name, 8, &Params::new(), &robot).expect("seed 8");
-        assert_ne!(a.json["regions"], c.json["regions"], "{}: seeds 7 and 8 give the same terrain", fam.name);
+        assert_ne!(
+            a.json["regions"], c.json["regions"],
+            "{}: seeds 7 and 8 give the same terrain",
+            fam.name
+        );
         assert_ne!(a.to_json_string(), c.to_json_string());
     }
 }
@@ -83,15 +108,29 @@ fn the_source_command_line_reproduces_the_file() {
         .skip(1)
         .map(str::to_owned)
         .collect();
-    let again = generate("stairs", 11, &Params::parse_pairs(&pairs).expect("pairs"), &robot).expect("again");
+    let again = generate(
+        "stairs",
+        11,
+        &Params::parse_pairs(&pairs).expect("pairs"),
+        &robot,
+    )
+    .expect("again");
     assert_eq!(g.to_json_string(), again.to_json_string());
     assert_eq!(g.scenario.friction(), 0.6);
     // Down: every tread lower than the one before, by 0.02 ± 0.005.
-    let z: Vec<f64> = g.scenario.regions().iter().map(|r| r.vertices()[0][2]).collect();
+    let z: Vec<f64> = g
+        .scenario
+        .regions()
+        .iter()
+        .map(|r| r.vertices()[0][2])
+        .collect();
     assert_eq!(z.len(), 2 + 4, "start, 4 treads, goal");
     for k in 1..z.len() - 1 {
         let d = z[k - 1] - z[k];
-        assert!((0.015 - 1e-9..=0.025 + 1e-9).contains(&d), "tread {k}: drop {d}");
+        assert!(
+            (0.015 - 1e-9..=0.025 + 1e-9).contains(&d),
+            "tread {k}: drop {d}"
+        );
     }
     assert_eq!(z[4], z[5], "the goal landing is at the last tread's height");
 }
@@ -113,11 +152,17 @@ fn parameter_errors_name_the_parameter_and_its_range() {
     assert!(m.contains("valid keys: direction, count, rise, rise_jitter, run, run_jitter, gap, friction, steps, plans"), "{m}");
     let (f, m) = field_error(gen("stairs", Params::new().with("rise", 0.07)));
     assert_eq!(f, "params.rise");
-    assert!(m.contains("0.07 is out of range") && m.contains("[0, 0.05]"), "{m}");
+    assert!(
+        m.contains("0.07 is out of range") && m.contains("[0, 0.05]"),
+        "{m}"
+    );
     let (f, m) = field_error(gen("stairs", Params::new().with("rise", 0.045)));
     assert_eq!(f, "params.rise");
     assert!(m.contains("littledog") && m.contains("0.048"), "{m}");
-    let (f, m) = field_error(gen("stairs", Params::new().with_text("direction", "sideways")));
+    let (f, m) = field_error(gen(
+        "stairs",
+        Params::new().with_text("direction", "sideways"),
+    ));
     assert_eq!(f, "params.direction");
     assert!(m.contains("one of up, down"), "{m}");
     let (f, m) = field_error(gen("stairs", Params::new().with("count", 2.5)));
@@ -134,18 +179,28 @@ fn parameter_errors_name_the_parameter_and_its_range() {
     assert!(m.contains("not a multiple of the robot's 4 legs"), "{m}");
     let (f, m) = field_error(gen("lava", Params::new()));
     assert_eq!(f, "family");
-    assert!(m.contains("stairs, stones, gap, beam, slope, turn, rubble, mixed"), "{m}");
+    assert!(
+        m.contains("stairs, stones, gap, beam, slope, turn, rubble, mixed"),
+        "{m}"
+    );
     // The same parameter is fine for LittleDog and beyond the hexapod's limits.
     let hex = Robot::hexapod();
-    assert!(generate("slope", 0, &Params::new().with("pitch", 12.0).with("roll", 6.0), &ld).is_ok());
-    let (f, m) = field_error(generate("slope", 0, &Params::new().with("pitch", 12.0).with("roll", 6.0), &hex));
+    assert!(generate(
+        "slope",
+        0,
+        &Params::new().with("pitch", 12.0).with("roll", 6.0),
+        &ld
+    )
+    .is_ok());
+    let (f, m) = field_error(generate(
+        "slope",
+        0,
+        &Params::new().with("pitch", 12.0).with("roll", 6.0),
+        &hex,
+    ));
     assert_eq!(f, "params.pitch");
     assert!(m.contains("hexapod"), "{m}");
-    for s in [
-        ["k"].as_slice(),
-        ["=1"].as_slice(),
-        ["k="].as_slice(),
-    ] {
+    for s in [["k"].as_slice(), ["=1"].as_slice(), ["k="].as_slice()] {
         assert!(Params::parse_pairs(s).is_err(), "{s:?}");
     }
 }
@@ -158,7 +213,12 @@ fn every_family_parameter_is_documented_and_unique() {
         let mut names: Vec<&str> = all.iter().map(|p| p.name).collect();
         names.sort_unstable();
         names.dedup();
-        assert_eq!(names.len(), all.len(), "{}: duplicate parameter names", fam.name);
+        assert_eq!(
+            names.len(),
+            all.len(),
+            "{}: duplicate parameter names",
+            fam.name
+        );
         for p in &all {
             assert!(!p.doc.is_empty(), "{}.{}", fam.name, p.name);
             // The default is accepted.
@@ -192,7 +252,9 @@ fn missing_stones_and_curves_follow_their_parameters() {
     assert!((g.scenario.goal().yaw - 60f64.to_radians()).abs() < 1e-6);
     assert!(g.scenario.goal().position[1] > 0.2);
     let yaw_steps: Vec<f64> = g.witness.windows(2).map(|w| w[1].yaw - w[0].yaw).collect();
-    assert!(yaw_steps.iter().all(|d| *d >= -1e-12 && *d <= ld.max_yaw_change));
+    assert!(yaw_steps
+        .iter()
+        .all(|d| *d >= -1e-12 && *d <= ld.max_yaw_change));
 }
 
 /// Plans stage 1 + 2 on small generated scenarios (8 movable steps, 1–2 plans) and re-validates
@@ -210,8 +272,13 @@ fn small_generated_scenarios_plan_and_validate() {
         ("turn", Params::new().with("angle", 40.0), 1),
     ];
     for (fam, params, plans) in cases {
-        let g = generate(fam, 2, &params.with("steps", 8.0).with("plans", plans as f64), &ld)
-            .unwrap_or_else(|e| panic!("{fam}: {e}"));
+        let g = generate(
+            fam,
+            2,
+            &params.with("steps", 8.0).with("plans", plans as f64),
+            &ld,
+        )
+        .unwrap_or_else(|e| panic!("{fam}: {e}"));
         let s = &g.scenario;
         assert_eq!(s.horizon().steps, 8);
         let t = std::time::Instant::now();
@@ -221,13 +288,19 @@ fn small_generated_scenarios_plan_and_validate() {
             "{fam}: {} regions, {} plan(s) of 8 steps: objectives {:?}, {:.2} s; {} violations",
             s.regions().len(),
             plans,
-            plan.contact_solves.iter().map(|c| c.objective).collect::<Vec<_>>(),
+            plan.contact_solves
+                .iter()
+                .map(|c| c.objective)
+                .collect::<Vec<_>>(),
             t.elapsed().as_secs_f64(),
             v.len()
         );
         assert!(v.is_empty(), "{fam}: {v:?}");
         assert_eq!(plan.contact_solves.len(), plans);
-        assert!(plan.contact_solves.iter().all(|c| c.status == "optimal"), "{fam}");
+        assert!(
+            plan.contact_solves.iter().all(|c| c.status == "optimal"),
+            "{fam}"
+        );
     }
 }
 
@@ -251,8 +324,14 @@ fn heightmap_png_holds_the_region_heights_and_nodata_elsewhere() {
         assert!(terrain.get("regions").is_none());
         let t = &terrain["terrain"];
         assert_eq!(t["heightmap"], format!("{fam}.png"));
-        let [z0, z1] = [t["height_range"][0].as_f64().unwrap_or(f64::NAN), t["height_range"][1].as_f64().unwrap_or(f64::NAN)];
-        let (ox, oy) = (t["origin"][0].as_f64().unwrap_or(f64::NAN), t["origin"][1].as_f64().unwrap_or(f64::NAN));
+        let [z0, z1] = [
+            t["height_range"][0].as_f64().unwrap_or(f64::NAN),
+            t["height_range"][1].as_f64().unwrap_or(f64::NAN),
+        ];
+        let (ox, oy) = (
+            t["origin"][0].as_f64().unwrap_or(f64::NAN),
+            t["origin"][1].as_f64().unwrap_or(f64::NAN),
+        );
         let res = t["resolution"].as_f64().unwrap_or(f64::NAN);
         let h = img.height();
         // The height of the pixel holding (x, y), decoded from the file alone.
@@ -274,21 +353,97 @@ fn heightmap_png_holds_the_region_heights_and_nodata_elsewhere() {
             if !r.contains_xy(px, py) {
                 continue;
             }
-            let z = height_at(cx, cy).unwrap_or_else(|| panic!("{fam}: no ground under region {}", r.name()));
-            let want = g.scenario.regions().iter().filter(|q| q.contains_xy(px, py)).map(|q| q.height_at(px, py)).fold(f64::NEG_INFINITY, f64::max);
-            assert!((z - want).abs() <= quantum, "{fam} region {}: {z} vs {want}", r.name());
+            let z = height_at(cx, cy)
+                .unwrap_or_else(|| panic!("{fam}: no ground under region {}", r.name()));
+            let want = g
+                .scenario
+                .regions()
+                .iter()
+                .filter(|q| q.contains_xy(px, py))
+                .map(|q| q.height_at(px, py))
+                .fold(f64::NEG_INFINITY, f64::max);
+            assert!(
+                (z - want).abs() <= quantum,
+                "{fam} region {}: {z} vs {want}",
+                r.name()
+            );
             checked += 1;
         }
-        assert!(checked >= g.scenario.regions().len() / 2, "{fam}: {checked} regions checked");
+        assert!(
+            checked >= g.scenario.regions().len() / 2,
+            "{fam}: {checked} regions checked"
+        );
         // Nodata: the corners of the image, and a point in the middle of a gap between two
         // regions along the path (stairs, slope: 3 cm gaps).
         assert_eq!(img.get_pixel(0, 0).0[0], 0);
         assert_eq!(img.get_pixel(img.width() - 1, h - 1).0[0], 0);
         if fam != "rubble" {
-            let a = g.scenario.regions()[0].vertices().iter().map(|v| v[0]).fold(f64::NEG_INFINITY, f64::max);
+            let a = g.scenario.regions()[0]
+                .vertices()
+                .iter()
+                .map(|v| v[0])
+                .fold(f64::NEG_INFINITY, f64::max);
             assert_eq!(height_at(a + 0.015, 0.0), None, "{fam}: ground in the gap");
             assert!(height_at(a - 0.01, 0.0).is_some());
         }
     }
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Every parameter at the ends of its range (one at a time, both robots): either a scenario whose
+/// witness walk passes the check, or an error that names a parameter or the generator — never a
+/// panic.
+#[test]
+fn parameter_extremes_give_a_checked_scenario_or_a_named_error() {
+    use planner::generate::ParamKind;
+    let (mut ok, mut refused) = (0, 0);
+    for robot in robots() {
+        for fam in families() {
+            for p in fam.all_params() {
+                let values: Vec<Params> = match p.kind {
+                    ParamKind::Number { min, max, .. } => vec![
+                        Params::new().with(p.name, min),
+                        Params::new().with(p.name, max),
+                    ],
+                    ParamKind::Integer { min, max, .. } => vec![
+                        Params::new().with(p.name, min as f64),
+                        Params::new().with(p.name, max as f64),
+                    ],
+                    ParamKind::Choice(c) => c
+                        .iter()
+                        .map(|w| Params::new().with_text(p.name, w))
+                        .collect(),
+                };
+                for params in values {
+                    match generate(fam.name, 5, &params, &robot) {
+                        Ok(g) => {
+                            assert!(
+                                verify_witness(&g.scenario, &g.witness).is_empty(),
+                                "{}.{}",
+                                fam.name,
+                                p.name
+                            );
+                            ok += 1;
+                        }
+                        Err(PlannerError::InvalidField { field, .. }) => {
+                            assert!(
+                                field.starts_with("params."),
+                                "{}.{}: {field}",
+                                fam.name,
+                                p.name
+                            );
+                            refused += 1;
+                        }
+                        Err(e @ PlannerError::Generate { .. }) => {
+                            eprintln!("{}.{} ({}): {e}", fam.name, p.name, robot.name);
+                            refused += 1;
+                        }
+                        Err(e) => panic!("{}.{}: {e}", fam.name, p.name),
+                    }
+                }
+            }
+        }
+    }
+    eprintln!("parameter extremes: {ok} generated, {refused} refused with a named error");
+    assert!(ok > refused);
 }

@@ -52,11 +52,14 @@ pub fn run(a: &GenerateArgs<'_>) -> Result<(), CliError> {
         list();
         return Ok(());
     };
-    let output = a
-        .output
-        .ok_or_else(|| CliError::input("--output: missing (the scenario file to write, e.g. -o stairs.json)"))?;
+    let output = a.output.ok_or_else(|| {
+        CliError::input("--output: missing (the scenario file to write, e.g. -o stairs.json)")
+    })?;
     let robot = Robot::preset(a.robot).ok_or_else(|| {
-        CliError::input(format!("--robot: unknown robot {:?} (littledog, hexapod)", a.robot))
+        CliError::input(format!(
+            "--robot: unknown robot {:?} (littledog, hexapod)",
+            a.robot
+        ))
     })?;
     let params = Params::parse_pairs(a.params)?;
     let g = generate(family, a.seed, &params, &robot)?;
@@ -66,10 +69,9 @@ pub fn run(a: &GenerateArgs<'_>) -> Result<(), CliError> {
     };
     if a.heightmap {
         let map = g.heightmap(a.resolution)?;
-        let stem = output
-            .file_stem()
-            .and_then(|s| s.to_str())
-            .ok_or_else(|| CliError::input(format!("--output {}: no file name", output.display())))?;
+        let stem = output.file_stem().and_then(|s| s.to_str()).ok_or_else(|| {
+            CliError::input(format!("--output {}: no file name", output.display()))
+        })?;
         let png_name = format!("{stem}.png");
         let png = output.with_file_name(&png_name);
         map.write_png(&png)?;

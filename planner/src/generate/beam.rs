@@ -71,10 +71,8 @@ pub(crate) fn section(
         vec![r, l]
     } else {
         let need = 2.0 * (g.hy + FOOT_MARGIN + lj) + 0.004;
-        let w = match p.num("width") {
-            w if w == 0.0 => need + 0.026,
-            w => w,
-        };
+        let w = p.num("width");
+        let w = if w == 0.0 { need + 0.026 } else { w };
         if w < need - 1e-12 {
             return Err(robot_limit("width", format!("{w} is below {need:.3} m: robot {}'s feet (half-width {:.4}) must stay {FOOT_MARGIN} m inside a bridge shifted by lateral_jitter {lj}", g.robot, g.hy)));
         }
@@ -86,7 +84,12 @@ pub(crate) fn section(
     let len = p.num("length");
     let piece = (len - gap * (n - 1) as f64) / n as f64;
     if piece < MIN_PIECE {
-        return Err(robot_limit("planks", format!("{n} planks over length {len} are {piece:.3} m long each; at least {MIN_PIECE} m")));
+        return Err(robot_limit(
+            "planks",
+            format!(
+                "{n} planks over length {len} are {piece:.3} m long each; at least {MIN_PIECE} m"
+            ),
+        ));
     }
     let start = x0 + 0.02;
     let mut regions = Vec::new();
@@ -96,7 +99,11 @@ pub(crate) fn section(
         let dy = jitter(rng, lj);
         for (b, &(c, h)) in bands.iter().enumerate() {
             let name = if rails {
-                format!("{prefix}{}{}", if b == 0 { "rail_right" } else { "rail_left" }, k + 1)
+                format!(
+                    "{prefix}{}{}",
+                    if b == 0 { "rail_right" } else { "rail_left" },
+                    k + 1
+                )
             } else {
                 format!("{prefix}plank{}", k + 1)
             };
@@ -108,7 +115,10 @@ pub(crate) fn section(
         x_end: start + len + 0.02,
         z_end: z0,
         description: if rails {
-            format!("Two rails {:.3} m wide over {len:.2} m in {n} planks.", p.num("rail_width"))
+            format!(
+                "Two rails {:.3} m wide over {len:.2} m in {n} planks.",
+                p.num("rail_width")
+            )
         } else {
             format!("A bridge {bridge_width:.3} m wide over {len:.2} m in {n} planks.")
         },

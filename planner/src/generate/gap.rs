@@ -17,11 +17,41 @@ use crate::error::PlannerError;
 
 /// Parameters of `gap`.
 pub(crate) const PARAMS: &[ParamSpec] = &[
-    ParamSpec::number("width", "gap width across its edges (m); see the module docs for the robot's limit", 0.03, 0.01, 0.08),
-    ParamSpec::number("width_jitter", "random change of the width (m, ±)", 0.005, 0.0, 0.02),
-    ParamSpec::number("skew", "angle of the gap's edges to the lateral axis (degrees)", 0.0, -30.0, 30.0),
-    ParamSpec::number("skew_jitter", "random change of the skew (degrees, ±)", 2.0, 0.0, 20.0),
-    ParamSpec::number("height_jitter", "random height of the far side (m, ±)", 0.01, 0.0, 0.04),
+    ParamSpec::number(
+        "width",
+        "gap width across its edges (m); see the module docs for the robot's limit",
+        0.03,
+        0.01,
+        0.08,
+    ),
+    ParamSpec::number(
+        "width_jitter",
+        "random change of the width (m, ±)",
+        0.005,
+        0.0,
+        0.02,
+    ),
+    ParamSpec::number(
+        "skew",
+        "angle of the gap's edges to the lateral axis (degrees)",
+        0.0,
+        -30.0,
+        30.0,
+    ),
+    ParamSpec::number(
+        "skew_jitter",
+        "random change of the skew (degrees, ±)",
+        2.0,
+        0.0,
+        20.0,
+    ),
+    ParamSpec::number(
+        "height_jitter",
+        "random height of the far side (m, ±)",
+        0.01,
+        0.0,
+        0.04,
+    ),
 ];
 
 pub(crate) fn build(p: &Resolved, g: &Geometry, rng: &mut Rng) -> Result<Design, PlannerError> {
@@ -36,14 +66,21 @@ pub(crate) fn section(
     z0: f64,
     prefix: &str,
 ) -> Result<Section, PlannerError> {
-    let (w, wj, hj) = (p.num("width"), p.num("width_jitter"), p.num("height_jitter"));
+    let (w, wj, hj) = (
+        p.num("width"),
+        p.num("width_jitter"),
+        p.num("height_jitter"),
+    );
     let skew_max = (p.num("skew").abs() + p.num("skew_jitter")).to_radians();
     // Trunk positions blocked by one foot line: the gap seen along x, over the stance's width.
     let blocked = (w + wj + 2.0 * FOOT_MARGIN) / skew_max.cos() + 2.0 * g.hy * skew_max.tan();
     let mut xs: Vec<f64> = g.offsets.iter().map(|o| o[0]).collect();
     xs.sort_by(f64::total_cmp);
     xs.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
-    let spacing = xs.windows(2).map(|p| p[1] - p[0]).fold(f64::INFINITY, f64::min);
+    let spacing = xs
+        .windows(2)
+        .map(|p| p[1] - p[0])
+        .fold(f64::INFINITY, f64::min);
     let bmax = (g.stride() - 0.005).min(spacing - 0.01);
     if blocked > bmax + 1e-12 {
         return Err(robot_limit(
@@ -55,7 +92,10 @@ pub(crate) fn section(
     if hj > hlim + 1e-12 {
         return Err(robot_limit(
             "height_jitter",
-            format!("{hj} exceeds {hlim:.3} m, robot {}'s step height limit {} less {HEIGHT_SLACK}", g.robot, g.dz),
+            format!(
+                "{hj} exceeds {hlim:.3} m, robot {}'s step height limit {} less {HEIGHT_SLACK}",
+                g.robot, g.dz
+            ),
         ));
     }
     let hw = landing_half_width(g);
@@ -72,11 +112,21 @@ pub(crate) fn section(
     let regions = vec![
         (
             format!("{prefix}near"),
-            vec![[x0, -hw, z0], [near(-hw), -hw, z0], [near(hw), hw, z0], [x0, hw, z0]],
+            vec![
+                [x0, -hw, z0],
+                [near(-hw), -hw, z0],
+                [near(hw), hw, z0],
+                [x0, hw, z0],
+            ],
         ),
         (
             format!("{prefix}far"),
-            vec![[far(-hw), -hw, z1], [x_end, -hw, z1], [x_end, hw, z1], [far(hw), hw, z1]],
+            vec![
+                [far(-hw), -hw, z1],
+                [x_end, -hw, z1],
+                [x_end, hw, z1],
+                [far(hw), hw, z1],
+            ],
         ),
     ];
     Ok(Section {

@@ -56,7 +56,12 @@ impl Heightmap {
                 message: "no regions to rasterise".into(),
             });
         }
-        let mut b = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+        let mut b = [
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
         let (mut z_lo, mut z_hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for r in regions {
             for v in r.vertices() {
@@ -69,7 +74,10 @@ impl Heightmap {
             }
         }
         let round = |x: f64| (x * 1e7).round() / 1e7;
-        let origin = [round(b[0] - 2.0 * resolution), round(b[2] - 2.0 * resolution)];
+        let origin = [
+            round(b[0] - 2.0 * resolution),
+            round(b[2] - 2.0 * resolution),
+        ];
         let w = ((b[1] - origin[0]) / resolution).ceil() as u64 + 2;
         let h = ((b[3] - origin[1]) / resolution).ceil() as u64 + 2;
         if w * h > MAX_PIXELS {
@@ -78,12 +86,21 @@ impl Heightmap {
                 message: format!("{resolution} m per pixel gives a {w} × {h} image, more than {MAX_PIXELS} pixels"),
             });
         }
-        let span = if z_hi - z_lo < 1e-6 { 0.01 } else { z_hi - z_lo };
+        let span = if z_hi - z_lo < 1e-6 {
+            0.01
+        } else {
+            z_hi - z_lo
+        };
         let height_range = [z_lo - span / 65534.0, z_lo + span];
         let (w, h) = (w as usize, h as usize);
         let mut best = vec![f64::NEG_INFINITY; w * h];
         for r in regions {
-            let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+            let (mut x0, mut x1, mut y0, mut y1) = (
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+            );
             for v in r.vertices() {
                 x0 = x0.min(v[0]);
                 x1 = x1.max(v[0]);
@@ -161,8 +178,12 @@ impl Heightmap {
             path: path.display().to_string(),
             message,
         };
-        let img = image::ImageBuffer::<image::Luma<u16>, Vec<u16>>::from_raw(self.width, self.height, self.pixels.clone())
-            .ok_or_else(|| io("pixel buffer does not match the image size".into()))?;
+        let img = image::ImageBuffer::<image::Luma<u16>, Vec<u16>>::from_raw(
+            self.width,
+            self.height,
+            self.pixels.clone(),
+        )
+        .ok_or_else(|| io("pixel buffer does not match the image size".into()))?;
         img.save_with_format(path, image::ImageFormat::Png)
             .map_err(|e| io(e.to_string()))
     }

@@ -13,14 +13,35 @@ use rand::RngExt;
 /// Parameters of `mixed`.
 pub(crate) const PARAMS: &[ParamSpec] = &[
     ParamSpec::integer("sections", "number of sections", 3, 1, 6),
-    ParamSpec::number("landing", "flat landing between sections (m); ≥ stance length + 0.04", 0.3, 0.2, 0.6),
+    ParamSpec::number(
+        "landing",
+        "flat landing between sections (m); ≥ stance length + 0.04",
+        0.3,
+        0.2,
+        0.6,
+    ),
 ];
 
-type Kind = (&'static str, &'static [ParamSpec], SectionFn, &'static [(&'static str, &'static str)]);
+type Kind = (
+    &'static str,
+    &'static [ParamSpec],
+    SectionFn,
+    &'static [(&'static str, &'static str)],
+);
 
 const KINDS: &[Kind] = &[
-    ("stairs up", stairs::PARAMS, stairs::section, &[("direction", "up")]),
-    ("stairs down", stairs::PARAMS, stairs::section, &[("direction", "down")]),
+    (
+        "stairs up",
+        stairs::PARAMS,
+        stairs::section,
+        &[("direction", "up")],
+    ),
+    (
+        "stairs down",
+        stairs::PARAMS,
+        stairs::section,
+        &[("direction", "down")],
+    ),
     ("stones", stones::PARAMS, stones::section, &[]),
     ("gap", gap::PARAMS, gap::section, &[]),
     ("slope", slope::PARAMS, slope::section, &[]),
@@ -32,7 +53,14 @@ const KINDS: &[Kind] = &[
 pub(crate) fn build(p: &Resolved, g: &Geometry, rng: &mut Rng) -> Result<Design, PlannerError> {
     let landing = p.num("landing");
     if landing < 2.0 * g.hx + 0.04 - 1e-12 {
-        return Err(robot_limit("landing", format!("{landing} m is shorter than robot {}'s stance length {:.3} m + 0.04", g.robot, 2.0 * g.hx)));
+        return Err(robot_limit(
+            "landing",
+            format!(
+                "{landing} m is shorter than robot {}'s stance length {:.3} m + 0.04",
+                g.robot,
+                2.0 * g.hx
+            ),
+        ));
     }
     let hw = landing_half_width(g);
     let mut x = start_landing_end(g);
@@ -53,7 +81,10 @@ pub(crate) fn build(p: &Resolved, g: &Geometry, rng: &mut Rng) -> Result<Design,
         x = s.x_end;
         z = s.z_end;
         if k + 1 < n {
-            regions.push((format!("landing{}", k + 1), rect(x, x + landing, -hw, hw, z)));
+            regions.push((
+                format!("landing{}", k + 1),
+                rect(x, x + landing, -hw, hw, z),
+            ));
             x += landing;
         }
     }

@@ -321,10 +321,28 @@ pub fn generate(
         field: "family".into(),
         message: format!(
             "unknown family {family_name:?} (families: {})",
-            FAMILIES.iter().map(|f| f.name).collect::<Vec<_>>().join(", ")
+            FAMILIES
+                .iter()
+                .map(|f| f.name)
+                .collect::<Vec<_>>()
+                .join(", ")
         ),
     })?;
     robot.validate()?;
+    let (sx, sy) = robot.legs.iter().fold((0.0, 0.0), |(a, b), l| {
+        let o = l.nominal_offset(0.0);
+        (a + o[0], b + o[1])
+    });
+    if sx.hypot(sy) > 1e-9 {
+        return Err(PlannerError::Generate {
+            family: fam.name.to_owned(),
+            seed,
+            message: format!(
+                "robot {}: the nominal foot offsets must sum to zero (the witness walk takes the trunk at the stance centroid, S7); they sum to ({sx:.4}, {sy:.4})",
+                robot.name
+            ),
+        });
+    }
     let specs = fam.all_params();
     let resolved = Resolved::new(fam.name, &specs, params)?;
     let geom = Geometry::of(robot);
@@ -339,7 +357,12 @@ pub fn generate(
         return Err(fail("the family produced an empty path".into()));
     }
     let ground = witness::Ground::new(&design.regions)?;
-    let walk = witness::search(&ground, &design.path, robot).map_err(fail)?;
+    let walk = witness::search(&ground, &design.path, robot).map_err(|m| {
+        fail(format!(
+            "{m}: robot {} cannot cross this terrain with these parameters (try less extreme values)",
+            robot.name
+        ))
+    })?;
 
     // Horizon from the walk.
     let legs = robot.num_legs();
@@ -348,7 +371,7 @@ pub fn generate(
         0 => legs * if legs == 4 { 3 } else { 2 },
         n => {
             let n = n as usize;
-            if n % legs != 0 {
+            if n.checked_rem(legs) != Some(0) {
                 return Err(PlannerError::InvalidField {
                     field: "params.steps".into(),
                     message: format!("{n} is not a multiple of the robot's {legs} legs"),
@@ -409,9 +432,8 @@ pub fn generate(
     );
     top.insert("horizon".into(), json!({"steps": steps, "plans": plans}));
     let value = Value::Object(top);
-    let scenario = Scenario::from_json_value(&value).map_err(|e| {
-        fail(format!("the generated scenario does not load: {e}"))
-    })?;
+    let scenario = Scenario::from_json_value(&value)
+        .map_err(|e| fail(format!("the generated scenario does not load: {e}")))?;
     let witness: Vec<TrunkPose> = walk
         .iter()
         .map(|p| TrunkPose {
@@ -485,7 +507,9 @@ pub(crate) fn convex_hull(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
             Box::new(p.iter().rev())
         };
         for &q in iter {
-            while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 1e-12 {
+            while hull.len() >= start + 2
+                && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 1e-12
+            {
                 hull.pop();
             }
             hull.push(q);
@@ -507,7 +531,9 @@ pub(crate) fn straight_path(x0: f64, x1: f64) -> Vec<[f64; 3]> {
 pub(crate) const PATH_STEP: f64 = 0.005;
 
 /// Checks that `region`s can be built (a bug guard: families only make valid polygons).
-pub(crate) fn check_regions(regions: &[(String, Vec<[f64; 3]>)]) -> Result<Vec<Region>, PlannerError> {
+pub(crate) fn check_regions(
+    regions: &[(String, Vec<[f64; 3]>)],
+) -> Result<Vec<Region>, PlannerError> {
     regions
         .iter()
         .map(|(n, v)| Region::new(n.clone(), v.clone(), None))

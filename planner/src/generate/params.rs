@@ -145,10 +145,12 @@ impl Params {
         let mut out = Params::new();
         for p in pairs {
             let p = p.as_ref();
-            let (k, v) = p.split_once('=').ok_or_else(|| PlannerError::InvalidField {
-                field: "--param".into(),
-                message: format!("`{p}` is not of the form KEY=VALUE"),
-            })?;
+            let (k, v) = p
+                .split_once('=')
+                .ok_or_else(|| PlannerError::InvalidField {
+                    field: "--param".into(),
+                    message: format!("`{p}` is not of the form KEY=VALUE"),
+                })?;
             let (k, v) = (k.trim(), v.trim());
             if k.is_empty() || v.is_empty() {
                 return Err(PlannerError::InvalidField {
@@ -195,7 +197,11 @@ fn field(key: &str) -> String {
 impl Resolved {
     /// Resolves `params` against `specs`: unknown keys and out-of-range or mistyped values are
     /// errors naming the parameter and its range.
-    pub fn new(family: &str, specs: &[ParamSpec], params: &Params) -> Result<Resolved, PlannerError> {
+    pub fn new(
+        family: &str,
+        specs: &[ParamSpec],
+        params: &Params,
+    ) -> Result<Resolved, PlannerError> {
         for (k, _) in params.iter() {
             if !specs.iter().any(|s| s.name == k) {
                 let keys: Vec<&str> = specs.iter().map(|s| s.name).collect();
@@ -213,7 +219,11 @@ impl Resolved {
             let given = params.0.get(s.name);
             let bad = |what: String| PlannerError::InvalidField {
                 field: field(s.name),
-                message: format!("{what}; expected {} (default {})", s.range_text(), s.default_text()),
+                message: format!(
+                    "{what}; expected {} (default {})",
+                    s.range_text(),
+                    s.default_text()
+                ),
             };
             let v = match (s.kind, given) {
                 (ParamKind::Number { default, .. }, None) => Setting::Number(default),
@@ -300,9 +310,15 @@ impl Resolved {
             .filter_map(|s| {
                 let v = self.values.get(s.name)?;
                 let (is_default, text) = match (s.kind, v) {
-                    (ParamKind::Number { default, .. }, Setting::Number(x)) => (*x == default, format!("{x}")),
-                    (ParamKind::Integer { default, .. }, Setting::Integer(i)) => (*i == default, format!("{i}")),
-                    (ParamKind::Choice(c), Setting::Choice(w)) => (c.first() == Some(w), (*w).to_owned()),
+                    (ParamKind::Number { default, .. }, Setting::Number(x)) => {
+                        (*x == default, format!("{x}"))
+                    }
+                    (ParamKind::Integer { default, .. }, Setting::Integer(i)) => {
+                        (*i == default, format!("{i}"))
+                    }
+                    (ParamKind::Choice(c), Setting::Choice(w)) => {
+                        (c.first() == Some(w), (*w).to_owned())
+                    }
                     _ => (true, String::new()),
                 };
                 (!is_default).then(|| format!("{}={text}", s.name))

@@ -24,9 +24,27 @@ use rand::RngExt;
 pub(crate) const PARAMS: &[ParamSpec] = &[
     ParamSpec::number("length", "length of the rubble field (m)", 0.6, 0.2, 1.5),
     ParamSpec::number("size", "stone diameter (m)", 0.04, 0.035, 0.1),
-    ParamSpec::number("size_jitter", "random change of each diameter (m, ±)", 0.004, 0.0, 0.02),
-    ParamSpec::number("height", "stone tops lie in [0, height] above the landing (m); ≤ dz − 0.002", 0.03, 0.0, 0.05),
-    ParamSpec::integer("extra", "additional stones scattered around the path", 30, 0, 120),
+    ParamSpec::number(
+        "size_jitter",
+        "random change of each diameter (m, ±)",
+        0.004,
+        0.0,
+        0.02,
+    ),
+    ParamSpec::number(
+        "height",
+        "stone tops lie in [0, height] above the landing (m); ≤ dz − 0.002",
+        0.03,
+        0.0,
+        0.05,
+    ),
+    ParamSpec::integer(
+        "extra",
+        "additional stones scattered around the path",
+        30,
+        0,
+        120,
+    ),
 ];
 
 pub(crate) fn build(p: &Resolved, g: &Geometry, rng: &mut Rng) -> Result<Design, PlannerError> {
@@ -67,9 +85,21 @@ pub(crate) fn section(
     let h = p.num("height");
     let lim = g.dz - HEIGHT_SLACK;
     if h > lim + 1e-12 {
-        return Err(robot_limit("height", format!("{h} exceeds {lim:.3} m, robot {}'s step height limit {} less {HEIGHT_SLACK} (S12)", g.robot, g.dz)));
+        return Err(robot_limit(
+            "height",
+            format!(
+                "{h} exceeds {lim:.3} m, robot {}'s step height limit {} less {HEIGHT_SLACK} (S12)",
+                g.robot, g.dz
+            ),
+        ));
     }
     let (size, sj) = (p.num("size"), p.num("size_jitter"));
+    // 6–9 vertices with angular jitter ±¼ step: the largest gap is ≤ π/2, so the inradius is at
+    // least r cos(π/4); a foot needs FOOT_MARGIN + 1 mm.
+    let dmin = 2.0 * (FOOT_MARGIN + 0.001) / (PI / 4.0).cos();
+    if size - sj < dmin - 1e-12 {
+        return Err(robot_limit("size_jitter", format!("size − size_jitter = {:.4} m is below {dmin:.4} m: a foot must stay {FOOT_MARGIN} m inside the smallest stone", size - sj)));
+    }
     let mut m = 1usize;
     while 2.0 * g.hx / m as f64 > 0.9 * g.stride() {
         m += 1;
@@ -91,7 +121,10 @@ pub(crate) fn section(
             if q[0] < x0 || q[0] > x_end {
                 continue;
             }
-            if !spots.iter().any(|p| (p[0] - q[0]).abs() < 1e-6 && (p[1] - q[1]).abs() < 1e-6) {
+            if !spots
+                .iter()
+                .any(|p| (p[0] - q[0]).abs() < 1e-6 && (p[1] - q[1]).abs() < 1e-6)
+            {
                 spots.push(q);
             }
         }
@@ -105,11 +138,21 @@ pub(crate) fn section(
         let shift_ok = room_x > r + 0.02;
         r = r.min(room_x);
         let inr = inr * r;
-        let room = if shift_ok { (inr - FOOT_MARGIN - 0.001).max(0.0) } else { 0.0 };
+        let room = if shift_ok {
+            (inr - FOOT_MARGIN - 0.001).max(0.0)
+        } else {
+            0.0
+        };
         let room = room.min(0.5 * (s - 2.0 * r - CLEARANCE)).max(0.0);
-        let (dx, dy) = (jitter(rng, room / 2f64.sqrt()), jitter(rng, room / 2f64.sqrt()));
+        let (dx, dy) = (
+            jitter(rng, room / 2f64.sqrt()),
+            jitter(rng, room / 2f64.sqrt()),
+        );
         stones.push(Stone {
-            outline: pts.iter().map(|v| [q[0] + dx + r * v[0], q[1] + dy + r * v[1]]).collect(),
+            outline: pts
+                .iter()
+                .map(|v| [q[0] + dx + r * v[0], q[1] + dy + r * v[1]])
+                .collect(),
             z: z0 + unif(rng, 0.0, h),
         });
     }
@@ -122,7 +165,10 @@ pub(crate) fn section(
             break;
         }
         let r = 0.5 * (size + jitter(rng, sj));
-        let c = [unif(rng, x0 + r + 0.02, x_end - r - 0.02), unif(rng, -hw + r, hw - r)];
+        let c = [
+            unif(rng, x0 + r + 0.02, x_end - r - 0.02),
+            unif(rng, -hw + r, hw - r),
+        ];
         if x_end - x0 < 2.0 * r + 0.05 {
             break;
         }
@@ -135,7 +181,10 @@ pub(crate) fn section(
         let b = candidate.bbox();
         let clear = stones.iter().all(|o: &Stone| {
             let a = o.bbox();
-            a[0] > b[1] + CLEARANCE || b[0] > a[1] + CLEARANCE || a[2] > b[3] + CLEARANCE || b[2] > a[3] + CLEARANCE
+            a[0] > b[1] + CLEARANCE
+                || b[0] > a[1] + CLEARANCE
+                || a[2] > b[3] + CLEARANCE
+                || b[2] > a[3] + CLEARANCE
         });
         if clear {
             stones.push(candidate);

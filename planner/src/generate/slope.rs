@@ -17,8 +17,20 @@ use crate::error::PlannerError;
 pub(crate) const PARAMS: &[ParamSpec] = &[
     ParamSpec::integer("boards", "number of tilted boards", 3, 1, 8),
     ParamSpec::number("length", "board length along the path (m)", 0.3, 0.15, 0.6),
-    ParamSpec::number("pitch", "largest pitch of a board (degrees, random in ±pitch)", 8.0, 0.0, 15.0),
-    ParamSpec::number("roll", "largest roll of a board (degrees, random in ±roll)", 3.0, 0.0, 8.0),
+    ParamSpec::number(
+        "pitch",
+        "largest pitch of a board (degrees, random in ±pitch)",
+        8.0,
+        0.0,
+        15.0,
+    ),
+    ParamSpec::number(
+        "roll",
+        "largest roll of a board (degrees, random in ±roll)",
+        3.0,
+        0.0,
+        8.0,
+    ),
     ParamSpec::number("gap", "gap between boards (m)", 0.01, 0.0, 0.03),
 ];
 
@@ -57,7 +69,11 @@ pub(crate) fn section(
     for k in 0..n {
         let gx = jitter(rng, pitch).tan();
         let gy = jitter(rng, roll).tan();
-        angles.push(format!("{:.1}/{:.1}", gx.atan().to_degrees(), gy.atan().to_degrees()));
+        angles.push(format!(
+            "{:.1}/{:.1}",
+            gx.atan().to_degrees(),
+            gy.atan().to_degrees()
+        ));
         regions.push((
             format!("{prefix}board{}", k + 1),
             tilted_rect(x, x + len, -hw, hw, (x, 0.0, z), gx, gy),

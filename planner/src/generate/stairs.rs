@@ -15,10 +15,28 @@ use crate::error::PlannerError;
 pub(crate) const PARAMS: &[ParamSpec] = &[
     ParamSpec::choice("direction", "up or down", &["up", "down"]),
     ParamSpec::integer("count", "number of steps (treads)", 3, 1, 8),
-    ParamSpec::number("rise", "height change per step (m); rise + rise_jitter ≤ robot's dz − 0.002", 0.03, 0.0, 0.05),
-    ParamSpec::number("rise_jitter", "random change of each rise (m, ±)", 0.005, 0.0, 0.01),
+    ParamSpec::number(
+        "rise",
+        "height change per step (m); rise + rise_jitter ≤ robot's dz − 0.002",
+        0.03,
+        0.0,
+        0.05,
+    ),
+    ParamSpec::number(
+        "rise_jitter",
+        "random change of each rise (m, ±)",
+        0.005,
+        0.0,
+        0.01,
+    ),
     ParamSpec::number("run", "tread length along the path (m)", 0.2, 0.12, 0.5),
-    ParamSpec::number("run_jitter", "random change of each run (m, ±; runs stay ≥ 0.12)", 0.02, 0.0, 0.05),
+    ParamSpec::number(
+        "run_jitter",
+        "random change of each run (m, ±; runs stay ≥ 0.12)",
+        0.02,
+        0.0,
+        0.05,
+    ),
     ParamSpec::number("gap", "gap between treads (m)", 0.01, 0.0, 0.03),
 ];
 
@@ -50,7 +68,11 @@ pub(crate) fn section(
             ),
         ));
     }
-    let sign = if p.choice("direction") == "down" { -1.0 } else { 1.0 };
+    let sign = if p.choice("direction") == "down" {
+        -1.0
+    } else {
+        1.0
+    };
     let hw = super::sections::landing_half_width(g);
     let gap = p.num("gap");
     let mut regions = Vec::new();
@@ -61,7 +83,10 @@ pub(crate) fn section(
         let run = (p.num("run") + jitter(rng, p.num("run_jitter"))).max(MIN_RUN);
         let r = (rise + jitter(rng, rj)).clamp(0.0, limit);
         z += sign * r;
-        regions.push((format!("{prefix}step{}", k + 1), rect(x, x + run, -hw, hw, z)));
+        regions.push((
+            format!("{prefix}step{}", k + 1),
+            rect(x, x + run, -hw, hw, z),
+        ));
         x += run + gap;
     }
     Ok(Section {

@@ -15,7 +15,12 @@ pub(crate) struct Stone {
 
 impl Stone {
     pub(crate) fn bbox(&self) -> [f64; 4] {
-        let mut b = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+        let mut b = [
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
         for v in &self.outline {
             b[0] = b[0].min(v[0]);
             b[1] = b[1].max(v[0]);
@@ -32,7 +37,10 @@ impl Stone {
 }
 
 fn close(a: [f64; 4], b: [f64; 4]) -> bool {
-    a[0] < b[1] + CLEARANCE && b[0] < a[1] + CLEARANCE && a[2] < b[3] + CLEARANCE && b[2] < a[3] + CLEARANCE
+    a[0] < b[1] + CLEARANCE
+        && b[0] < a[1] + CLEARANCE
+        && a[2] < b[3] + CLEARANCE
+        && b[2] < a[3] + CLEARANCE
 }
 
 /// Merges stones whose bounding boxes come closer than [`CLEARANCE`] into the convex hull of

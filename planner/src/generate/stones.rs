@@ -42,8 +42,15 @@ fn foot_line_spacing(g: &Geometry) -> f64 {
     let mut xs: Vec<f64> = g.offsets.iter().map(|o| o[0]).collect();
     xs.sort_by(f64::total_cmp);
     xs.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
-    let d = xs.windows(2).map(|p| p[1] - p[0]).fold(f64::INFINITY, f64::min);
-    if d.is_finite() { d } else { 2.0 * g.hx.max(0.05) }
+    let d = xs
+        .windows(2)
+        .map(|p| p[1] - p[0])
+        .fold(f64::INFINITY, f64::min);
+    if d.is_finite() {
+        d
+    } else {
+        2.0 * g.hx.max(0.05)
+    }
 }
 
 pub(crate) fn section(
@@ -81,11 +88,13 @@ pub(crate) fn section(
     let m0 = ((base / g.stride()).ceil() as usize).max(1);
     let fits = |s: f64| w + wj + 2.0 * pj + CLEARANCE <= s + 1e-12;
     let hole_ok = |s: f64| 2.0 * s - 2.0 * (0.5 * (w - wj) - FOOT_MARGIN - pj) <= g.stride();
-    let m = match p.num("spacing") {
-        sp if sp == 0.0 => (m0..m0 + 4)
+    let sp = p.num("spacing");
+    let m = if sp == 0.0 {
+        (m0..m0 + 4)
             .find(|&m| fits(base / m as f64) && hole_ok(base / m as f64))
-            .unwrap_or(m0),
-        sp => ((base / sp).round() as usize).max(m0),
+            .unwrap_or(m0)
+    } else {
+        ((base / sp).round() as usize).max(m0)
     };
     let s = base / m as f64;
     if !fits(s) {
@@ -109,7 +118,10 @@ pub(crate) fn section(
             if q[0] < x0 || q[0] > x_end {
                 continue; // on a landing
             }
-            if !spots.iter().any(|p| (p[0] - q[0]).abs() < 1e-6 && (p[1] - q[1]).abs() < 1e-6) {
+            if !spots
+                .iter()
+                .any(|p| (p[0] - q[0]).abs() < 1e-6 && (p[1] - q[1]).abs() < 1e-6)
+            {
                 spots.push(q);
             }
         }
@@ -163,7 +175,10 @@ fn passable(stones: &[Stone], g: &Geometry, robot: &Robot, x0: f64, x_end: f64, 
     let hw = landing_half_width(g);
     let mut regions = vec![("a".to_owned(), rect(x0 - 2.0 * g.hx - 0.3, x0, -hw, hw, z0))];
     regions.extend(stones.iter().map(|s| ("s".to_owned(), s.vertices())));
-    regions.push(("b".to_owned(), rect(x_end, x_end + 2.0 * g.hx + 0.3, -hw, hw, z0)));
+    regions.push((
+        "b".to_owned(),
+        rect(x_end, x_end + 2.0 * g.hx + 0.3, -hw, hw, z0),
+    ));
     let Ok(ground) = Ground::new(&regions) else {
         return false;
     };

@@ -33,7 +33,9 @@ pub(crate) const PARAMS: &[ParamSpec] = &[
 const PWL_STRETCH: f64 = 1.1108;
 
 pub(crate) fn build(p: &Resolved, g: &Geometry, rng: &mut Rng) -> Result<Design, PlannerError> {
-    let angle = (p.num("angle") + jitter(rng, p.num("angle_jitter"))).clamp(5.0, 180.0).to_radians();
+    let angle = (p.num("angle") + jitter(rng, p.num("angle_jitter")))
+        .clamp(5.0, 180.0)
+        .to_radians();
     let left = match p.choice("side") {
         "left" => true,
         "right" => false,
@@ -41,7 +43,11 @@ pub(crate) fn build(p: &Resolved, g: &Geometry, rng: &mut Rng) -> Result<Design,
     };
     let sign = if left { 1.0 } else { -1.0 };
     let side = if left { "left" } else { "right" };
-    let radius_max = g.offsets.iter().map(|o| o[0].hypot(o[1])).fold(0.0, f64::max);
+    let radius_max = g
+        .offsets
+        .iter()
+        .map(|o| o[0].hypot(o[1]))
+        .fold(0.0, f64::max);
     if p.choice("mode") == "in_place" {
         let r = 0.5 * p.num("size");
         let need = PWL_STRETCH * radius_max + FOOT_MARGIN + 0.02;
@@ -57,20 +63,29 @@ pub(crate) fn build(p: &Resolved, g: &Geometry, rng: &mut Rng) -> Result<Design,
             })
             .collect();
         let n = ((angle / PATH_STEP).ceil() as usize).max(1);
-        let path = (0..=n).map(|i| [0.0, 0.0, sign * angle * i as f64 / n as f64]).collect();
+        let path = (0..=n)
+            .map(|i| [0.0, 0.0, sign * angle * i as f64 / n as f64])
+            .collect();
         return Ok(Design {
             regions: vec![("pad".to_owned(), pad)],
             path,
-            description: format!("Turn in place by {:.1} degrees to the {side}.", angle.to_degrees()),
+            description: format!(
+                "Turn in place by {:.1} degrees to the {side}.",
+                angle.to_degrees()
+            ),
         });
     }
     let need = 2.0 * (PWL_STRETCH * radius_max + FOOT_MARGIN) + 0.03;
-    let w = match p.num("width") {
-        w if w == 0.0 => need + 0.05,
-        w => w,
-    };
+    let w = p.num("width");
+    let w = if w == 0.0 { need + 0.05 } else { w };
     if w < need - 1e-12 {
-        return Err(robot_limit("width", format!("{w} m is too narrow for robot {}: at least {need:.3} m", g.robot)));
+        return Err(robot_limit(
+            "width",
+            format!(
+                "{w} m is too narrow for robot {}: at least {need:.3} m",
+                g.robot
+            ),
+        ));
     }
     let radius = (p.num("radius") + jitter(rng, p.num("radius_jitter"))).max(0.3);
     if radius - 0.5 * w < 0.05 {
@@ -83,7 +98,12 @@ pub(crate) fn build(p: &Resolved, g: &Geometry, rng: &mut Rng) -> Result<Design,
     let on_arc = |t: f64, rr: f64| [c[0] + rr * t.sin(), c[1] - sign * rr * t.cos()];
     let mut regions = vec![(
         "lead_in".to_owned(),
-        vec![[-g.hx - 0.2, -hw, 0.0], [lead + 0.02, -hw, 0.0], [lead + 0.02, hw, 0.0], [-g.hx - 0.2, hw, 0.0]],
+        vec![
+            [-g.hx - 0.2, -hw, 0.0],
+            [lead + 0.02, -hw, 0.0],
+            [lead + 0.02, hw, 0.0],
+            [-g.hx - 0.2, hw, 0.0],
+        ],
     )];
     let pieces = ((angle / 15f64.to_radians()).ceil() as usize).max(1);
     let overlap = 0.02 / radius;
@@ -91,10 +111,22 @@ pub(crate) fn build(p: &Resolved, g: &Geometry, rng: &mut Rng) -> Result<Design,
     for k in 0..pieces {
         let t0 = (angle * k as f64 / pieces as f64 - overlap).max(-overlap);
         let t1 = angle * (k + 1) as f64 / pieces as f64 + overlap;
-        let (a, b, cc, d) = (on_arc(t0, ri), on_arc(t0, ro), on_arc(t1, ro), on_arc(t1, ri));
+        let (a, b, cc, d) = (
+            on_arc(t0, ri),
+            on_arc(t0, ro),
+            on_arc(t1, ro),
+            on_arc(t1, ri),
+        );
         // Counter-clockwise: for a left turn the inner edge is on the left.
-        let quad = if left { vec![b, cc, d, a] } else { vec![a, d, cc, b] };
-        regions.push((format!("arc{}", k + 1), quad.into_iter().map(|q| [q[0], q[1], 0.0]).collect()));
+        let quad = if left {
+            vec![b, cc, d, a]
+        } else {
+            vec![a, d, cc, b]
+        };
+        regions.push((
+            format!("arc{}", k + 1),
+            quad.into_iter().map(|q| [q[0], q[1], 0.0]).collect(),
+        ));
     }
     // Lead-out: a rectangle along the tangent at the arc's end.
     let end = on_arc(angle, radius);
@@ -102,10 +134,21 @@ pub(crate) fn build(p: &Resolved, g: &Geometry, rng: &mut Rng) -> Result<Design,
     let nrm = [-dir[1], dir[0]];
     let out_len = lead + g.hx + 0.2;
     let p0 = [end[0] - 0.02 * dir[0], end[1] - 0.02 * dir[1]];
-    let corner = |s: f64, l: f64| [p0[0] + l * dir[0] + s * nrm[0], p0[1] + l * dir[1] + s * nrm[1], 0.0];
+    let corner = |s: f64, l: f64| {
+        [
+            p0[0] + l * dir[0] + s * nrm[0],
+            p0[1] + l * dir[1] + s * nrm[1],
+            0.0,
+        ]
+    };
     regions.push((
         "lead_out".to_owned(),
-        vec![corner(-hw, 0.0), corner(-hw, out_len), corner(hw, out_len), corner(hw, 0.0)],
+        vec![
+            corner(-hw, 0.0),
+            corner(-hw, out_len),
+            corner(hw, out_len),
+            corner(hw, 0.0),
+        ],
     ));
     // The path: straight, arc, straight; the yaw follows the tangent.
     let mut path = Vec::new();

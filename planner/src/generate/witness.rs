@@ -26,7 +26,11 @@ pub const YAW_SLACK: f64 = 0.01;
 /// The saturated-linear sin of S3: `(−1)^k clamp(θ − kπ, −1, 1)` with `k = round(θ/π)`.
 pub fn pwl_sin(theta: f64) -> f64 {
     let k = (theta / PI).round();
-    let sign = if (k as i64).rem_euclid(2) == 0 { 1.0 } else { -1.0 };
+    let sign = if (k as i64).rem_euclid(2) == 0 {
+        1.0
+    } else {
+        -1.0
+    };
     sign * (theta - k * PI).clamp(-1.0, 1.0)
 }
 
@@ -88,7 +92,12 @@ impl Ground {
 }
 
 fn bbox(r: &Region) -> [f64; 4] {
-    let mut b = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
+    let mut b = [
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    ];
     for v in r.vertices() {
         b[0] = b[0].min(v[0]);
         b[1] = b[1].max(v[0]);
@@ -107,7 +116,11 @@ fn within_reach(feet: &[[f64; 2]], prev_nominal: &[[f64; 2]], reach: f64) -> boo
 /// Walks `path` greedily (the farthest valid path point per block) and returns the trunk poses
 /// of the walk, the first being `path[0]` and the last the end of the path; an error message
 /// naming the path point where no next stance exists.
-pub(crate) fn search(ground: &Ground, path: &[[f64; 3]], robot: &Robot) -> Result<Vec<[f64; 3]>, String> {
+pub(crate) fn search(
+    ground: &Ground,
+    path: &[[f64; 3]],
+    robot: &Robot,
+) -> Result<Vec<[f64; 3]>, String> {
     let reach = robot.reach_half_side - REACH_SLACK;
     let dz = robot.max_step_height_change - HEIGHT_SLACK;
     let yaw_step = robot.max_yaw_change - YAW_SLACK;
@@ -119,9 +132,9 @@ pub(crate) fn search(ground: &Ground, path: &[[f64; 3]], robot: &Robot) -> Resul
             Some((_, z)) => z_prev.push(z),
             None => {
                 return Err(format!(
-                    "the start foot of leg {} at ({:.3}, {:.3}) is not {FOOT_MARGIN} m inside a region",
-                    robot.legs[leg].name, f[0], f[1]
-                ))
+                "the start foot of leg {} at ({:.3}, {:.3}) is not {FOOT_MARGIN} m inside a region",
+                robot.legs[leg].name, f[0], f[1]
+            ))
             }
         }
     }
@@ -191,7 +204,9 @@ pub fn verify_witness(scenario: &Scenario, walk: &[TrunkPose]) -> Vec<String> {
             && (a.yaw - b.yaw).abs() < 1e-6
     };
     if !close(first, &scenario.start().pose) {
-        out.push(format!("the walk starts at {first:?}, not at the start pose"));
+        out.push(format!(
+            "the walk starts at {first:?}, not at the start pose"
+        ));
     }
     if !close(last, scenario.goal()) {
         out.push(format!("the walk ends at {last:?}, not at the goal pose"));
@@ -203,7 +218,10 @@ pub fn verify_witness(scenario: &Scenario, walk: &[TrunkPose]) -> Vec<String> {
     for (k, w) in walk.iter().enumerate().skip(1) {
         let dyaw = (w.yaw - walk[k - 1].yaw).abs();
         if dyaw > robot.max_yaw_change + tol {
-            out.push(format!("block {k}: yaw step {dyaw:.4} > {:.4} (S11)", robot.max_yaw_change));
+            out.push(format!(
+                "block {k}: yaw step {dyaw:.4} > {:.4} (S11)",
+                robot.max_yaw_change
+            ));
         }
         let feet = pwl_stance(robot, pose(w));
         for (leg, (f, n)) in feet.iter().zip(&prev_nominal).enumerate() {
@@ -217,8 +235,7 @@ pub fn verify_witness(scenario: &Scenario, walk: &[TrunkPose]) -> Vec<String> {
                 .iter()
                 .filter(|r| r.contains_xy(f[0], f[1]))
                 .map(|r| r.height_at(f[0], f[1]))
-                .filter(|z| (z - z_prev[leg]).abs() <= robot.max_step_height_change + tol)
-                .next();
+                .find(|z| (z - z_prev[leg]).abs() <= robot.max_step_height_change + tol);
             match z {
                 Some(z) => z_prev[leg] = z,
                 None => out.push(format!(

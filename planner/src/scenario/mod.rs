@@ -142,7 +142,10 @@ impl Scenario {
             if !g.is_object() {
                 return Err(json::invalid(
                     "generator",
-                    format!("expected an object (family, seed, params), found {}", json::describe(g)),
+                    format!(
+                        "expected an object (family, seed, params), found {}",
+                        json::describe(g)
+                    ),
                 ));
             }
         }
