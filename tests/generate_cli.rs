@@ -50,12 +50,29 @@ fn generate_writes_a_loadable_deterministic_scenario_that_plans() {
     let tmp = Tmp::new("plan");
     let (a, b) = (tmp.join("a.json"), tmp.join("b.json"));
     for out in [&a, &b] {
-        let (code, _, err) = strider(&["generate", "turn", "--seed", "3", "--param", "angle=40", "--param", "steps=8", "--param", "plans=1", "-o", path(out)]);
+        let (code, _, err) = strider(&[
+            "generate",
+            "turn",
+            "--seed",
+            "3",
+            "--param",
+            "angle=40",
+            "--param",
+            "steps=8",
+            "--param",
+            "plans=1",
+            "-o",
+            path(out),
+        ]);
         assert_eq!(code, Some(0), "{err}");
         assert!(err.contains("witness walk"), "{err}");
     }
     let text = std::fs::read_to_string(&a).expect("read a");
-    assert_eq!(text, std::fs::read_to_string(&b).expect("read b"), "same seed, different bytes");
+    assert_eq!(
+        text,
+        std::fs::read_to_string(&b).expect("read b"),
+        "same seed, different bytes"
+    );
     let s = Scenario::from_file(&a).expect("the generated file loads");
     assert_eq!(s.name(), "turn_3");
     assert_eq!(s.horizon().steps, 8);
@@ -82,10 +99,24 @@ fn generate_writes_a_loadable_deterministic_scenario_that_plans() {
 fn heightmap_option_writes_terrain_and_a_png_beside_it() {
     let tmp = Tmp::new("hm");
     let out = tmp.join("steps_map.json");
-    let (code, _, err) = strider(&["generate", "stairs", "--seed", "1", "--heightmap", "--resolution", "0.01", "-o", path(&out)]);
+    let (code, _, err) = strider(&[
+        "generate",
+        "stairs",
+        "--seed",
+        "1",
+        "--heightmap",
+        "--resolution",
+        "0.01",
+        "-o",
+        path(&out),
+    ]);
     assert_eq!(code, Some(0), "{err}");
-    let v: Value = serde_json::from_str(&std::fs::read_to_string(&out).expect("read")).expect("json");
-    assert!(v.get("regions").is_none(), "regions written next to terrain");
+    let v: Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).expect("read")).expect("json");
+    assert!(
+        v.get("regions").is_none(),
+        "regions written next to terrain"
+    );
     let t = &v["terrain"];
     assert_eq!(t["heightmap"], "steps_map.png");
     assert_eq!(t["resolution"], 0.01);
@@ -97,7 +128,14 @@ fn heightmap_option_writes_terrain_and_a_png_beside_it() {
     let values: Vec<u16> = img.pixels().map(|p| p.0[0]).collect();
     assert!(values.contains(&0) && values.contains(&1) && values.contains(&65535));
     // The regions version of the same seed: same ground, the highest tread is value 65535.
-    let (code, _, err) = strider(&["generate", "stairs", "--seed", "1", "-o", path(&tmp.join("r.json"))]);
+    let (code, _, err) = strider(&[
+        "generate",
+        "stairs",
+        "--seed",
+        "1",
+        "-o",
+        path(&tmp.join("r.json")),
+    ]);
     assert_eq!(code, Some(0), "{err}");
     let s = Scenario::from_file(tmp.join("r.json")).expect("load");
     let zs: Vec<f64> = s.regions().iter().map(|r| r.vertices()[0][2]).collect();
@@ -112,12 +150,27 @@ fn bad_input_exits_2_and_names_the_problem() {
     let tmp = Tmp::new("bad");
     let o = tmp.join("x.json");
     let cases: [(&[&str], &str); 6] = [
-        (&["generate", "lava", "-o", path(&o)], "unknown family \"lava\" (families: stairs, stones"),
-        (&["generate", "stairs", "--param", "rise=0.09", "-o", path(&o)], "params.rise: 0.09 is out of range; expected [0, 0.05]"),
-        (&["generate", "stairs", "--param", "height=1", "-o", path(&o)], "params.height: unknown parameter of family stairs (valid keys: direction, count"),
-        (&["generate", "stairs", "--param", "rise", "-o", path(&o)], "`rise` is not of the form KEY=VALUE"),
+        (
+            &["generate", "lava", "-o", path(&o)],
+            "unknown family \"lava\" (families: stairs, stones",
+        ),
+        (
+            &["generate", "stairs", "--param", "rise=0.09", "-o", path(&o)],
+            "params.rise: 0.09 is out of range; expected [0, 0.05]",
+        ),
+        (
+            &["generate", "stairs", "--param", "height=1", "-o", path(&o)],
+            "params.height: unknown parameter of family stairs (valid keys: direction, count",
+        ),
+        (
+            &["generate", "stairs", "--param", "rise", "-o", path(&o)],
+            "`rise` is not of the form KEY=VALUE",
+        ),
         (&["generate", "stairs"], "--output: missing"),
-        (&["generate", "stairs", "--robot", "spider", "-o", path(&o)], "--robot: unknown robot \"spider\""),
+        (
+            &["generate", "stairs", "--robot", "spider", "-o", path(&o)],
+            "--robot: unknown robot \"spider\"",
+        ),
     ];
     for (args, want) in cases {
         let (code, _, err) = strider(args);
@@ -135,7 +188,12 @@ fn list_documents_every_family_and_parameter() {
     for f in planner::generate::families() {
         assert!(out.contains(&format!("{}: ", f.name)), "{out}");
         for p in f.all_params() {
-            assert!(out.contains(&format!("    {:<16} {}", p.name, p.doc)), "{}.{}", f.name, p.name);
+            assert!(
+                out.contains(&format!("    {:<16} {}", p.name, p.doc)),
+                "{}.{}",
+                f.name,
+                p.name
+            );
         }
     }
 }
