@@ -14,6 +14,8 @@
 //! - [`plan`]: the plan file of PLAN_FORMAT.md and its independent validation.
 //! - [`pipeline`]: all stages end to end (§0), with the goal and stall rules of the receding horizon.
 //! - [`limits`]: the bounds on every size and magnitude that input controls.
+//! - [`generate`]: generated scenarios by family and seed (stairs, stones, gap, beam, slope, turn,
+//!   rubble, mixed), each with a witness walk that shows the goal is reachable; PNG height maps.
 //! - [`cwc`]: contact wrench cones (friction-cone rays, double description, margin of §4.1–4.2).
 #![warn(missing_docs)]
 // Index loops over parallel per-leg / per-sample arrays read more plainly than zips, and
@@ -23,6 +25,7 @@
 pub mod contact;
 pub mod cwc;
 pub mod error;
+pub mod generate;
 pub mod limits;
 pub mod motion;
 pub mod pipeline;
