@@ -28,7 +28,8 @@
 
 use nalgebra::{DMatrix, DVector, Matrix6, Vector3, Vector6};
 
-use super::double_description::cone_facets;
+use super::double_description::{choose_basis, cone_facets};
+use super::exact::exact_cone_facets;
 use super::linalg::svd;
 use super::rays::{contact_wrench_rays, Contact};
 use crate::PlannerError;
@@ -40,6 +41,13 @@ pub const ZERO_TOL: f64 = 1e-9;
 /// Self-check tolerance on unit vectors in the working frame (ten times [`ZERO_TOL`], to leave
 /// room for rounding in the change of frame).
 pub const CHECK_TOL: f64 = 1e-8;
+/// Rank tolerance of a facet's tight generators in whitened coordinates (float route).
+pub const FACET_RANK_TOL: f64 = 1e-6;
+/// Distance within which a generator counts as matching an extreme ray of the H-cone in the
+/// completeness check (unit vectors, whitened coordinates).
+pub const COMPLETENESS_TOL: f64 = 1e-6;
+/// Unit world rows closer than this are one facet (near-duplicates from rounding).
+pub const DEDUP_TOL: f64 = 1e-9;
 /// Smallest moment length scale `L` (m) used for the working frame (contacts closer together
 /// than this are not rescaled further).
 pub const MIN_LENGTH_SCALE: f64 = 1e-3;
@@ -52,15 +60,27 @@ pub struct WrenchCone {
     equalities: DMatrix<f64>,
     rays: Vec<Vector6<f64>>,
     rank: usize,
+    route: Route,
+}
+
+/// The route of the fallback chain (module docs) that produced a cone's facets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Route {
+    /// Floating-point double description in whitened span coordinates, verified (validity and
+    /// completeness).
+    Float,
+    /// Exact integer double description of the generators rounded to 52 fractional bits, after
+    /// the floating-point result failed its verification.
+    Exact,
 }
 
 impl WrenchCone {
     /// The cone of a stance: the rays of every contact with `edges` friction-cone edges
-    /// (§4.1), computed in a working frame about the first contact. Errors on an empty stance,
+    /// (§4.1), computed in a working frame about the contacts' centroid. Errors on an empty stance,
     /// `edges < 3`, an invalid contact (named by index) or a failed self-check.
     pub fn from_contacts(contacts: &[Contact], edges: usize) -> Result<Self, PlannerError> {
         let rays = contact_wrench_rays(contacts, edges)?;
-        let o = contacts[0].position;
+        let o = contacts.iter().map(|c| c.position).sum::<Vector3<f64>>() / contacts.len() as f64;
         let length = contacts
             .iter()
             .map(|c| (c.position - o).norm())
@@ -113,27 +133,43 @@ impl WrenchCone {
                 equalities: DMatrix::identity(6, 6),
                 rays,
                 rank: 0,
+                route: Route::Float,
             });
         }
+        Self::compute(rays, origin, length, Route::Float)
+    }
+
+    /// The computation of the module docs, steps 1–6. `first` is the first route tried
+    /// (`Route::Exact` skips the floating-point double description; used by the tests to
+    /// cross-check the two routes).
+    pub(crate) fn compute(
+        rays: Vec<Vector6<f64>>,
+        origin: &Vector3<f64>,
+        length: f64,
+        first: Route,
+    ) -> Result<Self, PlannerError> {
         let frame = WorkingFrame::new(origin, length);
 
-        // Unit rays in the working frame, padded with zero columns so that U is 6×6.
+        // Step 1: unit rays in the working frame, padded with zero columns so that U is 6×6.
         let ys: Vec<DVector<f64>> = rays.iter().map(|r| frame.ray(r)).collect();
         let ncols = ys.len().max(6);
         let y_mat = DMatrix::from_fn(6, ncols, |r, c| if c < ys.len() { ys[c][r] } else { 0.0 });
+        // Step 2: the span, by a rank decision relative to the largest singular value.
         let y_svd = svd(&y_mat)?;
         let d = y_svd.rank(RANK_TOL);
-        let span = y_svd.u.columns(0, d).into_owned(); // 6×d
         let null = y_svd.u.columns(d, 6 - d).into_owned(); // 6×(6−d)
+                                                           // Step 3: whitened span coordinates g = Σ_d⁻¹ U_dᵀ y (d×6 map T), normalised.
+        let t = DMatrix::from_fn(d, 6, |k, c| y_svd.u[(c, k)] / y_svd.s[k]);
+        let gens: Vec<DVector<f64>> = ys.iter().map(|y| (&t * y).normalize()).collect();
+        if gens.iter().any(|g| !g.iter().all(|x| x.is_finite())) {
+            return Err(PlannerError::CwcNumerical {
+                message: "a ray vanished in the whitened span coordinates".into(),
+            });
+        }
+        // Step 4: facets in whitened coordinates, with the fallback chain.
+        let (facets, route) = facets_with_fallback(&gens, d, first)?;
 
-        // Facets in span coordinates, then in the working frame (a ← U a), then in the world.
-        let gens: Vec<DVector<f64>> = ys
-            .iter()
-            .map(|y| (span.transpose() * y).normalize())
-            .collect();
-        let facets = cone_facets(&gens, ZERO_TOL, RANK_TOL)?;
-
-        // Equality rows in the world frame: N W, re-orthonormalised, deterministic sign.
+        // Step 5: equality rows in the world frame: N W, re-orthonormalised, deterministic sign.
         let equalities = if d < 6 {
             let eq_world = null.transpose() * &frame.w; // (6−d)×6
             let e_svd = svd(&eq_world.transpose())?;
@@ -149,9 +185,10 @@ impl WrenchCone {
             DMatrix::zeros(0, 6)
         };
 
+        // Inequality rows: a_world = Wᵀ Tᵀ a, orthogonal to A_eq, unit, near-duplicates merged.
         let mut rows: Vec<DVector<f64>> = Vec::with_capacity(facets.len());
         for a in &facets {
-            let mut world = frame.w.transpose() * (&span * a);
+            let mut world = frame.w.transpose() * (t.transpose() * a);
             if d < 6 {
                 let proj = equalities.transpose() * (&equalities * &world);
                 world -= proj;
@@ -162,7 +199,10 @@ impl WrenchCone {
                     message: "a facet normal vanished when mapped back to the world frame".into(),
                 });
             }
-            rows.push(world / norm);
+            let world = world / norm;
+            if !rows.iter().any(|r| (r - &world).norm() <= DEDUP_TOL) {
+                rows.push(world);
+            }
         }
         let inequalities = DMatrix::from_fn(rows.len(), 6, |r, c| rows[r][c]);
 
@@ -171,15 +211,15 @@ impl WrenchCone {
             equalities,
             rays,
             rank: d,
+            route,
         };
         cone.self_check(&frame)?;
         Ok(cone)
     }
 
-    /// Verifies the final (world-frame) rows against the rays, evaluated in the well-conditioned
-    /// working frame: `a_wᵀ ρ = (W⁻ᵀ a_w)ᵀ (W ρ)` exactly (module docs, step 5).
+    /// Step 6: the final (world-frame) rows against the rays, evaluated in the working frame:
+    /// `a_wᵀ ρ = (W⁻ᵀ a_w)ᵀ (W ρ)` exactly (module docs).
     fn self_check(&self, frame: &WorkingFrame) -> Result<(), PlannerError> {
-        let d = self.rank;
         let ys: Vec<DVector<f64>> = self.rays.iter().map(|r| frame.ray(r)).collect();
         for (i, row) in self.equalities.row_iter().enumerate() {
             let b = frame.row(&row.transpose());
@@ -194,10 +234,8 @@ impl WrenchCone {
                 }
             }
         }
-        let need = d.saturating_sub(1);
         for (i, row) in self.inequalities.row_iter().enumerate() {
             let a = frame.row(&row.transpose());
-            let mut tight: Vec<usize> = Vec::new();
             for (j, y) in ys.iter().enumerate() {
                 let v = a.dot(y);
                 if v > CHECK_TOL {
@@ -207,32 +245,14 @@ impl WrenchCone {
                         ),
                     });
                 }
-                if v.abs() <= CHECK_TOL {
-                    tight.push(j);
-                }
-            }
-            if tight.len() < need {
-                return Err(PlannerError::CwcNumerical {
-                    message: format!(
-                        "facet {i} is tight on {} rays; a facet of a {d}-dimensional cone needs {need}",
-                        tight.len()
-                    ),
-                });
-            }
-            if need > 0 {
-                let m = DMatrix::from_fn(6, tight.len(), |r, c| ys[tight[c]][r]);
-                let rank = svd(&m)?.rank(1e-6);
-                if rank != need {
-                    return Err(PlannerError::CwcNumerical {
-                        message: format!(
-                            "facet {i}: its {} tight rays have rank {rank}, expected {need}",
-                            tight.len()
-                        ),
-                    });
-                }
             }
         }
         Ok(())
+    }
+
+    /// Which route of the fallback chain produced the facets.
+    pub fn route(&self) -> Route {
+        self.route
     }
 
     /// Inequality rows `A_in` (one facet per row, `m × 6`, unit norm): `A_in w ≤ 0` on the cone.
@@ -305,6 +325,159 @@ impl WrenchCone {
     pub fn equality_values(&self, w: &Vector6<f64>) -> DVector<f64> {
         &self.equalities * DVector::from_column_slice(w.as_slice())
     }
+}
+
+/// Facets of `cone{gens}` (unit generators spanning `R^d`) by the fallback chain of the module
+/// docs: the verified floating-point double description, else the exact one.
+fn facets_with_fallback(
+    gens: &[DVector<f64>],
+    d: usize,
+    first: Route,
+) -> Result<(Vec<DVector<f64>>, Route), PlannerError> {
+    let mut float_failure = String::from("skipped");
+    if first == Route::Float {
+        match cone_facets(gens, ZERO_TOL, RANK_TOL) {
+            Ok(f) => match verify(gens, &f, d, FACET_RANK_TOL).and_then(|()| complete(gens, &f, d))
+            {
+                Ok(()) => return Ok((f, Route::Float)),
+                // A cone with a lineality space (fewer than d facets): valid, but not
+                // certified complete (module docs, "Limits"); the exact route cannot do better,
+                // as rounding may turn such a cone into all of R^d.
+                Err(_) if f.len() < d && verify(gens, &f, d, FACET_RANK_TOL).is_ok() => {
+                    return Ok((f, Route::Float))
+                }
+                Err(e) => float_failure = e,
+            },
+            Err(e) => float_failure = e.to_string(),
+        }
+    }
+    let basis = choose_basis(gens, d, RANK_TOL)?;
+    let facets = snap_facets(gens, &exact_cone_facets(gens, &basis)?, d)?;
+    verify(gens, &facets, d, FACET_RANK_TOL).map_err(|e| PlannerError::CwcNumerical {
+        message: format!(
+            "degenerate cone: the floating-point double description failed ({float_failure}) \
+             and the exact one does not verify ({e})"
+        ),
+    })?;
+    Ok((facets, Route::Exact))
+}
+
+/// Merges the facets of the exact route that are one facet of the unrounded data. Rounding the
+/// generators splits a facet that is tight on more than `d − 1` generators into several facets
+/// whose normals differ by the rounding divided by the conditioning of their tight subsets. Each
+/// facet's tight set `S = {j : |aᵀg_j| ≤ CHECK_TOL}` is computed; a facet whose tight set is
+/// contained in another's is dropped (one set of equal sets is kept); the kept normals are refit
+/// to their tight sets (the left singular vector of `[g_j]_{j∈S}` with the smallest singular
+/// value, signed so that `aᵀg ≤ 0`).
+fn snap_facets(
+    gens: &[DVector<f64>],
+    facets: &[DVector<f64>],
+    d: usize,
+) -> Result<Vec<DVector<f64>>, PlannerError> {
+    let tight: Vec<Vec<usize>> = facets
+        .iter()
+        .map(|a| {
+            (0..gens.len())
+                .filter(|&j| a.dot(&gens[j]).abs() <= CHECK_TOL)
+                .collect()
+        })
+        .collect();
+    let subset = |a: &[usize], b: &[usize]| a.iter().all(|x| b.binary_search(x).is_ok());
+    let mut out: Vec<DVector<f64>> = Vec::new();
+    for (i, s) in tight.iter().enumerate() {
+        let dominated = tight
+            .iter()
+            .enumerate()
+            .any(|(k, t)| k != i && subset(s, t) && (t.len() > s.len() || k < i));
+        if dominated {
+            continue;
+        }
+        if s.len() + 1 < d {
+            out.push(facets[i].clone());
+            continue;
+        }
+        let m = DMatrix::from_fn(d, s.len().max(d), |r, c| {
+            if c < s.len() {
+                gens[s[c]][r]
+            } else {
+                0.0
+            }
+        });
+        let dec = svd(&m)?;
+        let mut a = dec.u.column(d - 1).into_owned();
+        if a.dot(&facets[i]) < 0.0 {
+            a.neg_mut();
+        }
+        out.push(a);
+    }
+    Ok(out)
+}
+
+/// Validity of facets in whitened coordinates: every generator satisfies every facet
+/// (`aᵀg ≤ CHECK_TOL`), and every facet is tight on `d − 1` or more generators whose rank,
+/// decided relative to their largest singular value with `rank_tol`, is `d − 1` (`rank_tol = 0`
+/// skips the rank test, for exact facets, which are tight on `d − 1` independent generators by
+/// construction).
+fn verify(
+    gens: &[DVector<f64>],
+    facets: &[DVector<f64>],
+    d: usize,
+    rank_tol: f64,
+) -> Result<(), String> {
+    let need = d.saturating_sub(1);
+    for (i, a) in facets.iter().enumerate() {
+        let mut tight: Vec<usize> = Vec::new();
+        for (j, g) in gens.iter().enumerate() {
+            let v = a.dot(g);
+            if v > CHECK_TOL {
+                return Err(format!("generator {j} violates facet {i} by {v:e}"));
+            }
+            if v.abs() <= CHECK_TOL {
+                tight.push(j);
+            }
+        }
+        if tight.len() < need {
+            return Err(format!(
+                "facet {i} is tight on {} generators, needs {need}",
+                tight.len()
+            ));
+        }
+        if rank_tol > 0.0 && need > 0 {
+            let m = DMatrix::from_fn(d, tight.len(), |r, c| gens[tight[c]][r]);
+            let rank = svd(&m).map_err(|e| e.to_string())?.rank(rank_tol);
+            if rank != need {
+                return Err(format!(
+                    "facet {i}: its {} tight generators have rank {rank}, expected {need}",
+                    tight.len()
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Completeness of facets in whitened coordinates (no facet missing): the H-cone
+/// `P = {x : aᵢᵀx ≤ 0}` contains `C = cone{g}`; if a facet of `C` were missing, `P` would have
+/// an extreme ray outside `C`. The extreme rays of `P` are the facets of `cone{aᵢ}` (a second,
+/// dual double description), and each must be one of the generators (within
+/// [`COMPLETENESS_TOL`]). A cone claimed to be all of `R^d`, or facets that do not span `R^d`
+/// (`P` not pointed), cannot be certified this way and fail the check.
+fn complete(gens: &[DVector<f64>], facets: &[DVector<f64>], d: usize) -> Result<(), String> {
+    if facets.len() < d {
+        return Err(format!(
+            "{} facets cannot bound a pointed cone in R^{d}",
+            facets.len()
+        ));
+    }
+    let extreme = cone_facets(facets, ZERO_TOL, RANK_TOL).map_err(|e| e.to_string())?;
+    for (k, b) in extreme.iter().enumerate() {
+        if !gens.iter().any(|g| (g - b).norm() <= COMPLETENESS_TOL) {
+            return Err(format!(
+                "extreme ray {k} of the H-representation is not a generator: a facet is missing"
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// The working frame of §4.1 "Numerical scaling": `y = W ρ`, `W = S M`,

@@ -74,7 +74,11 @@ struct PolarRay {
 
 /// Picks `d` generators greedily, each maximising the smallest singular value of the chosen set,
 /// so the starting simplex is as well conditioned as the data allows.
-fn choose_basis(gens: &[DVector<f64>], d: usize, tol: f64) -> Result<Vec<usize>, PlannerError> {
+pub(crate) fn choose_basis(
+    gens: &[DVector<f64>],
+    d: usize,
+    tol: f64,
+) -> Result<Vec<usize>, PlannerError> {
     let mut basis: Vec<usize> = Vec::with_capacity(d);
     for _ in 0..d {
         let mut best: Option<(usize, f64)> = None;
@@ -210,10 +214,10 @@ pub(crate) fn cone_facets(
         rays = next;
     }
 
-    // Remove numerical duplicates (cosine > 1 − 1e-9).
+    // Remove numerical duplicates (unit normals closer than 1e-12).
     let mut out: Vec<DVector<f64>> = Vec::with_capacity(rays.len());
     for r in rays {
-        if !out.iter().any(|a| a.dot(&r.normal) > 1.0 - 1e-9) {
+        if !out.iter().any(|a| (a - &r.normal).norm() <= 1e-12) {
             out.push(r.normal);
         }
     }

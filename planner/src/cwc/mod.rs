@@ -33,14 +33,20 @@
 mod cache;
 mod cone;
 mod double_description;
+mod exact;
 mod linalg;
 mod margin;
+#[cfg(test)]
+mod property_tests;
 mod rays;
 #[cfg(test)]
 mod test_support;
 
 pub use cache::{ConeCache, StanceKey};
-pub use cone::{WrenchCone, CHECK_TOL, MIN_LENGTH_SCALE, RANK_TOL, ZERO_TOL};
+pub use cone::{
+    Route, WrenchCone, CHECK_TOL, COMPLETENESS_TOL, DEDUP_TOL, FACET_RANK_TOL, MIN_LENGTH_SCALE,
+    RANK_TOL, ZERO_TOL,
+};
 pub use margin::{
     required_wrench, required_wrench_with_gravity, required_wrench_zero_cam,
     required_wrench_zero_cam_with_gravity, CwcMargin, MarginParams, DEFAULT_EQ_TOL, DEFAULT_Q_W,
