@@ -83,4 +83,16 @@ pub enum PlannerError {
         /// Which check failed, with the offending values.
         message: String,
     },
+    /// A stance of the schedule whose contact wrench cone stage 2 cannot use: the feet coincide
+    /// (the cone cannot resist any moment), or the cone computation failed even on its exact
+    /// fallback route.
+    #[error("stance at t = {t:.3} s ({feet}) is degenerate: {reason}")]
+    DegenerateStance {
+        /// Sample time (s).
+        t: f64,
+        /// The stance feet: leg names and positions, e.g. `FL (0.100, 0.005, 0.000)`.
+        feet: String,
+        /// Why the cone cannot be used.
+        reason: String,
+    },
 }

@@ -1,27 +1,28 @@
 //! The contact wrench cone in H-representation (FORMULATION.md §4.1).
 //!
 //! `CWC = cone{ρ_{c,e}} = {w ∈ R⁶ : A_in w ≤ 0, A_eq w = 0}`, moments about the world origin,
-//! every row of unit norm. Computation ([`WrenchCone::from_rays`]):
+//! every row of unit norm. Computation ([`WrenchCone::from_rays_in_frame`]; tolerances and the
+//! fallback chain are summarised in the `cwc` module docs):
 //!
 //! 1. **Working frame** (§4.1 "Numerical scaling"): rays are re-expressed about a local point
-//!    `o` and the moment part divided by a length `L`, `y = S M ρ` with
-//!    `M = [[I, 0], [−[o]×, I]]`, `S = diag(1, 1, 1, 1/L, 1/L, 1/L)`, then normalised to unit
-//!    length (a positive scaling does not change the cone). This is an exact change of
-//!    variables; a working row `a` becomes the world row `(S M)ᵀ a`.
-//! 2. **Span**: `d = rank[y]` by SVD with tolerance `1e-9·σ_max`. If `d < 6`, the left null space
-//!    `N` gives the equality rows, and the rays are written in the orthonormal span basis `U`,
-//!    where the cone is full-dimensional.
-//! 3. **Facets** by double description (see the `double_description` module), mapped back with
-//!    `a ← U a`.
-//! 4. **Back to the world frame**: inequality rows `(S M)ᵀ a` are made orthogonal to the
+//!    `o` (the stance centroid for [`WrenchCone::from_contacts`]) and the moment part divided by
+//!    a length `L`, `y = S M ρ` with `M = [[I, 0], [−[o]×, I]]`, `S = diag(1, 1, 1, 1/L, 1/L, 1/L)`,
+//!    then normalised to unit length (a positive scaling does not change the cone). This is an
+//!    exact change of variables; a working row `a` becomes the world row `(S M)ᵀ a`.
+//! 2. **Span**: `d = rank[y]` by SVD with tolerance `RANK_TOL·σ_max`. If `d < 6`, the left null
+//!    space `N` gives the equality rows.
+//! 3. **Whitening**: generators `g = Σ_d⁻¹ U_dᵀ y`, normalised (`T = Σ_d⁻¹ U_dᵀ`), in which the
+//!    cone is full-dimensional and its ray matrix isotropic.
+//! 4. **Facets** by the fallback chain: verified floating-point double description (validity
+//!    and completeness), else the exact integer one (`exact` module), else an error. Facets map
+//!    back to the working frame by `a ← Tᵀ a`.
+//! 5. **Back to the world frame**: inequality rows `(S M)ᵀ a` are made orthogonal to the
 //!    equality rows (this does not change the set `{A_in w ≤ 0, A_eq w = 0}`, and makes the rows
 //!    independent of the working frame chosen) and normalised; equality rows `N (S M)` are
 //!    re-orthonormalised by SVD.
-//! 5. **Self-check** of the final world rows, evaluated in the working frame where it is well
+//! 6. **Final check** of the world rows, evaluated in the working frame where it is well
 //!    conditioned (`a_wᵀρ = (W⁻ᵀa_w)ᵀ(Wρ)` exactly, both sides normalised): every ray satisfies
-//!    every inequality (`aᵀy ≤ CHECK_TOL`, i.e. 1e-9 scaled by 10 for rounding) and equality, and
-//!    every facet is tight on at least `d − 1` rays whose rank is `d − 1`. A failure is an error,
-//!    not a panic.
+//!    every inequality (`aᵀy ≤ CHECK_TOL`) and equality. A failure is an error, not a panic.
 //!
 //! All SVDs go through a verified wrapper (nalgebra's SVD can be inaccurate on rank-deficient
 //! matrices; see the `linalg` module).
@@ -352,8 +353,8 @@ fn facets_with_fallback(
         }
     }
     let basis = choose_basis(gens, d, RANK_TOL)?;
-    let facets = snap_facets(gens, &exact_cone_facets(gens, &basis)?, d)?;
-    verify(gens, &facets, d, FACET_RANK_TOL).map_err(|e| PlannerError::CwcNumerical {
+    let facets = snap_facets(gens, &exact_cone_facets(gens, &basis)?, d);
+    verify(gens, &facets, d, 0.0).map_err(|e| PlannerError::CwcNumerical {
         message: format!(
             "degenerate cone: the floating-point double description failed ({float_failure}) \
              and the exact one does not verify ({e})"
@@ -368,12 +369,8 @@ fn facets_with_fallback(
 /// facet's tight set `S = {j : |aᵀg_j| ≤ CHECK_TOL}` is computed; a facet whose tight set is
 /// contained in another's is dropped (one set of equal sets is kept); the kept normals are refit
 /// to their tight sets (the left singular vector of `[g_j]_{j∈S}` with the smallest singular
-/// value, signed so that `aᵀg ≤ 0`).
-fn snap_facets(
-    gens: &[DVector<f64>],
-    facets: &[DVector<f64>],
-    d: usize,
-) -> Result<Vec<DVector<f64>>, PlannerError> {
+/// value, signed so that `aᵀg ≤ 0`) when that set is well conditioned.
+fn snap_facets(gens: &[DVector<f64>], facets: &[DVector<f64>], d: usize) -> Vec<DVector<f64>> {
     let tight: Vec<Vec<usize>> = facets
         .iter()
         .map(|a| {
@@ -392,7 +389,7 @@ fn snap_facets(
         if dominated {
             continue;
         }
-        if s.len() + 1 < d {
+        if d < 2 || s.len() + 1 < d {
             out.push(facets[i].clone());
             continue;
         }
@@ -403,14 +400,23 @@ fn snap_facets(
                 0.0
             }
         });
-        let dec = svd(&m)?;
+        let Ok(dec) = svd(&m) else {
+            out.push(facets[i].clone());
+            continue;
+        };
+        // Refit only a well-conditioned tight set (rank d − 1 with a clear gap); a thin facet
+        // keeps its exact normal, which a refit could not improve.
+        if dec.s[d - 2] <= FACET_RANK_TOL * dec.s[0] {
+            out.push(facets[i].clone());
+            continue;
+        }
         let mut a = dec.u.column(d - 1).into_owned();
         if a.dot(&facets[i]) < 0.0 {
             a.neg_mut();
         }
         out.push(a);
     }
-    Ok(out)
+    out
 }
 
 /// Validity of facets in whitened coordinates: every generator satisfies every facet

@@ -91,7 +91,9 @@ pub(crate) fn choose_basis(
                 let g = if c < basis.len() { basis[c] } else { j };
                 gens[g][r]
             });
-            let smallest = svd(&m)?.smallest();
+            // A candidate whose SVD cannot be computed accurately is skipped.
+            let Ok(dec) = svd(&m) else { continue };
+            let smallest = dec.smallest();
             let better = match best {
                 None => true,
                 Some((_, b)) => smallest > b,

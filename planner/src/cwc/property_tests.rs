@@ -41,7 +41,7 @@ fn frame(o: &Vector3<f64>, l: f64) -> Matrix6<f64> {
 
 /// In the working frame `y = W ρ / ‖W ρ‖` about the centroid `o` (scale `l`): every
 /// `(d − 1)`-subset of rays whose normal (cofactor vector of the subset and the null-space
-/// basis) is well conditioned (its norm > 1e-7, the columns being unit vectors) defines a
+/// basis) is not degenerate (its norm > 1e-12, the columns being unit vectors) defines a
 /// hyperplane; it is a facet if every ray lies on one side (within 1e-10). Facets are identified
 /// by their tight sets; of the subsets giving one facet, the best-conditioned one gives the
 /// normal. Facets and equality rows are mapped back to the world frame (`a ↦ Wᵀa`, `N ↦ N W`).
@@ -93,7 +93,7 @@ fn brute_force(rays: &[Vector6<f64>], o: &Vector3<f64>, l: f64) -> Brute {
             };
         }
         let cond = a.norm();
-        if cond > 1e-7 {
+        if cond > 1e-12 {
             a /= cond;
             let vals: Vec<f64> = unit.iter().map(|r| a.dot(r)).collect();
             let max = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
@@ -316,4 +316,110 @@ fn cones_equal_brute_force_on_1200_random_stances() {
     }
     println!("category: [float, exact] routes: {routes:?}");
     println!("worst facet distance {worst_facet:e}, worst relative margin difference {worst_margin:e} over {margins} margins");
+}
+
+/// Stances found by a search over 20 000 random near-collinear stances (feet within 0.1 mm to
+/// 3 cm of a line in plan, heights ±1 cm, 1.5–3 m from the origin): the first two fail the
+/// floating-point verification (a facet whose tight generators are nearly dependent) and are
+/// solved by the exact route; the third made an SVD of the exact route fail before.
+fn found_stances() -> Vec<(Vec<[f64; 3]>, f64)> {
+    vec![
+        (
+            vec![
+                [
+                    1.7211713064835158e-2,
+                    1.5173613447863752,
+                    4.522641633461799e-1,
+                ],
+                [
+                    1.0647950289543474e-2,
+                    1.5135023291003462,
+                    4.481169650853457e-1,
+                ],
+                [
+                    -4.888413003361708e-2,
+                    1.477638202454494,
+                    4.480589378933965e-1,
+                ],
+                [2.50595693189981e-2, 1.522067421867199, 4.491223711361898e-1],
+                [
+                    -4.395500296233626e-2,
+                    1.4806996584901722,
+                    4.400477705716099e-1,
+                ],
+                [
+                    -1.5762148405362136e-2,
+                    1.4975807423251686,
+                    4.476969310030092e-1,
+                ],
+            ],
+            1.0,
+        ),
+        (
+            vec![
+                [
+                    1.2952527487896734,
+                    -2.4680097600572144,
+                    1.8709485118586727e-1,
+                ],
+                [
+                    1.2342150490396877,
+                    -2.5576580451899704,
+                    1.872833835767789e-1,
+                ],
+                [1.2545282490460665, -2.532982591282917, 1.935154596081864e-1],
+            ],
+            0.7,
+        ),
+        (
+            vec![
+                [
+                    2.2615485929682335,
+                    -1.1864914851620116,
+                    2.1252905738239972e-1,
+                ],
+                [2.34274233185051, -1.19527562654728, 2.1716205145711862e-1],
+                [
+                    2.3563152018034983,
+                    -1.1974661752680922,
+                    2.125070438713678e-1,
+                ],
+            ],
+            0.7,
+        ),
+    ]
+}
+
+#[test]
+fn found_near_collinear_stances_equal_brute_force() {
+    for (i, (feet, mu)) in found_stances().into_iter().enumerate() {
+        let contacts: Vec<Contact> = feet
+            .iter()
+            .map(|p| Contact::flat(Vector3::new(p[0], p[1], p[2]), mu))
+            .collect();
+        let cone =
+            WrenchCone::from_contacts(&contacts, 4).unwrap_or_else(|e| panic!("stance {i}: {e}"));
+        let k = contacts.len() as f64;
+        let centre = contacts.iter().map(|c| c.position).sum::<Vector3<f64>>() / k;
+        let radius = contacts
+            .iter()
+            .map(|c| (c.position - centre).norm())
+            .fold(1e-3, f64::max);
+        let brute = brute_force(cone.rays(), &centre, radius);
+        assert_eq!(cone.rank(), brute.rank, "stance {i}");
+        let dist = set_distance(&rows(&cone), &brute.facets).unwrap_or_else(|| {
+            panic!(
+                "stance {i} ({:?}): {} facets, brute force {}",
+                cone.route(),
+                cone.num_inequalities(),
+                brute.facets.len()
+            )
+        });
+        println!(
+            "stance {i}: route {:?}, {} facets, distance to brute force {dist:e}",
+            cone.route(),
+            cone.num_inequalities()
+        );
+        assert!(dist <= TOL, "stance {i}: facets differ by {dist:e}");
+    }
 }

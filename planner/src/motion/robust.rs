@@ -57,7 +57,24 @@ pub(crate) fn cones_of(
                 ),
             });
         }
-        cache.cone_for(&s.contacts)?;
+        let degenerate = |reason: String| PlannerError::DegenerateStance {
+            t: s.t,
+            feet: feet_of(scenario, &s.stance, &s.contacts),
+            reason,
+        };
+        let cone = cache.cone_for(&s.contacts).map_err(|e| match e {
+            PlannerError::CwcNumerical { message } => degenerate(message),
+            other => other,
+        })?;
+        // Distinct feet give a cone of rank 5 (all feet on one line) or 6; a lower rank means
+        // the feet coincide and no moment can be resisted.
+        if cone.rank() < 5 {
+            return Err(degenerate(format!(
+                "its contact wrench cone has rank {} < 5: the feet coincide (within the rank \
+                 tolerance), so the stance cannot resist any moment",
+                cone.rank()
+            )));
+        }
         let key = crate::cwc::StanceKey::new(&s.contacts, scenario.friction_edges());
         idx.push(
             cache
@@ -68,6 +85,26 @@ pub(crate) fn cones_of(
         );
     }
     Ok((cache, idx))
+}
+
+/// `FL (x, y, z), FR (x, y, z), …` for the stance legs of a sample.
+fn feet_of(scenario: &Scenario, stance: &[usize], contacts: &[crate::cwc::Contact]) -> String {
+    stance
+        .iter()
+        .zip(contacts)
+        .map(|(&l, c)| {
+            let name = scenario
+                .robot()
+                .legs
+                .get(l)
+                .map_or_else(|| format!("leg {l}"), |leg| leg.name.clone());
+            format!(
+                "{name} ({:.3}, {:.3}, {:.3})",
+                c.position.x, c.position.y, c.position.z
+            )
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 fn cone_at(cache: &ConeCache, i: usize) -> Result<&WrenchCone, PlannerError> {
