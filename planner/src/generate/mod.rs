@@ -163,7 +163,7 @@ pub const FAMILIES: &[Family] = &[
     },
     Family {
         name: "mixed",
-        summary: "a course of random sections (stairs, stones, gap, slope, beam) between short landings",
+        summary: "a course of random sections (stairs, stones, gap, slope, beam, rubble) between short landings",
         params: mixed::PARAMS,
         build: mixed::build,
     },
