@@ -45,6 +45,21 @@ pub enum PlannerError {
         /// What to try.
         hint: String,
     },
+    /// A movable step can reach no region within the horizon (found by the reachability analysis
+    /// of per-step region pruning): the plan is infeasible by construction.
+    #[error(
+        "step {step} (leg {leg}) can reach no region: {message} (nearest region: `{nearest}`)"
+    )]
+    Unreachable {
+        /// Global step index (the fixed start stance is steps `0..n`).
+        step: usize,
+        /// The step's leg.
+        leg: String,
+        /// Name of the region nearest to the step's reach box.
+        nearest: String,
+        /// The reach box and the distance to the nearest region.
+        message: String,
+    },
     /// A solution failed the independent check in the original model.
     #[error("{stage} plan {plan}: the solver's answer violates the model: {violations}")]
     Unverified {

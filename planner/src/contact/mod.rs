@@ -7,12 +7,14 @@
 
 mod model;
 mod plan;
+mod reachability;
 mod yaw;
 
 pub use model::{
     swing_patterns, ContactFormulation, ContactModel, GaitEncoding, PlanInput, MAX_PATTERNS,
 };
 pub use plan::{ContactPlan, ContactSolve, Footstep, Phase};
+pub use reachability::{Interval, Reachability, StepReach, REACH_TOL};
 pub use yaw::YawGrid;
 
 use crate::error::PlannerError;
@@ -214,12 +216,7 @@ impl<'s> ContactPlanner<'s> {
             }
             for i in 0..cm.steps {
                 let [x, y, z] = cm.feet[i];
-                let r = cm.region[i]
-                    .iter()
-                    .enumerate()
-                    .max_by(|a, b| sol.value(*a.1).total_cmp(&sol.value(*b.1)))
-                    .map(|(r, _)| r)
-                    .unwrap_or(0);
+                let r = cm.region_of(i, &sol);
                 let global = offset + used.iter().position(|&p| p == local[i]).unwrap_or(0) + 1;
                 footsteps.push(Footstep {
                     index: footsteps.len(),

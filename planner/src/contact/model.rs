@@ -32,11 +32,14 @@
 //! Phase windows (cheap, exact): a step of movable block β can only swing in phases
 //! `[(β−1)·m + 1, N_t − (B−β)·m]`, `m = ⌈n / largest swing group⌉`; `T` outside is fixed to 0 by bounds.
 
+use super::reachability::Reachability;
 use super::yaw::YawGrid;
 use crate::error::PlannerError;
 use crate::robot::Robot;
 use crate::scenario::{ContactSettings, Region};
-use modeling::{square, sum, Activation, LinExpr, Model, QuadExpr, SegmentFormulation, Var};
+use modeling::{
+    square, sum, Activation, LinExpr, Model, QuadExpr, SegmentFormulation, Solution, Var,
+};
 
 /// Switches between equivalent formulations of the stage-1 model (same feasible plans, same optimum).
 /// The default is the strongest measured: exact σ², the valid equality, phase windows, big-M
@@ -55,6 +58,11 @@ pub struct ContactFormulation {
     pub no_empty_phases: bool,
     /// Formulation of the sin/cos segment selections.
     pub segments: SegmentFormulation,
+    /// Per-step region pruning by reachability ([`Reachability`]): a step gets a region binary
+    /// only for the regions it can reach within the horizon (none when one is left), and its
+    /// position bounds come from those regions. Exact (same feasible plans); off = every step gets
+    /// a binary for every region and the bounds of the whole map.
+    pub region_pruning: bool,
     /// Gait encoding: the paper's transition matrix or per-block swing patterns.
     pub gait: GaitEncoding,
 }
@@ -77,6 +85,7 @@ impl Default for ContactFormulation {
             beta_sum_equality: true,
             phase_windows: true,
             no_empty_phases: false,
+            region_pruning: true,
             segments: SegmentFormulation::BigM,
             gait: GaitEncoding::Patterns,
         }
@@ -92,6 +101,7 @@ impl ContactFormulation {
             beta_sum_equality: false,
             phase_windows: false,
             no_empty_phases: false,
+            region_pruning: false,
             segments: SegmentFormulation::BigM,
             gait: GaitEncoding::Matrix,
         }
@@ -140,8 +150,14 @@ pub struct ContactModel {
     pub feet: Vec<[Var; 3]>,
     /// Yaw of movable block `b` (index 0 = first movable block).
     pub yaw: Vec<Var>,
-    /// Region binaries `H[i][r]` of movable step `i`.
+    /// Region binaries of movable step `i`, one per entry of `region_ids[i]` (empty when the step
+    /// has a single reachable region, which needs no binary).
     pub region: Vec<Vec<Var>>,
+    /// The regions (indices into the scenario's regions) movable step `i` may use: all of them
+    /// without pruning, the reachable ones with it.
+    pub region_ids: Vec<Vec<usize>>,
+    /// The reachability analysis behind the pruning (`None` when pruning is off).
+    pub reachability: Option<Reachability>,
     /// The phase of each movable step, as an affine expression of the gait variables.
     pub phase: Vec<LinExpr>,
     /// Height-change indicator `δ_i`.
@@ -158,6 +174,21 @@ impl ContactModel {
     /// Declares the MICP of one plan.
     pub fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
         build(input)
+    }
+
+    /// The region (index into the scenario's regions) movable step `i` stands on in `sol`: the
+    /// one whose binary is largest, or the only one the step may use.
+    pub fn region_of(&self, i: usize, sol: &Solution) -> usize {
+        let ids = &self.region_ids[i];
+        if self.region[i].is_empty() {
+            return ids.first().copied().unwrap_or(0);
+        }
+        self.region[i]
+            .iter()
+            .zip(ids)
+            .max_by(|a, b| sol.value(*a.0).total_cmp(&sol.value(*b.0)))
+            .map(|(_, &r)| r)
+            .unwrap_or(0)
     }
 }
 
@@ -262,6 +293,13 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
         sinv.push(sn.into());
     }
 
+    // ---- per-step reachability (region pruning) ----
+    let reach = if fm.region_pruning {
+        Some(Reachability::analyse(input, &grid)?)
+    } else {
+        None
+    };
+
     // ---- footsteps (S1, S7, S8) ----
     let mut feet: Vec<[Var; 3]> = Vec::with_capacity(nf);
     // Position expressions of every step (initial ones are constants).
@@ -272,9 +310,16 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
         .collect();
     for i in 0..nf {
         let j = n + i;
-        let x = m.continuous(format!("f[{j}].x"), xl, xh)?;
-        let y = m.continuous(format!("f[{j}].y"), yl, yh)?;
-        let z = m.continuous(format!("f[{j}].z"), zl, zh)?;
+        let ([x0, x1], [y0, y1], [z0, z1]) = match &reach {
+            Some(rc) => {
+                let st = &rc.steps[i];
+                ([st.x.lo, st.x.hi], [st.y.lo, st.y.hi], [st.z.lo, st.z.hi])
+            }
+            None => ([xl, xh], [yl, yh], [zl, zh]),
+        };
+        let x = m.continuous(format!("f[{j}].x"), x0, x1)?;
+        let y = m.continuous(format!("f[{j}].y"), y0, y1)?;
+        let z = m.continuous(format!("f[{j}].z"), z0, z1)?;
         feet.push([x, y, z]);
         pos.push([x.into(), y.into(), z.into()]);
     }
@@ -313,22 +358,48 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
     }
 
     // ---- safe regions (S13) ----
+    // With pruning, a step with a single reachable region gets that region's rows directly.
     let mut region: Vec<Vec<Var>> = Vec::with_capacity(nf);
+    let mut region_ids: Vec<Vec<usize>> = Vec::with_capacity(nf);
     for i in 0..nf {
         let j = n + i;
-        let h = (0..input.regions.len())
+        let ids: Vec<usize> = match &reach {
+            Some(rc) => rc.steps[i].regions.clone(),
+            None => (0..input.regions.len()).collect(),
+        };
+        let [x, y, z] = feet[i];
+        if reach.is_some() && ids.len() == 1 {
+            let r = ids[0];
+            let reg = &input.regions[r];
+            for (e, hs) in reg.halfspaces().iter().enumerate() {
+                m.add_constraint(
+                    format!("region[{j},{r}].e[{e}]"),
+                    (hs.a[0] * x + hs.a[1] * y).leq(hs.b),
+                )?;
+            }
+            let nrm = reg.normal();
+            m.add_constraint(
+                format!("region[{j},{r}].plane"),
+                (nrm[0] * x + nrm[1] * y + nrm[2] * z).equals(reg.plane_offset()),
+            )?;
+            region.push(Vec::new());
+            region_ids.push(ids);
+            continue;
+        }
+        let h = ids
+            .iter()
             .map(|r| m.binary(format!("H[{j},{r}]")))
             .collect::<Result<Vec<_>, _>>()?;
         m.add_constraint(
             format!("region_one[{j}]"),
             sum(h.iter().copied()).equals(1.0),
         )?;
-        let [x, y, z] = feet[i];
-        for (r, reg) in input.regions.iter().enumerate() {
+        for (k, &r) in ids.iter().enumerate() {
+            let reg = &input.regions[r];
             for (e, hs) in reg.halfspaces().iter().enumerate() {
                 m.add_implication(
                     format!("region[{j},{r}].e[{e}]"),
-                    h[r],
+                    h[k],
                     Activation::OnOne,
                     (hs.a[0] * x + hs.a[1] * y).leq(hs.b),
                 )?;
@@ -336,12 +407,13 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
             let nrm = reg.normal();
             m.add_implication(
                 format!("region[{j},{r}].plane"),
-                h[r],
+                h[k],
                 Activation::OnOne,
                 (nrm[0] * x + nrm[1] * y + nrm[2] * z).equals(reg.plane_offset()),
             )?;
         }
         region.push(h);
+        region_ids.push(ids);
     }
 
     // ---- terrain indicators (S12, S17) ----
@@ -351,7 +423,23 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
     let mut delta: Vec<Var> = Vec::with_capacity(nf);
     for i in 0..nf {
         let j = n + i;
-        let dz = m.continuous(format!("dz[{j}]"), dz_lo, dz_hi)?;
+        // With pruning, the step's and the previous step's height ranges bound dz (S12 ∩ ranges).
+        let (lo, hi) = match &reach {
+            Some(rc) => {
+                let now = rc.steps[i].z;
+                let before = if i >= n {
+                    rc.steps[i - n].z
+                } else {
+                    let z0 = input.start[i][2];
+                    super::reachability::Interval { lo: z0, hi: z0 }
+                };
+                let lo = (now.lo - before.hi).max(-robot.max_step_height_change);
+                let hi = (now.hi - before.lo).min(robot.max_step_height_change);
+                (lo.min(hi), hi.max(lo))
+            }
+            None => (dz_lo, dz_hi),
+        };
+        let dz = m.continuous(format!("dz[{j}]"), lo, hi)?;
         m.add_constraint(
             format!("height[{j}]"),
             (LinExpr::from(dz) - pos[j][2].clone() + pos[j - n][2].clone()).equals(0.0),
@@ -435,6 +523,8 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
         feet,
         yaw,
         region,
+        region_ids,
+        reachability: reach,
         phase: gait.phase,
         delta,
         yaw_grid: grid,
