@@ -179,6 +179,9 @@ enum Command {
         /// Directory of scenario files.
         #[arg(long, default_value = "scenarios")]
         dir: PathBuf,
+        /// Only the stage-1 cases whose label contains this (e.g. `grid`); skips stage 2.
+        #[arg(long)]
+        only: Option<String>,
     },
 }
 
@@ -213,6 +216,11 @@ pub fn run() -> Result<(), CliError> {
             solve,
         } => commands::export(&scenario, stage, plan, format, &output, &solve),
         Command::Scenarios { dir } => commands::scenarios(&dir),
-        Command::Bench { quick, runs, dir } => bench::run(quick, runs.max(1), &dir),
+        Command::Bench {
+            quick,
+            runs,
+            dir,
+            only,
+        } => bench::run(quick, runs.max(1), &dir, only.as_deref()),
     }
 }

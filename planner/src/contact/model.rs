@@ -63,6 +63,13 @@ pub struct ContactFormulation {
     /// position bounds come from those regions. Exact (same feasible plans); off = every step gets
     /// a binary for every region and the bounds of the whole map.
     pub region_pruning: bool,
+    /// With pruning, add the valid rows `Σ_r H_r x_r^lo ≤ x_j ≤ Σ_r H_r x_r^hi` (and y, z) from
+    /// the boxes of the reachable regions ([`StepReach::boxes`](super::StepReach::boxes)).
+    pub region_box_rows: bool,
+    /// With pruning, add `δ_j ≥ H_{j,r} − Σ_{r'} H_{j−n,r'}` over the regions `r'` of the same
+    /// leg's previous step whose heights can come within the S17 threshold of region `r`'s
+    /// (valid: landing on `r` from any other region changes the height).
+    pub height_links: bool,
     /// Gait encoding: the paper's transition matrix or per-block swing patterns.
     pub gait: GaitEncoding,
 }
@@ -86,6 +93,8 @@ impl Default for ContactFormulation {
             phase_windows: true,
             no_empty_phases: false,
             region_pruning: true,
+            region_box_rows: true,
+            height_links: true,
             segments: SegmentFormulation::BigM,
             gait: GaitEncoding::Patterns,
         }
@@ -102,6 +111,8 @@ impl ContactFormulation {
             phase_windows: false,
             no_empty_phases: false,
             region_pruning: false,
+            region_box_rows: false,
+            height_links: false,
             segments: SegmentFormulation::BigM,
             gait: GaitEncoding::Matrix,
         }
@@ -394,6 +405,23 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
             format!("region_one[{j}]"),
             sum(h.iter().copied()).equals(1.0),
         )?;
+        // Valid rows from the regions' clipped boxes (with pruning): x_j between Σ_r H_r x_r^lo
+        // and Σ_r H_r x_r^hi, and likewise y, z (exact for horizontal regions: z = Σ_r H_r h_r).
+        if let (Some(rc), true) = (&reach, fm.region_box_rows) {
+            let boxes = &rc.steps[i].boxes;
+            for (axis, (tag, v)) in [("x", x), ("y", y), ("z", z)].into_iter().enumerate() {
+                let lo = sum(h.iter().zip(boxes).map(|(&hk, b)| b[axis].lo * hk));
+                let hi = sum(h.iter().zip(boxes).map(|(&hk, b)| b[axis].hi * hk));
+                m.add_constraint(
+                    format!("region_box[{j}].{tag}.lo"),
+                    (LinExpr::from(v) - lo).geq(0.0),
+                )?;
+                m.add_constraint(
+                    format!("region_box[{j}].{tag}.hi"),
+                    (LinExpr::from(v) - hi).leq(0.0),
+                )?;
+            }
+        }
         for (k, &r) in ids.iter().enumerate() {
             let reg = &input.regions[r];
             for (e, hs) in reg.halfspaces().iter().enumerate() {
@@ -477,6 +505,42 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
             (LinExpr::from(d) - up - down).equals(0.0),
         )?;
         delta.push(d);
+    }
+
+    // ---- height links (with pruning): a foot that lands on a region whose heights cannot come
+    // within the S17 threshold of any region the same leg may have left changes height ----
+    if let (Some(rc), true) = (&reach, fm.height_links) {
+        let thr = gz / kappa + super::reachability::REACH_TOL;
+        let apart = |a: super::reachability::Interval, b: super::reachability::Interval| {
+            a.lo - b.hi > thr || b.lo - a.hi > thr
+        };
+        // H of movable step i's k-th region: its binary, or the constant 1 for a single region.
+        let h_of = |i: usize, k: usize| -> LinExpr {
+            match region[i].get(k) {
+                Some(&v) => v.into(),
+                None => LinExpr::constant(1.0),
+            }
+        };
+        for i in 0..nf {
+            let j = n + i;
+            let st = &rc.steps[i];
+            for (k, &r) in region_ids[i].iter().enumerate() {
+                let zr = st.boxes[k][2];
+                let compatible: LinExpr = if i < n {
+                    let z0 = input.start[i][2];
+                    let z0 = super::reachability::Interval { lo: z0, hi: z0 };
+                    LinExpr::constant(if apart(zr, z0) { 0.0 } else { 1.0 })
+                } else {
+                    let prev = &rc.steps[i - n];
+                    sum((0..region_ids[i - n].len())
+                        .filter(|&k2| !apart(zr, prev.boxes[k2][2]))
+                        .map(|k2| h_of(i - n, k2)))
+                };
+                // δ_j ≥ H_{j,r} − Σ_{r' compatible} H_{j−n,r'}.
+                let row = LinExpr::from(delta[i]) - h_of(i, k) + compatible;
+                m.add_constraint(format!("height_link[{j},{r}]"), row.geq(0.0))?;
+            }
+        }
     }
 
     // ---- gait (S14, S15, S16, S18) and its terms of J₁ ----

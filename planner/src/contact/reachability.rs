@@ -118,6 +118,10 @@ pub struct StepReach {
     pub z: Interval,
     /// Indices (into the scenario's regions, ascending) of the regions the foot can reach.
     pub regions: Vec<usize>,
+    /// For each kept region, the box `[x, y, z]` of its polygon clipped to the reach box (the
+    /// heights of its plane there): with `H_r` the region binaries, `x_j ∈ [Σ_r H_r x_r^lo,
+    /// Σ_r H_r x_r^hi]` (and y, z) are valid rows, tighter than the big-M ones.
+    pub boxes: Vec<[Interval; 3]>,
 }
 
 /// The reachability of every movable step of one plan (index `i` = movable step, global `n + i`).
@@ -301,13 +305,14 @@ fn filter(
     bx: Interval,
     by: Interval,
     bz: Interval,
-) -> Option<(Vec<usize>, Interval, Interval, Interval)> {
+) -> Option<(Vec<usize>, Vec<[Interval; 3]>, Interval, Interval, Interval)> {
     let (wx, wy, wz) = (
         bx.widen(REACH_TOL),
         by.widen(REACH_TOL),
         bz.widen(REACH_TOL),
     );
     let mut kept = Vec::new();
+    let mut boxes = Vec::new();
     let mut cover: Option<(Interval, Interval, Interval)> = None;
     for (r, p) in polys.iter().enumerate() {
         let c = clip(&p.xy, wx, wy);
@@ -324,6 +329,7 @@ fn filter(
         }
         let Some(z) = z.meet(wz) else { continue };
         kept.push(r);
+        boxes.push([x, y, z]);
         cover = Some(match cover {
             None => (x, y, z),
             Some((cx, cy, cz)) => (cx.hull(x), cy.hull(y), cz.hull(z)),
@@ -334,7 +340,7 @@ fn filter(
     let x = x.meet(bx).unwrap_or(x);
     let y = y.meet(by).unwrap_or(y);
     let z = z.meet(bz).unwrap_or(z);
-    Some((kept, x, y, z))
+    Some((kept, boxes, x, y, z))
 }
 
 fn unreachable(
@@ -437,10 +443,16 @@ fn analyse(input: &PlanInput, grid: &YawGrid) -> Result<Reachability, PlannerErr
             out.clear();
             for l in 0..n {
                 let i = (b - 1) * n + l;
-                let Some((regions, x, y, z)) = filter(&polys, fx[l], fy[l], fz[l]) else {
+                let Some((regions, boxes, x, y, z)) = filter(&polys, fx[l], fy[l], fz[l]) else {
                     return Err(unreachable(input, &polys, i, fx[l], fy[l], fz[l]));
                 };
-                out.push(StepReach { x, y, z, regions });
+                out.push(StepReach {
+                    x,
+                    y,
+                    z,
+                    regions,
+                    boxes,
+                });
             }
             // S7 and S9: the centroid box, then the feet tightened by the shape box.
             let mut cx = mean(&out.iter().map(|s| s.x).collect::<Vec<_>>());
@@ -476,10 +488,16 @@ fn analyse(input: &PlanInput, grid: &YawGrid) -> Result<Reachability, PlannerErr
         // The last round's tightened boxes, with the regions filtered once more against them.
         for (l, s) in out.iter_mut().enumerate() {
             let i = (b - 1) * n + l;
-            let Some((regions, x, y, z)) = filter(&polys, fx[l], fy[l], fz[l]) else {
+            let Some((regions, boxes, x, y, z)) = filter(&polys, fx[l], fy[l], fz[l]) else {
                 return Err(unreachable(input, &polys, i, fx[l], fy[l], fz[l]));
             };
-            *s = StepReach { x, y, z, regions };
+            *s = StepReach {
+                x,
+                y,
+                z,
+                regions,
+                boxes,
+            };
         }
         zprev = out.iter().map(|s| s.z).collect();
         steps.extend(out);
