@@ -305,7 +305,7 @@ fn filter(
     bx: Interval,
     by: Interval,
     bz: Interval,
-) -> Option<(Vec<usize>, Vec<[Interval; 3]>, Interval, Interval, Interval)> {
+) -> Option<StepReach> {
     let (wx, wy, wz) = (
         bx.widen(REACH_TOL),
         by.widen(REACH_TOL),
@@ -340,7 +340,13 @@ fn filter(
     let x = x.meet(bx).unwrap_or(x);
     let y = y.meet(by).unwrap_or(y);
     let z = z.meet(bz).unwrap_or(z);
-    Some((kept, boxes, x, y, z))
+    Some(StepReach {
+        x,
+        y,
+        z,
+        regions: kept,
+        boxes,
+    })
 }
 
 fn unreachable(
@@ -443,16 +449,10 @@ fn analyse(input: &PlanInput, grid: &YawGrid) -> Result<Reachability, PlannerErr
             out.clear();
             for l in 0..n {
                 let i = (b - 1) * n + l;
-                let Some((regions, boxes, x, y, z)) = filter(&polys, fx[l], fy[l], fz[l]) else {
+                let Some(st) = filter(&polys, fx[l], fy[l], fz[l]) else {
                     return Err(unreachable(input, &polys, i, fx[l], fy[l], fz[l]));
                 };
-                out.push(StepReach {
-                    x,
-                    y,
-                    z,
-                    regions,
-                    boxes,
-                });
+                out.push(st);
             }
             // S7 and S9: the centroid box, then the feet tightened by the shape box.
             let mut cx = mean(&out.iter().map(|s| s.x).collect::<Vec<_>>());
@@ -488,16 +488,10 @@ fn analyse(input: &PlanInput, grid: &YawGrid) -> Result<Reachability, PlannerErr
         // The last round's tightened boxes, with the regions filtered once more against them.
         for (l, s) in out.iter_mut().enumerate() {
             let i = (b - 1) * n + l;
-            let Some((regions, boxes, x, y, z)) = filter(&polys, fx[l], fy[l], fz[l]) else {
+            let Some(st) = filter(&polys, fx[l], fy[l], fz[l]) else {
                 return Err(unreachable(input, &polys, i, fx[l], fy[l], fz[l]));
             };
-            *s = StepReach {
-                x,
-                y,
-                z,
-                regions,
-                boxes,
-            };
+            *s = st;
         }
         zprev = out.iter().map(|s| s.z).collect();
         steps.extend(out);
