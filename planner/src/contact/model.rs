@@ -29,6 +29,14 @@
 //! | S18 | β = T·δ | products `beta[j,k]`; valid equality `beta_sum[j]: Σ_k β = δ` (Decision 8) |
 //! | J₁ | objective | goal, relative, `q_t Σ t`, `q_d Σ τ_k` with `tau[k] = σ_k²` exact (Decision 8) |
 //!
+//! Region pruning (default, exact; [`Reachability`]): step `j` gets `H[j,r]` only for the regions
+//! it can reach within the horizon from the start stance (S7–S12 propagated as intervals), none
+//! when one region is left (its rows are then plain constraints); `x_j, y_j, z_j` and `dz[j]` are
+//! bounded by the reachable regions clipped to the reach box, so every big-M shrinks with them.
+//! Two families of valid rows come with it: `region_box[j]` (`Σ_r H_r x_r^lo ≤ x_j ≤ Σ_r H_r
+//! x_r^hi`, also y and z) and `height_link[j,r]` (`δ_j ≥ H_{j,r} − Σ_{r'} H_{j−n,r'}` over the
+//! previous step's regions whose heights can come within the S17 threshold of `r`'s).
+//!
 //! Phase windows (cheap, exact): a step of movable block β can only swing in phases
 //! `[(β−1)·m + 1, N_t − (B−β)·m]`, `m = ⌈n / largest swing group⌉`; `T` outside is fixed to 0 by bounds.
 

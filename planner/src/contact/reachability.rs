@@ -300,12 +300,7 @@ fn offset_box(
 
 /// The regions a foot in the box `bx × by` at a height in `bz` can stand on, and the box and
 /// height range they cover there; `None` when there is none.
-fn filter(
-    polys: &[Poly],
-    bx: Interval,
-    by: Interval,
-    bz: Interval,
-) -> Option<StepReach> {
+fn filter(polys: &[Poly], bx: Interval, by: Interval, bz: Interval) -> Option<StepReach> {
     let (wx, wy, wz) = (
         bx.widen(REACH_TOL),
         by.widen(REACH_TOL),
