@@ -70,6 +70,8 @@ pub struct ContactFormulation {
     /// only for the regions it can reach within the horizon (none when one is left), and its
     /// position bounds come from those regions. Exact (same feasible plans); off = every step gets
     /// a binary for every region and the bounds of the whole map.
+    /// It assumes the reach, shape, yaw-rate and step-height rows (S9–S12) stay in the model: a
+    /// customization that removes them must turn pruning off.
     pub region_pruning: bool,
     /// With pruning, add the valid rows `Σ_r H_r x_r^lo ≤ x_j ≤ Σ_r H_r x_r^hi` (and y, z) from
     /// the boxes of the reachable regions ([`StepReach::boxes`](super::StepReach::boxes)).
@@ -534,15 +536,23 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
             let st = &rc.steps[i];
             for (k, &r) in region_ids[i].iter().enumerate() {
                 let zr = st.boxes[k][2];
+                // A fixed previous foot (start stance, or a single region) that is compatible
+                // makes the row trivial: skip it.
                 let compatible: LinExpr = if i < n {
                     let z0 = input.start[i][2];
-                    let z0 = super::reachability::Interval { lo: z0, hi: z0 };
-                    LinExpr::constant(if apart(zr, z0) { 0.0 } else { 1.0 })
+                    if !apart(zr, super::reachability::Interval { lo: z0, hi: z0 }) {
+                        continue;
+                    }
+                    LinExpr::new()
                 } else {
                     let prev = &rc.steps[i - n];
-                    sum((0..region_ids[i - n].len())
+                    let ks: Vec<usize> = (0..region_ids[i - n].len())
                         .filter(|&k2| !apart(zr, prev.boxes[k2][2]))
-                        .map(|k2| h_of(i - n, k2)))
+                        .collect();
+                    if region[i - n].is_empty() && !ks.is_empty() {
+                        continue;
+                    }
+                    sum(ks.into_iter().map(|k2| h_of(i - n, k2)))
                 };
                 // δ_j ≥ H_{j,r} − Σ_{r' compatible} H_{j−n,r'}.
                 let row = LinExpr::from(delta[i]) - h_of(i, k) + compatible;
