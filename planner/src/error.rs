@@ -47,10 +47,10 @@ pub enum PlannerError {
     },
     /// A movable step can reach no region within the horizon (found by the reachability analysis
     /// of per-step region pruning): the plan is infeasible by construction.
-    #[error(
-        "step {step} (leg {leg}) can reach no region: {message} (nearest region: `{nearest}`)"
-    )]
+    #[error("contact plan {plan}: no plan (infeasible by construction): step {step} (leg {leg}) can reach no region: {message} (nearest region: `{nearest}`)")]
     Unreachable {
+        /// Which receding plan (0-based; 0 when the model is built outside a planner).
+        plan: usize,
         /// Global step index (the fixed start stance is steps `0..n`).
         step: usize,
         /// The step's leg.

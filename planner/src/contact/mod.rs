@@ -115,7 +115,22 @@ impl<'s> ContactPlanner<'s> {
     }
 
     fn build(&self, input: &PlanInput, plan: usize) -> Result<ContactModel, PlannerError> {
-        let mut cm = ContactModel::build(input)?;
+        let mut cm = ContactModel::build(input).map_err(|e| match e {
+            PlannerError::Unreachable {
+                step,
+                leg,
+                nearest,
+                message,
+                ..
+            } => PlannerError::Unreachable {
+                plan,
+                step,
+                leg,
+                nearest,
+                message,
+            },
+            other => other,
+        })?;
         if let Some(f) = self.customize {
             f(&mut cm, plan)?;
         }

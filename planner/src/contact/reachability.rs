@@ -365,6 +365,7 @@ fn unreachable(
         None => ("(none)".to_string(), f64::NAN),
     };
     PlannerError::Unreachable {
+        plan: 0,
         step: j,
         leg: input.robot.legs[j % n].name.clone(),
         nearest: name,
