@@ -54,6 +54,21 @@ pub enum PlannerError {
         /// The [`crate::plan::Shortfall`] as text.
         report: String,
     },
+    /// A movable step can reach no region within the horizon (found by the reachability analysis
+    /// of per-step region pruning): the plan is infeasible by construction.
+    #[error("contact plan {plan}: no plan (infeasible by construction): step {step} (leg {leg}) can reach no region: {message} (nearest region: `{nearest}`)")]
+    Unreachable {
+        /// Which receding plan (0-based; 0 when the model is built outside a planner).
+        plan: usize,
+        /// Global step index (the fixed start stance is steps `0..n`).
+        step: usize,
+        /// The step's leg.
+        leg: String,
+        /// Name of the region nearest to the step's reach box.
+        nearest: String,
+        /// The reach box and the distance to the nearest region.
+        message: String,
+    },
     /// A solution failed the independent check in the original model.
     #[error("{stage} plan {plan}: the solver's answer violates the model: {violations}")]
     Unverified {

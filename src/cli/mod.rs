@@ -213,6 +213,9 @@ enum Command {
         /// Directory of scenario files.
         #[arg(long, default_value = "scenarios")]
         dir: PathBuf,
+        /// Only the stage-1 cases whose label contains this (e.g. `grid`); skips stage 2.
+        #[arg(long)]
+        only: Option<String>,
     },
     /// Write a generated scenario (stairs, stones, gap, beam, slope, turn, rubble, mixed); --list shows the parameters.
     Generate {
@@ -302,7 +305,12 @@ pub fn run() -> Result<(), CliError> {
             output: output.as_deref(),
         }),
         Command::Scenarios { dir } => commands::scenarios(&dir),
-        Command::Bench { quick, runs, dir } => bench::run(quick, runs.max(1), &dir),
+        Command::Bench {
+            quick,
+            runs,
+            dir,
+            only,
+        } => bench::run(quick, runs.max(1), &dir, only.as_deref()),
         Command::Generate {
             family,
             seed,

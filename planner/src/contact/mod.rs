@@ -7,12 +7,14 @@
 
 mod model;
 mod plan;
+mod reachability;
 mod yaw;
 
 pub use model::{
     swing_patterns, ContactFormulation, ContactModel, GaitEncoding, PlanInput, MAX_PATTERNS,
 };
 pub use plan::{ContactPlan, ContactSolve, Footstep, Phase};
+pub use reachability::{Interval, Reachability, StepReach, REACH_TOL};
 pub use yaw::YawGrid;
 
 use crate::error::PlannerError;
@@ -123,7 +125,22 @@ impl<'s> ContactPlanner<'s> {
             self.formulation.gait == GaitEncoding::Matrix,
         )
         .check(input.steps, input.regions.len())?;
-        let mut cm = ContactModel::build(input)?;
+        let mut cm = ContactModel::build(input).map_err(|e| match e {
+            PlannerError::Unreachable {
+                step,
+                leg,
+                nearest,
+                message,
+                ..
+            } => PlannerError::Unreachable {
+                plan,
+                step,
+                leg,
+                nearest,
+                message,
+            },
+            other => other,
+        })?;
         if let Some(f) = self.customize {
             f(&mut cm, plan)?;
         }
@@ -235,12 +252,7 @@ impl<'s> ContactPlanner<'s> {
             }
             for i in 0..cm.steps {
                 let [x, y, z] = cm.feet[i];
-                let r = cm.region[i]
-                    .iter()
-                    .enumerate()
-                    .max_by(|a, b| sol.value(*a.1).total_cmp(&sol.value(*b.1)))
-                    .map(|(r, _)| r)
-                    .unwrap_or(0);
+                let r = cm.region_of(i, &sol);
                 let global = offset + used.iter().position(|&p| p == local[i]).unwrap_or(0) + 1;
                 footsteps.push(Footstep {
                     index: footsteps.len(),
