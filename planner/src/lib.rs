@@ -11,6 +11,7 @@
 //! - [`contact`]: stage 1, the contact-and-gait MICP (§2) and its receding-horizon planner.
 //! - [`schedule`]: the gait as timed support intervals and samples (§3).
 //! - [`motion`]: stage 2, the CWC-robust CoM / angular-momentum SOCP (§4.4) and the ZMP baseline (§5).
+//! - [`terrain`]: safe regions extracted from a height map (plane segmentation, convex pieces).
 //! - [`plan`]: the plan file of PLAN_FORMAT.md and its independent validation.
 //! - [`pipeline`]: all stages end to end (§0).
 //! - [`cwc`]: contact wrench cones (friction-cone rays, double description, margin of §4.1–4.2).
@@ -28,6 +29,7 @@ pub mod plan;
 pub mod robot;
 pub mod scenario;
 pub mod schedule;
+pub mod terrain;
 
 pub use error::PlannerError;
 pub use pipeline::Pipeline;

@@ -6,6 +6,9 @@
 //! - `regions` are the safe footstep regions of §2.3 S13: planar convex polygons,
 //!   counter-clockwise seen from above with an upward normal; each gets its xy halfspaces
 //!   `A^xy (x, y) ≤ b` (unit rows) and its plane `n · p = n · o` ([`Region`]);
+//! - a `terrain` (a height map, see [`crate::terrain`]) resolves at load time into more regions,
+//!   named `terrain-<segment>-<piece>`, after the typed ones; a relative `terrain.heightmap` is
+//!   relative to the scenario file ([`Scenario::from_file`]);
 //! - the start stance `f⁰` (S1) is `start.feet` if given, else the robot's nominal stance about
 //!   `start.position` and `start.yaw`, each foot at the height of the region under it (the highest
 //!   one if several overlap); every start foot must lie inside some region;
@@ -104,6 +107,7 @@ const TOP_KEYS: &[&str] = &[
     "friction",
     "friction_edges",
     "regions",
+    "terrain",
     "start",
     "goal",
     "horizon",
@@ -125,14 +129,27 @@ impl Scenario {
             path: path.display().to_string(),
             message: e.to_string(),
         })?;
-        Scenario::from_json_str(&text).map_err(|e| match e {
+        let base = path.parent().filter(|d| !d.as_os_str().is_empty());
+        json::parse_strict(&text)
+            .and_then(|value| Scenario::from_json_value_in(&value, base))
+            .map_err(|e| match e {
             PlannerError::Json(m) => PlannerError::Json(format!("{}: {m}", path.display())),
             other => other,
         })
     }
 
-    /// Validates a scenario given as a JSON value.
+    /// Validates a scenario given as a JSON value (a relative `terrain.heightmap` is resolved
+    /// against the current directory).
     pub fn from_json_value(value: &Value) -> Result<Scenario, PlannerError> {
+        Scenario::from_json_value_in(value, None)
+    }
+
+    /// Validates a scenario given as a JSON value whose relative `terrain.heightmap` path is
+    /// resolved against `base_dir` (the scenario file's directory).
+    pub fn from_json_value_in(
+        value: &Value,
+        base_dir: Option<&Path>,
+    ) -> Result<Scenario, PlannerError> {
         let top = Obj::new(value, "", TOP_KEYS)?;
         let name = json::name(top.req("name")?, "name")?;
         let description = optional_string(&top, "description")?;
@@ -185,8 +202,13 @@ impl Scenario {
             }
         };
 
-        let regions_json = json::array(top.req("regions")?, "regions")?;
-        if regions_json.is_empty() {
+        let terrain = top.opt("terrain");
+        let regions_json = match (top.opt("regions"), terrain) {
+            (Some(v), _) => json::array(v, "regions")?,
+            (None, Some(_)) => &[],
+            (None, None) => return Err(json::invalid("regions", "missing field (give \"regions\" or \"terrain\")")),
+        };
+        if regions_json.is_empty() && terrain.is_none() {
             return Err(json::invalid("regions", "at least one region is required"));
         }
         let mut regions: Vec<Region> = Vec::with_capacity(regions_json.len());
@@ -211,6 +233,19 @@ impl Scenario {
                 Some(v) => Some(json::positive(v, &r.path_of("friction"))?),
             };
             regions.push(Region::build(&rpath, rname, vertices, rfriction)?);
+        }
+        // A height map resolves into ordinary regions here (crate::terrain).
+        if let Some(tv) = terrain {
+            let spec = crate::terrain::TerrainSpec::from_value(tv, "terrain", base_dir)?;
+            for r in spec.regions()? {
+                if let Some(j) = regions.iter().position(|q| q.name() == r.name()) {
+                    return Err(json::invalid(
+                        &format!("regions[{j}].name"),
+                        format!("{:?} is also the name of a region extracted from the terrain", r.name()),
+                    ));
+                }
+                regions.push(r);
+            }
         }
 
         let s = Obj::new(top.req("start")?, "start", &["position", "yaw", "feet"])?;
