@@ -55,7 +55,12 @@ fn assert_region_on_map(synth: &Synth, r: &Region) {
             );
         }
     }
-    assert!(inside > 0, "{}: region {} covers no cell", synth.name, r.name());
+    assert!(
+        inside > 0,
+        "{}: region {} covers no cell",
+        synth.name,
+        r.name()
+    );
 }
 
 /// The regions match the true patches one to one (by centroid), with the tolerances of the issue.
@@ -81,9 +86,19 @@ fn check_map(synth: &Synth) {
         used[k] = true;
         let p: &Patch = &synth.patches[k];
         let dz = (r.height_at(cx, cy) - p.z(cx, cy)).abs();
-        assert!(dz <= 0.005, "{}: {} height off by {dz}", synth.name, r.name());
+        assert!(
+            dz <= 0.005,
+            "{}: {} height off by {dz}",
+            synth.name,
+            r.name()
+        );
         let da = angle_deg(r.normal(), p.normal());
-        assert!(da <= 2.0, "{}: {} normal off by {da}°", synth.name, r.name());
+        assert!(
+            da <= 2.0,
+            "{}: {} normal off by {da}°",
+            synth.name,
+            r.name()
+        );
         let want = p.shrunk_area(s.foot_margin);
         let rel = (r.area() - want).abs() / want;
         assert!(
@@ -209,7 +224,13 @@ fn min_area_and_max_regions_bound_the_region_count() {
 #[test]
 fn a_map_without_traversable_cells_is_an_error_that_says_so() {
     // A known strip 3 cm wide: narrower than twice the foot margin.
-    let map = terrain_maps::grid(0.0, 0.2, 0.0, 0.2, |x, _| if x < 0.17 { f64::NAN } else { 0.0 });
+    let map = terrain_maps::grid(
+        0.0,
+        0.2,
+        0.0,
+        0.2,
+        |x, _| if x < 0.17 { f64::NAN } else { 0.0 },
+    );
     let e = extract(&map, &TerrainSettings::default()).unwrap_err();
     assert!(e.to_string().contains("no safe region"), "{e}");
     let rough = terrain_maps::grid(0.0, 0.3, 0.0, 0.3, |x, y| {
@@ -239,7 +260,9 @@ fn scenario_json(terrain: serde_json::Value, synth: &Synth) -> serde_json::Value
 fn png_npy_and_csv_give_the_same_regions_as_the_map_in_memory() {
     let synth = terrain_maps::stairs();
     let dir = terrain_maps::temp_dir("formats");
-    let want = extract(&synth.map, &TerrainSettings::default()).unwrap().regions;
+    let want = extract(&synth.map, &TerrainSettings::default())
+        .unwrap()
+        .regions;
     terrain_maps::write_png16(&synth.map, [-0.01, 0.1], &dir.join("stairs.png"));
     terrain_maps::write_npy(&synth.map, &dir.join("stairs.npy"));
     terrain_maps::write_csv(&synth.map, &dir.join("stairs.csv"));
@@ -256,10 +279,16 @@ fn png_npy_and_csv_give_the_same_regions_as_the_map_in_memory() {
             assert!((a.area() - b.area()).abs() < 1e-9, "{file}: {}", a.name());
             // PNG quantisation: 16 bits over 0.11 m is 1.7 µm.
             let [cx, cy] = centroid(b);
-            assert!((a.height_at(cx, cy) - b.height_at(cx, cy)).abs() < 1e-5, "{file}");
+            assert!(
+                (a.height_at(cx, cy) - b.height_at(cx, cy)).abs() < 1e-5,
+                "{file}"
+            );
         }
         // The start feet stand on the first tread.
-        assert!(s.start_regions().iter().all(|&r| s.regions()[r].name() == "terrain-0-0"));
+        assert!(s
+            .start_regions()
+            .iter()
+            .all(|&r| s.regions()[r].name() == "terrain-0-0"));
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -319,18 +348,45 @@ fn bad_terrain_input_is_an_error_naming_the_field() {
         t
     };
     let cases: Vec<(serde_json::Value, &str)> = vec![
-        (with("resolution", json!(0)), "terrain.resolution: must be > 0"),
-        (with("origin", json!([0])), "terrain.origin: expected 2 numbers"),
-        (with("height_range", json!([0.1, 0.0])), "terrain.height_range: z_max must be > z_min"),
+        (
+            with("resolution", json!(0)),
+            "terrain.resolution: must be > 0",
+        ),
+        (
+            with("origin", json!([0])),
+            "terrain.origin: expected 2 numbers",
+        ),
+        (
+            with("height_range", json!([0.1, 0.0])),
+            "terrain.height_range: z_max must be > z_min",
+        ),
         (with("window", json!(4)), "terrain.window: must be odd"),
-        (with("max_slope_deg", json!(95)), "terrain.max_slope_deg: must be in (0, 90)"),
-        (with("foot_margin", json!(-0.01)), "terrain.foot_margin: must be >= 0"),
+        (
+            with("max_slope_deg", json!(95)),
+            "terrain.max_slope_deg: must be in (0, 90)",
+        ),
+        (
+            with("foot_margin", json!(-0.01)),
+            "terrain.foot_margin: must be >= 0",
+        ),
         (with("colour", json!(1)), "terrain.colour: unknown field"),
         (with("heightmap", json!("missing.png")), "missing.png"),
-        (with("heightmap", json!("map.tif")), "unknown height-map format"),
-        (with("heightmap", json!("rgb.png")), "expected an 8- or 16-bit grayscale PNG"),
-        (with("heightmap", json!("ragged.csv")), "line 2: 2 values, but the first row has 3"),
-        (with("heightmap", json!("text.csv")), "line 2, column 2: \"abc\" is not a number"),
+        (
+            with("heightmap", json!("map.tif")),
+            "unknown height-map format",
+        ),
+        (
+            with("heightmap", json!("rgb.png")),
+            "expected an 8- or 16-bit grayscale PNG",
+        ),
+        (
+            with("heightmap", json!("ragged.csv")),
+            "line 2: 2 values, but the first row has 3",
+        ),
+        (
+            with("heightmap", json!("text.csv")),
+            "line 2, column 2: \"abc\" is not a number",
+        ),
         (with("heightmap", json!("bad.npy")), "terrain.heightmap"),
         (
             json!({"heightmap": "stairs.png", "resolution": RES, "origin": [-0.3, -0.3]}),
@@ -348,7 +404,11 @@ fn bad_terrain_input_is_an_error_naming_the_field() {
         "horizon": {"steps": 4}
     }))
     .unwrap_err();
-    assert!(e.to_string().contains("regions: missing field (give \"regions\" or \"terrain\")"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("regions: missing field (give \"regions\" or \"terrain\")"),
+        "{e}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -373,14 +433,20 @@ fn typed_regions_and_a_terrain_combine_and_names_stay_unique() {
     v["regions"][0]["name"] = json!("terrain-1-0");
     std::fs::write(&path, v.to_string()).unwrap();
     let e = Scenario::from_file(&path).unwrap_err().to_string();
-    assert!(e.contains("regions[0].name") && e.contains("extracted from the terrain"), "{e}");
+    assert!(
+        e.contains("regions[0].name") && e.contains("extracted from the terrain"),
+        "{e}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn oversized_maps_are_rejected_before_decoding() {
     let e = HeightMap::new(4001, 1000, 0.01, [0.0, 0.0], vec![0.0; 4]).unwrap_err();
-    assert!(e.to_string().contains("more than the limit of 4000000"), "{e}");
+    assert!(
+        e.to_string().contains("more than the limit of 4000000"),
+        "{e}"
+    );
     let dir = terrain_maps::temp_dir("big");
     let img = image::GrayImage::new(2001, 2001);
     img.save(dir.join("big.png")).unwrap();
@@ -392,6 +458,9 @@ fn oversized_maps_are_rejected_before_decoding() {
     )
     .unwrap();
     let e = spec.load().unwrap_err().to_string();
-    assert!(e.contains("terrain.heightmap") && e.contains("2001 x 2001"), "{e}");
+    assert!(
+        e.contains("terrain.heightmap") && e.contains("2001 x 2001"),
+        "{e}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -45,7 +45,10 @@ fn plan_on(synth: Synth) {
     for f in &plan.footsteps {
         let [x, y, z] = f.position;
         let hz = synth.map.height_at(x, y).unwrap_or_else(|| {
-            panic!("{}: foothold {} at ({x}, {y}) on an unknown cell", synth.name, f.index)
+            panic!(
+                "{}: foothold {} at ({x}, {y}) on an unknown cell",
+                synth.name, f.index
+            )
         });
         assert!(
             (z - hz).abs() <= 0.01,

@@ -133,9 +133,9 @@ impl Scenario {
         json::parse_strict(&text)
             .and_then(|value| Scenario::from_json_value_in(&value, base))
             .map_err(|e| match e {
-            PlannerError::Json(m) => PlannerError::Json(format!("{}: {m}", path.display())),
-            other => other,
-        })
+                PlannerError::Json(m) => PlannerError::Json(format!("{}: {m}", path.display())),
+                other => other,
+            })
     }
 
     /// Validates a scenario given as a JSON value (a relative `terrain.heightmap` is resolved
@@ -206,7 +206,12 @@ impl Scenario {
         let regions_json = match (top.opt("regions"), terrain) {
             (Some(v), _) => json::array(v, "regions")?,
             (None, Some(_)) => &[],
-            (None, None) => return Err(json::invalid("regions", "missing field (give \"regions\" or \"terrain\")")),
+            (None, None) => {
+                return Err(json::invalid(
+                    "regions",
+                    "missing field (give \"regions\" or \"terrain\")",
+                ))
+            }
         };
         if regions_json.is_empty() && terrain.is_none() {
             return Err(json::invalid("regions", "at least one region is required"));
@@ -241,7 +246,10 @@ impl Scenario {
                 if let Some(j) = regions.iter().position(|q| q.name() == r.name()) {
                     return Err(json::invalid(
                         &format!("regions[{j}].name"),
-                        format!("{:?} is also the name of a region extracted from the terrain", r.name()),
+                        format!(
+                            "{:?} is also the name of a region extracted from the terrain",
+                            r.name()
+                        ),
                     ));
                 }
                 regions.push(r);

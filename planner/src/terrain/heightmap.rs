@@ -216,20 +216,14 @@ impl HeightMap {
                 }
             }
         }
-        HeightMap::new_at(
-            &js::join(field, "heightmap"),
-            w,
-            h,
-            resolution,
-            origin,
-            z,
-        )
-        .map_err(|e| match e {
-            PlannerError::InvalidField { field: f, message } => PlannerError::InvalidField {
-                field: f,
-                message: format!("{}: {message}", path.display()),
-            },
-            other => other,
+        HeightMap::new_at(&js::join(field, "heightmap"), w, h, resolution, origin, z).map_err(|e| {
+            match e {
+                PlannerError::InvalidField { field: f, message } => PlannerError::InvalidField {
+                    field: f,
+                    message: format!("{}: {message}", path.display()),
+                },
+                other => other,
+            }
         })
     }
 }
@@ -359,7 +353,9 @@ fn npy_header(bytes: &[u8]) -> Result<NpyHeader, String> {
             .find(&format!("'{key}'"))
             .ok_or(format!("header has no '{key}'"))?;
         let rest = &text[k + key.len() + 2..];
-        let colon = rest.find(':').ok_or(format!("header: '{key}' has no value"))?;
+        let colon = rest
+            .find(':')
+            .ok_or(format!("header: '{key}' has no value"))?;
         Ok(rest[colon + 1..].trim_start())
     };
     let descr = field("descr")?;
@@ -372,7 +368,11 @@ fn npy_header(bytes: &[u8]) -> Result<NpyHeader, String> {
         "<f8" | "|f8" => (true, 8),
         ">f4" => (false, 4),
         ">f8" => (false, 8),
-        other => return Err(format!("expected a float32 or float64 array, found dtype {other:?}")),
+        other => {
+            return Err(format!(
+                "expected a float32 or float64 array, found dtype {other:?}"
+            ))
+        }
     };
     let fortran = match field("fortran_order")? {
         f if f.starts_with("True") => true,
@@ -388,7 +388,10 @@ fn npy_header(bytes: &[u8]) -> Result<NpyHeader, String> {
         .split(',')
         .map(str::trim)
         .filter(|s| !s.is_empty())
-        .map(|s| s.parse::<usize>().map_err(|_| format!("header: bad dimension {s:?}")))
+        .map(|s| {
+            s.parse::<usize>()
+                .map_err(|_| format!("header: bad dimension {s:?}"))
+        })
         .collect::<Result<Vec<_>, _>>()?;
     Ok(NpyHeader {
         little_endian,
@@ -468,7 +471,10 @@ fn read_csv(path: &Path, field: &str) -> Result<Grid, PlannerError> {
         return Err(format_error(
             path,
             field,
-            format!("the file is {} bytes, too large for a height map of at most {MAX_PIXELS} cells", meta.len()),
+            format!(
+                "the file is {} bytes, too large for a height map of at most {MAX_PIXELS} cells",
+                meta.len()
+            ),
         ));
     }
     let text = std::fs::read_to_string(path).map_err(|e| io_error(path, e))?;
@@ -514,10 +520,7 @@ fn read_csv(path: &Path, field: &str) -> Result<Grid, PlannerError> {
             return Err(format_error(
                 path,
                 field,
-                format!(
-                    "line {}: {n} values, but the first row has {cols}",
-                    ln + 1
-                ),
+                format!("line {}: {n} values, but the first row has {cols}", ln + 1),
             ));
         }
         rows += 1;
@@ -584,7 +587,10 @@ mod tests {
         assert_eq!((w, h), (3, 2));
         assert_eq!(z, vec![0.0, 1.0, 2.0, 3.0, 4.0, 5.0]);
         // big-endian float64, C order
-        let data: Vec<u8> = [1.5f64, -2.0].iter().flat_map(|v| v.to_be_bytes()).collect();
+        let data: Vec<u8> = [1.5f64, -2.0]
+            .iter()
+            .flat_map(|v| v.to_be_bytes())
+            .collect();
         std::fs::write(&p, npy(">f8", false, "(1, 2)", &data)).unwrap();
         assert_eq!(read_npy(&p, "terrain").unwrap().2, vec![1.5, -2.0]);
         for (descr, shape, data, want) in [
@@ -597,7 +603,10 @@ mod tests {
             assert!(e.contains(want) && e.contains("terrain.heightmap"), "{e}");
         }
         std::fs::write(&p, b"\x93NUMPY\x01\x00\xff\xff{").unwrap();
-        assert!(read_npy(&p, "terrain").unwrap_err().to_string().contains("truncated"));
+        assert!(read_npy(&p, "terrain")
+            .unwrap_err()
+            .to_string()
+            .contains("truncated"));
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

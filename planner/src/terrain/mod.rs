@@ -9,8 +9,8 @@
 //! 2. **traversability**: slope `acos n_z ≤ max_slope_deg` and roughness `≤ max_roughness`;
 //! 3. **segments**: connected components (4-connectivity, `imageproc`) of traversable cells; a
 //!    component that is not one plane (RMS residual of its own fit above `max_roughness`, e.g. a
-//!    floor running into a ramp) is split by region growing on the local normals (`merge_angle_deg`
-//!    from the segment's running mean);
+//!    floor running into a ramp) is split by region growing on the local normals (within
+//!    `merge_angle_deg` of the seed cell's normal);
 //! 4. **regrowth and plane**: each segment takes back up to `⌊window/2⌋` rings of known cells
 //!    within `max_roughness` of its plane (the band the window made rough beside an edge), and its
 //!    plane is the least-squares fit over all its cells;
@@ -54,7 +54,7 @@ pub struct TerrainSettings {
     pub foot_margin: f64,
     /// Smallest area of a kept region (m²): 0.001.
     pub min_area: f64,
-    /// Largest angle (deg) of a cell's normal from its segment's mean normal when a non-planar
+    /// Largest angle (deg) of a cell's normal from its segment's seed normal when a non-planar
     /// component is split: 5.
     pub merge_angle_deg: f64,
     /// Most regions kept (the largest by area): 64.

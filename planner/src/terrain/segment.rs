@@ -6,8 +6,9 @@
 //!    roughness `≤ max_roughness`;
 //! 3. connected components (4-connectivity) of traversable cells (`imageproc`); a component whose
 //!    own least-squares plane leaves an RMS residual above `max_roughness` is not one plane (a crease
-//!    between a floor and a ramp), and is split by region growing: a cell joins a segment while its
-//!    local normal is within `merge_angle` of the segment's running mean normal;
+//!    between a floor and a ramp), and is split by region growing from the smoothest unassigned
+//!    cell: a connected cell joins while its local normal is within `merge_angle` of the seed's
+//!    (a fixed predicate, so the result does not depend on the visiting order);
 //! 4. each segment grows back over the band the window made untraversable beside its edges: up to
 //!    `⌊w/2⌋` rings of known cells whose height is within `max_roughness` of the segment's plane;
 //!    then its plane is refitted by least squares over all its cells.
@@ -217,8 +218,8 @@ pub(crate) fn segment(map: &HeightMap, s: &TerrainSettings) -> Segmentation {
             segments.push(cells);
             continue;
         }
-        // Split a creased component: grow from the smoothest unassigned cell while the local
-        // normal stays within merge_angle of the segment's running mean normal.
+        // Split a creased component: flood from the smoothest unassigned cell over the cells whose
+        // local normal is within merge_angle of the seed's.
         let mut order = cells.clone();
         order.sort_by(|&a, &b| {
             let ra = fits[a].map_or(f64::INFINITY, |f| f.rms);
@@ -232,7 +233,6 @@ pub(crate) fn segment(map: &HeightMap, s: &TerrainSettings) -> Segmentation {
                 continue;
             }
             let Some(f0) = fits[seed] else { continue };
-            let mut sum = Vector3::from(f0.normal);
             let mut seg = vec![seed];
             taken.insert(seed);
             let mut head = 0;
@@ -244,10 +244,8 @@ pub(crate) fn segment(map: &HeightMap, s: &TerrainSettings) -> Segmentation {
                         continue;
                     }
                     let Some(fl) = fits[n] else { continue };
-                    let mean = sum.normalize();
-                    if angle_deg(&fl.normal, &[mean.x, mean.y, mean.z]) <= s.merge_angle_deg {
+                    if angle_deg(&fl.normal, &f0.normal) <= s.merge_angle_deg {
                         taken.insert(n);
-                        sum += Vector3::from(fl.normal);
                         seg.push(n);
                     }
                 }
