@@ -10,6 +10,7 @@ macro_rules! out {
 
 mod bench;
 mod commands;
+mod terrain;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
@@ -162,6 +163,14 @@ enum Command {
         #[command(flatten)]
         solve: SolveArgs,
     },
+    /// Extract the safe regions of a scenario's height map: regions.json and terrain.svg.
+    Terrain {
+        /// Scenario file with a "terrain" field.
+        scenario: PathBuf,
+        /// Output directory.
+        #[arg(short, long, default_value = "out")]
+        out: PathBuf,
+    },
     /// List the scenario library with descriptions.
     Scenarios {
         /// Directory of scenario files.
@@ -212,6 +221,7 @@ pub fn run() -> Result<(), CliError> {
             output,
             solve,
         } => commands::export(&scenario, stage, plan, format, &output, &solve),
+        Command::Terrain { scenario, out } => terrain::terrain(&scenario, &out),
         Command::Scenarios { dir } => commands::scenarios(&dir),
         Command::Bench { quick, runs, dir } => bench::run(quick, runs.max(1), &dir),
     }
