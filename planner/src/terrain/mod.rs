@@ -87,7 +87,7 @@ impl TerrainSettings {
             ));
         }
         js::check_positive(s.max_roughness, &f("max_roughness"))?;
-        if s.window < 3 || s.window > 31 || s.window % 2 == 0 {
+        if s.window < 3 || s.window > 31 || s.window.is_multiple_of(2) {
             return Err(js::invalid(
                 &f("window"),
                 format!("must be odd and in 3..=31 cells, found {}", s.window),
