@@ -12,6 +12,7 @@ mod bench;
 mod commands;
 mod generate;
 mod solve;
+mod terrain;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
@@ -196,6 +197,14 @@ enum Command {
         #[arg(short, long)]
         output: Option<PathBuf>,
     },
+    /// Extract the safe regions of a scenario's height map: regions.json and terrain.svg.
+    Terrain {
+        /// Scenario file with a "terrain" field.
+        scenario: PathBuf,
+        /// Output directory.
+        #[arg(short, long, default_value = "out")]
+        out: PathBuf,
+    },
     /// List the scenario library with descriptions.
     Scenarios {
         /// Directory of scenario files.
@@ -304,6 +313,7 @@ pub fn run() -> Result<(), CliError> {
             verbose,
             output: output.as_deref(),
         }),
+        Command::Terrain { scenario, out } => terrain::terrain(&scenario, &out),
         Command::Scenarios { dir } => commands::scenarios(&dir),
         Command::Bench {
             quick,
