@@ -1148,6 +1148,8 @@ mod tests {
             }],
             motion: motion(&[1.0, 0.5, 0.8, 1.2]),
             zmp_baseline: motion(&[0.9, -0.3, 0.2, 1.0]),
+            zmp_kind: planner::ZmpKind::Tracking,
+            zmp_support_polygon: None,
         }
     }
 

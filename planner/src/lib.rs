@@ -30,5 +30,5 @@ pub mod scenario;
 pub mod schedule;
 
 pub use error::PlannerError;
-pub use pipeline::Pipeline;
-pub use plan::Plan;
+pub use pipeline::{Pipeline, ZmpBaselines};
+pub use plan::{Plan, ZmpKind};

@@ -38,6 +38,17 @@ pub struct RegionInfo {
     pub normal: [f64; 3],
 }
 
+/// Which ZMP baseline `Plan::zmp_baseline` holds.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ZmpKind {
+    /// The tracking QP of FORMULATION.md §5.
+    #[default]
+    Tracking,
+    /// The ZMP kept in the shrunk support polygon.
+    SupportPolygon,
+}
+
 /// A complete plan (PLAN_FORMAT.md).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Plan {
@@ -63,6 +74,12 @@ pub struct Plan {
     pub motion: MotionPlan,
     /// The ZMP baseline, scored with zero centroidal angular momentum.
     pub zmp_baseline: MotionPlan,
+    /// Which baseline `zmp_baseline` is (`"tracking"` when absent, as in older files).
+    #[serde(default)]
+    pub zmp_kind: ZmpKind,
+    /// The support-polygon ZMP baseline, when both were planned (`--zmp both`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub zmp_support_polygon: Option<MotionPlan>,
 }
 
 impl Plan {
@@ -98,7 +115,22 @@ impl Plan {
             contact_solves: contact.solves,
             motion,
             zmp_baseline: zmp,
+            zmp_kind: ZmpKind::Tracking,
+            zmp_support_polygon: None,
         }
+    }
+
+    /// The stage-2 trajectories with their plan-file names: the robust motion, then the ZMP
+    /// baseline(s).
+    pub fn motion_plans(&self) -> Vec<(&'static str, &MotionPlan)> {
+        let mut out = vec![
+            ("motion", &self.motion),
+            ("zmp_baseline", &self.zmp_baseline),
+        ];
+        if let Some(z) = &self.zmp_support_polygon {
+            out.push(("zmp_support_polygon", z));
+        }
+        out
     }
 
     /// Re-checks the plan against `scenario`; returns every violation found (empty = valid).
@@ -244,10 +276,7 @@ impl Plan {
         match crate::schedule::Schedule::new(&contact, scenario) {
             Ok(schedule) => {
                 let ac = scenario.motion().com_ellipsoid;
-                for (label, mp) in [
-                    ("motion", &self.motion),
-                    ("zmp_baseline", &self.zmp_baseline),
-                ] {
+                for (label, mp) in self.motion_plans() {
                     if mp.samples.len() != schedule.samples.len() {
                         v.push(format!(
                             "{label}.samples: {} samples, the schedule of these phases has {}",
@@ -283,10 +312,8 @@ impl Plan {
         }
         // Motion: integration and margins recomputed.
         let mass = robot.mass;
-        for (label, mp, zero_cam) in [
-            ("motion", &self.motion, false),
-            ("zmp_baseline", &self.zmp_baseline, true),
-        ] {
+        for (label, mp) in self.motion_plans() {
+            let zero_cam = label != "motion";
             if mp.samples.is_empty() {
                 v.push(format!("{label}.samples: empty"));
             }

@@ -87,6 +87,7 @@ pub fn plan(path: &Path, out: &Path, solve: &SolveArgs) -> Result<(), CliError> 
         options: options(solve),
         formulation: formulation(solve),
         progress: Some(&progress),
+        zmp: solve.zmp.into(),
     };
     let t0 = Instant::now();
     let plan = pipeline.run(&scenario)?;
@@ -142,12 +143,24 @@ pub fn print_summary(plan: &Plan, total: f64) {
         plan.motion.samples.len(),
         plan.motion.min_margin()
     );
+    let kind = match plan.zmp_kind {
+        planner::ZmpKind::Tracking => "tracking",
+        planner::ZmpKind::SupportPolygon => "support polygon",
+    };
     out!(
-        "ZMP baseline:  {} in {:.3} s, min CWC margin {:.4}",
+        "ZMP baseline ({kind}): {} in {:.3} s, min CWC margin {:.4}",
         plan.zmp_baseline.status,
         plan.zmp_baseline.seconds,
         plan.zmp_baseline.min_margin()
     );
+    if let Some(z) = &plan.zmp_support_polygon {
+        out!(
+            "ZMP baseline (support polygon): {} in {:.3} s, min CWC margin {:.4}",
+            z.status,
+            z.seconds,
+            z.min_margin()
+        );
+    }
     out!("total {total:.2} s");
 }
 

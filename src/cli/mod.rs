@@ -8,6 +8,7 @@ macro_rules! out {
     }};
 }
 
+mod batch;
 mod bench;
 mod commands;
 
@@ -122,6 +123,31 @@ pub struct SolveArgs {
     /// Print the solvers' progress logs.
     #[arg(long)]
     pub verbose: bool,
+    /// ZMP baseline(s): the tracking QP of FORMULATION §5, the ZMP kept in the shrunk support
+    /// polygon, or both (plan.json's `zmp_baseline`, and `zmp_support_polygon` for both).
+    #[arg(long, value_enum, default_value = "tracking")]
+    pub zmp: ZmpArg,
+}
+
+/// `--zmp`: which ZMP baseline(s) to plan.
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum ZmpArg {
+    /// The tracking QP of FORMULATION §5 (the default).
+    Tracking,
+    /// The ZMP constrained to the support polygon shrunk by `motion.zmp_support_margin`.
+    SupportPolygon,
+    /// Both baselines.
+    Both,
+}
+
+impl From<ZmpArg> for planner::ZmpBaselines {
+    fn from(z: ZmpArg) -> Self {
+        match z {
+            ZmpArg::Tracking => planner::ZmpBaselines::Tracking,
+            ZmpArg::SupportPolygon => planner::ZmpBaselines::SupportPolygon,
+            ZmpArg::Both => planner::ZmpBaselines::Both,
+        }
+    }
 }
 
 #[derive(Subcommand)]
@@ -168,6 +194,20 @@ enum Command {
         #[arg(default_value = "scenarios")]
         dir: PathBuf,
     },
+    /// Plan many scenarios in parallel; write summary.csv, summary.json, families.md and each plan.json.
+    Batch {
+        /// Scenario files, directories (their *.json) or glob patterns.
+        #[arg(required = true)]
+        inputs: Vec<String>,
+        /// Scenarios planned at once (each solve uses one thread).
+        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u16).range(1..))]
+        jobs: u16,
+        /// Output directory.
+        #[arg(short, long, default_value = "out/batch")]
+        out: PathBuf,
+        #[command(flatten)]
+        solve: SolveArgs,
+    },
     /// Timing table per scenario, stage and backend (median of runs).
     Bench {
         /// Fewer, shorter cases.
@@ -213,6 +253,12 @@ pub fn run() -> Result<(), CliError> {
             solve,
         } => commands::export(&scenario, stage, plan, format, &output, &solve),
         Command::Scenarios { dir } => commands::scenarios(&dir),
+        Command::Batch {
+            inputs,
+            jobs,
+            out,
+            solve,
+        } => batch::batch(&inputs, jobs as usize, &out, &solve),
         Command::Bench { quick, runs, dir } => bench::run(quick, runs.max(1), &dir),
     }
 }

@@ -1,6 +1,7 @@
 //! The CoM integration shared by the robust planner and the ZMP baseline (FORMULATION.md §4.4):
 //! trapezoidal position, backward-Euler velocity, and the boundary conditions `r_{1,xy} = r̄_{1,xy}`,
-//! `r_{n,xy} = r̄_{n,xy}`; the CoM ellipsoid `‖A_c⁻¹(r_k − r̄_k)‖ ≤ 1`.
+//! `r_{n,xy} = r̄_{n,xy}`; the CoM ellipsoid `‖A_c⁻¹(r_k − r̄_k)‖ ≤ 1` (an infinite semi-axis drops
+//! that axis).
 
 use crate::schedule::Schedule;
 use modeling::{LinExpr, Model, ModelError, Var, VarKind};
@@ -70,7 +71,9 @@ pub(crate) fn declare_com(
         }
     }
     for (k, s) in schedule.samples.iter().enumerate() {
+        // An infinite semi-axis leaves that axis free (the support-polygon ZMP baseline).
         let entries: Vec<LinExpr> = (0..3)
+            .filter(|&ax| ellipsoid[ax].is_finite())
             .map(|ax| (1.0 / ellipsoid[ax]) * (vars[k].r[ax] - s.r_bar[ax]))
             .collect();
         m.add_soc(format!("ellipsoid[{k}]"), LinExpr::constant(1.0), entries)?;

@@ -128,6 +128,10 @@ pub struct MotionSettings {
     pub zmp_weight: f64,
     /// ZMP baseline weight `w_a` of the acceleration term: 1 (§5).
     pub zmp_acceleration_weight: f64,
+    /// Support-polygon ZMP baseline: how far inside the support polygon (or the segment between
+    /// two feet) the ZMP must stay (m): 0.005. Capped per sample at half the polygon's depth so
+    /// the shrunk polygon is never empty.
+    pub zmp_support_margin: f64,
     /// Gravity `g_0` (m/s²): 9.81 (conventions).
     pub gravity: f64,
 }
@@ -151,6 +155,7 @@ impl Default for MotionSettings {
             acceleration_weight: 1e-4,
             zmp_weight: 1.0,
             zmp_acceleration_weight: 1.0,
+            zmp_support_margin: 0.005,
             gravity: 9.81,
         }
     }
@@ -183,6 +188,7 @@ impl MotionSettings {
         non_negative(self.acceleration_weight, &f("acceleration_weight"))?;
         non_negative(self.zmp_weight, &f("zmp_weight"))?;
         non_negative(self.zmp_acceleration_weight, &f("zmp_acceleration_weight"))?;
+        non_negative(self.zmp_support_margin, &f("zmp_support_margin"))?;
         js::check_positive(self.gravity, &f("gravity"))?;
         Ok(())
     }
