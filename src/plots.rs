@@ -1150,6 +1150,8 @@ mod tests {
             zmp_baseline: motion(&[0.9, -0.3, 0.2, 1.0]),
             zmp_kind: planner::ZmpKind::Tracking,
             zmp_support_polygon: None,
+            goal_reached: true,
+            shortfall: None,
         }
     }
 

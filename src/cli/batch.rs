@@ -5,7 +5,8 @@
 //! Every scenario gets the robust plan and both ZMP baselines (tracking, FORMULATION.md §5, and
 //! the support-polygon one), each scored by the CWC margin, and the plan is re-checked with
 //! `Plan::validate` (what `strider check` runs). A scenario ends in one of these statuses:
-//! `planned` (checked, no violation), `check-failed` (planned, but the check found violations),
+//! `planned` (checked, no violation), `stalled` (checked, but replanning stopped short of the
+//! goal: the partial plan is kept and `goal_reached` is false), `check-failed` (planned, but the check found violations),
 //! `no-plan` (a stage found no plan: the error names the stage and the plan), `bad-input` (the
 //! scenario was rejected), `panic` (a bug: the message is kept). The command exits 1 when any
 //! scenario ended in `check-failed` or `panic`, 0 otherwise.
@@ -33,7 +34,7 @@ pub struct BatchRow {
     pub seed: Option<u64>,
     /// Robot name.
     pub robot: Option<String>,
-    /// `planned`, `check-failed`, `no-plan`, `bad-input` or `panic`.
+    /// `planned`, `stalled`, `check-failed`, `no-plan`, `bad-input` or `panic`.
     pub status: String,
     /// Stage-1 seconds (all receding plans).
     pub stage1_seconds: Option<f64>,
@@ -189,7 +190,7 @@ fn run_one(
         .zmp_support_polygon
         .as_ref()
         .and_then(|z| min_margin(&z.samples));
-    row.goal_reached = Some(goal_reached(&plan));
+    row.goal_reached = Some(plan.goal_reached);
     let violations = plan.validate(&scenario);
     row.check = Some(if violations.is_empty() {
         "ok".into()
@@ -204,21 +205,17 @@ fn run_one(
     if let Err(e) = written {
         return Err(("no-plan", format!("{}: {e}", dir.display())));
     }
-    row.status = if violations.is_empty() {
-        "planned"
-    } else {
-        "check-failed"
+    let stalled = plan
+        .shortfall
+        .as_ref()
+        .is_some_and(|f| f.reason == planner::plan::StopReason::Stalled);
+    row.status = match (violations.is_empty(), stalled) {
+        (false, _) => "check-failed",
+        (true, true) => "stalled",
+        (true, false) => "planned",
     }
     .into();
     Ok(())
-}
-
-/// Whether the plan reached its goal (plans without the flag did).
-fn goal_reached(plan: &Plan) -> bool {
-    serde_json::to_value(plan)
-        .ok()
-        .and_then(|v| v.get("goal_reached").and_then(|g| g.as_bool()))
-        .unwrap_or(true)
 }
 
 /// A directory name for the scenario's plan: its name, or the file stem when names repeat.
@@ -250,6 +247,7 @@ fn plan_scenario(scenario: &Scenario, solve: &SolveArgs) -> Result<Plan, Planner
         options: opts,
         formulation: formulation(solve),
         progress: None,
+        allow_partial: true,
         zmp: ZmpBaselines::Both,
     };
     pipeline.run(scenario)
@@ -329,7 +327,10 @@ pub fn family_table(rows: &[BatchRow]) -> String {
          |---|---|---|---|---|---|---|\n",
     );
     let mut line = |name: &str, rs: &[&BatchRow]| {
-        let planned: Vec<&&BatchRow> = rs.iter().filter(|r| r.status == "planned").collect();
+        let planned: Vec<&&BatchRow> = rs
+            .iter()
+            .filter(|r| r.status == "planned" || r.status == "stalled")
+            .collect();
         let mut times: Vec<f64> = planned.iter().map(|r| r.total_seconds).collect();
         let max = times.iter().copied().fold(f64::NAN, f64::max);
         let robust_ok = |r: &BatchRow| r.min_robust_margin.is_some_and(|m| m >= NEGATIVE);

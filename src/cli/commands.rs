@@ -68,7 +68,12 @@ fn print_progress(s: &ContactSolve, plans: usize) {
 }
 
 /// `strider plan`.
-pub fn plan(path: &Path, out: &Path, solve: &SolveArgs) -> Result<(), CliError> {
+pub fn plan(
+    path: &Path,
+    out: &Path,
+    allow_partial: bool,
+    solve: &SolveArgs,
+) -> Result<(), CliError> {
     let scenario = load_scenario(path, solve)?;
     let h = scenario.horizon();
     eprintln!(
@@ -87,6 +92,7 @@ pub fn plan(path: &Path, out: &Path, solve: &SolveArgs) -> Result<(), CliError> 
         options: options(solve),
         formulation: formulation(solve),
         progress: Some(&progress),
+        allow_partial,
         zmp: solve.zmp.into(),
     };
     let t0 = Instant::now();
@@ -161,16 +167,23 @@ pub fn print_summary(plan: &Plan, total: f64) {
             z.min_margin()
         );
     }
+    match &plan.shortfall {
+        None if plan.goal_reached => out!("goal reached: yes"),
+        None => out!("goal reached: no"),
+        Some(s) => out!("goal reached: no ({}): {s}", s.reason),
+    }
     out!("total {total:.2} s");
 }
 
 /// `strider check`.
 pub fn check(scenario: &Path, plan: &Path) -> Result<(), CliError> {
     let s = Scenario::from_file(scenario)?;
-    let text = std::fs::read_to_string(plan)
-        .map_err(|e| CliError::input(format!("{}: {e}", plan.display())))?;
-    let p: Plan = serde_json::from_str(&text)
-        .map_err(|e| CliError::input(format!("{}: {e}", plan.display())))?;
+    let p = Plan::from_file(plan).map_err(|e| match e {
+        planner::PlannerError::InvalidField { field, message } => {
+            CliError::input(format!("{}: {field}: {message}", plan.display()))
+        }
+        other => CliError::from(other),
+    })?;
     let violations = p.validate(&s);
     if violations.is_empty() {
         out!(
@@ -180,6 +193,11 @@ pub fn check(scenario: &Path, plan: &Path) -> Result<(), CliError> {
             p.phases.len(),
             p.motion.samples.len()
         );
+        match &p.shortfall {
+            Some(sf) => out!("goal reached: no ({}): {sf}", sf.reason),
+            None if !p.goal_reached => out!("goal reached: no"),
+            None => {}
+        }
         Ok(())
     } else {
         for v in &violations {

@@ -159,6 +159,10 @@ enum Command {
         /// Output directory.
         #[arg(long, default_value = "out")]
         out: PathBuf,
+        /// When replanning stalls short of the goal, still write the partial plan (flagged
+        /// `goal_reached: false`) and exit 0 instead of exiting 1.
+        #[arg(long)]
+        allow_partial: bool,
         #[command(flatten)]
         solve: SolveArgs,
     },
@@ -241,8 +245,9 @@ pub fn run() -> Result<(), CliError> {
         Command::Plan {
             scenario,
             out,
+            allow_partial,
             solve,
-        } => commands::plan(&scenario, &out, &solve),
+        } => commands::plan(&scenario, &out, allow_partial, &solve),
         Command::Check { scenario, plan } => commands::check(&scenario, &plan),
         Command::Export {
             scenario,
