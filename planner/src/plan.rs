@@ -321,7 +321,10 @@ impl Plan {
     /// The stage-2 trajectories with their plan-file names: the robust motion, then the ZMP
     /// baseline(s).
     pub fn motion_plans(&self) -> Vec<(&'static str, &MotionPlan)> {
-        let mut out = vec![("motion", &self.motion), ("zmp_baseline", &self.zmp_baseline)];
+        let mut out = vec![
+            ("motion", &self.motion),
+            ("zmp_baseline", &self.zmp_baseline),
+        ];
         if let Some(z) = &self.zmp_support_polygon {
             out.push(("zmp_support_polygon", z));
         }
