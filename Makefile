@@ -6,7 +6,7 @@ SHELL := /bin/bash
 CARGO ?= cargo
 PACKAGES := cmake libclang-dev g++
 
-.PHONY: test demo deps lint bench
+.PHONY: test demo deps lint bench campaign
 
 deps:
 	@missing=""; \
@@ -45,3 +45,9 @@ lint:
 
 bench: deps
 	$(CARGO) bench --workspace
+
+# The campaign of issue 9: 8 families x 13 seeds x {LittleDog, hexapod} = 208 generated scenarios,
+# planned by `strider batch --jobs 2`; summary.csv/json and families.md in out/campaign/.
+campaign: deps
+	$(CARGO) build --release
+	scripts/campaign.sh $(or $(SEEDS),13) $(or $(JOBS),2)

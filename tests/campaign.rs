@@ -1,0 +1,96 @@
+//! The campaign's fast subset (issue 9, part 4): one generated scenario per family and robot
+//! (LittleDog and the hexapod), planned by `strider batch`. Every scenario must either be planned
+//! and pass the plan check with its motion (`planned`, or `stalled` with the partial plan
+//! checked), or end with no plan and a message naming the stage and the plan — never a panic, a
+//! rejected generated file or a failed check. The full campaign (208 scenarios) is
+//! `make campaign` (scripts/campaign.sh). Run with `cargo test --release --test campaign`.
+
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::Command;
+
+const BIN: &str = env!("CARGO_BIN_EXE_strider");
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(BIN).args(args).output().expect("run strider");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).to_string(),
+        String::from_utf8_lossy(&out.stderr).to_string(),
+    )
+}
+
+/// Every family `strider generate --list` names.
+fn families() -> Vec<String> {
+    let (code, stdout, stderr) = run(&["generate", "--list"]);
+    assert_eq!(code, 0, "{stderr}");
+    stdout
+        .lines()
+        .filter_map(|l| {
+            let (name, _) = l.split_once(':')?;
+            (!name.is_empty() && name.chars().all(|c| c.is_ascii_lowercase())).then(|| name.to_string())
+        })
+        .collect()
+}
+
+#[test]
+fn every_family_and_robot_is_planned_and_checked_or_fails_cleanly() {
+    let dir = std::env::temp_dir().join(format!("strider-campaign-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let scenarios = dir.join("scenarios");
+    std::fs::create_dir_all(&scenarios).expect("dir");
+    let fams = families();
+    assert!(fams.len() >= 8, "families: {fams:?}");
+    let mut expected = 0;
+    for f in &fams {
+        for robot in ["littledog", "hexapod"] {
+            let file: PathBuf = scenarios.join(format!("{f}-{robot}-1.json"));
+            let (code, _, stderr) = run(&[
+                "generate",
+                f,
+                "--seed",
+                "1",
+                "--robot",
+                robot,
+                "-o",
+                file.to_str().expect("utf-8"),
+            ]);
+            assert_eq!(code, 0, "generate {f} {robot}: {stderr}");
+            expected += 1;
+        }
+    }
+    let out = dir.join("out");
+    let (code, stdout, stderr) = run(&[
+        "batch",
+        scenarios.to_str().expect("utf-8"),
+        "--jobs",
+        "2",
+        "-o",
+        out.to_str().expect("utf-8"),
+    ]);
+    let rows: Vec<Value> = serde_json::from_str(
+        &std::fs::read_to_string(out.join("summary.json")).expect("summary.json"),
+    )
+    .expect("summary is JSON");
+    assert_eq!(rows.len(), expected);
+    let mut planned = 0;
+    for r in &rows {
+        let status = r["status"].as_str().unwrap_or("");
+        match status {
+            "planned" | "stalled" => {
+                assert_eq!(r["check"], "ok", "{r:#}");
+                assert!(r["min_robust_margin"].as_f64().is_some(), "{r:#}");
+                planned += 1;
+            }
+            "no-plan" => {
+                let e = r["error"].as_str().unwrap_or("");
+                let stage = ["contact", "motion", "zmp"].iter().any(|s| e.contains(s));
+                assert!(stage && e.contains("plan"), "no stage and plan named: {r:#}");
+            }
+            _ => panic!("{status}: {r:#}"),
+        }
+    }
+    assert_eq!(code, 0, "{stdout}\n{stderr}");
+    assert!(planned * 2 >= rows.len(), "only {planned} of {} planned:\n{stdout}", rows.len());
+    let _ = std::fs::remove_dir_all(&dir);
+}
