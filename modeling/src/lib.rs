@@ -33,7 +33,7 @@
 //! - Lowering (`lower/`): [`Lowered`] rows/cones with [`Provenance`], then [`MilpForm`] (HiGHS
 //!   shape) or [`ConicForm`] (Clarabel shape).
 //! - Canonical text dumps ([`Model::dump`], [`MilpForm::dump`], [`ConicForm::dump`]) for snapshot
-//!   tests; LP and MPS writers and an MPS reader ([`format`]).
+//!   tests; LP, MPS and CBF (Conic Benchmark Format) writers and readers ([`format`]).
 //! - The backend contract: [`Solver`], [`Options`], [`Solution`], [`Status`], and
 //!   [`Model::check`], which re-evaluates a point in the original model.
 //!
@@ -70,5 +70,8 @@ pub use reform::implication::{Activation, BigM, Implication};
 pub use reform::integer_square::IntegerSquare;
 pub use reform::product::Product;
 pub use reform::segment::{Segment, SegmentFormulation, SegmentSelection};
-pub use solver::{Capabilities, Options, Solution, SolveError, Solver, Stats, Status};
+pub use solver::{
+    gap_closed, gap_tolerance, relative_gap, Capabilities, Options, Solution, SolveError, Solver,
+    Stats, Status,
+};
 pub use variable::{Var, VarData, VarKind};
