@@ -37,5 +37,5 @@ pub mod schedule;
 pub mod terrain;
 
 pub use error::PlannerError;
-pub use pipeline::Pipeline;
-pub use plan::Plan;
+pub use pipeline::{Pipeline, ZmpBaselines};
+pub use plan::{Plan, ZmpKind};

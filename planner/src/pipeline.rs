@@ -1,5 +1,5 @@
 //! The end-to-end pipeline of FORMULATION.md §0: stage 1 (receding plans) → schedule →
-//! stage 2 (robust SOCP) → ZMP baseline → [`Plan`].
+//! stage 2 (robust SOCP) → ZMP baseline(s) → [`Plan`].
 //!
 //! Receding plans stop early (issue 10, part 7). After plan `k` the trunk position is the
 //! centroid of the last stance (S7) and its distance to the goal trunk position (the centroid of
@@ -22,11 +22,24 @@
 use crate::contact::{ContactFormulation, ContactPlanner, ProgressFn};
 use crate::error::PlannerError;
 use crate::limits;
-use crate::motion::{MotionPlanner, ZmpPlanner};
-use crate::plan::{NearRegion, Plan, Shortfall, StopReason};
+use crate::motion::{MotionPlanner, SupportPolygonZmpPlanner, ZmpPlanner};
+use crate::plan::{NearRegion, Plan, Shortfall, StopReason, ZmpKind};
 use crate::scenario::{Region, Scenario};
 use crate::schedule::Schedule;
 use modeling::{Options, Solver};
+
+/// Which ZMP baselines a pipeline run plans (each scored by the CWC margin, §4.5).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ZmpBaselines {
+    /// The tracking QP of FORMULATION.md §5 (the default): `Plan::zmp_baseline`.
+    #[default]
+    Tracking,
+    /// The ZMP kept in the support polygon shrunk by `motion.zmp_support_margin`:
+    /// `Plan::zmp_baseline` is this one.
+    SupportPolygon,
+    /// Both: `Plan::zmp_baseline` is the tracking one, `Plan::zmp_support_polygon` the other.
+    Both,
+}
 
 /// Backends and settings of a pipeline run.
 pub struct Pipeline<'s> {
@@ -43,6 +56,8 @@ pub struct Pipeline<'s> {
     /// On a stall, complete and return the partial plan (flagged `goal_reached: false`) instead
     /// of failing with [`PlannerError::Stalled`].
     pub allow_partial: bool,
+    /// Which ZMP baselines to plan.
+    pub zmp: ZmpBaselines,
 }
 
 impl<'s> Pipeline<'s> {
@@ -55,6 +70,7 @@ impl<'s> Pipeline<'s> {
             formulation: ContactFormulation::default(),
             progress: None,
             allow_partial: false,
+            zmp: ZmpBaselines::default(),
         }
     }
 
@@ -82,10 +98,24 @@ impl<'s> Pipeline<'s> {
         let motion = MotionPlanner::new(self.motion_solver)
             .with_options(self.options.clone())
             .plan(&schedule, scenario)?;
-        let zmp = ZmpPlanner::new(self.motion_solver)
-            .with_options(self.options.clone())
-            .plan(&schedule, scenario)?;
+        let tracking = || {
+            ZmpPlanner::new(self.motion_solver)
+                .with_options(self.options.clone())
+                .plan(&schedule, scenario)
+        };
+        let support = || {
+            SupportPolygonZmpPlanner::new(self.motion_solver)
+                .with_options(self.options.clone())
+                .plan(&schedule, scenario)
+        };
+        let (zmp, kind, extra) = match self.zmp {
+            ZmpBaselines::Tracking => (tracking()?, ZmpKind::Tracking, None),
+            ZmpBaselines::SupportPolygon => (support()?, ZmpKind::SupportPolygon, None),
+            ZmpBaselines::Both => (tracking()?, ZmpKind::Tracking, Some(support()?)),
+        };
         let mut plan = Plan::new(scenario, contact, motion, zmp);
+        plan.zmp_kind = kind;
+        plan.zmp_support_polygon = extra;
         plan.goal_reached = shortfall.is_none();
         plan.shortfall = shortfall;
         Ok(plan)

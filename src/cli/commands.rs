@@ -93,6 +93,7 @@ pub fn plan(
         formulation: formulation(solve),
         progress: Some(&progress),
         allow_partial,
+        zmp: solve.zmp.into(),
     };
     let t0 = Instant::now();
     let plan = pipeline.run(&scenario)?;
@@ -148,12 +149,24 @@ pub fn print_summary(plan: &Plan, total: f64) {
         plan.motion.samples.len(),
         plan.motion.min_margin()
     );
+    let kind = match plan.zmp_kind {
+        planner::ZmpKind::Tracking => "tracking",
+        planner::ZmpKind::SupportPolygon => "support polygon",
+    };
     out!(
-        "ZMP baseline:  {} in {:.3} s, min CWC margin {:.4}",
+        "ZMP baseline ({kind}): {} in {:.3} s, min CWC margin {:.4}",
         plan.zmp_baseline.status,
         plan.zmp_baseline.seconds,
         plan.zmp_baseline.min_margin()
     );
+    if let Some(z) = &plan.zmp_support_polygon {
+        out!(
+            "ZMP baseline (support polygon): {} in {:.3} s, min CWC margin {:.4}",
+            z.status,
+            z.seconds,
+            z.min_margin()
+        );
+    }
     match &plan.shortfall {
         None if plan.goal_reached => out!("goal reached: yes"),
         None => out!("goal reached: no"),
