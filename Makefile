@@ -45,3 +45,20 @@ lint:
 
 bench: deps
 	$(CARGO) bench --workspace
+
+# Fuzzing (cargo-fuzz, nightly): each target runs FUZZ_SECONDS on fuzz/corpus/TARGET (new inputs
+# are written there) plus the committed seeds, with libFuzzer's memory limits. Crashes land in
+# fuzz/artifacts/TARGET/. Needs `cargo install cargo-fuzz` and the nightly toolchain.
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS ?= scenario_loader plan_checker mps_reader
+FUZZ_FLAGS ?= -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=20
+
+.PHONY: fuzz
+fuzz:
+	@for t in $(FUZZ_TARGETS); do \
+	  mkdir -p fuzz/corpus/$$t; \
+	  d=$$(case $$t in scenario_loader) echo scenario;; plan_checker) echo plan;; *) echo mps;; esac); \
+	  echo "== fuzz $$t for $(FUZZ_SECONDS) s"; \
+	  (cd fuzz && $(CARGO) +nightly fuzz run $$t corpus/$$t seeds/$$t -- \
+	    -dict=dict/$$d.dict -max_total_time=$(FUZZ_SECONDS) $(FUZZ_FLAGS)) || exit 1; \
+	done

@@ -58,6 +58,11 @@ pub struct Schedule {
     pub samples: Vec<Sample>,
 }
 
+/// Most samples a schedule may have (`Schedule::new` fails beyond): 100 000 samples are
+/// 10 000 s at the default `dt` = 0.1 s, far more than any plan needs, and bound the memory of a
+/// schedule (and of the motion model built on it) whatever the input.
+pub const MAX_SAMPLES: usize = 100_000;
+
 fn mean(ps: &[Vector3<f64>]) -> Vector3<f64> {
     ps.iter().fold(Vector3::zeros(), |a, p| a + p) / ps.len().max(1) as f64
 }
@@ -132,11 +137,12 @@ impl Schedule {
             let before = current.clone();
             let mut duration = ms.min_swing;
             for &l in &swing {
+                // The footstep's position in the list (not its `index` field, which a plan file
+                // may get wrong: `Plan::validate` reports that and still builds the schedule).
                 let next = plan
                     .footsteps
                     .iter()
-                    .find(|f| f.phase == ph.index && f.leg_index == l)
-                    .map(|f| f.index)
+                    .position(|f| f.phase == ph.index && f.leg_index == l)
                     .ok_or_else(|| {
                         bad(format!(
                             "phase {} swings {} but no footstep lands",
@@ -177,11 +183,24 @@ impl Schedule {
             feet_at.push((current.clone(), current.clone()));
             t += hold;
         }
-        let mut samples = Vec::new();
+        // Bound the sample count before allocating: a far foothold (a long swing), a huge hold
+        // or a tiny `dt` would otherwise ask for billions of samples.
+        let mut count = 1.0f64;
         for (ii, iv) in intervals.iter().enumerate() {
             if !(iv.end - iv.start > 1e-9) {
                 return Err(bad(format!("support interval {ii} has zero length")));
             }
+            count += ((iv.end - iv.start) / ms.dt - 1e-9).ceil().max(1.0);
+        }
+        if !(count <= MAX_SAMPLES as f64) {
+            return Err(bad(format!(
+                "the schedule would have {count:.3e} samples (at most {MAX_SAMPLES}): \
+                 {t:.3e} s of phases and holds at dt = {:e} s",
+                ms.dt
+            )));
+        }
+        let mut samples = Vec::new();
+        for (ii, iv) in intervals.iter().enumerate() {
             let (before, after) = &feet_at[ii];
             let stance: Vec<usize> = (0..n).filter(|l| !iv.swing.contains(l)).collect();
             let contacts: Vec<Contact> = stance

@@ -4,7 +4,9 @@
 //! `MARKER INTORG`/`INTEND`), `RHS` (the objective's RHS is the **negated** offset, the usual
 //! convention), `RANGES` (a two-sided row is a `G` row with `R = hi − lo`), `BOUNDS` (explicit for
 //! every column that is not `[0, +∞)` and for every integer column), `QUADOBJ` (one triangle,
-//! `½xᵀQx`). Infinite values are written as `1e30`; the reader treats `|v| ≥ 1e30` as infinite.
+//! `½xᵀQx`). Infinite values are written as `1e30`; the reader treats `|v| ≥ 1e30` as infinite
+//! in bounds and right-hand sides, and rejects NaN anywhere, infinite matrix and objective
+//! coefficients, and a range that leaves a row without an interval (`-1e30` ± `1e30`).
 
 use crate::dump::exact_num as num;
 use crate::error::{ModelError, Result};
@@ -170,11 +172,15 @@ impl Model {
 }
 
 fn parse_num(tok: &str, line: usize) -> Result<f64> {
-    let v: f64 = tok.parse().map_err(|_| ModelError::Parse {
-        format: "MPS",
-        line,
-        message: format!("`{tok}` is not a number"),
-    })?;
+    let v: f64 = tok
+        .parse()
+        .ok()
+        .filter(|v: &f64| !v.is_nan())
+        .ok_or_else(|| ModelError::Parse {
+            format: "MPS",
+            line,
+            message: format!("`{tok}` is not a number"),
+        })?;
     Ok(if v >= INF {
         f64::INFINITY
     } else if v <= -INF {
@@ -182,6 +188,20 @@ fn parse_num(tok: &str, line: usize) -> Result<f64> {
     } else {
         v
     })
+}
+
+/// A matrix or objective coefficient: a number with `|v| < 1e30` (infinite ones have no meaning).
+fn parse_coef(tok: &str, line: usize) -> Result<f64> {
+    let v = parse_num(tok, line)?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(ModelError::Parse {
+            format: "MPS",
+            line,
+            message: format!("coefficient `{tok}` is infinite (|v| >= 1e30)"),
+        })
+    }
 }
 
 /// Reads free MPS text into a [`MilpForm`] (rows in file order, columns in first-appearance
@@ -206,7 +226,7 @@ pub fn read_mps(text: &str) -> Result<MilpForm> {
     let mut trip: Vec<(usize, usize, f64)> = Vec::new();
     let mut q: Vec<(usize, usize, f64)> = Vec::new();
     let mut rhs: IndexMap<String, f64> = IndexMap::new();
-    let mut ranges: IndexMap<String, f64> = IndexMap::new();
+    let mut ranges: IndexMap<String, (f64, usize)> = IndexMap::new(); // value, line
     let mut in_int = false;
     let mut offset = 0.0;
     let mut maximize = false;
@@ -295,7 +315,7 @@ pub fn read_mps(text: &str) -> Result<MilpForm> {
                 }
                 let j = col_index(toks[0], in_int);
                 for pair in toks[1..].chunks(2) {
-                    let v = parse_num(pair[1], ln)?;
+                    let v = parse_coef(pair[1], ln)?;
                     if Some(pair[0]) == obj_row.as_deref() {
                         c[j] += v;
                     } else if let Some(i) = rows.get_index_of(pair[0]) {
@@ -317,13 +337,13 @@ pub fn read_mps(text: &str) -> Result<MilpForm> {
                     }
                     let v = parse_num(pair[1], ln)?;
                     if section == "RHS" && Some(pair[0]) == obj_row.as_deref() {
-                        offset = -v;
+                        offset = -parse_coef(pair[1], ln)?;
                     } else if !rows.contains_key(pair[0]) {
                         return Err(err(ln, format!("unknown row `{}`", pair[0])));
                     } else if section == "RHS" {
                         rhs.insert(pair[0].to_string(), v);
                     } else {
-                        ranges.insert(pair[0].to_string(), v);
+                        ranges.insert(pair[0].to_string(), (v, ln));
                     }
                 }
             }
@@ -385,7 +405,7 @@ pub fn read_mps(text: &str) -> Result<MilpForm> {
                 let j = *cols
                     .get(toks[1])
                     .ok_or_else(|| err(ln, format!("unknown column `{}`", toks[1])))?;
-                let v = parse_num(toks[2], ln)?;
+                let v = parse_coef(toks[2], ln)?;
                 let (a, b) = if i <= j { (i, j) } else { (j, i) };
                 if section == "QMATRIX" && a != b {
                     // QMATRIX lists both triangles: keep one.
@@ -409,7 +429,7 @@ pub fn read_mps(text: &str) -> Result<MilpForm> {
             'L' => (f64::NEG_INFINITY, b),
             _ => (b, f64::INFINITY),
         };
-        if let Some(&r) = ranges.get(rname) {
+        if let Some(&(r, line)) = ranges.get(rname) {
             match kind {
                 'L' => l = h - r.abs(),
                 'G' => h = l + r.abs(),
@@ -420,6 +440,13 @@ pub fn read_mps(text: &str) -> Result<MilpForm> {
                         l = h + r
                     }
                 }
+            }
+            if l.is_nan() || h.is_nan() {
+                // An infinite range on an infinite right-hand side.
+                return Err(err(
+                    line,
+                    format!("row `{rname}`: the range and the right-hand side give no interval"),
+                ));
             }
         }
         row_lo.push(l);

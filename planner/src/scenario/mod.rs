@@ -39,13 +39,17 @@ use crate::robot::Robot;
 use json::Obj;
 
 pub use region::{Halfspace, Region, CONTAINS_TOL, PLANARITY_TOL};
-pub use settings::{ContactSettings, MotionSettings};
+pub use settings::{ContactSettings, MotionSettings, MAX_OCTAGON_SIDES};
 
 /// Largest vertical distance (m) of an explicit start foot from the plane of the region under it.
 pub const START_FOOT_PLANE_TOL: f64 = 1e-4;
 
 /// Default number of edges of the linearised friction cone (FORMULATION.md §4.1).
 pub const DEFAULT_FRICTION_EDGES: usize = 4;
+
+/// Most edges of the linearised friction cone: the contact wrench cone has `edges` rays per
+/// contact and its double description grows fast with them (a fuzzed `1e9` asked for 192 GB).
+pub const MAX_FRICTION_EDGES: usize = 64;
 
 /// A trunk pose in the plane: position and yaw.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -178,6 +182,12 @@ impl Scenario {
                     return Err(json::invalid(
                         "friction_edges",
                         format!("must be >= 3, found {n}"),
+                    ));
+                }
+                if n > MAX_FRICTION_EDGES as u64 {
+                    return Err(json::invalid(
+                        "friction_edges",
+                        format!("must be <= {MAX_FRICTION_EDGES}, found {n}"),
                     ));
                 }
                 usize::try_from(n)

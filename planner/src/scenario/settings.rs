@@ -51,6 +51,10 @@ impl Default for ContactSettings {
     }
 }
 
+/// Most sides of the polygon about the unit circle (`octagon_sides`): it adds that many rows per
+/// block to the stage-1 model (a fuzzed `1e9` asked for a gigabyte before failing).
+pub const MAX_OCTAGON_SIDES: usize = 64;
+
 impl ContactSettings {
     /// Checks the settings: finite, weights ≥ 0, `κ, γ_z` > 0, `ρ` ≥ 1, at least 3 octagon sides,
     /// `mip_gap` in [0, 1). Errors name the field below `path` (e.g. `contact.time_weight`).
@@ -78,6 +82,15 @@ impl ContactSettings {
             return Err(js::invalid(
                 &f("octagon_sides"),
                 format!("must be >= 3, found {}", self.octagon_sides),
+            ));
+        }
+        if self.octagon_sides > MAX_OCTAGON_SIDES {
+            return Err(js::invalid(
+                &f("octagon_sides"),
+                format!(
+                    "must be <= {MAX_OCTAGON_SIDES}, found {}",
+                    self.octagon_sides
+                ),
             ));
         }
         non_negative(self.mip_gap, &f("mip_gap"))?;

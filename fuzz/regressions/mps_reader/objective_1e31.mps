@@ -1,0 +1,11 @@
+NAME t
+ROWS
+ N obj
+ L r
+COLUMNS
+ x obj 1e31 r 1
+RHS
+ RHS r 1
+BOUNDS
+ UP BND x inf
+ENDATA

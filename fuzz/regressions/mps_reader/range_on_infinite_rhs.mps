@@ -1,0 +1,11 @@
+NAME t
+ROWS
+ N obj
+ G r
+COLUMNS
+ x obj 1 r 1
+RHS
+ RHS r -1e30
+RANGES
+ RNG r 1e30
+ENDATA
