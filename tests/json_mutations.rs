@@ -134,8 +134,7 @@ fn render(v: &Value, at: &mut Vec<Step>, target: &[Step], m: &Mutation, out: &mu
             Mutation::Remove | Mutation::Duplicate => {}
         }
     }
-    let is_child_target =
-        |at: &Vec<Step>| at.len() == target.len() && at.as_slice() == target && at.len() > 0;
+    let is_child_target = |at: &[Step]| !at.is_empty() && at == target;
     match v {
         Value::Object(map) => {
             out.push('{');
