@@ -51,3 +51,20 @@ bench: deps
 campaign: deps
 	$(CARGO) build --release
 	scripts/campaign.sh $(or $(SEEDS),13) $(or $(JOBS),2)
+
+# Fuzzing (cargo-fuzz, nightly): each target runs FUZZ_SECONDS on fuzz/corpus/TARGET (new inputs
+# are written there) plus the committed seeds, with libFuzzer's memory limits. Crashes land in
+# fuzz/artifacts/TARGET/. Needs `cargo install cargo-fuzz` and the nightly toolchain.
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS ?= scenario_loader plan_checker mps_reader lp_reader cbf_reader
+FUZZ_FLAGS ?= -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=20
+
+.PHONY: fuzz
+fuzz:
+	@for t in $(FUZZ_TARGETS); do \
+	  mkdir -p fuzz/corpus/$$t; \
+	  d=$$(case $$t in scenario_loader) echo scenario;; plan_checker) echo plan;; lp_reader) echo lp;; cbf_reader) echo cbf;; *) echo mps;; esac); \
+	  echo "== fuzz $$t for $(FUZZ_SECONDS) s"; \
+	  (cd fuzz && $(CARGO) +nightly fuzz run $$t corpus/$$t seeds/$$t -- \
+	    -dict=dict/$$d.dict -max_total_time=$(FUZZ_SECONDS) $(FUZZ_FLAGS)) || exit 1; \
+	done

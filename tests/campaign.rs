@@ -28,7 +28,8 @@ fn families() -> Vec<String> {
         .lines()
         .filter_map(|l| {
             let (name, _) = l.split_once(':')?;
-            (!name.is_empty() && name.chars().all(|c| c.is_ascii_lowercase())).then(|| name.to_string())
+            (!name.is_empty() && name.chars().all(|c| c.is_ascii_lowercase()))
+                .then(|| name.to_string())
         })
         .collect()
 }
@@ -85,12 +86,19 @@ fn every_family_and_robot_is_planned_and_checked_or_fails_cleanly() {
             "no-plan" => {
                 let e = r["error"].as_str().unwrap_or("");
                 let stage = ["contact", "motion", "zmp"].iter().any(|s| e.contains(s));
-                assert!(stage && e.contains("plan"), "no stage and plan named: {r:#}");
+                assert!(
+                    stage && e.contains("plan"),
+                    "no stage and plan named: {r:#}"
+                );
             }
             _ => panic!("{status}: {r:#}"),
         }
     }
     assert_eq!(code, 0, "{stdout}\n{stderr}");
-    assert!(planned * 2 >= rows.len(), "only {planned} of {} planned:\n{stdout}", rows.len());
+    assert!(
+        planned * 2 >= rows.len(),
+        "only {planned} of {} planned:\n{stdout}",
+        rows.len()
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

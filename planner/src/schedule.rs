@@ -132,11 +132,12 @@ impl Schedule {
             let before = current.clone();
             let mut duration = ms.min_swing;
             for &l in &swing {
+                // The footstep's position in the list (not its `index` field, which a plan file
+                // may get wrong: `Plan::validate` reports that and still builds the schedule).
                 let next = plan
                     .footsteps
                     .iter()
-                    .find(|f| f.phase == ph.index && f.leg_index == l)
-                    .map(|f| f.index)
+                    .position(|f| f.phase == ph.index && f.leg_index == l)
                     .ok_or_else(|| {
                         bad(format!(
                             "phase {} swings {} but no footstep lands",
@@ -193,11 +194,11 @@ impl Schedule {
                 ),
             });
         }
+        if let Some(ii) = intervals.iter().position(|iv| !(iv.end - iv.start > 1e-9)) {
+            return Err(bad(format!("support interval {ii} has zero length")));
+        }
         let mut samples = Vec::new();
         for (ii, iv) in intervals.iter().enumerate() {
-            if !(iv.end - iv.start > 1e-9) {
-                return Err(bad(format!("support interval {ii} has zero length")));
-            }
             let (before, after) = &feet_at[ii];
             let stance: Vec<usize> = (0..n).filter(|l| !iv.swing.contains(l)).collect();
             let contacts: Vec<Contact> = stance
