@@ -10,7 +10,9 @@
 //! - [`planner`]: robots, scenarios, stage 1 (contacts and gait), contact wrench cones, stage 2
 //!   (robust CoM motion), the ZMP baseline, and the plan file.
 //!
-//! The `strider` binary (`strider plan`, `check`, `export`, `scenarios`, `bench`) is built on them.
+//! The `strider` binary (`strider plan`, `view`, `check`, `export`, `scenarios`, `bench`) is built on them.
+
+pub mod viewer;
 
 pub use modeling;
 pub use planner;

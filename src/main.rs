@@ -1,4 +1,4 @@
-//! The `strider` command line: `plan`, `check`, `export`, `scenarios`, `bench`.
+//! The `strider` command line: `plan`, `view`, `check`, `export`, `scenarios`, `bench`.
 //!
 //! Exit codes: 0 success; 2 bad input (malformed JSON, a validation error — the message names the
 //! field); 1 no plan (infeasible, a limit without incumbent) or a plan that fails `check`.

@@ -7,7 +7,7 @@ use planner::motion::MotionPlanner;
 use planner::scenario::{Horizon, Scenario};
 use planner::schedule::Schedule;
 use planner::{Pipeline, Plan};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// Loads a scenario and applies the command line's horizon overrides.
@@ -105,11 +105,29 @@ pub fn plan(
     std::fs::write(&file, json)
         .map_err(|e| CliError::failed(format!("{}: {e}", file.display())))?;
     let plots = crate::plots::write_plots(&plan, out).map_err(CliError::failed)?;
+    let page = view_page(out)?;
     print_summary(&plan, total);
     out!("wrote {}", file.display());
     for p in plots {
         out!("wrote {}", p.display());
     }
+    out!("wrote {}", page.display());
+    Ok(())
+}
+
+/// Writes `dir/plan.html` from `dir/plan.json`; says so when the 3-D viewer was not built in.
+fn view_page(dir: &Path) -> Result<PathBuf, CliError> {
+    let page = strider::viewer::write_plan_html(dir).map_err(|e| CliError::input(e.to_string()))?;
+    if strider::viewer::BUNDLE.is_none() {
+        out!("note: {} ({})", strider::viewer::NO_VIEWER, page.display());
+    }
+    Ok(page)
+}
+
+/// `strider view PLAN_DIR`: (re)writes `PLAN_DIR/plan.html`.
+pub fn view(dir: &Path) -> Result<(), CliError> {
+    let page = view_page(dir)?;
+    out!("wrote {}", page.display());
     Ok(())
 }
 

@@ -140,6 +140,11 @@ enum Command {
         #[command(flatten)]
         solve: SolveArgs,
     },
+    /// Write (or rewrite) `PLAN_DIR/plan.html`, the self-contained 3-D viewer page of `PLAN_DIR/plan.json`.
+    View {
+        /// Directory holding plan.json (the `--out` of `strider plan`).
+        plan_dir: PathBuf,
+    },
     /// Re-validate a plan file against its scenario; exits 1 with the list of violations.
     Check {
         /// Scenario file.
@@ -208,6 +213,7 @@ pub fn run() -> Result<(), CliError> {
             allow_partial,
             solve,
         } => commands::plan(&scenario, &out, allow_partial, &solve),
+        Command::View { plan_dir } => commands::view(&plan_dir),
         Command::Check { scenario, plan } => commands::check(&scenario, &plan),
         Command::Export {
             scenario,
