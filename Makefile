@@ -6,7 +6,7 @@ SHELL := /bin/bash
 CARGO ?= cargo
 PACKAGES := cmake libclang-dev g++
 
-.PHONY: test demo deps lint bench
+.PHONY: test demo deps lint bench viewer test-viewer chromium
 
 deps:
 	@missing=""; \
@@ -45,3 +45,30 @@ lint:
 
 bench: deps
 	$(CARGO) bench --workspace
+
+# The 3-D viewer (viewer/): npm ci installs the pinned three.js, esbuild and playwright-core from the
+# lockfile; the build writes viewer/dist/viewer.js (git-ignored), which build.rs embeds into strider,
+# so the next cargo build writes plan.html with the 3-D view.
+viewer:
+	cd viewer && npm ci --no-audit --no-fund && npm run build
+
+# Debian's chromium for the headless test (installed when missing and running as root).
+chromium:
+	@if [ ! -x "$${CHROMIUM:-/usr/bin/chromium}" ]; then \
+	  if [ "$$(id -u)" = "0" ] && command -v apt-get >/dev/null 2>&1; then \
+	    echo "installing: chromium"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium; \
+	  else \
+	    echo "missing: chromium (run: sudo apt-get install -y chromium, or set CHROMIUM=/path/to/chromium)"; \
+	    exit 1; \
+	  fi; \
+	fi
+
+# Unit tests of the plan-to-scene conversion (node --test), then plan.html of docs/steps/plan.json
+# in headless Chromium: no console errors, foothold count, canvas not blank, t = 0 and mid-plan differ.
+test-viewer: viewer chromium deps
+	cd viewer && npm test
+	$(CARGO) build --release
+	mkdir -p out/viewer-test && cp docs/steps/plan.json out/viewer-test/plan.json
+	$${CARGO_TARGET_DIR:-target}/release/strider view out/viewer-test
+	cd viewer && node test/browser.test.mjs ../out/viewer-test/plan.html

@@ -62,7 +62,7 @@ function start() {
   world.add(sun);
 
   // Terrain.
-  const plate = new THREE.MeshLambertMaterial({ color: 0xb8b8b0, side: THREE.DoubleSide });
+  const plate = new THREE.MeshLambertMaterial({ color: 0xd8d8cc, side: THREE.DoubleSide });
   const edge = new THREE.LineBasicMaterial({ color: 0x555555 });
   const bounds = new THREE.Box3();
   for (const r of scene.regions) {
@@ -119,7 +119,7 @@ function start() {
   const size = bounds.getSize(new THREE.Vector3()).length();
   const camera = new THREE.PerspectiveCamera(40, view.clientWidth / view.clientHeight, 0.005, 50);
   camera.up.set(0, 0, 1);
-  camera.position.set(centre.x - 0.3 * size, centre.y - 0.9 * size, centre.z + 0.6 * size);
+  camera.position.set(centre.x - 0.15 * size, centre.y - 0.55 * size, centre.z + 0.35 * size);
   const controls = new OrbitControls(camera, renderer.domElement);
   controls.target.copy(centre);
   controls.update();
@@ -197,7 +197,8 @@ function start() {
     } else {
       support.visible = false;
     }
-    supportEdge.geometry.setFromPoints(poly.map((p) => new THREE.Vector3(p[0], p[1], z)));
+    supportEdge.geometry.dispose();
+    supportEdge.geometry = new THREE.BufferGeometry().setFromPoints(poly.map((p) => new THREE.Vector3(p[0], p[1], z)));
     slider.value = String(scene.duration > 0 ? Math.round(((time - scene.t0) / scene.duration) * 1000) : 0);
     const m = typeof st.margin === 'number' ? st.margin.toFixed(3) : 'n/a';
     label.textContent = `t = ${time.toFixed(3)} s / ${tEnd.toFixed(3)} s   CWC margin ${m}`;
