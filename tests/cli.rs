@@ -328,7 +328,7 @@ fn assert_plan_succeeds(name: &str) {
         }
     }
     // The summary names every file it wrote.
-    p.plan.output_has(&["plan.json"]);
+    p.plan.output_has(&["plan.json", "plan.html"]);
     for svg in SVGS {
         p.plan.output_has(&[svg]);
     }
