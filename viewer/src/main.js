@@ -16,6 +16,7 @@ function hex(c) {
 
 function regionMesh(vertices, material) {
   // A plate: the polygon extruded 1 cm downwards, fanned from vertex 0 (regions are convex).
+  // Hand-written because regions may be tilted: three's ShapeGeometry works in the xy-plane only.
   const depth = 0.01;
   const n = vertices.length;
   const pos = [];

@@ -11,6 +11,8 @@
 // - Hips: the plan does not carry the robot's hip offsets, so a hip is placed at the initial stance
 //   foot's offset from the initial CoM (in the trunk frame), at CoM height.
 // - Trunk yaw at t: the mean over legs of the interpolated yaw of the footsteps the leg moves between.
+// - Support polygon: the 2-D convex hull of the sample's contacts (hand-written monotone chain, a
+//   dozen lines, to keep this module free of dependencies), drawn at their mean height.
 
 /** Foot lift at mid-swing, in metres. */
 export const SWING_CLEARANCE = 0.04;
