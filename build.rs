@@ -10,12 +10,15 @@ use std::path::Path;
 fn main() {
     println!("cargo:rustc-check-cfg=cfg(strider_viewer)");
     println!("cargo:rerun-if-changed=build.rs");
-    println!("cargo:rerun-if-changed=viewer/dist/viewer.js");
-    println!("cargo:rerun-if-changed=viewer/dist");
     let manifest = std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| ".".into());
     let bundle = Path::new(&manifest).join("viewer/dist/viewer.js");
     if bundle.is_file() {
+        println!("cargo:rerun-if-changed=viewer/dist/viewer.js");
         println!("cargo:rustc-cfg=strider_viewer");
         println!("cargo:rustc-env=STRIDER_VIEWER_JS={}", bundle.display());
+    } else {
+        // A missing file would rerun this script on every build; the committed folder `viewer/`
+        // changes when `make viewer` creates `dist/` in it.
+        println!("cargo:rerun-if-changed=viewer");
     }
 }
