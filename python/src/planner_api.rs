@@ -1,0 +1,407 @@
+//! The planner from Python: `Scenario`, `plan`, `Plan` (footsteps and motion as NumPy arrays),
+//! `check`, `export`.
+//!
+//! `plan` runs `planner::Pipeline` (stage 1 on the chosen mixed-integer backend, stage 2 and
+//! the ZMP baseline on Clarabel) with the GIL released. `export` declares the same models as
+//! `strider export`: the contact model of receding plan `k` (`ContactPlanner::model_of_plan`,
+//! solving plans `0..k` first) or the motion model of the full stage-1 plan.
+
+use crate::{backend, model_err, planner_err, PlannerError};
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
+use planner::contact::{ContactFormulation, ContactPlanner, GaitEncoding};
+use planner::motion::MotionPlanner;
+use planner::scenario::Horizon;
+use planner::schedule::Schedule;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+/// A validated scenario (scenarios/README.md).
+#[pyclass(module = "strider", frozen)]
+#[derive(Clone)]
+pub struct Scenario {
+    pub(crate) s: planner::scenario::Scenario,
+}
+
+fn json_dumps(obj: &Bound<'_, PyAny>) -> PyResult<String> {
+    obj.py()
+        .import("json")?
+        .call_method1("dumps", (obj,))?
+        .extract()
+}
+
+fn json_loads<'py>(py: Python<'py>, text: &str) -> PyResult<Bound<'py, PyAny>> {
+    py.import("json")?.call_method1("loads", (text,))
+}
+
+#[pymethods]
+impl Scenario {
+    /// Reads and validates a scenario file.
+    #[staticmethod]
+    fn from_file(path: std::path::PathBuf) -> PyResult<Scenario> {
+        planner::scenario::Scenario::from_file(&path)
+            .map(|s| Scenario { s })
+            .map_err(planner_err)
+    }
+    /// Validates a scenario given as a dict (the JSON structure of a scenario file).
+    #[staticmethod]
+    fn from_dict(d: &Bound<'_, PyAny>) -> PyResult<Scenario> {
+        let text = json_dumps(d)?;
+        Self::from_json(&text)
+    }
+    /// Validates a scenario given as JSON text.
+    #[staticmethod]
+    fn from_json(text: &str) -> PyResult<Scenario> {
+        planner::scenario::Scenario::from_json_str(text)
+            .map(|s| Scenario { s })
+            .map_err(planner_err)
+    }
+    /// The scenario as a dict (its JSON structure).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        json_loads(py, &self.s.to_json_value().to_string())
+    }
+    /// A copy with another horizon: `steps` movable steps per plan, `plans` receding plans.
+    fn with_horizon(&self, steps: usize, plans: usize) -> PyResult<Scenario> {
+        let mut s = self.s.clone();
+        s.set_horizon(Horizon { steps, plans })
+            .map_err(planner_err)?;
+        Ok(Scenario { s })
+    }
+    /// Scenario name.
+    #[getter]
+    fn name(&self) -> &str {
+        self.s.name()
+    }
+    /// Movable steps per plan `N_f`.
+    #[getter]
+    fn steps(&self) -> usize {
+        self.s.horizon().steps
+    }
+    /// Receding plans.
+    #[getter]
+    fn plans(&self) -> usize {
+        self.s.horizon().plans
+    }
+    /// Region names in order.
+    #[getter]
+    fn regions(&self) -> Vec<String> {
+        self.s.regions().iter().map(|r| r.name().to_string()).collect()
+    }
+    /// Leg names in the robot's order.
+    #[getter]
+    fn legs(&self) -> Vec<String> {
+        self.s.robot().legs.iter().map(|l| l.name.clone()).collect()
+    }
+    fn __repr__(&self) -> String {
+        format!(
+            "Scenario({:?}, {} regions, {} plans of {} steps)",
+            self.s.name(),
+            self.s.regions().len(),
+            self.s.horizon().plans,
+            self.s.horizon().steps
+        )
+    }
+}
+
+/// Footsteps as arrays (initial stance first): `positions` N×3, `yaw` N, `leg` N (leg index),
+/// `region` N (region index), `phase` N, `plan` N; `leg_names` and `region_names` name the indices.
+#[pyclass(module = "strider", frozen, get_all)]
+pub struct Footsteps {
+    /// Foot positions `[x, y, z]`, N×3.
+    positions: Py<PyArray2<f64>>,
+    /// Trunk yaw of each step's block.
+    yaw: Py<PyArray1<f64>>,
+    /// Leg index (into `leg_names`).
+    leg: Py<PyArray1<i64>>,
+    /// Region index (into `region_names`).
+    region: Py<PyArray1<i64>>,
+    /// Global gait phase (0 for the initial stance).
+    phase: Py<PyArray1<i64>>,
+    /// Receding plan that produced each step.
+    plan: Py<PyArray1<i64>>,
+    /// Leg names.
+    leg_names: Vec<String>,
+    /// Region names.
+    region_names: Vec<String>,
+}
+
+#[pymethods]
+impl Footsteps {
+    fn __len__(&self, py: Python<'_>) -> usize {
+        self.yaw.bind(py).len().unwrap_or(0)
+    }
+}
+
+/// A planned motion as arrays over its samples.
+#[pyclass(module = "strider", frozen, get_all)]
+pub struct Motion {
+    /// Sample times (s).
+    t: Py<PyArray1<f64>>,
+    /// CoM positions, N×3.
+    com: Py<PyArray2<f64>>,
+    /// CoM velocities, N×3.
+    com_velocity: Py<PyArray2<f64>>,
+    /// CoM accelerations, N×3.
+    com_acceleration: Py<PyArray2<f64>>,
+    /// Angular momentum about the world origin `k_O`, N×3.
+    angular_momentum: Py<PyArray2<f64>>,
+    /// Centroidal angular momentum `k_G`, N×3.
+    centroidal_momentum: Py<PyArray2<f64>>,
+    /// Signed CWC margin per sample.
+    cwc_margin: Py<PyArray1<f64>>,
+    /// Solver status.
+    status: String,
+    /// Objective value.
+    objective: f64,
+    /// Solve seconds.
+    seconds: f64,
+}
+
+fn rows3<'py>(py: Python<'py>, rows: Vec<[f64; 3]>) -> PyResult<Py<PyArray2<f64>>> {
+    let n = rows.len();
+    let flat: Vec<f64> = rows.into_iter().flatten().collect();
+    Ok(PyArray1::from_vec(py, flat).reshape([n, 3])?.unbind())
+}
+
+fn motion_of(py: Python<'_>, m: &planner::motion::MotionPlan) -> PyResult<Motion> {
+    let s = &m.samples;
+    let col = |f: fn(&planner::motion::MotionSample) -> [f64; 3]| -> Vec<[f64; 3]> {
+        s.iter().map(f).collect()
+    };
+    Ok(Motion {
+        t: PyArray1::from_vec(py, s.iter().map(|x| x.t).collect()).unbind(),
+        com: rows3(py, col(|x| x.com))?,
+        com_velocity: rows3(py, col(|x| x.com_velocity))?,
+        com_acceleration: rows3(py, col(|x| x.com_acceleration))?,
+        angular_momentum: rows3(py, col(|x| x.angular_momentum))?,
+        centroidal_momentum: rows3(py, col(|x| x.centroidal_momentum))?,
+        cwc_margin: PyArray1::from_vec(py, s.iter().map(|x| x.cwc_margin).collect()).unbind(),
+        status: m.status.clone(),
+        objective: m.objective,
+        seconds: m.seconds,
+    })
+}
+
+/// A complete plan (docs/PLAN_FORMAT.md).
+#[pyclass(module = "strider", frozen)]
+pub struct Plan {
+    pub(crate) p: planner::Plan,
+}
+
+#[pymethods]
+impl Plan {
+    /// Parses plan.json text (bounded by planner::limits).
+    #[staticmethod]
+    fn from_json(text: &str) -> PyResult<Plan> {
+        planner::Plan::from_json_str(text)
+            .map(|p| Plan { p })
+            .map_err(planner_err)
+    }
+    /// Reads a plan.json file.
+    #[staticmethod]
+    fn from_file(path: std::path::PathBuf) -> PyResult<Plan> {
+        planner::Plan::from_file(&path)
+            .map(|p| Plan { p })
+            .map_err(planner_err)
+    }
+    /// The plan as plan.json text.
+    fn to_json(&self) -> PyResult<String> {
+        serde_json::to_string_pretty(&self.p).map_err(|e| PlannerError::new_err(e.to_string()))
+    }
+    /// The plan as a dict (plan.json's structure).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let text = serde_json::to_string(&self.p).map_err(|e| PlannerError::new_err(e.to_string()))?;
+        json_loads(py, &text)
+    }
+    /// Footsteps as arrays.
+    #[getter]
+    fn footsteps(&self, py: Python<'_>) -> PyResult<Footsteps> {
+        let f = &self.p.footsteps;
+        let region_names: Vec<String> = self.p.regions.iter().map(|r| r.name.clone()).collect();
+        let region = f
+            .iter()
+            .map(|s| {
+                region_names
+                    .iter()
+                    .position(|n| *n == s.region)
+                    .map(|i| i as i64)
+                    .unwrap_or(-1)
+            })
+            .collect();
+        Ok(Footsteps {
+            positions: rows3(py, f.iter().map(|s| s.position).collect())?,
+            yaw: PyArray1::from_vec(py, f.iter().map(|s| s.yaw).collect()).unbind(),
+            leg: PyArray1::from_vec(py, f.iter().map(|s| s.leg_index as i64).collect()).unbind(),
+            region: PyArray1::from_vec(py, region).unbind(),
+            phase: PyArray1::from_vec(py, f.iter().map(|s| s.phase as i64).collect()).unbind(),
+            plan: PyArray1::from_vec(py, f.iter().map(|s| s.plan as i64).collect()).unbind(),
+            leg_names: self.p.robot.legs.clone(),
+            region_names,
+        })
+    }
+    /// The robust motion (stage 2).
+    #[getter]
+    fn motion(&self, py: Python<'_>) -> PyResult<Motion> {
+        motion_of(py, &self.p.motion)
+    }
+    /// The ZMP baseline.
+    #[getter]
+    fn zmp_baseline(&self, py: Python<'_>) -> PyResult<Motion> {
+        motion_of(py, &self.p.zmp_baseline)
+    }
+    /// Stage-1 objective J₁ of each receding plan.
+    #[getter]
+    fn contact_objectives(&self) -> Vec<f64> {
+        self.p.contact_solves.iter().map(|s| s.objective).collect()
+    }
+    /// Stage-1 solver status of each receding plan.
+    #[getter]
+    fn contact_statuses(&self) -> Vec<String> {
+        self.p.contact_solves.iter().map(|s| s.status.clone()).collect()
+    }
+    /// Legs swinging in each gait phase (phase 1 first).
+    #[getter]
+    fn phases(&self) -> Vec<Vec<String>> {
+        self.p.phases.iter().map(|p| p.swing.clone()).collect()
+    }
+    /// Whether the last stance reached the goal.
+    #[getter]
+    fn goal_reached(&self) -> bool {
+        self.p.goal_reached
+    }
+    fn __repr__(&self) -> String {
+        format!(
+            "Plan({:?}, {} footsteps, {} phases, {} motion samples)",
+            self.p.scenario,
+            self.p.footsteps.len(),
+            self.p.phases.len(),
+            self.p.motion.samples.len()
+        )
+    }
+}
+
+fn formulation(gait_encoding: &str) -> PyResult<ContactFormulation> {
+    let gait = match gait_encoding {
+        "patterns" => GaitEncoding::Patterns,
+        "matrix" => GaitEncoding::Matrix,
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "gait_encoding: {other:?}; expected \"patterns\" or \"matrix\""
+            )))
+        }
+    };
+    Ok(ContactFormulation {
+        gait,
+        ..ContactFormulation::default()
+    })
+}
+
+/// Plans a scenario end to end (stage 1 on `backend`, stage 2 and the ZMP baseline on Clarabel)
+/// with the GIL released.
+#[pyfunction]
+#[pyo3(signature = (scenario, backend = "outer-approximation", time_limit = None, rel_gap = None,
+    threads = 1, gait_encoding = "patterns", allow_partial = false, verbose = false))]
+#[allow(clippy::too_many_arguments)]
+fn plan(
+    py: Python<'_>,
+    scenario: &Scenario,
+    backend: &str,
+    time_limit: Option<f64>,
+    rel_gap: Option<f64>,
+    threads: usize,
+    gait_encoding: &str,
+    allow_partial: bool,
+    verbose: bool,
+) -> PyResult<Plan> {
+    backend::check_name(backend)?;
+    let options = backend::options(time_limit, rel_gap, threads, verbose)?;
+    let formulation = formulation(gait_encoding)?;
+    let s = &scenario.s;
+    let p = py.allow_threads(|| -> Result<planner::Plan, String> {
+        let contact = backend::make(backend)?;
+        let clarabel = solvers::Clarabel::new();
+        let mut pipeline = planner::Pipeline::new(contact.as_ref(), &clarabel);
+        pipeline.options = options;
+        pipeline.formulation = formulation;
+        pipeline.allow_partial = allow_partial;
+        pipeline.run(s).map_err(|e| e.to_string())
+    });
+    p.map(|p| Plan { p }).map_err(PlannerError::new_err)
+}
+
+/// Re-validates a plan against a scenario: the violations (empty when the plan is valid).
+#[pyfunction]
+fn check(scenario: &Scenario, plan: &Plan) -> Vec<String> {
+    plan.p.validate(&scenario.s)
+}
+
+/// The model of a stage as text: `stage` is `contact` (receding plan `plan_index`) or `motion`;
+/// `format` is `lp`, `mps` or `text` (the declared model and its lowered form).
+#[pyfunction]
+#[pyo3(signature = (scenario, stage = "contact", plan_index = 0, format = "text",
+    backend = "outer-approximation", gait_encoding = "patterns"))]
+fn export(
+    py: Python<'_>,
+    scenario: &Scenario,
+    stage: &str,
+    plan_index: usize,
+    format: &str,
+    backend: &str,
+    gait_encoding: &str,
+) -> PyResult<String> {
+    backend::check_name(backend)?;
+    let formulation = formulation(gait_encoding)?;
+    if !matches!(stage, "contact" | "motion") {
+        return Err(PyValueError::new_err(format!(
+            "stage: {stage:?}; expected \"contact\" or \"motion\""
+        )));
+    }
+    if !matches!(format, "lp" | "mps" | "text") {
+        return Err(PyValueError::new_err(format!(
+            "format: {format:?}; expected \"lp\", \"mps\" or \"text\""
+        )));
+    }
+    let s = &scenario.s;
+    if plan_index >= s.horizon().plans {
+        return Err(PyValueError::new_err(format!(
+            "plan_index: {plan_index}: the scenario has {} plan(s)",
+            s.horizon().plans
+        )));
+    }
+    let model = py
+        .allow_threads(|| -> Result<modeling::Model, String> {
+            let solver = backend::make(backend)?;
+            let planner = ContactPlanner::new(solver.as_ref()).with_formulation(formulation);
+            let r = if stage == "contact" {
+                planner.model_of_plan(s, plan_index).map(|cm| cm.model)
+            } else {
+                planner.plan(s).and_then(|cp| {
+                    let schedule = Schedule::new(&cp, s)?;
+                    let clarabel = solvers::Clarabel::new();
+                    MotionPlanner::new(&clarabel).model(&schedule, s)
+                })
+            };
+            r.map_err(|e| e.to_string())
+        })
+        .map_err(PlannerError::new_err)?;
+    match format {
+        "lp" => model.to_lp(),
+        "mps" => model.to_mps(),
+        _ if stage == "contact" => {
+            modeling::MilpForm::from_model(&model).map(|f| format!("{}\n{}", model.dump(), f.dump()))
+        }
+        _ => modeling::ConicForm::from_model(&model)
+            .map(|f| format!("{}\n{}", model.dump(), f.dump())),
+    }
+    .map_err(model_err)
+}
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Scenario>()?;
+    m.add_class::<Plan>()?;
+    m.add_class::<Footsteps>()?;
+    m.add_class::<Motion>()?;
+    m.add_function(wrap_pyfunction!(plan, m)?)?;
+    m.add_function(wrap_pyfunction!(check, m)?)?;
+    m.add_function(wrap_pyfunction!(export, m)?)?;
+    Ok(())
+}
