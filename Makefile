@@ -6,7 +6,7 @@ SHELL := /bin/bash
 CARGO ?= cargo
 PACKAGES := cmake libclang-dev g++
 
-.PHONY: test demo deps lint bench
+.PHONY: test demo deps lint bench test-python
 
 deps:
 	@missing=""; \
@@ -45,3 +45,16 @@ lint:
 
 bench: deps
 	$(CARGO) bench --workspace
+
+# The Python package (python/, pyo3 + maturin): a virtual environment in .venv-py/ (git-ignored)
+# with maturin, pytest and numpy from PyPI, the package built in release mode into the root's
+# target directory (reusing its HiGHS build), then pytest. Not part of `make test` yet.
+PYTHON ?= python3
+VENV := .venv-py
+test-python: deps
+	@test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/python -m pip install -q --upgrade pip
+	$(VENV)/bin/python -m pip install -q "maturin>=1.5,<2" pytest numpy
+	cd python && VIRTUAL_ENV=$(CURDIR)/$(VENV) PATH=$(CURDIR)/$(VENV)/bin:$$PATH \
+	  CARGO_TARGET_DIR=$${CARGO_TARGET_DIR:-$(CURDIR)/target} $(CURDIR)/$(VENV)/bin/maturin develop --release
+	$(VENV)/bin/python -m pytest -q python/tests

@@ -1,0 +1,127 @@
+"""The planner from Python: the same optima as planner/tests/contact_plans.rs, arrays, check,
+export, errors, and the GIL released during solves."""
+
+import json
+import threading
+
+import numpy as np
+import pytest
+
+import strider
+
+# steps.json plan 0 (README, "Plan 0 of steps.json"): J1 = 2971.31 on every backend and encoding.
+STEPS_PLAN0 = 2971.31
+# flat.json with N_f = 8: the Rust test flat_nf8_backends_and_gait_encodings_agree asserts that
+# both backends and both encodings agree; the value it reaches (measured) is J1 = 31400.08.
+FLAT_NF8 = 31400.08
+
+
+def rel(a, b):
+    return abs(a - b) / max(abs(a), abs(b), 1.0)
+
+
+def test_flat_nf8_backends_agree_and_plan_checks(scenarios):
+    s = strider.Scenario.from_file(scenarios / "flat.json").with_horizon(8, 1)
+    objs = []
+    for backend in ["outer-approximation", "branch-and-bound"]:
+        p = strider.plan(s, backend=backend, rel_gap=1e-7)
+        assert p.contact_statuses == ["optimal"]
+        assert strider.check(s, p) == []
+        objs.append(p.contact_objectives[0])
+    assert rel(objs[0], objs[1]) <= 1e-4, objs
+    assert objs[0] == pytest.approx(FLAT_NF8, abs=0.01)
+    f = p.footsteps
+    assert f.positions.shape == (4 + 8, 3)
+    assert f.yaw.shape == (12,) and f.leg.shape == (12,) and f.region.shape == (12,)
+    np.testing.assert_allclose(f.positions[:, 2], 0.0, atol=1e-6)  # flat ground
+    np.testing.assert_allclose(f.yaw, 0.0, atol=1e-6)
+    assert list(f.phase[:4]) == [0, 0, 0, 0]
+    assert sorted(set(f.leg.tolist())) == [0, 1, 2, 3]
+    assert f.leg_names == s.legs
+    m = p.motion
+    n = len(m.t)
+    assert n > 0 and m.com.shape == (n, 3) and m.com_velocity.shape == (n, 3)
+    assert m.angular_momentum.shape == (n, 3) and m.cwc_margin.shape == (n,)
+    assert np.all(np.diff(m.t) >= 0)
+    assert m.cwc_margin.min() >= -1e-6  # the robust plan keeps the margin
+
+
+def test_steps_plan0_optimum_and_roundtrip(scenarios):
+    s = strider.Scenario.from_file(scenarios / "steps.json").with_horizon(12, 1)
+    p = strider.plan(s, backend="outer-approximation")
+    assert p.contact_statuses == ["optimal"]
+    assert p.contact_objectives[0] == pytest.approx(STEPS_PLAN0, abs=0.01)
+    assert strider.check(s, p) == []
+    text = p.to_json()
+    back = strider.Plan.from_json(text)
+    assert back.contact_objectives == p.contact_objectives
+    d = json.loads(text)
+    assert len(d["footsteps"]) == len(p.footsteps.yaw) == 4 + 12
+    assert p.to_dict()["scenario"] == s.name
+    # heights follow the platforms: some foot is off the ground
+    assert p.footsteps.positions[:, 2].max() > 0.02
+
+
+def test_scenario_from_dict_and_export(scenarios):
+    d = json.loads((scenarios / "flat.json").read_text())
+    s = strider.Scenario.from_dict(d).with_horizon(8, 1)
+    assert s.steps == 8 and s.plans == 1
+    mps = strider.export(s, "contact", 0, "mps")
+    assert mps.startswith("NAME") or "ROWS" in mps
+    text = strider.export(s, stage="contact", plan_index=0, format="text")
+    assert "bigM" in text
+    with pytest.raises(ValueError, match="plan_index"):
+        strider.export(s, "contact", 5, "mps")
+    with pytest.raises(ValueError, match="stage"):
+        strider.export(s, "nope", 0, "mps")
+
+
+def test_bad_scenarios_raise(scenarios, tmp_path):
+    d = json.loads((scenarios / "flat.json").read_text())
+    d["regions"][0]["vertices"] = [[0, 0, 0], [1, 1, 0], [1, 0, 0], [0, 1, 0]]  # not convex
+    with pytest.raises(strider.PlannerError, match=r"regions\[0\]"):
+        strider.Scenario.from_dict(d)
+    with pytest.raises(strider.PlannerError, match="missing.json"):
+        strider.Scenario.from_file(tmp_path / "missing.json")
+    with pytest.raises(strider.PlannerError):
+        strider.Scenario.from_json("{not json")
+    s = strider.Scenario.from_file(scenarios / "flat.json")
+    with pytest.raises(strider.PlannerError, match="horizon"):
+        s.with_horizon(100000, 1)
+    with pytest.raises(ValueError, match="unknown backend"):
+        strider.plan(s, backend="gurobi")
+    with pytest.raises(strider.PlannerError):
+        strider.Plan.from_json('{"format": 1}')
+
+
+def test_gil_is_released_during_a_plan(scenarios):
+    """A Python thread keeps counting while another thread is inside a solve.
+
+    The switch interval is raised to 1 s, so a thread holding the GIL keeps it for the whole
+    solve (~0.1 s): the counter could then not advance between `before` and `after`. It does
+    only because the solve releases the GIL.
+    """
+    import sys
+
+    s = strider.Scenario.from_file(scenarios / "flat.json").with_horizon(8, 1)
+    done = threading.Event()
+    counts = {"n": 0}
+
+    def counter():
+        while not done.is_set():
+            counts["n"] += 1
+
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(1.0)
+    t = threading.Thread(target=counter)
+    try:
+        t.start()
+        before = counts["n"]
+        p = strider.plan(s, backend="branch-and-bound")
+        after = counts["n"]
+    finally:
+        done.set()
+        t.join()
+        sys.setswitchinterval(old)
+    assert p.contact_statuses == ["optimal"]
+    assert after - before > 100, (before, after)
