@@ -64,6 +64,18 @@ pub enum PlannerError {
         /// The first violations.
         violations: String,
     },
+    // --- scenario generation (generate/) ---
+    /// A scenario generator could not build a scenario whose goal is reachable (its witness walk
+    /// fails); the message says where.
+    #[error("generate {family} --seed {seed}: {message}")]
+    Generate {
+        /// The family.
+        family: String,
+        /// The seed.
+        seed: u64,
+        /// What failed.
+        message: String,
+    },
     // --- contact wrench cones (cwc/) ---
     /// A contact handed to the wrench-cone code is invalid (non-finite position, normal not a unit
     /// vector or not pointing up, friction not positive); `which` names it, e.g. `contact 2`.
@@ -91,5 +103,17 @@ pub enum PlannerError {
     CwcNumerical {
         /// Which check failed, with the offending values.
         message: String,
+    },
+    /// A stance of the schedule whose contact wrench cone stage 2 cannot use: the feet coincide
+    /// (the cone cannot resist any moment), or the cone computation failed even on its exact
+    /// fallback route.
+    #[error("stance at t = {t:.3} s ({feet}) is degenerate: {reason}")]
+    DegenerateStance {
+        /// Sample time (s).
+        t: f64,
+        /// The stance feet: leg names and positions, e.g. `FL (0.100, 0.005, 0.000)`.
+        feet: String,
+        /// Why the cone cannot be used.
+        reason: String,
     },
 }

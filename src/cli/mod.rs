@@ -10,6 +10,8 @@ macro_rules! out {
 
 mod bench;
 mod commands;
+mod generate;
+mod solve;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
@@ -85,6 +87,8 @@ pub enum Format {
     Lp,
     /// Free MPS (QUADOBJ for quadratic objectives).
     Mps,
+    /// The Conic Benchmark Format (cones kept; a quadratic objective as an epigraph cone).
+    Cbf,
     /// The canonical text dump of the model and its lowered form.
     Text,
 }
@@ -166,6 +170,32 @@ enum Command {
         #[command(flatten)]
         solve: SolveArgs,
     },
+    /// Solve any model file (MPS, LP or CBF) with any backend; print status, objective, bound, gap, nodes, time.
+    Solve {
+        /// Model file: `.mps` (QUADOBJ/QMATRIX), `.lp` (CPLEX LP) or `.cbf` (Conic Benchmark Format).
+        file: PathBuf,
+        /// Backend (default by problem class: highs for LP/MILP/QP, clarabel for SOCP, outer-approximation for MIQP/MISOCP).
+        #[arg(long, value_enum)]
+        backend: Option<solve::SolveBackend>,
+        /// File format, when the extension does not tell.
+        #[arg(long, value_enum)]
+        format: Option<solve::InputFormat>,
+        /// Time limit in seconds (a positive number, or `inf`).
+        #[arg(long, value_parser = parse_time_limit)]
+        time_limit: Option<f64>,
+        /// Relative optimality gap for mixed-integer problems (default 1e-4).
+        #[arg(long, value_parser = parse_gap)]
+        gap: Option<f64>,
+        /// Solver threads (≥ 1).
+        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u16).range(1..))]
+        threads: u16,
+        /// Print the solver's progress log.
+        #[arg(long)]
+        verbose: bool,
+        /// Write the solution (values by variable name) as JSON.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
     /// List the scenario library with descriptions.
     Scenarios {
         /// Directory of scenario files.
@@ -184,6 +214,32 @@ enum Command {
         #[arg(long, default_value = "scenarios")]
         dir: PathBuf,
     },
+    /// Write a generated scenario (stairs, stones, gap, beam, slope, turn, rubble, mixed); --list shows the parameters.
+    Generate {
+        /// Terrain family (see --list).
+        family: Option<String>,
+        /// Seed of the random generator (the same seed gives the same file).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// A family parameter, KEY=VALUE (repeatable).
+        #[arg(long = "param", value_name = "KEY=VALUE")]
+        params: Vec<String>,
+        /// Robot the scenario is built for: littledog or hexapod.
+        #[arg(long, default_value = "littledog")]
+        robot: String,
+        /// Scenario file to write.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Write the terrain as a 16-bit PNG height map (beside the scenario) instead of regions.
+        #[arg(long)]
+        heightmap: bool,
+        /// Height-map resolution in metres per pixel.
+        #[arg(long, default_value_t = 0.005)]
+        resolution: f64,
+        /// List the families with their parameters, defaults and ranges.
+        #[arg(long)]
+        list: bool,
+    },
 }
 
 /// `--time-limit`: a positive number of seconds, or `inf` for none.
@@ -195,6 +251,15 @@ fn parse_time_limit(s: &str) -> Result<f64, String> {
         return Err(format!(
             "`{s}`: the time limit must be a positive number of seconds (or inf)"
         ));
+    }
+    Ok(v)
+}
+
+/// `--gap`: a relative gap in `[0, 1)`.
+fn parse_gap(s: &str) -> Result<f64, String> {
+    let v: f64 = s.parse().map_err(|_| format!("`{s}` is not a number"))?;
+    if !(0.0..1.0).contains(&v) {
+        return Err(format!("`{s}`: the gap must be a number in [0, 1)"));
     }
     Ok(v)
 }
@@ -217,7 +282,45 @@ pub fn run() -> Result<(), CliError> {
             output,
             solve,
         } => commands::export(&scenario, stage, plan, format, &output, &solve),
+        Command::Solve {
+            file,
+            backend,
+            format,
+            time_limit,
+            gap,
+            threads,
+            verbose,
+            output,
+        } => solve::run(&solve::SolveCommand {
+            file: &file,
+            format,
+            backend,
+            time_limit,
+            gap,
+            threads: usize::from(threads),
+            verbose,
+            output: output.as_deref(),
+        }),
         Command::Scenarios { dir } => commands::scenarios(&dir),
         Command::Bench { quick, runs, dir } => bench::run(quick, runs.max(1), &dir),
+        Command::Generate {
+            family,
+            seed,
+            params,
+            robot,
+            output,
+            heightmap,
+            resolution,
+            list,
+        } => generate::run(&generate::GenerateArgs {
+            family: family.as_deref(),
+            seed,
+            params: &params,
+            robot: &robot,
+            output: output.as_deref(),
+            heightmap,
+            resolution,
+            list,
+        }),
     }
 }
