@@ -7,7 +7,9 @@
 //! (use a cone). Python's `sum()` works (it starts from `0`).
 
 use crate::{backend, model_err, ModelError};
-use modeling::{Activation, Cone, LinExpr, LinearConstraint, QuadExpr, Segment, SegmentFormulation};
+use modeling::{
+    Activation, Cone, LinExpr, LinearConstraint, QuadExpr, Segment, SegmentFormulation,
+};
 use numpy::PyArray1;
 use pyo3::basic::CompareOp;
 use pyo3::exceptions::{PyTypeError, PyValueError};
@@ -420,7 +422,7 @@ impl Model {
     }
     /// Problem class (`LP`, `MILP`, `MIQP`, …).
     #[getter]
-    fn class(&self) -> &'static str {
+    fn problem_class(&self) -> &'static str {
         self.m.class().name()
     }
     /// A continuous variable with bounds `lo ≤ x ≤ hi` (infinite bounds allowed).

@@ -16,9 +16,24 @@ mod backend;
 mod dsl;
 mod planner_api;
 
-create_exception!(_strider, StriderError, PyException, "Base class of strider's errors.");
-create_exception!(_strider, ModelError, StriderError, "A modeling error (bad model input).");
-create_exception!(_strider, SolveError, StriderError, "A backend failed or refused the model.");
+create_exception!(
+    _strider,
+    StriderError,
+    PyException,
+    "Base class of strider's errors."
+);
+create_exception!(
+    _strider,
+    ModelError,
+    StriderError,
+    "A modeling error (bad model input)."
+);
+create_exception!(
+    _strider,
+    SolveError,
+    StriderError,
+    "A backend failed or refused the model."
+);
 create_exception!(
     _strider,
     PlannerError,

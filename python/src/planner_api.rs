@@ -84,7 +84,11 @@ impl Scenario {
     /// Region names in order.
     #[getter]
     fn regions(&self) -> Vec<String> {
-        self.s.regions().iter().map(|r| r.name().to_string()).collect()
+        self.s
+            .regions()
+            .iter()
+            .map(|r| r.name().to_string())
+            .collect()
     }
     /// Leg names in the robot's order.
     #[getter]
@@ -209,7 +213,8 @@ impl Plan {
     }
     /// The plan as a dict (plan.json's structure).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let text = serde_json::to_string(&self.p).map_err(|e| PlannerError::new_err(e.to_string()))?;
+        let text =
+            serde_json::to_string(&self.p).map_err(|e| PlannerError::new_err(e.to_string()))?;
         json_loads(py, &text)
     }
     /// Footsteps as arrays.
@@ -256,7 +261,11 @@ impl Plan {
     /// Stage-1 solver status of each receding plan.
     #[getter]
     fn contact_statuses(&self) -> Vec<String> {
-        self.p.contact_solves.iter().map(|s| s.status.clone()).collect()
+        self.p
+            .contact_solves
+            .iter()
+            .map(|s| s.status.clone())
+            .collect()
     }
     /// Legs swinging in each gait phase (phase 1 first).
     #[getter]
@@ -328,6 +337,28 @@ fn plan(
     p.map(|p| Plan { p }).map_err(PlannerError::new_err)
 }
 
+/// Generates the scenario of `family` for `seed` (planner::generate) on LittleDog; keyword
+/// parameters override the family's defaults (unknown keys and out-of-range values raise
+/// `PlannerError` naming `params.KEY`).
+#[pyfunction]
+#[pyo3(signature = (family, seed, **params))]
+fn generate(
+    family: &str,
+    seed: u64,
+    params: Option<std::collections::HashMap<String, f64>>,
+) -> PyResult<Scenario> {
+    let mut ps = planner::generate::Params::new();
+    let mut keys: Vec<(String, f64)> = params.unwrap_or_default().into_iter().collect();
+    keys.sort_by(|a, b| a.0.cmp(&b.0));
+    for (k, v) in keys {
+        ps = ps.with(&k, v);
+    }
+    let robot = planner::robot::Robot::littledog();
+    planner::generate::generate(family, seed, &ps, &robot)
+        .map(|g| Scenario { s: g.scenario })
+        .map_err(planner_err)
+}
+
 /// Re-validates a plan against a scenario: the violations (empty when the plan is valid).
 #[pyfunction]
 fn check(scenario: &Scenario, plan: &Plan) -> Vec<String> {
@@ -386,9 +417,8 @@ fn export(
     match format {
         "lp" => model.to_lp(),
         "mps" => model.to_mps(),
-        _ if stage == "contact" => {
-            modeling::MilpForm::from_model(&model).map(|f| format!("{}\n{}", model.dump(), f.dump()))
-        }
+        _ if stage == "contact" => modeling::MilpForm::from_model(&model)
+            .map(|f| format!("{}\n{}", model.dump(), f.dump())),
         _ => modeling::ConicForm::from_model(&model)
             .map(|f| format!("{}\n{}", model.dump(), f.dump())),
     }
@@ -402,6 +432,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Motion>()?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_function(wrap_pyfunction!(check, m)?)?;
+    m.add_function(wrap_pyfunction!(generate, m)?)?;
     m.add_function(wrap_pyfunction!(export, m)?)?;
     Ok(())
 }

@@ -108,7 +108,8 @@ def test_dump_mps_lp():
     assert "QUADOBJ" in mps and "cover" in mps
     assert "cover" in m.to_lp()
     assert "bigM" in m.dump_milp()
-    assert m.class_ if hasattr(m, "class_") else m.num_vars == 3
+    assert m.num_vars == 3 and m.num_constraints == 3
+    assert "QP" in m.problem_class
 
 
 def test_bad_input_raises_not_crashes():

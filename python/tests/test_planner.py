@@ -125,3 +125,14 @@ def test_gil_is_released_during_a_plan(scenarios):
         sys.setswitchinterval(old)
     assert p.contact_statuses == ["optimal"]
     assert after - before > 100, (before, after)
+
+
+def test_generate_family_seed_and_errors():
+    a = strider.generate("stairs", 3)
+    b = strider.generate("stairs", 3)
+    assert a.to_dict() == b.to_dict()  # deterministic per seed
+    assert len(a.regions) >= 2
+    with pytest.raises(strider.PlannerError, match="unknown family"):
+        strider.generate("nope", 1)
+    with pytest.raises(strider.PlannerError, match="params"):
+        strider.generate("stairs", 1, no_such_param=1.0)
