@@ -499,8 +499,13 @@ fn giant_inputs_under_a_memory_limit() {
             "strider check, {label}: exit {code:?}; {}",
             first_line(&stderr)
         );
-        assert_eq!(code, Some(1), "{label}: {stderr}");
-        assert!(stderr.contains("violation"), "{label}: {stderr}");
+        // Either a checked plan with violations (exit 1) or a size past a limit of
+        // `planner::limits`, rejected before it is loaded (exit 2, naming the field).
+        match code {
+            Some(1) => assert!(stderr.contains("violation"), "{label}: {stderr}"),
+            Some(2) => assert!(stderr.contains("exceeds the limit"), "{label}: {stderr}"),
+            _ => panic!("{label}: exit {code:?}: {stderr}"),
+        }
     }
 
     // Scenarios too large to plan quickly (10k regions, a polygon of 200k vertices) are loaded

@@ -241,8 +241,11 @@ mod tests {
             goal_yaw: 0.0,
             steps,
             settings: s.contact(),
+            // Unpruned: the estimate bounds the model before pruning shrinks it (and a start at
+            // the origin need not stand on these scenarios' regions).
             formulation: ContactFormulation {
                 gait,
+                region_pruning: false,
                 ..ContactFormulation::default()
             },
             last_swing: Vec::new(),
