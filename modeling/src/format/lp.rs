@@ -183,6 +183,13 @@ pub fn write_lp(form: &MilpForm) -> String {
         let _ = writeln!(s, " {n}: {line}");
     }
     let _ = writeln!(s, "Bounds");
+    let mut used: Vec<bool> = (0..form.num_cols())
+        .map(|j| form.a.col_ptr[j + 1] > form.a.col_ptr[j] || form.c[j] != 0.0)
+        .collect();
+    for &(i, j, _) in &form.q {
+        used[i] = true;
+        used[j] = true;
+    }
     for j in 0..form.num_cols() {
         let (lo, hi) = (form.col_lo[j], form.col_hi[j]);
         let n = &names[j];
@@ -192,6 +199,10 @@ pub fn write_lp(form: &MilpForm) -> String {
             let _ = writeln!(s, " {n} free");
         } else if lo != 0.0 || hi != f64::INFINITY {
             let _ = writeln!(s, " {} <= {n} <= {}", lp_num(lo), lp_num(hi));
+        } else if !used[j] {
+            // A column in no row and not in the objective must still be declared, or a reader
+            // drops it (found by the lp_reader fuzz target).
+            let _ = writeln!(s, " {n} >= 0");
         }
     }
     let ints: Vec<&str> = (0..form.num_cols())
