@@ -14,7 +14,8 @@ use super::Cut;
 use crate::highs::{HighsModel, ModelStatus};
 use crate::Highs;
 use modeling::{Lowered, MilpForm, Options, SolveError};
-use std::time::Instant;
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
 
 /// A new column for HiGHS: cost, bounds, entries.
 type ColSpec<'a> = (f64, f64, f64, &'a [(usize, f64)]);
@@ -34,9 +35,15 @@ pub(crate) struct MasterOutcome {
     pub nodes: u64,
 }
 
+/// Longest a master solve may outlast its deadline before [`Master::solve`] stops waiting for
+/// it: HiGHS checks its interrupt callback between steps, and one step (a root separation round
+/// on a dense model) can take longer than this.
+const DEADLINE_GRACE: Duration = Duration::from_millis(30);
+
 /// The master problem.
 pub(crate) struct Master {
-    h: HighsModel,
+    /// The loaded HiGHS model; `None` once a solve was abandoned at its deadline.
+    h: Option<HighsModel>,
     cols: usize,
     integers: bool,
     /// Bounds of every master column (for cleaning cuts).
@@ -102,7 +109,7 @@ impl Master {
         col_lo.resize(cols, 0.0);
         col_hi.resize(cols, f64::INFINITY);
         Ok(Master {
-            h,
+            h: Some(h),
             cols,
             integers,
             col_lo,
@@ -130,13 +137,24 @@ impl Master {
             .iter()
             .map(|c| (c.lo, c.hi, c.coeffs.as_slice()))
             .collect();
-        self.h.add_rows(&rows).map_err(backend)?;
+        self.model()?.add_rows(&rows).map_err(backend)?;
         Ok(cleaned.len())
+    }
+
+    /// The loaded model, or an error once a solve was abandoned.
+    fn model(&mut self) -> Result<&mut HighsModel, SolveError> {
+        self.h
+            .as_mut()
+            .ok_or_else(|| backend("abandoned at the time limit by an earlier solve"))
     }
 
     /// Solves the master by `deadline`, offering `start` (a full master point) as the
     /// incumbent. The deadline is enforced by HiGHS's interrupt callback (an interrupted run is
-    /// reported as `TimeLimit`), with HiGHS's own `time_limit` as a second guard.
+    /// reported as `TimeLimit`), with HiGHS's own `time_limit` as a second guard. With a
+    /// deadline the solve runs on a worker thread: when HiGHS has not returned
+    /// [`DEADLINE_GRACE`] after the deadline (it is inside one long step that checks neither
+    /// guard), the master is abandoned — the worker finishes that step and drops it — and the
+    /// outcome is `TimeLimit` with no point and no bound, so the caller's time limit holds.
     pub fn solve(
         &mut self,
         deadline: Option<Instant>,
@@ -154,52 +172,94 @@ impl Master {
                 });
             }
         }
-        let time_left = deadline.map(|d| d.saturating_duration_since(Instant::now()).as_secs_f64());
-        // HiGHS may measure its limit on a clock that runs across re-solves: offset by it.
-        let limit = time_left.map_or(f64::INFINITY, |t| self.h.run_time().max(0.0) + t.max(0.0));
-        self.h
-            .set_double_option("time_limit", limit)
-            .map_err(backend)?;
-        self.h.set_deadline(deadline).map_err(backend)?;
-        if let Some(x) = start {
-            if x.len() == self.cols {
-                // A rejected start only costs the warm start.
-                let _ = self.h.set_solution(x);
+        let integers = self.integers;
+        let cols = self.cols;
+        let Some(deadline) = deadline else {
+            return run_master(self.model()?, integers, cols, None, start);
+        };
+        let mut h = self
+            .h
+            .take()
+            .ok_or_else(|| backend("abandoned at the time limit by an earlier solve"))?;
+        let start = start.map(<[f64]>::to_vec);
+        let (tx, rx) = mpsc::channel();
+        std::thread::Builder::new()
+            .name("oa-master".into())
+            .spawn(move || {
+                let out = run_master(&mut h, integers, cols, Some(deadline), start.as_deref());
+                // The receiver is gone when the solve was abandoned: then `h` is dropped here.
+                let _ = tx.send((h, out));
+            })
+            .map_err(|e| backend(format!("cannot start the master thread: {e}")))?;
+        let wait = deadline.saturating_duration_since(Instant::now()) + DEADLINE_GRACE;
+        match rx.recv_timeout(wait) {
+            Ok((h, out)) => {
+                self.h = Some(h);
+                out
+            }
+            Err(mpsc::RecvTimeoutError::Timeout) => Ok(MasterOutcome {
+                status: ModelStatus::TimeLimit,
+                x: None,
+                bound: f64::NEG_INFINITY,
+                nodes: 0,
+            }),
+            Err(mpsc::RecvTimeoutError::Disconnected) => {
+                Err(backend("the master thread ended without a result"))
             }
         }
-        let status = match self.h.run().map_err(backend)? {
-            ModelStatus::Interrupt if deadline.is_some_and(|d| Instant::now() >= d) => {
-                ModelStatus::TimeLimit
-            }
-            s => s,
-        };
-        let (x, objective) = if self.h.has_feasible_point() {
-            let (x, _) = self.h.primal_solution().map_err(backend)?;
-            (Some(x), self.h.objective_value())
-        } else {
-            (None, f64::NAN)
-        };
-        let bound = match status {
-            // A continuous master (no integers) reports no MIP bound: its optimum is exact.
-            ModelStatus::Optimal if !self.integers => objective,
-            ModelStatus::Optimal => match self.h.mip_dual_bound() {
-                Some(b) if b.is_finite() => b.min(objective),
-                _ => objective,
-            },
-            _ if !self.integers => f64::NEG_INFINITY,
-            _ => self
-                .h
-                .mip_dual_bound()
-                .filter(|b| !b.is_nan())
-                .unwrap_or(f64::NEG_INFINITY),
-        };
-        Ok(MasterOutcome {
-            status,
-            x,
-            bound,
-            nodes: self.h.mip_node_count(),
-        })
     }
+}
+
+/// One HiGHS run of the master model `h` (see [`Master::solve`]).
+fn run_master(
+    h: &mut HighsModel,
+    integers: bool,
+    cols: usize,
+    deadline: Option<Instant>,
+    start: Option<&[f64]>,
+) -> Result<MasterOutcome, SolveError> {
+    let time_left = deadline.map(|d| d.saturating_duration_since(Instant::now()).as_secs_f64());
+    // HiGHS may measure its limit on a clock that runs across re-solves: offset by it.
+    let limit = time_left.map_or(f64::INFINITY, |t| h.run_time().max(0.0) + t.max(0.0));
+    h.set_double_option("time_limit", limit).map_err(backend)?;
+    h.set_deadline(deadline).map_err(backend)?;
+    if let Some(x) = start {
+        if x.len() == cols {
+            // A rejected start only costs the warm start.
+            let _ = h.set_solution(x);
+        }
+    }
+    let status = match h.run().map_err(backend)? {
+        ModelStatus::Interrupt if deadline.is_some_and(|d| Instant::now() >= d) => {
+            ModelStatus::TimeLimit
+        }
+        s => s,
+    };
+    let (x, objective) = if h.has_feasible_point() {
+        let (x, _) = h.primal_solution().map_err(backend)?;
+        (Some(x), h.objective_value())
+    } else {
+        (None, f64::NAN)
+    };
+    let bound = match status {
+        // A continuous master (no integers) reports no MIP bound: its optimum is exact.
+        ModelStatus::Optimal if !integers => objective,
+        ModelStatus::Optimal => match h.mip_dual_bound() {
+            Some(b) if b.is_finite() => b.min(objective),
+            _ => objective,
+        },
+        _ if !integers => f64::NEG_INFINITY,
+        _ => h
+            .mip_dual_bound()
+            .filter(|b| !b.is_nan())
+            .unwrap_or(f64::NEG_INFINITY),
+    };
+    Ok(MasterOutcome {
+        status,
+        x,
+        bound,
+        nodes: h.mip_node_count(),
+    })
 }
 
 /// A cut safe to hand to HiGHS: non-finite data drops the cut; a coefficient below
