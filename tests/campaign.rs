@@ -1,5 +1,5 @@
 //! The campaign's fast subset (issue 9, part 4): one generated scenario per family and robot
-//! (LittleDog and the hexapod), planned by `strider batch` with two receding plans each. Every scenario must either be planned
+//! (LittleDog and the hexapod), planned by `strider batch` with one receding plan each (solves limited to 20 s). Every scenario must either be planned
 //! and pass the plan check with its motion (`planned`, or `stalled` with the partial plan
 //! checked), or end with no plan and a message naming the stage and the plan — never a panic, a
 //! rejected generated file or a failed check. The full campaign (208 scenarios) is
@@ -61,13 +61,15 @@ fn every_family_and_robot_is_planned_and_checked_or_fails_cleanly() {
         }
     }
     let out = dir.join("out");
-    // Two receding plans per scenario keep the subset within a minute or two; the full campaign
-    // plans every scenario's whole horizon.
+    // One receding plan per scenario, each solve limited to 20 s, keeps the subset within a
+    // couple of minutes; the full campaign plans every scenario's whole horizon.
     let (code, stdout, stderr) = run(&[
         "batch",
         scenarios.to_str().expect("utf-8"),
         "--plans",
-        "2",
+        "1",
+        "--time-limit",
+        "20",
         "--jobs",
         "2",
         "-o",

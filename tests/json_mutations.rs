@@ -508,10 +508,9 @@ fn giant_inputs_under_a_memory_limit() {
         }
     }
 
-    // Scenarios too large to plan quickly (10k regions, a polygon of 200k vertices) are loaded
-    // by `strider check` with the seed plan: loading stays within the ceiling; the plan, made
-    // for the one region `ground`, still passes with 10k copies after it, and the 200k
-    // repeated vertices are a degenerate polygon (exit 2).
+    // Scenarios too large to plan (10k regions, past `limits::MAX_REGIONS`; a polygon of 200k
+    // repeated vertices, a degenerate polygon past `MAX_VERTICES`) are refused by `strider check`
+    // with exit 2, within the memory ceiling.
     let check_value: Value =
         serde_json::from_str(&read("fuzz/check_scenario.json")).expect("check_scenario.json");
     let mut big: Vec<(&str, Value, i32)> = Vec::new();
@@ -524,7 +523,7 @@ fn giant_inputs_under_a_memory_limit() {
             rs.push(r);
         }
     }
-    big.push(("10k regions", many, 0));
+    big.push(("10k regions", many, 2));
     let mut verts = check_value.clone();
     if let Some(Value::Array(vs)) = verts.pointer_mut("/regions/0/vertices") {
         let v0 = vs[0].clone();

@@ -91,7 +91,7 @@ pub fn check_coordinate(x: f64, field: &str) -> Result<(), PlannerError> {
         return Err(PlannerError::InvalidField {
             field: field.to_string(),
             message: format!(
-                "coordinate {x} is out of range (|x| <= {MAX_COORDINATE:e} m, planner::limits::MAX_COORDINATE)"
+                "coordinate {x:e} exceeds the limit |x| <= {MAX_COORDINATE:e} m (planner::limits::MAX_COORDINATE)"
             ),
         });
     }

@@ -233,7 +233,7 @@ impl Plan {
     }
 
     /// Parses a plan file's text, bounding every count and coordinate ([`crate::limits`]);
-    /// errors name the field (`footsteps[3].position[0]: coordinate 9.2e18 is out of range ...`).
+    /// errors name the field (`footsteps[3].position[0]: coordinate 9.2e18 exceeds the limit ...`).
     pub fn from_json_str(text: &str) -> Result<Plan, PlannerError> {
         let plan: Plan =
             serde_json::from_str(text).map_err(|e| PlannerError::Json(e.to_string()))?;

@@ -183,7 +183,7 @@ fn run_one(
     })?;
     row.stage1_seconds = Some(plan.contact_solves.iter().map(|s| s.seconds).sum());
     row.stage2_seconds = Some(plan.motion.seconds);
-    row.nodes = Some(plan.contact_solves.iter().map(|s| s.nodes as u64).sum());
+    row.nodes = Some(plan.contact_solves.iter().map(|s| s.nodes).sum());
     row.min_robust_margin = min_margin(&plan.motion.samples);
     row.min_zmp_tracking_margin = min_margin(&plan.zmp_baseline.samples);
     row.min_zmp_support_margin = plan
