@@ -1,7 +1,7 @@
 //! A robot other than LittleDog: the six-legged example robot (planner/robots/hexapod.json),
 //! inline in a scenario, on flat ground finds a tripod gait (stage-1 issue).
 
-use planner::contact::{ContactPlan, ContactPlanner};
+use planner::contact::{ContactFormulation, ContactPlan, ContactPlanner, FirstSwing, GaitEncoding};
 use planner::robot::Robot;
 use planner::scenario::Scenario;
 
@@ -67,9 +67,28 @@ fn inline_robot_is_the_shipped_hexapod() {
 fn hexapod_on_flat_ground_walks_a_tripod_gait() {
     let s = hexapod_scenario(12);
     let oa = solvers::OuterApproximation::new();
+    // The paper's T₁₁ = 1 (LF in phase 1) fixes which tripod leads.
+    let paper = ContactFormulation {
+        first_swing: FirstSwing::FirstLeg,
+        ..ContactFormulation::default()
+    };
     let p: ContactPlan = ContactPlanner::new(&oa)
+        .with_formulation(paper)
         .plan(&s)
         .unwrap_or_else(|e| panic!("hexapod: {e}"));
+    // The default rule (the plan is mirror-symmetric: RF leads only with LF) keeps the optimum.
+    // Measured: outer approximation with the pattern encoding finds no incumbent within 60 s
+    // under this weaker rule, so the matrix encoding is used here (0.10 s).
+    let valid = ContactFormulation {
+        gait: GaitEncoding::Matrix,
+        ..ContactFormulation::default()
+    };
+    let q = ContactPlanner::new(&oa)
+        .with_formulation(valid)
+        .plan(&s)
+        .unwrap_or_else(|e| panic!("hexapod (default rule): {e}"));
+    let (a, b) = (p.solves[0].objective, q.solves[0].objective);
+    assert!((a - b).abs() <= 1e-4 * a.abs(), "T11 {a} vs mirror row {b}");
     let sv = &p.solves[0];
     eprintln!(
         "hexapod N_f=12: {} objective {:.4} in {:.3} s, {} nodes, {} variables ({} integer); gait {}",

@@ -12,7 +12,7 @@ use std::time::Instant;
 
 /// Loads a scenario and applies the command line's horizon overrides.
 pub fn load_scenario(path: &Path, solve: &SolveArgs) -> Result<Scenario, CliError> {
-    let mut s = Scenario::from_file(path)?;
+    let mut s = Scenario::from_file_with_robot(path, solve.robot.as_deref())?;
     if solve.steps.is_some() || solve.plans.is_some() {
         let h = s.horizon();
         let h = Horizon {
@@ -43,6 +43,7 @@ pub fn formulation(solve: &SolveArgs) -> ContactFormulation {
             GaitArg::Matrix => GaitEncoding::Matrix,
             GaitArg::Patterns => GaitEncoding::Patterns,
         },
+        first_swing: solve.first_swing.into(),
         ..ContactFormulation::default()
     }
 }
@@ -194,8 +195,8 @@ pub fn print_summary(plan: &Plan, total: f64) {
 }
 
 /// `strider check`.
-pub fn check(scenario: &Path, plan: &Path) -> Result<(), CliError> {
-    let s = Scenario::from_file(scenario)?;
+pub fn check(scenario: &Path, plan: &Path, robot: Option<&str>) -> Result<(), CliError> {
+    let s = Scenario::from_file_with_robot(scenario, robot)?;
     let p = Plan::from_file(plan).map_err(|e| match e {
         planner::PlannerError::InvalidField { field, message } => {
             CliError::input(format!("{}: {field}: {message}", plan.display()))

@@ -125,13 +125,43 @@ pub struct SolveArgs {
     /// Override `horizon.plans` (receding plans).
     #[arg(long)]
     pub plans: Option<usize>,
+    /// Override the scenario's `"robot"`: a built-in name (littledog, hexapod) or a robot JSON
+    /// file (relative to the current directory).
+    #[arg(long, value_name = "FILE|NAME")]
+    pub robot: Option<String>,
     /// Print the solvers' progress logs.
     #[arg(long)]
     pub verbose: bool,
+    /// First-phase rule of the first plan: `auto` requires leg 0's mirror to swing first only
+    /// with leg 0 when the plan is mirror-symmetric (valid), `first-leg` is the paper's T₁₁ = 1
+    /// (leg 0 swings in phase 1), `free` adds nothing.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub first_swing: FirstSwingArg,
     /// ZMP baseline(s): the tracking QP of FORMULATION §5, the ZMP kept in the shrunk support
     /// polygon, or both (plan.json's `zmp_baseline`, and `zmp_support_polygon` for both).
     #[arg(long, value_enum, default_value = "tracking")]
     pub zmp: ZmpArg,
+}
+
+/// `--first-swing`: the first plan's first-phase rule (planner::contact::FirstSwing).
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum FirstSwingArg {
+    /// The mirror-symmetry row when the plan is symmetric, nothing otherwise.
+    Auto,
+    /// The paper's T₁₁ = 1.
+    FirstLeg,
+    /// No rule.
+    Free,
+}
+
+impl From<FirstSwingArg> for planner::contact::FirstSwing {
+    fn from(a: FirstSwingArg) -> Self {
+        match a {
+            FirstSwingArg::Auto => planner::contact::FirstSwing::Auto,
+            FirstSwingArg::FirstLeg => planner::contact::FirstSwing::FirstLeg,
+            FirstSwingArg::Free => planner::contact::FirstSwing::Free,
+        }
+    }
 }
 
 /// `--zmp`: which ZMP baseline(s) to plan.
@@ -182,6 +212,9 @@ enum Command {
         scenario: PathBuf,
         /// Plan file (plan.json).
         plan: PathBuf,
+        /// The robot the plan was made for, when `strider plan --robot` overrode the scenario's.
+        #[arg(long, value_name = "FILE|NAME")]
+        robot: Option<String>,
     },
     /// Write the lowered model of a stage, for external solvers and bug reports.
     Export {
@@ -331,7 +364,11 @@ pub fn run() -> Result<(), CliError> {
             solve,
         } => commands::plan(&scenario, &out, allow_partial, &solve),
         Command::View { plan_dir } => commands::view(&plan_dir),
-        Command::Check { scenario, plan } => commands::check(&scenario, &plan),
+        Command::Check {
+            scenario,
+            plan,
+            robot,
+        } => commands::check(&scenario, &plan, robot.as_deref()),
         Command::Export {
             scenario,
             stage,

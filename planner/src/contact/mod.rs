@@ -8,6 +8,7 @@
 mod model;
 mod plan;
 mod reachability;
+mod symmetry;
 mod yaw;
 
 pub use model::{
@@ -15,6 +16,7 @@ pub use model::{
 };
 pub use plan::{ContactPlan, ContactSolve, Footstep, Phase};
 pub use reachability::{Interval, Reachability, StepReach, REACH_TOL};
+pub use symmetry::{mirror_legs, mirror_symmetry, FirstPhaseRule, FirstSwing};
 pub use yaw::YawGrid;
 
 use crate::error::PlannerError;

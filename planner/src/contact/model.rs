@@ -41,6 +41,7 @@
 //! `[(β−1)·m + 1, N_t − (B−β)·m]`, `m = ⌈n / largest swing group⌉`; `T` outside is fixed to 0 by bounds.
 
 use super::reachability::Reachability;
+use super::symmetry::{FirstPhaseRule, FirstSwing};
 use super::yaw::YawGrid;
 use crate::error::PlannerError;
 use crate::robot::Robot;
@@ -82,6 +83,9 @@ pub struct ContactFormulation {
     pub height_links: bool,
     /// Gait encoding: the paper's transition matrix or per-block swing patterns.
     pub gait: GaitEncoding,
+    /// Which leg the first plan's first phase must contain: the valid mirror-symmetry row
+    /// (default), the paper's `T₁₁ = 1`, or nothing ([`FirstSwing`]).
+    pub first_swing: FirstSwing,
 }
 
 /// How the gait is encoded (both give the same feasible gaits and the same optimum).
@@ -107,6 +111,7 @@ impl Default for ContactFormulation {
             height_links: true,
             segments: SegmentFormulation::BigM,
             gait: GaitEncoding::Patterns,
+            first_swing: FirstSwing::Auto,
         }
     }
 }
@@ -125,6 +130,7 @@ impl ContactFormulation {
             height_links: false,
             segments: SegmentFormulation::BigM,
             gait: GaitEncoding::Matrix,
+            first_swing: FirstSwing::FirstLeg,
         }
     }
 }
@@ -152,7 +158,7 @@ pub struct PlanInput<'a> {
     pub formulation: ContactFormulation,
     /// Legs that swung in the last phase of the previous receding plan (empty for the first
     /// plan). They may not swing in this plan's first phase (S15 across plans), and the
-    /// symmetry-breaking `T₁₁ = 1` (leg 0 first) applies to the first plan only.
+    /// first-phase rule of [`ContactFormulation::first_swing`] applies to the first plan only.
     pub last_swing: Vec<usize>,
 }
 
@@ -564,11 +570,19 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
     // ---- gait (S14, S15, S16, S18) and its terms of J₁ ----
     // The pattern encoding needs the patterns enumerated; for robots with very many (more than
     // MAX_PATTERNS per block) the matrix encoding is used instead.
+    let first = FirstPhase {
+        last_swing: &input.last_swing,
+        rule: if input.last_swing.is_empty() {
+            fm.first_swing.rule(input)
+        } else {
+            None
+        },
+    };
     let gait = match fm.gait {
         GaitEncoding::Patterns if swing_patterns(robot, MAX_PATTERNS).is_some() => {
-            pattern_gait(&mut m, robot, nf, &delta, s, &input.last_swing)?
+            pattern_gait(&mut m, robot, nf, &delta, s, &first)?
         }
-        _ => matrix_gait(&mut m, robot, nf, &delta, s, fm, &input.last_swing)?,
+        _ => matrix_gait(&mut m, robot, nf, &delta, s, fm, &first)?,
     };
 
     // ---- objective J₁ (§2.4) ----
@@ -667,6 +681,13 @@ fn phases_per_block(robot: &Robot) -> usize {
     n.div_ceil(max_group)
 }
 
+/// What constrains a plan's first phase: the legs that swung last in the previous plan (S15
+/// across plans) and, for the first plan, the rule of [`FirstSwing`].
+struct FirstPhase<'a> {
+    last_swing: &'a [usize],
+    rule: Option<FirstPhaseRule>,
+}
+
 /// The paper's transition matrix `T` (S14–S16, S18, σ² of J₁).
 fn matrix_gait(
     m: &mut Model,
@@ -675,8 +696,9 @@ fn matrix_gait(
     delta: &[Var],
     s: &ContactSettings,
     fm: ContactFormulation,
-    last_swing: &[usize],
+    first: &FirstPhase<'_>,
 ) -> Result<GaitPart, PlannerError> {
+    let (last_swing, first) = (first.last_swing, first.rule);
     let n = robot.legs.len();
     let blocks = nf / n;
     let nt = nf;
@@ -716,9 +738,20 @@ fn matrix_gait(
         gait.push(row);
     }
     if last_swing.is_empty() {
-        // T₁₁ = 1: leg 0 swings first (symmetry breaking, first plan only).
-        if let Some(Some(t11)) = gait.first().and_then(|r| r.first()) {
-            m.add_constraint("first", LinExpr::from(*t11).equals(1.0))?;
+        // First plan: the first-phase rule (FirstSwing), on the phase-1 column of T.
+        let t1 = |l: usize| gait.get(l).and_then(|r| r.first()).copied().flatten();
+        match first {
+            Some(FirstPhaseRule::Leads(l)) => {
+                if let Some(t) = t1(l) {
+                    m.add_constraint("first", LinExpr::from(t).equals(1.0))?;
+                }
+            }
+            Some(FirstPhaseRule::MirrorAfter { leg, mirror }) => {
+                if let (Some(a), Some(b)) = (t1(leg), t1(mirror)) {
+                    m.add_constraint("first_mirror", (LinExpr::from(b) - a).leq(0.0))?;
+                }
+            }
+            None => {}
         }
     } else {
         // S15 across plans: a leg that swung last in the previous plan waits one phase.
@@ -901,8 +934,9 @@ fn pattern_gait(
     nf: usize,
     delta: &[Var],
     s: &ContactSettings,
-    last_swing: &[usize],
+    first: &FirstPhase<'_>,
 ) -> Result<GaitPart, PlannerError> {
+    let (last_swing, first) = (first.last_swing, first.rule);
     let n = robot.legs.len();
     let blocks = nf / n;
     let patterns =
@@ -923,10 +957,11 @@ fn pattern_gait(
             .iter()
             .enumerate()
             .map(|(p, pat)| {
-                // First plan: T₁₁ = 1, leg 0 swings in the first group. Later plans: no leg
-                // that swung last in the previous plan is in the first group (S15 across plans).
+                // First plan: the first group obeys the first-phase rule (FirstSwing). Later
+                // plans: no leg that swung last in the previous plan is in the first group (S15
+                // across plans).
                 let excluded = if last_swing.is_empty() {
-                    !pat[0].contains(&0)
+                    first.is_some_and(|r| !r.allows(&pat[0]))
                 } else {
                     pat[0].iter().any(|l| last_swing.contains(l))
                 };

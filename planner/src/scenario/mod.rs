@@ -32,7 +32,7 @@ mod settings;
 #[cfg(test)]
 mod tests;
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use serde_json::{json, Map, Value};
@@ -117,6 +117,94 @@ const TOP_KEYS: &[&str] = &[
     "motion",
 ];
 
+/// The built-in robots a scenario's `"robot"` may name.
+pub const ROBOT_PRESETS: &[&str] = &["littledog", "hexapod"];
+
+/// The built-in robot `name` (one of [`ROBOT_PRESETS`]).
+pub fn robot_preset(name: &str) -> Option<Robot> {
+    match name {
+        "littledog" => Some(Robot::littledog()),
+        "hexapod" => Some(Robot::hexapod()),
+        _ => None,
+    }
+}
+
+/// Largest robot file accepted (bytes).
+const MAX_ROBOT_BYTES: u64 = 1 << 20;
+
+/// The robot of a scenario's `"robot"` field: a built-in name ([`ROBOT_PRESETS`]), a path to a
+/// robot JSON file (relative to `base_dir`, the scenario's directory), or an inline robot
+/// object. Returns the robot and the preset name to write back (`None` for a file or an
+/// inline object, which [`Scenario::to_json_value`] writes inline).
+fn robot_from_value(
+    value: &Value,
+    base_dir: Option<&Path>,
+) -> Result<(Robot, Option<String>), PlannerError> {
+    match value {
+        Value::String(s) => {
+            if let Some(r) = robot_preset(s) {
+                return Ok((r, Some(s.clone())));
+            }
+            let path = match base_dir {
+                Some(d) if Path::new(s).is_relative() => d.join(s),
+                _ => PathBuf::from(s),
+            };
+            if !path.is_file() {
+                return Err(json::invalid(
+                    "robot",
+                    format!(
+                        "{s:?} is neither a built-in robot ({}) nor a robot file ({} not found)",
+                        ROBOT_PRESETS.join(", "),
+                        path.display()
+                    ),
+                ));
+            }
+            limits::check_file_size(&path, MAX_ROBOT_BYTES)?;
+            let text = std::fs::read_to_string(&path).map_err(|e| PlannerError::Io {
+                path: path.display().to_string(),
+                message: e.to_string(),
+            })?;
+            let v = json::parse_strict(&text).map_err(|e| match e {
+                PlannerError::Json(m) => PlannerError::Json(format!("{}: {m}", path.display())),
+                other => other,
+            })?;
+            if !v.is_object() {
+                return Err(json::invalid(
+                    "robot",
+                    format!(
+                        "{}: expected a robot object, found {}",
+                        path.display(),
+                        json::describe(&v)
+                    ),
+                ));
+            }
+            robot_from_object(&v, &format!("robot ({})", path.display())).map(|r| (r, None))
+        }
+        Value::Object(_) => robot_from_object(value, "robot").map(|r| (r, None)),
+        other => Err(json::invalid(
+            "robot",
+            format!(
+                "expected a built-in robot name ({}), a robot file path or a robot object, found {}",
+                ROBOT_PRESETS.join(", "),
+                json::describe(other)
+            ),
+        )),
+    }
+}
+
+/// An inline robot object, its leg count bounded before the loader iterates over legs.
+fn robot_from_object(value: &Value, field: &str) -> Result<Robot, PlannerError> {
+    if let Some(Value::Array(legs)) = value.get("legs") {
+        limits::check_count(
+            &format!("{field}.legs"),
+            "legs",
+            legs.len(),
+            limits::MAX_LEGS,
+        )?;
+    }
+    Robot::from_json_value(value, field)
+}
+
 impl Scenario {
     /// Parses and validates a scenario from JSON text.
     pub fn from_json_str(text: &str) -> Result<Scenario, PlannerError> {
@@ -126,6 +214,17 @@ impl Scenario {
 
     /// Reads, parses and validates a scenario file.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Scenario, PlannerError> {
+        Scenario::from_file_with_robot(path, None)
+    }
+
+    /// Reads a scenario file with its `"robot"` replaced by `robot` when given: a built-in
+    /// name ([`ROBOT_PRESETS`]) or a robot JSON file, relative to the current directory
+    /// (`strider plan --robot`). The start stance, when `start.feet` is not given, is the new
+    /// robot's nominal stance; explicit `start.feet` must match its legs.
+    pub fn from_file_with_robot(
+        path: impl AsRef<Path>,
+        robot: Option<&str>,
+    ) -> Result<Scenario, PlannerError> {
         let path = path.as_ref();
         limits::check_file_size(path, limits::MAX_SCENARIO_BYTES)?;
         let text = std::fs::read_to_string(path).map_err(|e| PlannerError::Io {
@@ -133,8 +232,25 @@ impl Scenario {
             message: e.to_string(),
         })?;
         let base = path.parent().filter(|d| !d.as_os_str().is_empty());
+        let robot = match robot {
+            Some(r) if robot_preset(r).is_none() => Some(
+                std::path::absolute(r)
+                    .map_err(|e| PlannerError::Io {
+                        path: r.to_string(),
+                        message: e.to_string(),
+                    })?
+                    .display()
+                    .to_string(),
+            ),
+            other => other.map(str::to_string),
+        };
         json::parse_strict(&text)
-            .and_then(|value| Scenario::from_json_value_in(&value, base))
+            .and_then(|mut value| {
+                if let (Some(r), Some(top)) = (&robot, value.as_object_mut()) {
+                    top.insert("robot".into(), Value::String(r.clone()));
+                }
+                Scenario::from_json_value_in(&value, base)
+            })
             .map_err(|e| match e {
                 PlannerError::Json(m) => PlannerError::Json(format!("{}: {m}", path.display())),
                 other => other,
@@ -169,35 +285,7 @@ impl Scenario {
             }
         }
 
-        let robot_value = top.req("robot")?;
-        let (robot, robot_preset) = match robot_value {
-            Value::String(s) if s == "littledog" => (Robot::littledog(), Some(s.clone())),
-            Value::String(s) => {
-                return Err(json::invalid(
-                    "robot",
-                    format!(
-                    "unknown robot preset {s:?} (expected \"littledog\" or an inline robot object)"
-                ),
-                ))
-            }
-            Value::Object(o) => {
-                // Bound the leg count before the robot loader iterates over legs and swing sets.
-                if let Some(Value::Array(legs)) = o.get("legs") {
-                    limits::check_count("robot.legs", "legs", legs.len(), limits::MAX_LEGS)?;
-                }
-                (Robot::from_json_value(robot_value, "robot")?, None)
-            }
-            other => {
-                return Err(json::invalid(
-                    "robot",
-                    format!(
-                        "expected \"littledog\" or a robot object, found {}",
-                        json::describe(other)
-                    ),
-                ))
-            }
-        };
-
+        let (robot, robot_preset) = robot_from_value(top.req("robot")?, base_dir)?;
         limits::check_count("robot.legs", "legs", robot.num_legs(), limits::MAX_LEGS)?;
         let friction = json::positive(top.req("friction")?, "friction")?;
         if friction > MAX_FRICTION {

@@ -338,9 +338,77 @@ fn hexapod_inline_robot() {
     v["robot"]["legs"][2]["name"] = json!("FL");
     expect_err(&v, "robot.legs[2].name", "duplicate leg name");
     v["robot"] = json!("bigdog");
-    expect_err(&v, "robot", "unknown robot preset");
+    expect_err(
+        &v,
+        "robot",
+        "neither a built-in robot (littledog, hexapod) nor a robot file",
+    );
     v["robot"] = json!(3);
-    expect_err(&v, "robot", "expected \"littledog\" or a robot object");
+    expect_err(
+        &v,
+        "robot",
+        "expected a built-in robot name (littledog, hexapod)",
+    );
+}
+
+/// `"robot"` as a built-in name, a file relative to the scenario and an inline object all give
+/// the same robot; `from_file_with_robot` overrides it (name or file); bad files are named.
+#[test]
+fn robot_as_name_file_or_object() {
+    let robots = Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
+    let dir = std::env::temp_dir().join(format!("strider-robot-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("sub")).unwrap();
+    std::fs::copy(robots.join("hexapod.json"), dir.join("sub/hex.json")).unwrap();
+    let mut v = raw("flat.json");
+    v["horizon"]["steps"] = json!(12);
+    let write = |v: &Value| {
+        let f = dir.join("scenario.json");
+        std::fs::write(&f, serde_json::to_string_pretty(v).unwrap()).unwrap();
+        f
+    };
+    v["robot"] = json!("hexapod");
+    let by_name = Scenario::from_file(write(&v)).unwrap();
+    assert_eq!(by_name.robot(), &Robot::hexapod());
+    assert_eq!(by_name.to_json_value()["robot"], json!("hexapod"));
+    v["robot"] = json!("sub/hex.json");
+    let by_file = Scenario::from_file(write(&v)).unwrap();
+    assert_eq!(by_file.robot(), &Robot::hexapod());
+    assert_eq!(by_file.start_stance().len(), 6);
+    // Written back inline, so the file stands alone.
+    assert!(by_file.to_json_value()["robot"].is_object());
+    v["robot"] = Robot::hexapod().to_json_value();
+    assert_eq!(
+        Scenario::from_file(write(&v)).unwrap().robot(),
+        &Robot::hexapod()
+    );
+    // Override: by name, and by a file relative to the current directory (absolute here).
+    let f = write(&v);
+    v["horizon"]["steps"] = json!(8);
+    let f8 = dir.join("scenario8.json");
+    std::fs::write(&f8, serde_json::to_string(&v).unwrap()).unwrap();
+    let ld = Scenario::from_file_with_robot(&f8, Some("littledog")).unwrap();
+    assert_eq!(ld.robot(), &Robot::littledog());
+    let ld_file = robots.join("littledog.json");
+    let ld2 = Scenario::from_file_with_robot(&f8, ld_file.to_str()).unwrap();
+    assert_eq!(ld2.robot(), &Robot::littledog());
+    // 12 steps are a multiple of both robots' legs: the override loads.
+    assert!(Scenario::from_file_with_robot(&f, Some("littledog")).is_ok());
+    // A missing file, a file that is not a robot, a robot file with a bad field.
+    let e = Scenario::from_file_with_robot(&f, Some("no/such/robot.json")).unwrap_err();
+    assert!(e.to_string().contains("robot: "), "{e}");
+    assert!(e.to_string().contains("not found"), "{e}");
+    std::fs::write(dir.join("list.json"), "[1, 2]").unwrap();
+    v["robot"] = json!("list.json");
+    let e = Scenario::from_file(write(&v)).unwrap_err();
+    assert!(e.to_string().contains("expected a robot object"), "{e}");
+    let mut bad = Robot::hexapod().to_json_value();
+    bad["mass"] = json!(-1.0);
+    std::fs::write(dir.join("bad.json"), bad.to_string()).unwrap();
+    v["robot"] = json!("bad.json");
+    let e = Scenario::from_file(write(&v)).unwrap_err();
+    assert!(e.to_string().contains("mass"), "{e}");
+    assert!(e.to_string().contains("bad.json"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 // --- one error test per validation rule ---------------------------------------------------------
