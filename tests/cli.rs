@@ -1788,3 +1788,57 @@ fn unreachable_goal_is_not_infeasible() {
         assert_eq!(f["region"], "near", "{f}");
     }
 }
+
+/// `--robot NAME|FILE` replaces the scenario's robot: the hexapod's stage-1 model has six legs'
+/// footholds (`f[6].x` is the first movable step), a robot file works as well, and an unknown
+/// robot is a clear exit 2 naming `robot`.
+#[test]
+fn robot_override_by_name_and_file() {
+    let tmp = Tmp::new("robot-override");
+    let flat = scenario_path("flat");
+    let mps = tmp.join("hexapod.mps");
+    strider([
+        OsStr::new("export"),
+        flat.as_os_str(),
+        OsStr::new("--robot"),
+        OsStr::new("hexapod"),
+        OsStr::new("--steps"),
+        OsStr::new("6"),
+        OsStr::new("-o"),
+        mps.as_os_str(),
+    ])
+    .expect_code(0);
+    let text = std::fs::read_to_string(&mps).expect("mps written");
+    assert!(
+        text.contains("f[6].x"),
+        "six fixed legs, then movable steps"
+    );
+    let file = root().join("planner/robots/hexapod.json");
+    let mps2 = tmp.join("hexapod_file.mps");
+    strider([
+        OsStr::new("export"),
+        flat.as_os_str(),
+        OsStr::new("--robot"),
+        file.as_os_str(),
+        OsStr::new("--steps"),
+        OsStr::new("6"),
+        OsStr::new("-o"),
+        mps2.as_os_str(),
+    ])
+    .expect_code(0);
+    assert_eq!(
+        std::fs::read_to_string(&mps2).expect("mps written"),
+        text,
+        "the file and the built-in name give the same model"
+    );
+    strider([
+        OsStr::new("export"),
+        flat.as_os_str(),
+        OsStr::new("--robot"),
+        OsStr::new("spider.json"),
+        OsStr::new("-o"),
+        tmp.join("x.mps").as_os_str(),
+    ])
+    .expect_code(2)
+    .stderr_has(&["robot: ", "spider.json", "not found"]);
+}

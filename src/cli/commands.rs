@@ -4,25 +4,27 @@ use super::{Backend, CliError, Format, GaitArg, SolveArgs, Stage};
 use modeling::{Options, Solver};
 use planner::contact::{ContactFormulation, ContactPlanner, ContactSolve, GaitEncoding};
 use planner::motion::MotionPlanner;
-use planner::scenario::{Horizon, Scenario};
+use planner::scenario::{Overrides, Scenario};
 use planner::schedule::Schedule;
 use planner::{Pipeline, Plan};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-/// Loads a scenario and applies the command line's horizon overrides.
+/// Loads a scenario with the command line's robot and horizon overrides.
 pub fn load_scenario(path: &Path, solve: &SolveArgs) -> Result<Scenario, CliError> {
-    let mut s = Scenario::from_file_with_robot(path, solve.robot.as_deref())?;
-    if solve.steps.is_some() || solve.plans.is_some() {
-        let h = s.horizon();
-        let h = Horizon {
-            steps: solve.steps.unwrap_or(h.steps),
-            plans: solve.plans.unwrap_or(h.plans),
-        };
-        s.set_horizon(h)
-            .map_err(|e| CliError::input(format!("--steps/--plans: {e}")))?;
-    }
-    Ok(s)
+    let overrides = Overrides {
+        robot: solve.robot.as_deref(),
+        steps: solve.steps,
+        plans: solve.plans,
+    };
+    Scenario::from_file_with(path, &overrides).map_err(|e| match &e {
+        planner::PlannerError::InvalidField { field, .. }
+            if field.starts_with("horizon") && (solve.steps.is_some() || solve.plans.is_some()) =>
+        {
+            CliError::input(format!("--steps/--plans: {e}"))
+        }
+        _ => e.into(),
+    })
 }
 
 /// The solver options of the command line.

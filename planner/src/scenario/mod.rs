@@ -117,6 +117,17 @@ const TOP_KEYS: &[&str] = &[
     "motion",
 ];
 
+/// What the command line overrides in a scenario file ([`Scenario::from_file_with`]).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Overrides<'a> {
+    /// The robot: a built-in name or a robot JSON file (relative to the current directory).
+    pub robot: Option<&'a str>,
+    /// `horizon.steps`.
+    pub steps: Option<usize>,
+    /// `horizon.plans`.
+    pub plans: Option<usize>,
+}
+
 /// The built-in robots a scenario's `"robot"` may name.
 pub const ROBOT_PRESETS: &[&str] = &["littledog", "hexapod"];
 
@@ -217,14 +228,31 @@ impl Scenario {
         Scenario::from_file_with_robot(path, None)
     }
 
-    /// Reads a scenario file with its `"robot"` replaced by `robot` when given: a built-in
-    /// name ([`ROBOT_PRESETS`]) or a robot JSON file, relative to the current directory
-    /// (`strider plan --robot`). The start stance, when `start.feet` is not given, is the new
-    /// robot's nominal stance; explicit `start.feet` must match its legs.
+    /// Reads a scenario file with its `"robot"` replaced by `robot` when given (see
+    /// [`Scenario::from_file_with`]).
     pub fn from_file_with_robot(
         path: impl AsRef<Path>,
         robot: Option<&str>,
     ) -> Result<Scenario, PlannerError> {
+        Scenario::from_file_with(
+            path,
+            &Overrides {
+                robot,
+                ..Overrides::default()
+            },
+        )
+    }
+
+    /// Reads a scenario file with the command line's [`Overrides`] applied before validation:
+    /// the robot (a built-in name, [`ROBOT_PRESETS`], or a robot JSON file relative to the
+    /// current directory; `strider plan --robot`) and `horizon.steps` / `horizon.plans`. The
+    /// start stance, when `start.feet` is not given, is the new robot's nominal stance; explicit
+    /// `start.feet` must match its legs.
+    pub fn from_file_with(
+        path: impl AsRef<Path>,
+        overrides: &Overrides<'_>,
+    ) -> Result<Scenario, PlannerError> {
+        let robot = overrides.robot;
         let path = path.as_ref();
         limits::check_file_size(path, limits::MAX_SCENARIO_BYTES)?;
         let text = std::fs::read_to_string(path).map_err(|e| PlannerError::Io {
@@ -246,8 +274,18 @@ impl Scenario {
         };
         json::parse_strict(&text)
             .and_then(|mut value| {
-                if let (Some(r), Some(top)) = (&robot, value.as_object_mut()) {
-                    top.insert("robot".into(), Value::String(r.clone()));
+                if let Some(top) = value.as_object_mut() {
+                    if let Some(r) = &robot {
+                        top.insert("robot".into(), Value::String(r.clone()));
+                    }
+                    for (key, v) in [("steps", overrides.steps), ("plans", overrides.plans)] {
+                        if let Some(v) = v {
+                            let h = top.entry("horizon").or_insert_with(|| json!({}));
+                            if let Some(h) = h.as_object_mut() {
+                                h.insert(key.into(), json!(v));
+                            }
+                        }
+                    }
                 }
                 Scenario::from_json_value_in(&value, base)
             })
