@@ -4,6 +4,9 @@
 # per-family table. `make campaign` runs it; the summary lands in $OUT (default out/campaign).
 #
 #   scripts/campaign.sh [SEEDS] [JOBS]        (defaults: 13 seeds -> 8 x 13 x 2 = 208 scenarios, 2 jobs)
+#
+# BATCH_ARGS adds `strider batch` options, e.g. BATCH_ARGS="--plans 1 --time-limit 20" (the
+# setting of the README's table).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seeds=${1:-13}
@@ -22,4 +25,5 @@ for family in $families; do
   done
 done
 echo "generated $(ls "$out/scenarios" | wc -l) scenarios in $out/scenarios"
-"$bin" batch "$out/scenarios" --jobs "$jobs" -o "$out"
+# shellcheck disable=SC2086
+"$bin" batch "$out/scenarios" --jobs "$jobs" -o "$out" ${BATCH_ARGS:-}
