@@ -42,6 +42,7 @@ pub fn options(solve: &SolveArgs) -> Options {
 pub fn formulation(solve: &SolveArgs) -> ContactFormulation {
     ContactFormulation {
         gait: match solve.gait_encoding {
+            GaitArg::Auto => GaitEncoding::Auto,
             GaitArg::Matrix => GaitEncoding::Matrix,
             GaitArg::Patterns => GaitEncoding::Patterns,
         },

@@ -76,6 +76,8 @@ pub enum Backend {
 /// Gait encoding of the stage-1 model.
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
 pub enum GaitArg {
+    /// Patterns for robots with at most four legs, the matrix for more.
+    Auto,
     /// The paper's transition matrix T.
     Matrix,
     /// One binary per block and swing pattern.
@@ -111,7 +113,7 @@ pub struct SolveArgs {
     #[arg(long, value_enum, default_value = "outer-approximation")]
     pub backend: Backend,
     /// Gait encoding of the stage-1 model.
-    #[arg(long, value_enum, default_value = "patterns")]
+    #[arg(long, value_enum, default_value = "auto")]
     pub gait_encoding: GaitArg,
     /// Time limit per solve, in seconds (a positive number, or `inf`).
     #[arg(long, value_parser = parse_time_limit)]

@@ -124,7 +124,7 @@ impl<'s> ContactPlanner<'s> {
             &edges,
             input.steps,
             input.settings.octagon_sides,
-            self.formulation.gait == GaitEncoding::Matrix,
+            self.formulation.gait.resolve(input.robot) == GaitEncoding::Matrix,
         )
         .check(input.steps, input.regions.len())?;
         let mut cm = ContactModel::build(input).map_err(|e| match e {

@@ -93,10 +93,27 @@ pub struct ContactFormulation {
 pub enum GaitEncoding {
     /// The paper's `N_f × N_t` transition matrix `T` (S14–S16).
     Matrix,
-    /// One binary per movable block and admissible ordered partition of its legs (Decision 8);
-    /// the default (fastest measured).
-    #[default]
+    /// One binary per movable block and admissible ordered partition of its legs (Decision 8).
     Patterns,
+    /// Patterns for robots with at most four legs (fastest measured on LittleDog), the matrix
+    /// for more (the default). Measured on the campaign's 26 hexapod stairs and turn scenarios
+    /// (one plan, 20 s limit, outer approximation): matrix 26/26 planned, median 1.17 s;
+    /// patterns 2/26 (23/26 with `T₁₁ = 1`).
+    #[default]
+    Auto,
+}
+
+impl GaitEncoding {
+    /// The encoding used for `robot`: [`GaitEncoding::Auto`] resolved by leg count, and
+    /// patterns replaced by the matrix when the robot has more than [`MAX_PATTERNS`] per block.
+    pub fn resolve(self, robot: &Robot) -> GaitEncoding {
+        let patterns_ok = || swing_patterns(robot, MAX_PATTERNS).is_some();
+        match self {
+            GaitEncoding::Auto if robot.legs.len() <= 4 && patterns_ok() => GaitEncoding::Patterns,
+            GaitEncoding::Patterns if patterns_ok() => GaitEncoding::Patterns,
+            _ => GaitEncoding::Matrix,
+        }
+    }
 }
 
 impl Default for ContactFormulation {
@@ -110,7 +127,7 @@ impl Default for ContactFormulation {
             region_box_rows: true,
             height_links: true,
             segments: SegmentFormulation::BigM,
-            gait: GaitEncoding::Patterns,
+            gait: GaitEncoding::Auto,
             first_swing: FirstSwing::Auto,
         }
     }
@@ -578,10 +595,8 @@ fn build(input: &PlanInput) -> Result<ContactModel, PlannerError> {
             None
         },
     };
-    let gait = match fm.gait {
-        GaitEncoding::Patterns if swing_patterns(robot, MAX_PATTERNS).is_some() => {
-            pattern_gait(&mut m, robot, nf, &delta, s, &first)?
-        }
+    let gait = match fm.gait.resolve(robot) {
+        GaitEncoding::Patterns => pattern_gait(&mut m, robot, nf, &delta, s, &first)?,
         _ => matrix_gait(&mut m, robot, nf, &delta, s, fm, &first)?,
     };
 
