@@ -290,11 +290,12 @@ impl Plan {
 
 fn formulation(gait_encoding: &str) -> PyResult<ContactFormulation> {
     let gait = match gait_encoding {
+        "auto" => GaitEncoding::Auto,
         "patterns" => GaitEncoding::Patterns,
         "matrix" => GaitEncoding::Matrix,
         other => {
             return Err(PyValueError::new_err(format!(
-                "gait_encoding: {other:?}; expected \"patterns\" or \"matrix\""
+                "gait_encoding: {other:?}; expected \"auto\", \"patterns\" or \"matrix\""
             )))
         }
     };
@@ -308,7 +309,7 @@ fn formulation(gait_encoding: &str) -> PyResult<ContactFormulation> {
 /// with the GIL released.
 #[pyfunction]
 #[pyo3(signature = (scenario, backend = "outer-approximation", time_limit = None, rel_gap = None,
-    threads = 1, gait_encoding = "patterns", allow_partial = false, verbose = false))]
+    threads = 1, gait_encoding = "auto", allow_partial = false, verbose = false))]
 #[allow(clippy::too_many_arguments)]
 fn plan(
     py: Python<'_>,
@@ -359,6 +360,35 @@ fn generate(
         .map_err(planner_err)
 }
 
+/// Safe regions of a height map (planner::terrain::extract with the default settings): `heights`
+/// is a 2-D float array of heights in metres, row 0 = smallest y, column 0 = smallest x (the
+/// `.npy` convention of scenarios/README.md), NaN = unknown; `resolution` is the cell size (m)
+/// and `origin` the lower-left corner of cell (0, 0). Returns the regions in the scenario file's
+/// format (`[{"name", "vertices"}]`), ready for `Scenario.from_dict`. Bad input (an empty or
+/// oversized grid, a non-positive resolution, an infinite height, no region found) raises
+/// `PlannerError` naming the problem.
+#[pyfunction]
+#[pyo3(signature = (heights, resolution, origin = (0.0, 0.0)))]
+fn terrain_from_heightmap<'py>(
+    py: Python<'py>,
+    heights: numpy::PyReadonlyArray2<'py, f64>,
+    resolution: f64,
+    origin: (f64, f64),
+) -> PyResult<Bound<'py, PyAny>> {
+    let a = heights.as_array();
+    let (rows, cols) = a.dim();
+    let z: Vec<f64> = a.iter().copied().collect();
+    let regions = py
+        .allow_threads(|| {
+            let map =
+                planner::terrain::HeightMap::new(cols, rows, resolution, [origin.0, origin.1], z)?;
+            planner::terrain::extract(&map, &planner::terrain::TerrainSettings::default())
+        })
+        .map_err(planner_err)?
+        .regions;
+    json_loads(py, &planner::terrain::regions_to_json(&regions).to_string())
+}
+
 /// Re-validates a plan against a scenario: the violations (empty when the plan is valid).
 #[pyfunction]
 fn check(scenario: &Scenario, plan: &Plan) -> Vec<String> {
@@ -369,7 +399,7 @@ fn check(scenario: &Scenario, plan: &Plan) -> Vec<String> {
 /// `format` is `lp`, `mps` or `text` (the declared model and its lowered form).
 #[pyfunction]
 #[pyo3(signature = (scenario, stage = "contact", plan_index = 0, format = "text",
-    backend = "outer-approximation", gait_encoding = "patterns"))]
+    backend = "outer-approximation", gait_encoding = "auto"))]
 fn export(
     py: Python<'_>,
     scenario: &Scenario,
@@ -433,6 +463,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_function(wrap_pyfunction!(check, m)?)?;
     m.add_function(wrap_pyfunction!(generate, m)?)?;
+    m.add_function(wrap_pyfunction!(terrain_from_heightmap, m)?)?;
     m.add_function(wrap_pyfunction!(export, m)?)?;
     Ok(())
 }

@@ -44,6 +44,7 @@ from ._strider import (  # noqa: F401
     plan,
     square,
     sum,
+    terrain_from_heightmap,
 )
 
 __all__ = [
@@ -67,4 +68,5 @@ __all__ = [
     "plan",
     "square",
     "sum",
+    "terrain_from_heightmap",
 ]

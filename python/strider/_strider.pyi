@@ -177,12 +177,15 @@ class Plan:
 
 def plan(
     scenario: Scenario, backend: str = "outer-approximation", time_limit: Optional[float] = None,
-    rel_gap: Optional[float] = None, threads: int = 1, gait_encoding: str = "patterns",
+    rel_gap: Optional[float] = None, threads: int = 1, gait_encoding: str = "auto",
     allow_partial: bool = False, verbose: bool = False,
 ) -> Plan: ...
 def check(scenario: Scenario, plan: Plan) -> list[str]: ...
 def export(
     scenario: Scenario, stage: str = "contact", plan_index: int = 0, format: str = "text",
-    backend: str = "outer-approximation", gait_encoding: str = "patterns",
+    backend: str = "outer-approximation", gait_encoding: str = "auto",
 ) -> str: ...
 def generate(family: str, seed: int, **params: float) -> Scenario: ...
+def terrain_from_heightmap(
+    heights: npt.ArrayLike, resolution: float, origin: tuple[float, float] = (0.0, 0.0),
+) -> list[dict[str, Any]]: ...

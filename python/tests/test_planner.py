@@ -136,3 +136,40 @@ def test_generate_family_seed_and_errors():
         strider.generate("nope", 1)
     with pytest.raises(strider.PlannerError, match="params"):
         strider.generate("stairs", 1, no_such_param=1.0)
+
+
+def test_terrain_from_heightmap_finds_the_two_treads_of_a_step():
+    # 0.8 m x 0.5 m at 5 mm: z = 0 for x < 0.4 m, z = 0.03 m beyond (row 0 = smallest y).
+    res = 0.005
+    z = np.zeros((100, 160))
+    z[:, 80:] = 0.03
+    regions = strider.terrain_from_heightmap(z, res, origin=(-0.2, -0.25))
+    assert len(regions) == 2, regions
+    heights = sorted({round(v[2], 3) for r in regions for v in r["vertices"]})
+    assert heights == [0.0, 0.03]
+    edge = -0.2 + 80 * res
+    for r in regions:
+        xs = [v[0] for v in r["vertices"]]
+        zs = {round(v[2], 3) for v in r["vertices"]}
+        # No region crosses the step edge; each lies on its own side.
+        assert (max(xs) < edge) if zs == {0.0} else (min(xs) > edge), r
+    # The regions are a scenario's "regions".
+    d = {
+        "name": "step",
+        "robot": "littledog",
+        "friction": 1.0,
+        "regions": regions,
+        "start": {"position": [-0.05, 0.0], "yaw": 0.0},
+        "goal": {"position": [0.35, 0.0], "yaw": 0.0},
+        "horizon": {"steps": 8, "plans": 1},
+    }
+    assert len(strider.Scenario.from_dict(d).regions) == 2
+
+
+def test_terrain_from_heightmap_bad_input_raises():
+    with pytest.raises(strider.PlannerError, match="resolution"):
+        strider.terrain_from_heightmap(np.zeros((10, 10)), -1.0)
+    with pytest.raises(strider.PlannerError):
+        strider.terrain_from_heightmap(np.full((20, 20), np.nan), 0.01)
+    with pytest.raises(TypeError):
+        strider.terrain_from_heightmap(np.zeros(10), 0.01)
