@@ -150,6 +150,9 @@ impl Robot {
         }
     }
 
+    /// The names [`Robot::preset`] knows.
+    pub const PRESETS: &'static [&'static str] = &["littledog", "hexapod"];
+
     /// A built-in robot by name: `"littledog"` or `"hexapod"`.
     pub fn preset(name: &str) -> Option<Robot> {
         match name {

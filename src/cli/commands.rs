@@ -199,7 +199,13 @@ pub fn print_summary(plan: &Plan, total: f64) {
 
 /// `strider check`.
 pub fn check(scenario: &Path, plan: &Path, robot: Option<&str>) -> Result<(), CliError> {
-    let s = Scenario::from_file_with_robot(scenario, robot)?;
+    let s = Scenario::from_file_with(
+        scenario,
+        &Overrides {
+            robot,
+            ..Overrides::default()
+        },
+    )?;
     let p = Plan::from_file(plan).map_err(|e| match e {
         planner::PlannerError::InvalidField { field, message } => {
             CliError::input(format!("{}: {field}: {message}", plan.display()))

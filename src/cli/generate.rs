@@ -57,8 +57,9 @@ pub fn run(a: &GenerateArgs<'_>) -> Result<(), CliError> {
     })?;
     let robot = Robot::preset(a.robot).ok_or_else(|| {
         CliError::input(format!(
-            "--robot: unknown robot {:?} (littledog, hexapod)",
-            a.robot
+            "--robot: unknown robot {:?} ({})",
+            a.robot,
+            Robot::PRESETS.join(", ")
         ))
     })?;
     let params = Params::parse_pairs(a.params)?;

@@ -128,22 +128,10 @@ pub struct Overrides<'a> {
     pub plans: Option<usize>,
 }
 
-/// The built-in robots a scenario's `"robot"` may name.
-pub const ROBOT_PRESETS: &[&str] = &["littledog", "hexapod"];
-
-/// The built-in robot `name` (one of [`ROBOT_PRESETS`]).
-pub fn robot_preset(name: &str) -> Option<Robot> {
-    match name {
-        "littledog" => Some(Robot::littledog()),
-        "hexapod" => Some(Robot::hexapod()),
-        _ => None,
-    }
-}
-
 /// Largest robot file accepted (bytes).
 const MAX_ROBOT_BYTES: u64 = 1 << 20;
 
-/// The robot of a scenario's `"robot"` field: a built-in name ([`ROBOT_PRESETS`]), a path to a
+/// The robot of a scenario's `"robot"` field: a built-in name ([`Robot::PRESETS`]), a path to a
 /// robot JSON file (relative to `base_dir`, the scenario's directory), or an inline robot
 /// object. Returns the robot and the preset name to write back (`None` for a file or an
 /// inline object, which [`Scenario::to_json_value`] writes inline).
@@ -153,7 +141,7 @@ fn robot_from_value(
 ) -> Result<(Robot, Option<String>), PlannerError> {
     match value {
         Value::String(s) => {
-            if let Some(r) = robot_preset(s) {
+            if let Some(r) = Robot::preset(s) {
                 return Ok((r, Some(s.clone())));
             }
             let path = match base_dir {
@@ -165,7 +153,7 @@ fn robot_from_value(
                     "robot",
                     format!(
                         "{s:?} is neither a built-in robot ({}) nor a robot file ({} not found)",
-                        ROBOT_PRESETS.join(", "),
+                        Robot::PRESETS.join(", "),
                         path.display()
                     ),
                 ));
@@ -196,7 +184,7 @@ fn robot_from_value(
             "robot",
             format!(
                 "expected a built-in robot name ({}), a robot file path or a robot object, found {}",
-                ROBOT_PRESETS.join(", "),
+                Robot::PRESETS.join(", "),
                 json::describe(other)
             ),
         )),
@@ -225,26 +213,11 @@ impl Scenario {
 
     /// Reads, parses and validates a scenario file.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Scenario, PlannerError> {
-        Scenario::from_file_with_robot(path, None)
-    }
-
-    /// Reads a scenario file with its `"robot"` replaced by `robot` when given (see
-    /// [`Scenario::from_file_with`]).
-    pub fn from_file_with_robot(
-        path: impl AsRef<Path>,
-        robot: Option<&str>,
-    ) -> Result<Scenario, PlannerError> {
-        Scenario::from_file_with(
-            path,
-            &Overrides {
-                robot,
-                ..Overrides::default()
-            },
-        )
+        Scenario::from_file_with(path, &Overrides::default())
     }
 
     /// Reads a scenario file with the command line's [`Overrides`] applied before validation:
-    /// the robot (a built-in name, [`ROBOT_PRESETS`], or a robot JSON file relative to the
+    /// the robot (a built-in name, [`Robot::PRESETS`], or a robot JSON file relative to the
     /// current directory; `strider plan --robot`) and `horizon.steps` / `horizon.plans`. The
     /// start stance, when `start.feet` is not given, is the new robot's nominal stance; explicit
     /// `start.feet` must match its legs.
@@ -252,7 +225,6 @@ impl Scenario {
         path: impl AsRef<Path>,
         overrides: &Overrides<'_>,
     ) -> Result<Scenario, PlannerError> {
-        let robot = overrides.robot;
         let path = path.as_ref();
         limits::check_file_size(path, limits::MAX_SCENARIO_BYTES)?;
         let text = std::fs::read_to_string(path).map_err(|e| PlannerError::Io {
@@ -260,8 +232,8 @@ impl Scenario {
             message: e.to_string(),
         })?;
         let base = path.parent().filter(|d| !d.as_os_str().is_empty());
-        let robot = match robot {
-            Some(r) if robot_preset(r).is_none() => Some(
+        let robot = match overrides.robot {
+            Some(r) if Robot::preset(r).is_none() => Some(
                 std::path::absolute(r)
                     .map_err(|e| PlannerError::Io {
                         path: r.to_string(),

@@ -352,7 +352,15 @@ fn hexapod_inline_robot() {
 }
 
 /// `"robot"` as a built-in name, a file relative to the scenario and an inline object all give
-/// the same robot; `from_file_with_robot` overrides it (name or file); bad files are named.
+/// the same robot; `from_file_with` overrides it (name or file); bad files are named.
+/// Overrides with only the robot.
+fn robot(robot: Option<&str>) -> Overrides<'_> {
+    Overrides {
+        robot,
+        ..Overrides::default()
+    }
+}
+
 #[test]
 fn robot_as_name_file_or_object() {
     let robots = Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
@@ -386,15 +394,15 @@ fn robot_as_name_file_or_object() {
     v["horizon"]["steps"] = json!(8);
     let f8 = dir.join("scenario8.json");
     std::fs::write(&f8, serde_json::to_string(&v).unwrap()).unwrap();
-    let ld = Scenario::from_file_with_robot(&f8, Some("littledog")).unwrap();
+    let ld = Scenario::from_file_with(&f8, &robot(Some("littledog"))).unwrap();
     assert_eq!(ld.robot(), &Robot::littledog());
     let ld_file = robots.join("littledog.json");
-    let ld2 = Scenario::from_file_with_robot(&f8, ld_file.to_str()).unwrap();
+    let ld2 = Scenario::from_file_with(&f8, &robot(ld_file.to_str())).unwrap();
     assert_eq!(ld2.robot(), &Robot::littledog());
     // 12 steps are a multiple of both robots' legs: the override loads.
-    assert!(Scenario::from_file_with_robot(&f, Some("littledog")).is_ok());
+    assert!(Scenario::from_file_with(&f, &robot(Some("littledog"))).is_ok());
     // A missing file, a file that is not a robot, a robot file with a bad field.
-    let e = Scenario::from_file_with_robot(&f, Some("no/such/robot.json")).unwrap_err();
+    let e = Scenario::from_file_with(&f, &robot(Some("no/such/robot.json"))).unwrap_err();
     assert!(e.to_string().contains("robot: "), "{e}");
     assert!(e.to_string().contains("not found"), "{e}");
     std::fs::write(dir.join("list.json"), "[1, 2]").unwrap();
