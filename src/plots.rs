@@ -1152,6 +1152,7 @@ mod tests {
             zmp_support_polygon: None,
             goal_reached: true,
             shortfall: None,
+            swing: Vec::new(),
         }
     }
 

@@ -10,6 +10,7 @@
 //! - [`scenario`]: the scenario JSON format, validated on load; safe regions as polygons on planes.
 //! - [`contact`]: stage 1, the contact-and-gait MICP (§2) and its receding-horizon planner.
 //! - [`schedule`]: the gait as timed support intervals and samples (§3).
+//! - [`swing`]: swing-foot paths from lift-off to touchdown that clear the terrain under the step.
 //! - [`motion`]: stage 2, the CWC-robust CoM / angular-momentum SOCP (§4.4) and the ZMP baseline (§5).
 //! - [`terrain`]: safe regions extracted from a height map (plane segmentation, convex pieces).
 //! - [`plan`]: the plan file of PLAN_FORMAT.md and its independent validation.
@@ -34,6 +35,7 @@ pub mod plan;
 pub mod robot;
 pub mod scenario;
 pub mod schedule;
+pub mod swing;
 pub mod terrain;
 
 pub use error::PlannerError;

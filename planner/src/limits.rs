@@ -51,6 +51,8 @@ pub const MAX_FRICTION_EDGES: usize = 16;
 pub const MAX_OCTAGON_SIDES: usize = 64;
 /// Most samples of a motion schedule (stage 2, and each trajectory of a plan file).
 pub const MAX_SAMPLES: usize = 100_000;
+/// Most knots of one swing path of a plan file (strider writes at most 4).
+pub const MAX_SWING_KNOTS: usize = 16;
 /// Most binaries of one stage-1 model (estimated before building).
 pub const MAX_MODEL_BINARIES: usize = 20_000;
 /// Most lowered rows of one stage-1 model (estimated before building).

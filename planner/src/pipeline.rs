@@ -118,6 +118,7 @@ impl<'s> Pipeline<'s> {
         plan.zmp_support_polygon = extra;
         plan.goal_reached = shortfall.is_none();
         plan.shortfall = shortfall;
+        plan.swing = schedule.swings;
         Ok(plan)
     }
 }

@@ -2,7 +2,9 @@
 //!
 //! Timeline: an initial hold of `first_hold + phase_hold/2` (2.0 s) in full support; then per
 //! phase a swing of `T_sw = max(min_swing, path / swing_speed)` (path: lift to `clearance` above
-//! the higher end, travel, drop; the slowest swinging leg sets the phase) followed by a hold of
+//! the higher end and the terrain under the step, travel, drop — `(z_top − a_z) + ‖(b − a)_xy‖ +
+//! (z_top − b_z)` with `z_top` of [`crate::swing`]; the slowest swinging leg sets the phase)
+//! followed by a hold of
 //! `phase_hold` (1.0 s) in full support; after the last swing, `phase_hold/2 + final_recovery`
 //! (2.0 s). Total `T = 4.0 + 0.75K + 1.0(K − 1)` for K phases of 0.75 s swings.
 //!
@@ -12,11 +14,15 @@
 //! the nominal CoM `r̄`: the centroid of the current feet + `(0, 0, h_c)` in full support; during a
 //! swing, the linear interpolation in time from the centroid at lift-off to the centroid at
 //! touchdown (each + `h_c`). The last sample copies the previous one's `r̄` and `p_d` (§3).
+//!
+//! Swing paths: every planned footstep gets its [`SwingPath`] (knots of [`crate::swing`]) timed
+//! over its phase's swing interval.
 
 use crate::contact::ContactPlan;
 use crate::cwc::Contact;
 use crate::error::PlannerError;
 use crate::scenario::Scenario;
+use crate::swing::{SwingPath, SwingShape};
 use nalgebra::Vector3;
 
 /// One support interval.
@@ -56,6 +62,9 @@ pub struct Schedule {
     pub intervals: Vec<Interval>,
     /// Samples in time order.
     pub samples: Vec<Sample>,
+    /// The swing of every planned footstep, in phase order (within a phase, in the order of the
+    /// phase's `swing` list).
+    pub swings: Vec<SwingPath>,
 }
 
 fn mean(ps: &[Vector3<f64>]) -> Vector3<f64> {
@@ -121,6 +130,8 @@ impl Schedule {
         });
         // For each interval: the feet before (lift-off) and after (touchdown).
         let mut feet_at: Vec<(Vec<usize>, Vec<usize>)> = vec![(current.clone(), current.clone())];
+        // Per phase: (footstep landed on, leg, shape) of each swinging leg.
+        let mut shapes: Vec<Vec<(usize, usize, SwingShape)>> = Vec::new();
         for (k, ph) in plan.phases.iter().enumerate() {
             let swing: Vec<usize> = ph.swing.iter().filter_map(|l| robot.leg_index(l)).collect();
             if swing.is_empty() || swing.len() != ph.swing.len() {
@@ -131,6 +142,7 @@ impl Schedule {
             }
             let before = current.clone();
             let mut duration = ms.min_swing;
+            let mut phase_shapes = Vec::new();
             for &l in &swing {
                 // The footstep's position in the list (not its `index` field, which a plan file
                 // may get wrong: `Plan::validate` reports that and still builds the schedule).
@@ -145,11 +157,14 @@ impl Schedule {
                         ))
                     })?;
                 let (a, b) = (pos(current[l]), pos(next));
-                let top = a.z.max(b.z) + ms.swing_clearance;
+                let shape = SwingShape::plan(a, b, scenario.regions(), ms.swing_clearance);
+                let top = shape.points.iter().fold(a.z.max(b.z), |m, p| m.max(p.z));
                 let path = (top - a.z) + ((b - a).xy()).norm() + (top - b.z);
                 duration = duration.max(path / ms.swing_speed);
+                phase_shapes.push((next, l, shape));
                 current[l] = next;
             }
+            shapes.push(phase_shapes);
             if stance_count(n, &swing) < 2 {
                 return Err(bad(format!(
                     "phase {} leaves fewer than 2 feet on the ground",
@@ -229,7 +244,24 @@ impl Schedule {
         if let Some(last) = samples.last().cloned() {
             samples.push(Sample { t, ..last });
         }
-        Ok(Schedule { intervals, samples })
+        let swings = intervals
+            .iter()
+            .filter_map(|iv| Some((iv, iv.phase?)))
+            .zip(&shapes)
+            .flat_map(|((iv, k), phase_shapes)| {
+                phase_shapes.iter().map(move |(step, l, shape)| SwingPath {
+                    footstep: *step,
+                    leg: robot.legs[*l].name.clone(),
+                    phase: plan.phases[k - 1].index,
+                    knots: shape.timed(iv.start, iv.end),
+                })
+            })
+            .collect();
+        Ok(Schedule {
+            intervals,
+            samples,
+            swings,
+        })
     }
 
     /// Total duration (s).

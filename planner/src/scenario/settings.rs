@@ -112,7 +112,8 @@ pub struct MotionSettings {
     /// Swing knot speed (m/s): 0.25 (§3, `step_speed / 2`); swing time is
     /// `max(min_swing, path length / swing_speed)`.
     pub swing_speed: f64,
-    /// Swing clearance above the higher end of the step (m): 0.01 (§3).
+    /// Swing clearance (m): 0.01 (§3). The swing apex is this far above the higher end of the
+    /// step and above every region under the step's straight xy path ([`crate::swing`]).
     pub swing_clearance: f64,
     /// Recovery in full support after the last phase's closing `phase_hold / 2` (s): 1.5 (§3;
     /// the final hold is 0.5 + 1.5 s with the defaults).
