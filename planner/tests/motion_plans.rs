@@ -271,3 +271,61 @@ fn steps_plan_passes_validation() {
         "{consecutive:#?} {other:#?}"
     );
 }
+
+/// The check recomputes the angular momentum of the robust motion (§4.3–§4.4): a `k_O` that does
+/// not integrate `k̇_O`, a `k_G` that is not `k_O − m r × ṙ`, and a momentum bound below
+/// `‖k_G‖_{w,1}` are each reported with the sample.
+#[test]
+fn the_check_recomputes_the_angular_momentum() {
+    let run = flat_run();
+    let plan = assembled(run);
+    assert!(plan.validate(&run.scenario).is_empty());
+    let k = plan.motion.samples.len() / 2;
+
+    let mut jump = plan.clone();
+    jump.motion.samples[k].angular_momentum[0] += 1e-3;
+    let v = jump.validate(&run.scenario);
+    assert!(
+        v.iter()
+            .any(|m| m.contains("angular momentum integration residual")),
+        "{v:#?}"
+    );
+
+    let mut kg = plan.clone();
+    kg.motion.samples[k].centroidal_momentum[1] += 1e-3;
+    let v = kg.validate(&run.scenario);
+    assert!(
+        v.iter().any(|m| m
+            == &format!(
+                "motion.samples[{k}]: centroidal_momentum is not k_O − m r × ṙ (off by 1.00e-3)"
+            )),
+        "{v:#?}"
+    );
+
+    // Lower the bound of the sample with the largest weighted norm below that norm.
+    let w = run.scenario.motion().momentum_norm_weights;
+    let norm = |s: &planner::motion::MotionSample| -> f64 {
+        (0..3).map(|a| w[a] * s.centroidal_momentum[a].abs()).sum()
+    };
+    let (j, top) = plan
+        .motion
+        .samples
+        .iter()
+        .enumerate()
+        .map(|(j, s)| (j, norm(s)))
+        .fold((0, f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
+    assert!(
+        top > 1e-4,
+        "the flat plan has no angular momentum to bound ({top})"
+    );
+    let mut low = plan.clone();
+    low.motion.samples[j].momentum_bound = Some(top * 0.5);
+    let v = low.validate(&run.scenario);
+    assert!(
+        v.iter().any(
+            |m| m.starts_with(&format!("motion.samples[{j}]: ‖k_G‖_w,1"))
+                && m.contains("exceeds the momentum bound")
+        ),
+        "{v:#?}"
+    );
+}
