@@ -1,6 +1,6 @@
 // The strider plan viewer: a three.js scene of a plan.json inlined in the page as
 // <script id="strider-plan" type="application/json">. Z is up (the plan's world frame).
-// Exposes window.striderScene for tests: { footholds, setTime(t), time, duration, ready }.
+// Exposes window.striderScene for tests: { footholds, swingPaths, setTime(t), time, duration, ready }.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { buildScene, stateAt, LEG_COLOURS } from './scene.js';
@@ -84,6 +84,18 @@ function start() {
     footholdGroup.add(m);
   }
   world.add(footholdGroup);
+
+  // Swing paths (plan.json's `swing` knots), thin lines in the leg's colour.
+  let swingCount = 0;
+  scene.legs.forEach((leg, i) => {
+    const mat = new THREE.LineBasicMaterial({ color: LEG_COLOURS[i % LEG_COLOURS.length], transparent: true, opacity: 0.5 });
+    for (const sw of scene.paths[leg].swings) {
+      if (!sw.knots) continue;
+      const pts = sw.knots.map((q) => new THREE.Vector3(...q.position));
+      world.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(pts), mat));
+      swingCount++;
+    }
+  });
 
   // CoM path.
   const comPts = scene.samples.map((s) => new THREE.Vector3(...s.com));
@@ -238,6 +250,7 @@ function start() {
   window.striderScene = {
     ready: true,
     footholds: footholdGroup.children.length,
+    swingPaths: swingCount,
     legs: scene.legs.slice(),
     duration: scene.duration,
     t0: scene.t0,

@@ -3,18 +3,19 @@
 //
 // Contract:
 // - `buildScene(plan)` returns { legs, regions, footholds, times, samples, swings, hips, duration }.
-// - Swing paths: plan.json has no swing trajectories yet, so `swingIntervals` finds, per leg, the
-//   maximal runs of samples where the leg is absent from `contacts`; the k-th run of a leg is its
-//   k-th planned step (footsteps of that leg with phase > 0, in order). `footAt` interpolates the
-//   foot linearly in time from the lift-off to the touchdown position and lifts it by
-//   4·h·s·(1−s) (h = SWING_CLEARANCE). This is the only place to change when plan.json gains `swing`.
+// - Swing paths: plan.json's `swing` (PLAN_FORMAT.md) gives every planned footstep timed knots from
+//   lift-off to touchdown; `footAt` moves the foot linearly in time between consecutive knots, as
+//   strider's check assumes. Files written before `swing` existed fall back to `swingIntervals`:
+//   per leg, the maximal runs of samples where the leg is absent from `contacts`; the k-th run of a
+//   leg is its k-th planned step (footsteps of that leg with phase > 0, in order), and the foot is
+//   interpolated linearly from lift-off to touchdown and lifted by 4·h·s·(1−s) (h = SWING_CLEARANCE).
 // - Hips: the plan does not carry the robot's hip offsets, so a hip is placed at the initial stance
 //   foot's offset from the initial CoM (in the trunk frame), at CoM height.
 // - Trunk yaw at t: the mean over legs of the interpolated yaw of the footsteps the leg moves between.
 // - Support polygon: the 2-D convex hull of the sample's contacts (hand-written monotone chain, a
 //   dozen lines, to keep this module free of dependencies), drawn at their mean height.
 
-/** Foot lift at mid-swing, in metres. */
+/** Foot lift at mid-swing for plans without `swing` knots, in metres. */
 export const SWING_CLEARANCE = 0.04;
 
 /** One colour per leg (hex), cycled when a robot has more legs. */
@@ -76,11 +77,31 @@ function lerp(a, b, s) {
   return a + (b - a) * s;
 }
 
+/** Checks `plan.swing` (when present); throws an Error naming the first bad field. */
+function validateSwing(plan) {
+  if (plan.swing === undefined) return;
+  if (!Array.isArray(plan.swing)) fail('`swing` is not a list');
+  plan.swing.forEach((sw, i) => {
+    if (!plan.robot.legs.includes(sw.leg)) fail(`swing[${i}].leg \`${sw.leg}\` is not a leg of the robot`);
+    if (!Number.isInteger(sw.footstep) || !plan.footsteps[sw.footstep]) fail(`swing[${i}].footstep is not a footstep index`);
+    if (!Array.isArray(sw.knots) || sw.knots.length < 2) fail(`swing[${i}].knots: need at least 2 knots`);
+    sw.knots.forEach((q, k) => {
+      if (typeof q.t !== 'number' || !Number.isFinite(q.t)) fail(`swing[${i}].knots[${k}].t is not a number`);
+      if (k > 0 && q.t < sw.knots[k - 1].t) fail(`swing[${i}].knots[${k}].t decreases`);
+      if (!isVec3(q.position)) fail(`swing[${i}].knots[${k}].position is not [x, y, z]`);
+    });
+  });
+}
+
 /**
- * Per leg: swings as { t0, t1, from, to, yawFrom, yawTo }. The swing runs from the last stance
- * sample before the run to the first stance sample after it (or the run's end).
+ * Per leg: { steps, swings } with swings as { t0, t1, from, to, yawFrom, yawTo, knots }. With
+ * `plan.swing`, each swing is a footstep's knots (`knots` set); without it, the swing runs from
+ * the last stance sample before a contact-free run to the first stance sample after it (or the
+ * run's end) and `knots` is null.
  */
 export function swingPaths(plan) {
+  validateSwing(plan);
+  if (Array.isArray(plan.swing) && plan.swing.length > 0) return knotPaths(plan);
   const legs = plan.robot.legs;
   const samples = plan.motion.samples;
   const runs = swingIntervals(samples, legs);
@@ -94,11 +115,42 @@ export function swingPaths(plan) {
       if (!from) return;
       const t0 = samples[Math.max(0, i0 - 1)].t;
       const t1 = samples[Math.min(samples.length - 1, i1 + 1)].t;
-      swings.push({ t0, t1, from: from.position, to: to.position, yawFrom: from.yaw || 0, yawTo: to.yaw || 0 });
+      swings.push({ t0, t1, from: from.position, to: to.position, yawFrom: from.yaw || 0, yawTo: to.yaw || 0, knots: null });
     });
     out[leg] = { steps, swings };
   }
   return out;
+}
+
+/** `swingPaths` from `plan.swing`: per leg, its footsteps' swings in time order. */
+function knotPaths(plan) {
+  const out = {};
+  for (const leg of plan.robot.legs) {
+    const steps = plan.footsteps.filter((f) => f.leg === leg).sort((a, b) => a.phase - b.phase || a.index - b.index);
+    const swings = plan.swing
+      .filter((sw) => sw.leg === leg)
+      .map((sw) => {
+        const to = plan.footsteps[sw.footstep];
+        const k = steps.indexOf(to);
+        const from = k > 0 ? steps[k - 1] : to;
+        const first = sw.knots[0];
+        const last = sw.knots[sw.knots.length - 1];
+        return { t0: first.t, t1: last.t, from: first.position, to: last.position, yawFrom: from.yaw || 0, yawTo: to.yaw || 0, knots: sw.knots };
+      })
+      .sort((a, b) => a.t0 - b.t0);
+    out[leg] = { steps, swings };
+  }
+  return out;
+}
+
+/** Position on a swing's knots at time t (t0 <= t < t1): linear between consecutive knots. */
+function alongKnots(knots, t) {
+  let k = 0;
+  while (k + 2 < knots.length && t >= knots[k + 1].t) k++;
+  const a = knots[k];
+  const b = knots[k + 1];
+  const s = b.t > a.t ? Math.min(1, Math.max(0, (t - a.t) / (b.t - a.t))) : 1;
+  return [0, 1, 2].map((i) => lerp(a.position[i], b.position[i], s));
 }
 
 /** Foot position [x, y, z] and footstep yaw of one leg at time t. */
@@ -110,6 +162,7 @@ export function footAt(legPath, t) {
     if (t < sw.t0) break;
     if (t >= sw.t1) { pos = sw.to; yaw = sw.yawTo; continue; }
     const s = sw.t1 > sw.t0 ? (t - sw.t0) / (sw.t1 - sw.t0) : 1;
+    if (sw.knots) return { position: alongKnots(sw.knots, t), yaw: lerp(sw.yawFrom, sw.yawTo, s), swinging: true };
     const lift = 4 * SWING_CLEARANCE * s * (1 - s);
     return {
       position: [lerp(sw.from[0], sw.to[0], s), lerp(sw.from[1], sw.to[1], s), lerp(sw.from[2], sw.to[2], s) + lift],

@@ -41,10 +41,11 @@ try {
   const info = await page.evaluate(() => {
     const plan = JSON.parse(document.getElementById('strider-plan').textContent);
     const s = window.striderScene;
-    return { ready: s.ready, error: s.error, footholds: s.footholds, expected: plan.footsteps.length, duration: s.duration, t0: s.t0 };
+    return { ready: s.ready, error: s.error, footholds: s.footholds, expected: plan.footsteps.length, swingPaths: s.swingPaths, swings: (plan.swing || []).length, duration: s.duration, t0: s.t0 };
   });
   assert.equal(info.ready, true, `viewer not ready: ${info.error}`);
   assert.equal(info.footholds, info.expected, 'foothold count');
+  assert.equal(info.swingPaths, info.swings, 'swing path count');
   // Pixel variance of the WebGL canvas (preserveDrawingBuffer is on).
   const variance = () => page.evaluate(() => {
     const src = document.querySelector('#strider-view canvas');
@@ -71,7 +72,7 @@ try {
   assert.ok(Math.abs(time - (info.t0 + info.duration / 2)) < 1e-9, 'setTime moved the slider time');
   assert.deepEqual(errors, [], 'console errors');
   if (process.argv[3]) writeFileSync(process.argv[3], shot1);
-  console.log(`ok: ${info.footholds} footholds, duration ${info.duration.toFixed(3)} s, pixel variance ${v0.toFixed(1)} / ${v1.toFixed(1)}, screenshots differ, no console errors`);
+  console.log(`ok: ${info.footholds} footholds, ${info.swingPaths} swing paths, duration ${info.duration.toFixed(3)} s, pixel variance ${v0.toFixed(1)} / ${v1.toFixed(1)}, screenshots differ, no console errors`);
 } catch (e) {
   failed = true;
   console.error(`FAILED: ${e.message}`);

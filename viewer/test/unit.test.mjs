@@ -50,6 +50,30 @@ test('the foot moves from lift-off to touchdown with the clearance at mid-swing'
   assert.deepEqual(footAt(scene.paths.B, 2).position, [0, -0.1, 0]);
 });
 
+test('with `swing` knots the foot follows them linearly in time', () => {
+  const p = toy();
+  p.swing = [{ footstep: 2, leg: 'A', phase: 1, knots: [
+    { t: 1, position: [0, 0.1, 0] },
+    { t: 1.5, position: [0.05, 0.1, 0.06] },
+    { t: 2.5, position: [0.95, 0.1, 0.06] },
+    { t: 3, position: [1, 0.1, 0] },
+  ] }];
+  const path = buildScene(p).paths.A;
+  assert.equal(path.swings.length, 1);
+  assert.equal(path.swings[0].knots.length, 4);
+  assert.deepEqual(footAt(path, 0.5).position, [0, 0.1, 0]);
+  const up = footAt(path, 1.25).position;
+  assert.ok(Math.abs(up[0] - 0.025) < 1e-12 && Math.abs(up[2] - 0.03) < 1e-12);
+  const mid = footAt(path, 2);
+  assert.equal(mid.swinging, true);
+  assert.ok(Math.abs(mid.position[0] - 0.5) < 1e-12 && Math.abs(mid.position[2] - 0.06) < 1e-12);
+  assert.ok(Math.abs(mid.yaw - 0.2) < 1e-12);
+  assert.deepEqual(footAt(path, 3).position, [1, 0.1, 0]);
+  const bad = toy();
+  bad.swing = [{ footstep: 2, leg: 'A', phase: 1, knots: [{ t: 2, position: [0, 0, 0] }, { t: 1, position: [1, 0, 0] }] }];
+  assert.throws(() => buildScene(bad), /swing\[0\]\.knots\[1\]\.t decreases/);
+});
+
 test('state interpolates the CoM and colours the margin', () => {
   const scene = buildScene(toy());
   const st = stateAt(scene, 1.5);
@@ -67,6 +91,8 @@ test('support polygon is the convex hull of the contacts', () => {
 
 test('steps.json: one foothold per footstep, one swing per planned step', () => {
   const scene = buildScene(steps);
+  assert.equal(steps.swing.length, steps.footsteps.length - steps.robot.legs.length);
+  assert.ok(Object.values(scene.paths).every((p) => p.swings.every((sw) => sw.knots && sw.knots.length >= 2)));
   assert.equal(scene.footholds.length, steps.footsteps.length);
   assert.equal(scene.footholds.length, 52);
   for (const leg of steps.robot.legs) {
