@@ -6,7 +6,7 @@ SHELL := /bin/bash
 CARGO ?= cargo
 PACKAGES := cmake libclang-dev g++
 
-.PHONY: test demo deps lint bench campaign viewer test-viewer chromium test-python
+.PHONY: test demo deps lint bench campaign viewer test-viewer viewer-check chromium test-python python-check campaign-ray
 
 deps:
 	@missing=""; \
@@ -32,8 +32,12 @@ deps:
 	  fi; \
 	fi
 
-test: deps
+# The whole suite: the Rust workspace, then the viewer (node unit tests, headless Chromium) and
+# the Python package (pytest, including the Ray campaign on a local two-CPU Ray instance).
+# `viewer` runs first so that the strider binary the tests build embeds the 3-D viewer.
+test: deps viewer chromium
 	$(CARGO) test --workspace --release
+	$(MAKE) --no-print-directory viewer-check python-check
 
 demo: deps
 	$(CARGO) run --release -- plan scenarios/steps.json --out out/steps
@@ -90,21 +94,36 @@ chromium:
 # Unit tests of the plan-to-scene conversion (node --test), then plan.html of docs/steps/plan.json
 # in headless Chromium: no console errors, foothold count, canvas not blank, t = 0 and mid-plan differ.
 test-viewer: viewer chromium deps
-	cd viewer && npm test
 	$(CARGO) build --release
+	$(MAKE) --no-print-directory viewer-check
+
+viewer-check:
+	cd viewer && npm test
 	mkdir -p out/viewer-test && cp docs/steps/plan.json out/viewer-test/plan.json
 	$${CARGO_TARGET_DIR:-target}/release/strider view out/viewer-test
 	cd viewer && node test/browser.test.mjs ../out/viewer-test/plan.html
 
 # The Python package (python/, pyo3 + maturin): a virtual environment in .venv-py/ (git-ignored)
-# with maturin, pytest and numpy from PyPI, the package built in release mode into the root's
-# target directory (reusing its HiGHS build), then pytest. Not part of `make test` yet.
+# with maturin, pytest, numpy and ray from PyPI, the package built in release mode into the
+# root's target directory (reusing its HiGHS build), then pytest; STRIDER_BIN lets the Ray
+# campaign test compare its rows with `strider batch`.
 PYTHON ?= python3
 VENV := .venv-py
+PY_PACKAGES := "maturin>=1.5,<2" pytest numpy "ray>=2.9"
 test-python: deps
+	$(CARGO) build --release
+	$(MAKE) --no-print-directory python-check
+
+python-check:
 	@test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/python -m pip install -q --upgrade pip
-	$(VENV)/bin/python -m pip install -q "maturin>=1.5,<2" pytest numpy
+	$(VENV)/bin/python -m pip install -q $(PY_PACKAGES)
 	cd python && VIRTUAL_ENV=$(CURDIR)/$(VENV) PATH=$(CURDIR)/$(VENV)/bin:$$PATH \
 	  CARGO_TARGET_DIR=$${CARGO_TARGET_DIR:-$(CURDIR)/target} $(CURDIR)/$(VENV)/bin/maturin develop --release
-	$(VENV)/bin/python -m pytest -q python/tests
+	STRIDER_BIN=$${CARGO_TARGET_DIR:-$(CURDIR)/target}/release/strider \
+	  $(VENV)/bin/python -m pytest -q python/tests
+
+# The Ray campaign example alone, with more scenarios (COUNT, WORKERS): throughput in plans/s.
+campaign-ray: test-python
+	$(VENV)/bin/python python/examples/ray_campaign.py --count $(or $(COUNT),40) \
+	  --workers $(or $(WORKERS),2) --out out/ray-campaign

@@ -185,6 +185,35 @@ fn motion_of(py: Python<'_>, m: &planner::motion::MotionPlan) -> PyResult<Motion
     })
 }
 
+/// The swing path of one planned footstep (PLAN_FORMAT.md `swing`): knot times `t` (K) and
+/// foot positions `positions` (K×3) from lift-off to touchdown, linear in between.
+#[pyclass(module = "strider", frozen, get_all)]
+pub struct Swing {
+    /// Index of the footstep the foot lands on.
+    footstep: usize,
+    /// Leg name.
+    leg: String,
+    /// Global gait phase of the swing.
+    phase: usize,
+    /// Knot times (s).
+    t: Py<PyArray1<f64>>,
+    /// Knot positions, K×3.
+    positions: Py<PyArray2<f64>>,
+}
+
+#[pymethods]
+impl Swing {
+    fn __repr__(&self, py: Python<'_>) -> String {
+        format!(
+            "Swing(footstep={}, leg={:?}, phase={}, {} knots)",
+            self.footstep,
+            self.leg,
+            self.phase,
+            self.t.bind(py).len().unwrap_or(0)
+        )
+    }
+}
+
 /// A complete plan (docs/PLAN_FORMAT.md).
 #[pyclass(module = "strider", frozen)]
 pub struct Plan {
@@ -243,15 +272,66 @@ impl Plan {
             region_names,
         })
     }
+    /// The swing path of every planned footstep, in phase order.
+    #[getter]
+    fn swing(&self, py: Python<'_>) -> PyResult<Vec<Swing>> {
+        self.p
+            .swing
+            .iter()
+            .map(|sw| {
+                Ok(Swing {
+                    footstep: sw.footstep,
+                    leg: sw.leg.clone(),
+                    phase: sw.phase,
+                    t: PyArray1::from_vec(py, sw.knots.iter().map(|q| q.t).collect()).unbind(),
+                    positions: rows3(py, sw.knots.iter().map(|q| q.position).collect())?,
+                })
+            })
+            .collect()
+    }
     /// The robust motion (stage 2).
     #[getter]
     fn motion(&self, py: Python<'_>) -> PyResult<Motion> {
         motion_of(py, &self.p.motion)
     }
-    /// The ZMP baseline.
+    /// The ZMP baseline (`zmp_kind` says which).
     #[getter]
     fn zmp_baseline(&self, py: Python<'_>) -> PyResult<Motion> {
         motion_of(py, &self.p.zmp_baseline)
+    }
+    /// Which baseline `zmp_baseline` is: `"tracking"` or `"support-polygon"`.
+    #[getter]
+    fn zmp_kind(&self) -> &'static str {
+        match self.p.zmp_kind {
+            planner::ZmpKind::Tracking => "tracking",
+            planner::ZmpKind::SupportPolygon => "support-polygon",
+        }
+    }
+    /// The support-polygon ZMP baseline beside the tracking one (`plan(..., zmp="both")`), or
+    /// `None`.
+    #[getter]
+    fn zmp_support_polygon(&self, py: Python<'_>) -> PyResult<Option<Motion>> {
+        self.p
+            .zmp_support_polygon
+            .as_ref()
+            .map(|m| motion_of(py, m))
+            .transpose()
+    }
+    /// Stage-1 solve seconds of each receding plan.
+    #[getter]
+    fn contact_seconds(&self) -> Vec<f64> {
+        self.p.contact_solves.iter().map(|s| s.seconds).collect()
+    }
+    /// Stage-1 branch-and-bound nodes (outer approximation: master iterations) of each receding
+    /// plan.
+    #[getter]
+    fn contact_nodes(&self) -> Vec<u64> {
+        self.p.contact_solves.iter().map(|s| s.nodes).collect()
+    }
+    /// Why planning stopped short of the goal (`"stalled"` or `"horizon-ended"`), or `None`.
+    #[getter]
+    fn shortfall_reason(&self) -> Option<String> {
+        self.p.shortfall.as_ref().map(|s| s.reason.to_string())
     }
     /// Stage-1 objective J₁ of each receding plan.
     #[getter]
@@ -309,7 +389,7 @@ fn formulation(gait_encoding: &str) -> PyResult<ContactFormulation> {
 /// with the GIL released.
 #[pyfunction]
 #[pyo3(signature = (scenario, backend = "outer-approximation", time_limit = None, rel_gap = None,
-    threads = 1, gait_encoding = "auto", allow_partial = false, verbose = false))]
+    threads = 1, gait_encoding = "auto", allow_partial = false, verbose = false, zmp = "tracking"))]
 #[allow(clippy::too_many_arguments)]
 fn plan(
     py: Python<'_>,
@@ -321,10 +401,21 @@ fn plan(
     gait_encoding: &str,
     allow_partial: bool,
     verbose: bool,
+    zmp: &str,
 ) -> PyResult<Plan> {
     backend::check_name(backend)?;
     let options = backend::options(time_limit, rel_gap, threads, verbose)?;
     let formulation = formulation(gait_encoding)?;
+    let zmp = match zmp {
+        "tracking" => planner::ZmpBaselines::Tracking,
+        "support-polygon" => planner::ZmpBaselines::SupportPolygon,
+        "both" => planner::ZmpBaselines::Both,
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "zmp: {other:?}; expected \"tracking\", \"support-polygon\" or \"both\""
+            )))
+        }
+    };
     let s = &scenario.s;
     let p = py.allow_threads(|| -> Result<planner::Plan, String> {
         let contact = backend::make(backend)?;
@@ -333,19 +424,21 @@ fn plan(
         pipeline.options = options;
         pipeline.formulation = formulation;
         pipeline.allow_partial = allow_partial;
+        pipeline.zmp = zmp;
         pipeline.run(s).map_err(|e| e.to_string())
     });
     p.map(|p| Plan { p }).map_err(PlannerError::new_err)
 }
 
-/// Generates the scenario of `family` for `seed` (planner::generate) on LittleDog; keyword
-/// parameters override the family's defaults (unknown keys and out-of-range values raise
-/// `PlannerError` naming `params.KEY`).
+/// Generates the scenario of `family` for `seed` (planner::generate) for `robot` (a built-in
+/// robot name, `littledog` or `hexapod`); keyword parameters override the family's defaults
+/// (unknown keys and out-of-range values raise `PlannerError` naming `params.KEY`).
 #[pyfunction]
-#[pyo3(signature = (family, seed, **params))]
+#[pyo3(signature = (family, seed, *, robot = "littledog", **params))]
 fn generate(
     family: &str,
     seed: u64,
+    robot: &str,
     params: Option<std::collections::HashMap<String, f64>>,
 ) -> PyResult<Scenario> {
     let mut ps = planner::generate::Params::new();
@@ -354,7 +447,12 @@ fn generate(
     for (k, v) in keys {
         ps = ps.with(&k, v);
     }
-    let robot = planner::robot::Robot::littledog();
+    let robot = planner::robot::Robot::preset(robot).ok_or_else(|| {
+        PyValueError::new_err(format!(
+            "robot: {robot:?}; expected one of {:?}",
+            planner::robot::Robot::PRESETS
+        ))
+    })?;
     planner::generate::generate(family, seed, &ps, &robot)
         .map(|g| Scenario { s: g.scenario })
         .map_err(planner_err)
@@ -456,10 +554,14 @@ fn export(
 }
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let families: Vec<&str> = planner::generate::FAMILIES.iter().map(|f| f.name).collect();
+    m.add("FAMILIES", families)?;
+    m.add("ROBOTS", planner::robot::Robot::PRESETS.to_vec())?;
     m.add_class::<Scenario>()?;
     m.add_class::<Plan>()?;
     m.add_class::<Footsteps>()?;
     m.add_class::<Motion>()?;
+    m.add_class::<Swing>()?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_function(wrap_pyfunction!(check, m)?)?;
     m.add_function(wrap_pyfunction!(generate, m)?)?;

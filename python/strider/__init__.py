@@ -25,6 +25,8 @@ Every solve releases the GIL. Errors are ``StriderError`` subclasses carrying th
 
 from ._strider import (  # noqa: F401
     BACKENDS,
+    FAMILIES,
+    ROBOTS,
     Constraint,
     Expr,
     Footsteps,
@@ -37,6 +39,7 @@ from ._strider import (  # noqa: F401
     Solution,
     SolveError,
     StriderError,
+    Swing,
     Var,
     check,
     export,
@@ -49,6 +52,8 @@ from ._strider import (  # noqa: F401
 
 __all__ = [
     "BACKENDS",
+    "FAMILIES",
+    "ROBOTS",
     "Constraint",
     "Expr",
     "Footsteps",
@@ -61,6 +66,7 @@ __all__ = [
     "Solution",
     "SolveError",
     "StriderError",
+    "Swing",
     "Var",
     "check",
     "export",

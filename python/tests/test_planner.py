@@ -60,6 +60,14 @@ def test_steps_plan0_optimum_and_roundtrip(scenarios):
     assert p.to_dict()["scenario"] == s.name
     # heights follow the platforms: some foot is off the ground
     assert p.footsteps.positions[:, 2].max() > 0.02
+    # one swing path per planned footstep, landing on it, above both ends by the clearance
+    assert len(p.swing) == 12
+    for sw in p.swing:
+        assert sw.positions.shape == (len(sw.t), 3)
+        assert (sw.t[1:] > sw.t[:-1]).all()
+        assert sw.positions[-1] == pytest.approx(p.footsteps.positions[sw.footstep])
+        ends = max(sw.positions[0, 2], sw.positions[-1, 2])
+        assert sw.positions[:, 2].max() >= ends + 0.01 - 1e-9
 
 
 def test_scenario_from_dict_and_export(scenarios):

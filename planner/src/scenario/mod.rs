@@ -84,6 +84,7 @@ pub struct Scenario {
     name: String,
     description: Option<String>,
     source: Option<String>,
+    generator: Option<Value>,
     robot: Robot,
     robot_preset: Option<String>,
     friction: f64,
@@ -283,7 +284,8 @@ impl Scenario {
         let name = json::name(top.req("name")?, "name")?;
         let description = optional_string(&top, "description")?;
         let source = optional_string(&top, "source")?;
-        if let Some(g) = top.opt("generator") {
+        let generator = top.opt("generator").cloned();
+        if let Some(g) = &generator {
             if !g.is_object() {
                 return Err(json::invalid(
                     "generator",
@@ -436,6 +438,7 @@ impl Scenario {
             name,
             description,
             source,
+            generator,
             robot,
             robot_preset,
             friction,
@@ -462,6 +465,9 @@ impl Scenario {
         }
         if let Some(s) = &self.source {
             top.insert("source".into(), json!(s));
+        }
+        if let Some(g) = &self.generator {
+            top.insert("generator".into(), g.clone());
         }
         let robot = match &self.robot_preset {
             Some(p) => json!(p),
@@ -533,6 +539,11 @@ impl Scenario {
     /// Where its numbers come from, if given.
     pub fn source(&self) -> Option<&str> {
         self.source.as_deref()
+    }
+
+    /// The `generator` object of a generated scenario (family, seed, params), kept as written.
+    pub fn generator(&self) -> Option<&Value> {
+        self.generator.as_ref()
     }
 
     /// The robot (the built-in LittleDog for `"robot": "littledog"`).
