@@ -6,7 +6,7 @@ SHELL := /bin/bash
 CARGO ?= cargo
 PACKAGES := cmake libclang-dev g++
 
-.PHONY: test demo deps lint bench campaign viewer test-viewer viewer-check chromium test-python python-check campaign-ray
+.PHONY: test demo deps lint bench campaign viewer test-viewer viewer-check chromium test-python python-check python-env tools test-setup campaign-ray
 
 deps:
 	@missing=""; \
@@ -35,13 +35,33 @@ deps:
 # The whole suite: the Rust workspace, then the viewer (node unit tests, headless Chromium) and
 # the Python package (pytest, including the Ray campaign on a local two-CPU Ray instance).
 # `viewer` runs first so that the strider binary the tests build embeds the 3-D viewer.
-test: deps viewer chromium
+test: deps tools viewer chromium
 	$(CARGO) test --workspace --release
 	$(MAKE) --no-print-directory viewer-check python-check
 
 demo: deps
 	$(CARGO) run --release -- plan scenarios/steps.json --out out/steps
 	@echo "plots and plan.json are in out/steps/"
+
+# Node.js + npm (the viewer's build and tests) and Python's venv module (the Python package's
+# tests), installed from Debian when missing and running as root.
+tools:
+	@missing=""; \
+	command -v npm >/dev/null 2>&1 || missing="$$missing nodejs npm"; \
+	$(PYTHON) -c 'import venv, ensurepip' >/dev/null 2>&1 || missing="$$missing python3-venv"; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = "0" ] && command -v apt-get >/dev/null 2>&1; then \
+	    echo "installing:$$missing"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	  else \
+	    echo "missing:$$missing (run: sudo apt-get install -y$$missing)"; \
+	    exit 1; \
+	  fi; \
+	fi
+
+# Everything `make test` installs, without building: system packages, Node.js, npm packages,
+# Chromium and the Python venv (what scripts/fresh_system_check.sh checks on a fresh Debian).
+test-setup: deps tools viewer chromium python-env
 
 lint:
 	$(CARGO) fmt --all -- --check
@@ -76,7 +96,7 @@ fuzz:
 # The 3-D viewer (viewer/): npm ci installs the pinned three.js, esbuild and playwright-core from the
 # lockfile; the build writes viewer/dist/viewer.js (git-ignored), which build.rs embeds into strider,
 # so the next cargo build writes plan.html with the 3-D view.
-viewer:
+viewer: tools
 	cd viewer && npm ci --no-audit --no-fund && npm run build
 
 # Debian's chromium for the headless test (installed when missing and running as root).
@@ -114,10 +134,12 @@ test-python: deps
 	$(CARGO) build --release
 	$(MAKE) --no-print-directory python-check
 
-python-check:
+python-env: tools
 	@test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/python -m pip install -q --upgrade pip
 	$(VENV)/bin/python -m pip install -q $(PY_PACKAGES)
+
+python-check: python-env
 	cd python && VIRTUAL_ENV=$(CURDIR)/$(VENV) PATH=$(CURDIR)/$(VENV)/bin:$$PATH \
 	  CARGO_TARGET_DIR=$${CARGO_TARGET_DIR:-$(CURDIR)/target} $(CURDIR)/$(VENV)/bin/maturin develop --release
 	STRIDER_BIN=$${CARGO_TARGET_DIR:-$(CURDIR)/target}/release/strider \
