@@ -1410,6 +1410,22 @@ fn check_rejects_broken_integration() {
 }
 
 #[test]
+fn check_rejects_a_swing_below_the_ground_or_off_the_schedule() {
+    let r = check_edited_flat_plan("check-swing-depth", |p| {
+        p["swing"][3]["knots"][1]["position"][2] = json!(-0.02);
+    });
+    r.expect_code(1)
+        .output_has(&["swing[3]", "below region ground"])
+        .stderr_has(&["violation"]);
+    let r = check_edited_flat_plan("check-swing-time", |p| {
+        let t = p["swing"][5]["knots"][0]["t"].as_f64().unwrap();
+        p["swing"][5]["knots"][0]["t"] = json!(t - 0.2);
+    });
+    r.expect_code(1)
+        .output_has(&["swing[5]: runs from", "the schedule swings"]);
+}
+
+#[test]
 fn check_rejects_wrong_margin() {
     let r = check_edited_flat_plan("check-margin", |p| {
         let m = p["zmp_baseline"]["samples"][30]["cwc_margin"]
