@@ -146,8 +146,9 @@ pub struct AffineRow {
     pub constant: f64,
 }
 
-/// A lowered cone: `‖(f₁..f_k)‖ ≤ f₀` for [`ConeKind::SecondOrder`] (rotated cones are rewritten
-/// to this form: `‖(u − v, √2·e)‖ ≤ u + v`).
+/// A lowered cone: `‖(f₁..f_k)‖ ≤ f₀`, from a [`crate::constraint::Cone::SecondOrder`]
+/// (a [`crate::constraint::Cone::RotatedSecondOrder`] is rewritten to this form:
+/// `‖(u − v, √2·e)‖ ≤ u + v`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct LoweredCone {
     /// `f₀, f₁, …, f_k`.
