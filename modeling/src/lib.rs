@@ -33,7 +33,7 @@
 //! - Lowering (`lower/`): [`Lowered`] rows/cones with [`Provenance`], then [`MilpForm`] (HiGHS
 //!   shape) or [`ConicForm`] (Clarabel shape).
 //! - Canonical text dumps ([`Model::dump`], [`MilpForm::dump`], [`ConicForm::dump`]) for snapshot
-//!   tests; LP, MPS and CBF (Conic Benchmark Format) writers and readers ([`format`]).
+//!   tests; LP, MPS and CBF (Conic Benchmark Format) writers and readers ([`format`](mod@format)).
 //! - The backend contract: [`Solver`], [`Options`], [`Solution`], [`Status`], and
 //!   [`Model::check`], which re-evaluates a point in the original model.
 //!
