@@ -277,6 +277,7 @@ fn a_contact_plan_naming_an_unknown_region_is_rejected() {
             objective: 0.0,
             variables: 0,
             constraints: 0,
+            momentum_norm_weights: s.motion().momentum_norm_weights,
             samples: Vec::new(),
         };
         let v = Plan::new(&s, plan, empty.clone(), empty).validate(&s);

@@ -3,7 +3,7 @@
 use modeling::Solver;
 use nalgebra::Vector3;
 use planner::contact::{ContactPlan, ContactPlanner};
-use planner::motion::{MotionPlan, MotionPlanner, ZmpPlanner};
+use planner::motion::{MotionPlan, MotionPlanner, SupportPolygonZmpPlanner, ZmpPlanner};
 use planner::scenario::{Horizon, Scenario};
 use planner::schedule::Schedule;
 use planner::Plan;
@@ -30,7 +30,7 @@ fn contact_plan(s: &Scenario) -> ContactPlan {
 fn assert_robust_plan_valid(s: &Scenario, schedule: &Schedule, plan: &MotionPlan, lp: &dyn Solver) {
     assert_eq!(plan.samples.len(), schedule.samples.len());
     let ac = s.motion().com_ellipsoid;
-    let w = s.motion().momentum_norm_weights;
+    assert_eq!(plan.momentum_norm_weights, s.motion().momentum_norm_weights);
     for (k, (ms, ss)) in plan.samples.iter().zip(&schedule.samples).enumerate() {
         assert!(
             ms.cwc_margin >= -1e-6,
@@ -46,7 +46,7 @@ fn assert_robust_plan_valid(s: &Scenario, schedule: &Schedule, plan: &MotionPlan
             u <= 1.0 + 1e-6,
             "sample {k}: CoM outside its ellipsoid ({u})"
         );
-        let kg_norm: f64 = (0..3).map(|a| w[a] * ms.centroidal_momentum[a].abs()).sum();
+        let kg_norm = plan.momentum_norm(ms);
         let bound = ms.momentum_bound.expect("robust plan has a bound");
         assert!(
             kg_norm <= bound + 1e-5,
@@ -121,6 +121,41 @@ fn flat_robust_and_zmp_paths_are_close() {
         / robust.samples.len() as f64)
         .sqrt();
     assert!(rms < 0.02, "RMS xy difference {rms}");
+}
+
+/// The plans record the scenario's `momentum_norm_weights`, and the robust plan's bound s holds
+/// for the norm with those weights.
+#[test]
+fn motion_plans_carry_the_scenario_momentum_norm_weights() {
+    let mut s = scenario("flat", 8, 1);
+    let mut ms = s.motion().clone();
+    ms.momentum_norm_weights = [1.0, 2.0, 3.0];
+    s.set_motion(ms).expect("valid motion settings");
+    let cp = contact_plan(&s);
+    let schedule = Schedule::new(&cp, &s).expect("schedule");
+    let clarabel = solvers::Clarabel::new();
+    let robust = MotionPlanner::new(&clarabel)
+        .plan(&schedule, &s)
+        .expect("robust plan");
+    let zmp = ZmpPlanner::new(&clarabel)
+        .plan(&schedule, &s)
+        .expect("zmp plan");
+    let support = SupportPolygonZmpPlanner::new(&clarabel)
+        .plan(&schedule, &s)
+        .expect("support-polygon zmp plan");
+    for plan in [&robust, &zmp, &support] {
+        assert_eq!(plan.momentum_norm_weights, [1.0, 2.0, 3.0]);
+    }
+    for (k, ms) in robust.samples.iter().enumerate() {
+        let k_g = ms.centroidal_momentum;
+        let norm = k_g[0].abs() + 2.0 * k_g[1].abs() + 3.0 * k_g[2].abs();
+        assert!((robust.momentum_norm(ms) - norm).abs() <= 1e-12 * (1.0 + norm));
+        let bound = ms.momentum_bound.expect("robust plan has a bound");
+        assert!(
+            norm <= bound + 1e-5,
+            "sample {k}: |k_G| {norm} > bound {bound}"
+        );
+    }
 }
 
 /// A full scenario through every stage: stage 1 by outer approximation, stage 2 and the ZMP

@@ -137,6 +137,7 @@ mod tests {
             objective: 0.0,
             variables: 0,
             constraints: 0,
+            momentum_norm_weights: [10.0, 10.0, 10.0],
             samples: margins
                 .iter()
                 .enumerate()

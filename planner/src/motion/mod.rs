@@ -8,6 +8,6 @@ mod zmp;
 mod zmp_support;
 
 pub use robust::MotionPlanner;
-pub use trajectory::{ContactPoint, MotionPlan, MotionSample};
+pub use trajectory::{weighted_momentum_norm, ContactPoint, MotionPlan, MotionSample};
 pub use zmp::ZmpPlanner;
 pub use zmp_support::SupportPolygonZmpPlanner;

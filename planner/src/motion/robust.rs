@@ -300,6 +300,7 @@ impl<'s> MotionPlanner<'s> {
             objective: sol.objective,
             variables: rm.model.num_vars(),
             constraints: rm.model.num_constraints(),
+            momentum_norm_weights: scenario.motion().momentum_norm_weights,
             samples,
         })
     }

@@ -1,7 +1,16 @@
 //! The CoM / momentum trajectory of a stage-2 solve, one [`MotionSample`] per schedule sample, in
-//! the shape of PLAN_FORMAT.md's `motion.samples`.
+//! the shape of PLAN_FORMAT.md's `motion.samples`, and the weighted norm of the centroidal angular
+//! momentum the robust planner bounds (FORMULATION.md §4.3).
 
+use crate::scenario::MotionSettings;
 use serde::{Deserialize, Serialize};
+
+/// ‖k‖_{w,1} = Σₐ wₐ·|kₐ|: the weighted L1 norm of a centroidal angular momentum `k` that the
+/// robust planner bounds by `s` (FORMULATION.md §4.3), with the scenario's
+/// `motion.momentum_norm_weights` as `weights`.
+pub fn weighted_momentum_norm(weights: &[f64; 3], k: &[f64; 3]) -> f64 {
+    k.iter().zip(weights).map(|(v, w)| w * v.abs()).sum()
+}
 
 /// A stance foot at a sample.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -61,8 +70,18 @@ pub struct MotionPlan {
     /// Declared constraints of the model.
     #[serde(default)]
     pub constraints: usize,
+    /// The weights `w` of the momentum norm ‖k_G‖_{w,1} (the scenario's
+    /// `motion.momentum_norm_weights`); plans written before the field read as (10, 10, 10), the
+    /// default.
+    #[serde(default = "default_momentum_norm_weights")]
+    pub momentum_norm_weights: [f64; 3],
     /// Samples.
     pub samples: Vec<MotionSample>,
+}
+
+/// The weights of a plan written before `momentum_norm_weights` existed: the scenario default.
+fn default_momentum_norm_weights() -> [f64; 3] {
+    MotionSettings::default().momentum_norm_weights
 }
 
 impl MotionPlan {
@@ -72,5 +91,38 @@ impl MotionPlan {
             .iter()
             .map(|s| s.cwc_margin)
             .fold(f64::INFINITY, f64::min)
+    }
+
+    /// ‖k_G‖_{w,1} of `sample`'s centroidal angular momentum, with this plan's
+    /// [`momentum_norm_weights`](Self::momentum_norm_weights).
+    pub fn momentum_norm(&self, sample: &MotionSample) -> f64 {
+        weighted_momentum_norm(&self.momentum_norm_weights, &sample.centroidal_momentum)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn weighted_momentum_norm_weights_each_axis() {
+        let n = weighted_momentum_norm(&[1.0, 2.0, 3.0], &[0.5, -0.25, -2.0]);
+        assert!((n - (0.5 + 0.5 + 6.0)).abs() < 1e-12, "{n}");
+        assert_eq!(weighted_momentum_norm(&[10.0; 3], &[0.0; 3]), 0.0);
+    }
+
+    #[test]
+    fn a_motion_written_before_momentum_norm_weights_reads_as_ten_ten_ten() {
+        let old = r#"{"seconds": 0.05, "status": "optimal", "objective": 1.0, "samples": []}"#;
+        let m: MotionPlan = serde_json::from_str(old).unwrap();
+        assert_eq!(m.momentum_norm_weights, [10.0, 10.0, 10.0]);
+        let mut m = m;
+        m.momentum_norm_weights = [1.0, 2.0, 3.0];
+        let text = serde_json::to_string(&m).unwrap();
+        assert!(
+            text.contains(r#""momentum_norm_weights":[1.0,2.0,3.0]"#),
+            "{text}"
+        );
+        assert_eq!(serde_json::from_str::<MotionPlan>(&text).unwrap(), m);
     }
 }

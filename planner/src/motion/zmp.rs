@@ -74,6 +74,7 @@ impl<'s> ZmpPlanner<'s> {
             objective: sol.objective,
             variables: m.num_vars(),
             constraints: m.num_constraints(),
+            momentum_norm_weights: scenario.motion().momentum_norm_weights,
             samples,
         })
     }

@@ -81,6 +81,7 @@ impl<'s> SupportPolygonZmpPlanner<'s> {
             objective: sol.objective,
             variables: m.num_vars(),
             constraints: m.num_constraints(),
+            momentum_norm_weights: scenario.motion().momentum_norm_weights,
             samples,
         })
     }
