@@ -15,8 +15,10 @@
 //! - `margin.svg` — the signed CWC margin ε (§4.2) over time, robust against ZMP (the latter
 //!   scored with zero centroidal angular momentum, §4.5), with the zero line marked: samples below
 //!   it are dynamically infeasible under the disturbance model (the paper's Figs. 10/13).
-//! - `momentum.svg` — the weighted norm ‖k_G‖_{w,1} = Σₐ wₐ·|k_G,a| with w = (10, 10, 10) of the
-//!   robust plan's centroidal angular momentum, and the planner's bound s (§4.3) over time.
+//! - `momentum.svg` — the weighted norm ‖k_G‖_{w,1} = Σₐ wₐ·|k_G,a| of the robust plan's
+//!   centroidal angular momentum, with the weights w the planner bounded
+//!   (`motion.momentum_norm_weights`, computed by [`planner::motion::weighted_momentum_norm`]),
+//!   and the planner's bound s (§4.3) over time.
 //!
 //! The code follows the plots: [`phases`], [`footsteps`], and [`series`] (the three time-series
 //! plots, with the axis ranges, tick labels and curves the footstep map shares); [`legend`] draws
@@ -227,7 +229,8 @@ mod tests {
         }
     }
 
-    fn temp_dir(name: &str) -> PathBuf {
+    /// A fresh directory name under the system's temporary directory.
+    pub(super) fn temp_dir(name: &str) -> PathBuf {
         let dir = std::env::temp_dir().join(format!("strider-plots-{name}-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         dir

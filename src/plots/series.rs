@@ -11,9 +11,6 @@ use plotters::prelude::*;
 use std::error::Error;
 use std::path::Path;
 
-/// The weights w of the momentum norm ‖k_G‖_{w,1} (FORMULATION.md §4.3).
-pub const MOMENTUM_WEIGHTS: [f64; 3] = [10.0, 10.0, 10.0];
-
 /// `(lo, hi)` of the finite values, widened by `pad` of the span; a sensible default when
 /// there are none or they are all equal.
 pub(super) fn span(values: impl IntoIterator<Item = f64>, pad: f64) -> (f64, f64) {
@@ -204,19 +201,20 @@ pub(super) fn margin(plan: &Plan, path: &Path) -> DrawResult {
     Ok(())
 }
 
-/// ‖k‖_{w,1} = Σₐ wₐ·|kₐ| with [`MOMENTUM_WEIGHTS`].
-pub fn weighted_momentum_norm(k: &[f64; 3]) -> f64 {
-    k.iter()
-        .zip(MOMENTUM_WEIGHTS)
-        .map(|(v, w)| w * v.abs())
-        .sum()
+/// `(t, ‖k_G‖_{w,1})` over the robust plan's samples, with the weights the planner bounded
+/// ([`MotionPlan::momentum_norm`](planner::motion::MotionPlan::momentum_norm)).
+fn momentum_series(plan: &Plan) -> Vec<(f64, f64)> {
+    series(&plan.motion.samples, |s| plan.motion.momentum_norm(s))
 }
 
-/// `(t, ‖k_G‖_{w,1})` over the robust plan's samples.
-fn momentum_series(plan: &Plan) -> Vec<(f64, f64)> {
-    series(&plan.motion.samples, |s| {
-        weighted_momentum_norm(&s.centroidal_momentum)
-    })
+/// The norm's legend label, with the plan's weights: `Σₐ 10·|k_G,a|` when they are equal.
+fn momentum_label(w: [f64; 3]) -> String {
+    let sum = if w[1] == w[0] && w[2] == w[0] {
+        format!("Σₐ {}·|k_G,a|", w[0])
+    } else {
+        format!("Σₐ wₐ·|k_G,a|, w = ({}, {}, {})", w[0], w[1], w[2])
+    };
+    format!("‖k_G‖_w,1 = {sum} (robust plan)")
 }
 
 /// `momentum.svg`: the weighted norm of the robust plan's centroidal angular momentum and the
@@ -228,11 +226,8 @@ pub(super) fn momentum(plan: &Plan, path: &Path) -> DrawResult {
     let bound = series(&plan.motion.samples, |s| {
         s.momentum_bound.unwrap_or(f64::NAN)
     });
-    let mut legend = vec![Entry::line(
-        "‖k_G‖_w,1 = Σₐ 10·|k_G,a| (robust plan)",
-        ROBUST,
-        false,
-    )];
+    let label = momentum_label(plan.motion.momentum_norm_weights);
+    let mut legend = vec![Entry::line(label, ROBUST, false)];
     if bound.iter().any(|p| p.1.is_finite()) {
         legend.push(Entry::line("bound s (planner, §4.3)", DARK, true));
         legend.push(Entry::swatch("‖k_G‖_w,1 ≤ s", BOUND_FILL));
@@ -270,9 +265,44 @@ pub(super) fn momentum(plan: &Plan, path: &Path) -> DrawResult {
 mod tests {
     use super::*;
 
+    use crate::plots::tests::{temp_dir, tiny_plan};
+
+    /// The plot shows the norm with the plan's weights, not the default (10, 10, 10).
     #[test]
-    fn plots_weighted_norm_is_ten_times_l1() {
-        assert!((weighted_momentum_norm(&[0.1, -0.2, 0.3]) - 6.0).abs() < 1e-12);
+    fn plots_momentum_uses_the_plan_weights() {
+        let mut plan = tiny_plan();
+        plan.motion.momentum_norm_weights = [1.0, 2.0, 3.0];
+        for (k, s) in plan.motion.samples.iter_mut().enumerate() {
+            s.centroidal_momentum = [0.01, -0.02, 0.03 * (k + 1) as f64];
+        }
+        let norm = momentum_series(&plan);
+        assert_eq!(norm.len(), plan.motion.samples.len());
+        for ((t, v), s) in norm.iter().zip(&plan.motion.samples) {
+            let k = s.centroidal_momentum;
+            let want = k[0].abs() + 2.0 * k[1].abs() + 3.0 * k[2].abs();
+            assert_eq!(*t, s.t);
+            assert!((v - want).abs() < 1e-12, "t = {t}: {v} against {want}");
+        }
+        // Four samples: the peak is at the last, 0.01 + 2·0.02 + 3·0.12 = 0.41 (with 10s: 1.5).
+        let peak = norm.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+        assert!((peak - 0.41).abs() < 1e-12, "{peak}");
+        assert_eq!(
+            momentum_label(plan.motion.momentum_norm_weights),
+            "‖k_G‖_w,1 = Σₐ wₐ·|k_G,a|, w = (1, 2, 3) (robust plan)"
+        );
+        let dir = temp_dir("weights");
+        let paths = crate::plots::write_plots(&plan, &dir).unwrap();
+        let svg = std::fs::read_to_string(&paths[4]).unwrap();
+        assert!(svg.contains("w = (1, 2, 3)"), "{svg}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn plots_momentum_label_of_the_default_weights() {
+        assert_eq!(
+            momentum_label([10.0, 10.0, 10.0]),
+            "‖k_G‖_w,1 = Σₐ 10·|k_G,a| (robust plan)"
+        );
     }
 
     #[test]
