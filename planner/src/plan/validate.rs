@@ -441,7 +441,7 @@ fn check_momentum(label: &str, mp: &MotionPlan, scenario: &Scenario, v: &mut Vec
             ));
         }
         if let Some(bound) = s.momentum_bound {
-            let norm: f64 = (0..3).map(|a| w[a] * kg[a].abs()).sum();
+            let norm = crate::motion::weighted_momentum_norm(&w, &kg.into());
             if norm > bound + 1e-5 * (1.0 + bound.abs()) {
                 v.push(format!(
                     "{label}.samples[{k}]: ‖k_G‖_w,1 = {norm:.6} exceeds the momentum bound {bound:.6}"
