@@ -149,3 +149,95 @@ fn custom_formulation_rules_are_obeyed_and_change_the_plan() {
         assert_eq!(v.foot_x.len(), base.foot_x.len());
     }
 }
+
+#[allow(dead_code)]
+#[path = "../examples/formulation_parts.rs"]
+mod formulation_parts;
+
+/// Replacing the `yaw` part by 8 chords keeps ‖(cos, sin)‖ ≤ 1 where the paper's grid exceeds
+/// 1; inserting the slope-aware gait rule after `gait` removes every two-leg phase that lands a
+/// foot on a tilted board, with the same optimum on both gait encodings.
+#[test]
+fn formulation_parts_replace_the_yaw_and_extend_the_gait() {
+    let s = formulation_parts::run().expect("formulation_parts runs");
+    assert_eq!(
+        s.names,
+        [
+            "yaw",
+            "reachability",
+            "footholds",
+            "reach_shape",
+            "regions",
+            "terrain",
+            "height_links",
+            "gait",
+            "objective"
+        ]
+    );
+    let [standard, chords] = &s.yaw;
+    assert!(
+        standard.max_cos_sin_norm > 1.0 + 1e-3,
+        "{}",
+        standard.max_cos_sin_norm
+    );
+    assert!(
+        chords.max_cos_sin_norm <= 1.0 + 1e-6,
+        "{}",
+        chords.max_cos_sin_norm
+    );
+    assert!(
+        (standard.objective - chords.objective).abs() <= 1e-3 * standard.objective,
+        "{} vs {}",
+        standard.objective,
+        chords.objective
+    );
+    let tilted = planner::scenario::Scenario::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenarios/tilted.json"
+    ))
+    .unwrap();
+    let steep: Vec<&str> = tilted
+        .regions()
+        .iter()
+        .filter(|r| r.normal()[2] < formulation_parts::STEEP_DEGREES.to_radians().cos())
+        .map(|r| r.name())
+        .collect();
+    assert_eq!(steep, ["board_a", "board_b"]);
+    // Two-leg phases that land a foot on a steep region.
+    let steep_pairs = |v: &formulation_parts::Variant| {
+        v.plan
+            .phases
+            .iter()
+            .filter(|ph| ph.swing.len() > 1)
+            .filter(|ph| {
+                v.plan
+                    .footsteps
+                    .iter()
+                    .any(|f| f.phase == ph.index && steep.contains(&f.region.as_str()))
+            })
+            .count()
+    };
+    assert_eq!(s.slope.len(), 4);
+    for pair in s.slope.chunks(2) {
+        let (plain, aware) = (&pair[0], &pair[1]);
+        assert!(
+            steep_pairs(plain) > 0,
+            "{}: the rule would not bind",
+            plain.parts
+        );
+        assert_eq!(steep_pairs(aware), 0, "{}", aware.parts);
+        assert!(aware.objective >= plain.objective - 1e-6);
+    }
+    // Both encodings give the same optimum, with and without the rule.
+    for k in 0..2 {
+        let (a, b) = (&s.slope[k], &s.slope[k + 2]);
+        assert!(
+            (a.objective - b.objective).abs() <= 1e-4 * a.objective.abs(),
+            "{} {} vs {} {}",
+            a.parts,
+            a.objective,
+            b.parts,
+            b.objective
+        );
+    }
+}

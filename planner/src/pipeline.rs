@@ -19,7 +19,7 @@
 //! distance (in the plane) to the segment from the trunk to the goal, then by their distance to
 //! the nearest foot.
 
-use crate::contact::{ContactFormulation, ContactPlanner, ProgressFn};
+use crate::contact::{ContactFormulation, ContactParts, ContactPlanner, ProgressFn};
 use crate::error::PlannerError;
 use crate::limits;
 use crate::motion::{MotionPlanner, SupportPolygonZmpPlanner, ZmpPlanner};
@@ -58,6 +58,9 @@ pub struct Pipeline<'s> {
     pub allow_partial: bool,
     /// Which ZMP baselines to plan.
     pub zmp: ZmpBaselines,
+    /// Stage-1 parts replacing the formulation's standard ones (`None`: the standard parts;
+    /// [`crate::contact::parts`]).
+    pub contact_parts: Option<ContactParts>,
 }
 
 impl<'s> Pipeline<'s> {
@@ -71,6 +74,7 @@ impl<'s> Pipeline<'s> {
             progress: None,
             allow_partial: false,
             zmp: ZmpBaselines::default(),
+            contact_parts: None,
         }
     }
 
@@ -81,6 +85,9 @@ impl<'s> Pipeline<'s> {
             .with_formulation(self.formulation);
         if let Some(p) = self.progress {
             planner = planner.with_progress(p);
+        }
+        if let Some(parts) = &self.contact_parts {
+            planner = planner.with_parts(parts.clone());
         }
         let mut tracker = GoalTracker::new(scenario);
         let contact =

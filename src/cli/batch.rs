@@ -249,6 +249,7 @@ fn plan_scenario(scenario: &Scenario, solve: &SolveArgs) -> Result<Plan, Planner
         progress: None,
         allow_partial: true,
         zmp: ZmpBaselines::Both,
+        contact_parts: None,
     };
     pipeline.run(scenario)
 }

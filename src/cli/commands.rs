@@ -98,6 +98,7 @@ pub fn plan(
         progress: Some(&progress),
         allow_partial,
         zmp: solve.zmp.into(),
+        contact_parts: None,
     };
     let t0 = Instant::now();
     let plan = pipeline.run(&scenario)?;

@@ -6,13 +6,15 @@
 //! each later plan starts from the last stance of the one before, with its yaw.
 
 mod model;
+pub mod parts;
 mod plan;
 mod reachability;
 mod symmetry;
 mod yaw;
 
-pub use model::{
-    swing_patterns, ContactFormulation, ContactModel, GaitEncoding, PlanInput, MAX_PATTERNS,
+pub use model::{ContactFormulation, ContactModel, GaitEncoding, PlanInput};
+pub use parts::{
+    swing_patterns, ContactContext, ContactPart, ContactParts, GaitVars, MAX_PATTERNS,
 };
 pub use plan::{ContactPlan, ContactSolve, Footstep, Phase};
 pub use reachability::{Interval, Reachability, StepReach, REACH_TOL};
@@ -41,6 +43,7 @@ pub struct ContactPlanner<'s> {
     formulation: ContactFormulation,
     progress: Option<&'s ProgressFn>,
     customize: Option<&'s CustomizeFn>,
+    parts: Option<ContactParts>,
 }
 
 impl<'s> ContactPlanner<'s> {
@@ -53,6 +56,7 @@ impl<'s> ContactPlanner<'s> {
             formulation: ContactFormulation::default(),
             progress: None,
             customize: None,
+            parts: None,
         }
     }
     /// Uses these solver options (time limit, threads, verbosity; the relative gap is always the
@@ -74,6 +78,13 @@ impl<'s> ContactPlanner<'s> {
     /// Uses this formulation.
     pub fn with_formulation(mut self, formulation: ContactFormulation) -> Self {
         self.formulation = formulation;
+        self
+    }
+    /// Declares every plan's model with these parts instead of the standard ones of the
+    /// formulation (`ContactParts::from_formulation(&f).replace("yaw", ...)`, see
+    /// [`parts`]); the formulation's switches still size the model estimate.
+    pub fn with_parts(mut self, parts: ContactParts) -> Self {
+        self.parts = Some(parts);
         self
     }
 
@@ -127,7 +138,11 @@ impl<'s> ContactPlanner<'s> {
             self.formulation.gait.resolve(input.robot) == GaitEncoding::Matrix,
         )
         .check(input.steps, input.regions.len())?;
-        let mut cm = ContactModel::build(input).map_err(|e| match e {
+        let built = match &self.parts {
+            Some(parts) => parts.build(input),
+            None => ContactModel::build(input),
+        };
+        let mut cm = built.map_err(|e| match e {
             PlannerError::Unreachable {
                 step,
                 leg,

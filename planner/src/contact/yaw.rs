@@ -22,6 +22,9 @@ pub struct YawGrid {
     pub cos: Vec<Segment>,
     /// Segments of the piecewise-linear sin that meet `[lo, hi]`, in order.
     pub sin: Vec<Segment>,
+    /// Whether these are the paper's saturated-linear shapes ([`YawGrid::new`]), whose curve
+    /// support has a closed form ([`YawGrid::support`]).
+    pub saturated: bool,
 }
 
 fn tangent_segments(
@@ -73,7 +76,55 @@ impl YawGrid {
             hi: hi.min(cover_hi),
             cos,
             sin,
+            saturated: true,
         }
+    }
+
+    /// A finer approximation: `segments` equal segments over the plan's yaw range
+    /// `[θ₀ − Δ, θ₀ + Δ]` (symmetric about θ₀), cos and sin each the chord of the true function
+    /// on every segment, so `‖(c, s)‖ ≤ 1` with a gap of at most `1 − cos(Δ / segments)`
+    /// (the saturated grid reaches 1.15 at mid yaws). `segments` is at least 1.
+    pub fn chords(theta0: f64, blocks: usize, max_change: f64, segments: usize) -> Self {
+        let delta = max_change * blocks as f64;
+        let (lo, hi) = (theta0 - delta, theta0 + delta);
+        let k = segments.max(1);
+        let at = |q: usize| lo + (hi - lo) * q as f64 / k as f64;
+        let chord = |f: fn(f64) -> f64, a: f64, b: f64| {
+            let slope = (f(b) - f(a)) / (b - a);
+            Segment::new(a, b, slope, f(a) - slope * a)
+        };
+        let cos = (0..k).map(|q| chord(f64::cos, at(q), at(q + 1))).collect();
+        let sin = (0..k).map(|q| chord(f64::sin, at(q), at(q + 1))).collect();
+        YawGrid {
+            lo,
+            hi,
+            cos,
+            sin,
+            saturated: false,
+        }
+    }
+
+    /// The support `max ca·c(θ) + sa·s(θ)` of the piecewise-linear curve `(cos, sin)` in the
+    /// direction `(ca, sa)`: for the saturated shapes the closed form over the whole curve
+    /// (corners `(±1, ±(π/2 − 1))`, `(±(π/2 − 1), ±1)`), otherwise the largest value at the
+    /// curve's vertices (the curve is linear between them).
+    pub fn support(&self, ca: f64, sa: f64) -> f64 {
+        if self.saturated {
+            let corner = std::f64::consts::FRAC_PI_2 - 1.0;
+            let a = ca.abs() + corner * sa.abs();
+            return a.max(corner * ca.abs() + sa.abs());
+        }
+        let value = |segs: &[Segment], t: f64| {
+            segs.iter()
+                .find(|s| s.lo <= t && t <= s.hi)
+                .map(|s| s.value(t))
+        };
+        self.cos
+            .iter()
+            .chain(&self.sin)
+            .flat_map(|s| [s.lo, s.hi])
+            .filter_map(|t| Some(ca * value(&self.cos, t)? + sa * value(&self.sin, t)?))
+            .fold(f64::NEG_INFINITY, f64::max)
     }
 
     /// Pairs `(q, q')` of a cos and a sin segment that overlap (S4 sector consistency).

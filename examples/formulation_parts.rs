@@ -1,0 +1,228 @@
+//! Replacing parts of the stage-1 formulation (`planner::contact::parts`): the model is a list
+//! of named parts (`yaw`, `reachability`, `footholds`, `reach_shape`, `regions`, `terrain`,
+//! `height_links`, `gait`, `objective`); a new formulation replaces, removes or inserts one
+//! part and keeps the others.
+//!
+//! 1. **A finer yaw approximation** (`replace("yaw", ...)`): the paper's saturated-linear
+//!    sin/cos (3 segments over a plan's yaw range, `‖(c, s)‖` up to 1.15 at mid yaws) become 8
+//!    chords of the true functions (`‖(c, s)‖ ≤ 1`). Scenario: `scenarios/blocks.json`'s first
+//!    plan, whose goal turns the trunk by π/8.
+//! 2. **A slope-aware gait rule** (`insert_after("gait", ...)`): no two legs swing together when
+//!    one of them lands on a region steeper than a threshold — written once for both gait
+//!    encodings through the typed accessors (`regions_of`, `gait`). Scenario:
+//!    `scenarios/tilted.json` (boards rolled ±3°), threshold 2°.
+//!
+//! `cargo run --release --example formulation_parts`
+
+use modeling::{LinExpr, SegmentFormulation, Solution};
+use planner::contact::parts::YawPart;
+use planner::contact::{
+    ContactContext, ContactFormulation, ContactModel, ContactPart, ContactParts, ContactPlan,
+    ContactPlanner, GaitVars,
+};
+use planner::scenario::{Horizon, Scenario};
+use planner::PlannerError;
+use std::error::Error;
+
+/// Chord segments of the finer yaw approximation.
+pub const YAW_CHORDS: usize = 8;
+/// Slope threshold of the slope-aware gait (degrees from horizontal).
+pub const STEEP_DEGREES: f64 = 2.0;
+
+/// Forbids two-leg swing phases in which a leg lands on a region steeper than `degrees`.
+///
+/// For movable steps `i`, `i2` of one block that may swing together and every steep region `r`
+/// step `i` may use: patterns — `together(i, i2) + H[i,r] ≤ 1`; matrix — `T[i,k] + T[i2,k] +
+/// H[i,r] ≤ 2` for every phase `k` (with `H = 1` for a step whose only region is `r`).
+pub struct SlopeAwareGait {
+    /// The threshold (degrees from horizontal).
+    pub degrees: f64,
+}
+
+impl ContactPart for SlopeAwareGait {
+    fn name(&self) -> &str {
+        "slope_aware_gait"
+    }
+
+    fn declare(&self, cx: &mut ContactContext) -> Result<(), PlannerError> {
+        let n = cx.legs();
+        let steep_z = self.degrees.to_radians().cos();
+        let regions = cx.input.regions;
+        let robot = cx.input.robot;
+        let mut rows: Vec<(String, LinExpr, f64)> = Vec::new();
+        for i in 0..cx.steps() {
+            let (h, ids) = cx.regions_of(i)?;
+            let steep: Vec<(usize, LinExpr)> = ids
+                .iter()
+                .enumerate()
+                .filter(|(_, &r)| regions[r].normal()[2] < steep_z)
+                .map(|(k, &r)| {
+                    let on = h.get(k).map_or(LinExpr::constant(1.0), |&v| v.into());
+                    (r, on)
+                })
+                .collect();
+            let blk = i / n;
+            for l2 in 0..n {
+                let i2 = blk * n + l2;
+                if i2 == i || !robot.can_swing_together(&[i % n, l2]) {
+                    continue;
+                }
+                for (r, on) in &steep {
+                    let j = n + i;
+                    match cx.gait()? {
+                        GaitVars::Patterns { .. } => {
+                            let together = cx.gait()?.together(n, i, i2).unwrap_or_default();
+                            rows.push((
+                                format!("slope_gait[{j},{},{r}]", n + i2),
+                                together + on.clone(),
+                                1.0,
+                            ));
+                        }
+                        GaitVars::Matrix { .. } => {
+                            for (k, (a, b)) in
+                                cx.gait()?.same_phase_rows(i, i2).into_iter().enumerate()
+                            {
+                                rows.push((
+                                    format!("slope_gait[{j},{},{r},{k}]", n + i2),
+                                    a + b + on.clone(),
+                                    2.0,
+                                ));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        for (name, row, rhs) in rows {
+            cx.model.add_constraint(name, row.leq(rhs))?;
+        }
+        Ok(())
+    }
+}
+
+/// One plan of the comparison.
+#[derive(Clone, Debug)]
+pub struct Variant {
+    /// Which parts (`standard`, or the replacement).
+    pub parts: String,
+    /// Stage-1 objective.
+    pub objective: f64,
+    /// The contact plan.
+    pub plan: ContactPlan,
+    /// Largest `‖(cos, sin)‖` over the blocks of the first plan's solution.
+    pub max_cos_sin_norm: f64,
+}
+
+/// What [`run`] returns.
+#[derive(Clone, Debug)]
+pub struct Summary {
+    /// blocks.json, standard and chord yaw parts.
+    pub yaw: [Variant; 2],
+    /// tilted.json, standard and slope-aware parts, with the matrix and the pattern encodings.
+    pub slope: Vec<Variant>,
+    /// The standard parts' names.
+    pub names: Vec<String>,
+}
+
+fn norm_of(cm: &ContactModel, sol: &Solution) -> f64 {
+    cm.cos
+        .iter()
+        .zip(&cm.sin)
+        .map(|(c, s)| c.eval(&sol.values).hypot(s.eval(&sol.values)))
+        .fold(0.0, f64::max)
+}
+
+fn plan(
+    scenario: &Scenario,
+    fm: ContactFormulation,
+    parts: Option<ContactParts>,
+    label: &str,
+) -> Result<Variant, Box<dyn Error>> {
+    let oa = solvers::OuterApproximation::new();
+    let mut planner = ContactPlanner::new(&oa).with_formulation(fm);
+    let parts_used = parts
+        .clone()
+        .unwrap_or_else(|| ContactParts::from_formulation(&fm));
+    if let Some(p) = parts {
+        planner = planner.with_parts(p);
+    }
+    let plan = planner.plan(scenario)?;
+    // The first plan's model, re-solved, to read (cos, sin) back.
+    let cm = parts_used.build(&planner.first_input(scenario))?;
+    let sol = modeling::Solver::solve(&oa, &cm.model, &modeling::Options::default())?;
+    Ok(Variant {
+        parts: label.to_string(),
+        objective: plan.solves.iter().map(|s| s.objective).sum(),
+        max_cos_sin_norm: norm_of(&cm, &sol),
+        plan,
+    })
+}
+
+/// Runs both comparisons.
+pub fn run() -> Result<Summary, Box<dyn Error>> {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/");
+    let mut blocks = Scenario::from_file(format!("{dir}blocks.json"))?;
+    blocks.set_horizon(Horizon { steps: 8, plans: 1 })?;
+    let fm = ContactFormulation::default();
+    let standard = ContactParts::from_formulation(&fm);
+    let names = standard.names().iter().map(|s| s.to_string()).collect();
+    let chords = standard
+        .clone()
+        .replace("yaw", YawPart::chords(SegmentFormulation::BigM, YAW_CHORDS))?;
+    let yaw = [
+        plan(&blocks, fm, None, "standard")?,
+        plan(&blocks, fm, Some(chords), "chords")?,
+    ];
+    let mut tilted = Scenario::from_file(format!("{dir}tilted.json"))?;
+    tilted.set_horizon(Horizon {
+        steps: 12,
+        plans: 1,
+    })?;
+    let mut slope = Vec::new();
+    for gait in [
+        planner::contact::GaitEncoding::Patterns,
+        planner::contact::GaitEncoding::Matrix,
+    ] {
+        let fm = ContactFormulation {
+            gait,
+            ..ContactFormulation::default()
+        };
+        let parts = ContactParts::from_formulation(&fm).insert_after(
+            "gait",
+            SlopeAwareGait {
+                degrees: STEEP_DEGREES,
+            },
+        )?;
+        let tag = format!("{gait:?}").to_lowercase();
+        slope.push(plan(&tilted, fm, None, &format!("standard/{tag}"))?);
+        slope.push(plan(
+            &tilted,
+            fm,
+            Some(parts),
+            &format!("slope-aware/{tag}"),
+        )?);
+    }
+    Ok(Summary { yaw, slope, names })
+}
+
+#[allow(dead_code)]
+fn main() -> Result<(), Box<dyn Error>> {
+    let s = run()?;
+    println!("standard parts: {}", s.names.join(", "));
+    for v in s.yaw.iter().chain(&s.slope) {
+        let gait: Vec<String> = v
+            .plan
+            .phases
+            .iter()
+            .map(|p| format!("{{{}}}", p.swing.join(",")))
+            .collect();
+        println!(
+            "{:<24} objective {:>12.4}  max ‖(cos, sin)‖ {:.4}  gait {}",
+            v.parts,
+            v.objective,
+            v.max_cos_sin_norm,
+            gait.join(" ")
+        );
+    }
+    Ok(())
+}

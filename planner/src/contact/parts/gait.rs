@@ -1,0 +1,542 @@
+//! The `gait` part: the gait encoding (FORMULATION.md S14–S16, S18) and the terrain term of J₁,
+//! as the paper's transition matrix `T` or as per-block swing patterns (Decision 8); both give
+//! the same feasible gaits and the same optimum.
+
+use super::{ContactContext, ContactPart};
+use crate::contact::model::{ContactFormulation, GaitEncoding};
+use crate::contact::symmetry::FirstPhaseRule;
+use crate::error::PlannerError;
+use crate::robot::Robot;
+use crate::scenario::ContactSettings;
+use modeling::{square, sum, LinExpr, Model, QuadExpr, Var};
+
+/// The gait variables a [`GaitPart`] declared.
+#[derive(Clone, Debug, PartialEq)]
+pub enum GaitVars {
+    /// The transition matrix: `t[i][k−1]` is `T[n+i, k]` (movable step `i` swings in phase `k`),
+    /// `None` outside the step's phase window.
+    Matrix {
+        /// `T`, one row per movable step, one column per phase.
+        t: Vec<Vec<Option<Var>>>,
+    },
+    /// Swing patterns: per movable block its start phase `S[b]` and one selection binary per
+    /// admissible pattern (`None` where the first-phase rule excludes the pattern).
+    Patterns {
+        /// Start phase `S` of each movable block.
+        start: Vec<Var>,
+        /// Selection binaries `P[b, p]` per block and pattern.
+        select: Vec<Vec<Option<Var>>>,
+        /// The patterns: ordered partitions of the legs into swing groups.
+        patterns: Vec<Vec<Vec<usize>>>,
+    },
+}
+
+impl GaitVars {
+    /// Patterns: the affine expression (a sum of selection binaries) that is 1 exactly when
+    /// movable steps `i` and `i2` swing in the same phase (0 for steps of different blocks).
+    /// `None` for the matrix, where "same phase" is not affine: use
+    /// [`GaitVars::same_phase_rows`].
+    pub fn together(&self, legs: usize, i: usize, i2: usize) -> Option<LinExpr> {
+        match self {
+            GaitVars::Matrix { .. } => None,
+            GaitVars::Patterns {
+                select, patterns, ..
+            } => {
+                let (blk, a, b) = (i / legs, i % legs, i2 % legs);
+                if i2 / legs != blk {
+                    return Some(LinExpr::new());
+                }
+                Some(sum(patterns.iter().zip(&select[blk]).filter_map(
+                    |(pat, v)| {
+                        let joint = pat.iter().any(|g| g.contains(&a) && g.contains(&b));
+                        if joint {
+                            *v
+                        } else {
+                            None
+                        }
+                    },
+                )))
+            }
+        }
+    }
+
+    /// For the matrix: the pairs `(T[i,k], T[i2,k])` over the phases where both exist (steps
+    /// `i`, `i2` swing together iff one pair is `(1, 1)`); empty for patterns.
+    pub fn same_phase_rows(&self, i: usize, i2: usize) -> Vec<(Var, Var)> {
+        match self {
+            GaitVars::Matrix { t } => t[i]
+                .iter()
+                .zip(&t[i2])
+                .filter_map(|(a, b)| Some(((*a)?, (*b)?)))
+                .collect(),
+            GaitVars::Patterns { .. } => Vec::new(),
+        }
+    }
+}
+
+/// S14–S16, S18 and the terrain term, with the encoding and switches of a
+/// [`ContactFormulation`] (`gait`, `phase_windows`, `no_empty_phases`, `beta_sum_equality`,
+/// `exact_terrain_square`, `first_swing`).
+pub struct GaitPart {
+    formulation: ContactFormulation,
+}
+
+impl GaitPart {
+    /// The gait part of `fm`.
+    pub fn from_formulation(fm: &ContactFormulation) -> Self {
+        GaitPart { formulation: *fm }
+    }
+}
+
+impl ContactPart for GaitPart {
+    fn name(&self) -> &str {
+        "gait"
+    }
+
+    fn declare(&self, cx: &mut ContactContext) -> Result<(), PlannerError> {
+        let input = cx.input;
+        let fm = self.formulation;
+        let delta: Vec<Var> = (0..cx.steps())
+            .map(|i| cx.delta(i))
+            .collect::<Result<_, _>>()?;
+        // The pattern encoding needs the patterns enumerated; for robots with very many (more
+        // than MAX_PATTERNS per block) the matrix encoding is used instead.
+        let first = FirstPhase {
+            last_swing: &input.last_swing,
+            rule: if input.last_swing.is_empty() {
+                fm.first_swing.rule(input)
+            } else {
+                None
+            },
+        };
+        let (robot, nf, s) = (input.robot, cx.steps(), input.settings);
+        let terms = match fm.gait.resolve(robot) {
+            GaitEncoding::Patterns => pattern_gait(&mut cx.model, robot, nf, &delta, s, &first)?,
+            _ => matrix_gait(&mut cx.model, robot, nf, &delta, s, fm, &first)?,
+        };
+        cx.phase = terms.phase;
+        cx.terrain_cost = terms.cost;
+        cx.gait = Some(terms.vars);
+        Ok(())
+    }
+}
+
+/// What a gait encoding declares: each movable step's phase as an affine expression, the gait's
+/// term of J₁ except `q_t Σ t` (i.e. the terrain cost), and its variables.
+struct GaitTerms {
+    phase: Vec<LinExpr>,
+    cost: QuadExpr,
+    vars: GaitVars,
+}
+
+/// Groups of 3 or more legs that may not swing together although every smaller subset may
+/// (empty for LittleDog and the hexapod); enumerated for robots of at most 12 legs.
+fn minimal_forbidden_groups(robot: &Robot) -> Vec<Vec<usize>> {
+    let n = robot.legs.len();
+    if n > 12 {
+        return Vec::new();
+    }
+    let mut out = Vec::new();
+    for mask in 1u32..(1u32 << n) {
+        if mask.count_ones() < 3 {
+            continue;
+        }
+        let g: Vec<usize> = (0..n).filter(|b| mask & (1 << b) != 0).collect();
+        if robot.can_swing_together(&g) {
+            continue;
+        }
+        let all_smaller_allowed = (0..g.len()).all(|skip| {
+            let sub: Vec<usize> = g
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| *i != skip)
+                .map(|(_, &l)| l)
+                .collect();
+            robot.can_swing_together(&sub)
+        });
+        if all_smaller_allowed {
+            out.push(g);
+        }
+    }
+    out
+}
+
+/// The smallest number of phases a block needs: legs / largest swing group.
+fn phases_per_block(robot: &Robot) -> usize {
+    let n = robot.legs.len();
+    let max_group = robot
+        .swing_groups()
+        .iter()
+        .map(Vec::len)
+        .max()
+        .unwrap_or(1)
+        .max(1);
+    n.div_ceil(max_group)
+}
+
+/// What constrains a plan's first phase: the legs that swung last in the previous plan (S15
+/// across plans) and, for the first plan, the rule of [`crate::contact::FirstSwing`].
+struct FirstPhase<'a> {
+    last_swing: &'a [usize],
+    rule: Option<FirstPhaseRule>,
+}
+
+/// The paper's transition matrix `T` (S14–S16, S18, σ² of J₁).
+fn matrix_gait(
+    m: &mut Model,
+    robot: &Robot,
+    nf: usize,
+    delta: &[Var],
+    s: &ContactSettings,
+    fm: ContactFormulation,
+    first: &FirstPhase<'_>,
+) -> Result<GaitTerms, PlannerError> {
+    let (last_swing, first) = (first.last_swing, first.rule);
+    let n = robot.legs.len();
+    let blocks = nf / n;
+    let nt = nf;
+    let per_block = phases_per_block(robot);
+    let max_group = robot
+        .swing_groups()
+        .iter()
+        .map(Vec::len)
+        .max()
+        .unwrap_or(1)
+        .max(1);
+    let mut gait: Vec<Vec<Option<Var>>> = Vec::with_capacity(nf);
+    for i in 0..nf {
+        let j = n + i;
+        let beta = i / n + 1; // movable block, 1-based
+        let (first, last) = if fm.phase_windows {
+            (
+                (beta - 1) * per_block + 1,
+                nt.saturating_sub((blocks - beta) * per_block),
+            )
+        } else {
+            (1, nt)
+        };
+        let row: Vec<Option<Var>> = (1..=nt)
+            .map(|k| {
+                if k >= first && k <= last {
+                    m.binary(format!("T[{j},{k}]")).map(Some)
+                } else {
+                    Ok(None)
+                }
+            })
+            .collect::<Result<_, modeling::ModelError>>()?;
+        m.add_constraint(
+            format!("gait_one[{j}]"),
+            sum(row.iter().flatten().copied()).equals(1.0),
+        )?;
+        gait.push(row);
+    }
+    if last_swing.is_empty() {
+        // First plan: the first-phase rule (FirstSwing), on the phase-1 column of T.
+        let t1 = |l: usize| gait.get(l).and_then(|r| r.first()).copied().flatten();
+        match first {
+            Some(FirstPhaseRule::Leads(l)) => {
+                if let Some(t) = t1(l) {
+                    m.add_constraint("first", LinExpr::from(t).equals(1.0))?;
+                }
+            }
+            Some(FirstPhaseRule::MirrorAfter { leg, mirror }) => {
+                if let (Some(a), Some(b)) = (t1(leg), t1(mirror)) {
+                    m.add_constraint("first_mirror", (LinExpr::from(b) - a).leq(0.0))?;
+                }
+            }
+            None => {}
+        }
+    } else {
+        // S15 across plans: a leg that swung last in the previous plan waits one phase.
+        for &l in last_swing {
+            if let Some(Some(t)) = gait.get(l).and_then(|r| r.first()) {
+                m.add_constraint(format!("carry[{}]", n + l), LinExpr::from(*t).equals(0.0))?;
+            }
+        }
+    }
+    if fm.no_empty_phases {
+        for k in 0..nt.saturating_sub(1) {
+            let now = sum(gait.iter().filter_map(|row| row[k]));
+            let next = sum(gait.iter().filter_map(|row| row[k + 1]));
+            if !next.is_empty() {
+                m.add_constraint(
+                    format!("no_empty[{}]", k + 1),
+                    (next - (n as f64) * now).leq(0.0),
+                )?;
+            }
+        }
+    }
+    let phase: Vec<LinExpr> = gait
+        .iter()
+        .map(|row| {
+            sum(row
+                .iter()
+                .enumerate()
+                .filter_map(|(k, v)| v.map(|v| (k as f64 + 1.0) * v)))
+        })
+        .collect();
+    for i in n..nf {
+        let j = n + i;
+        let block_start = (i / n - 1) * n;
+        for ip in block_start..block_start + n {
+            m.add_constraint(
+                format!("order[{j},{}]", n + ip),
+                (phase[i].clone() - phase[ip].clone()).geq(1.0),
+            )?;
+        }
+        m.add_constraint(
+            format!("gap[{j}]"),
+            (phase[i].clone() - phase[i - n].clone()).geq(2.0),
+        )?;
+    }
+    // S16 beyond pairs: a group whose pairs may all swing together but which is not allowed as a
+    // whole (overlapping swing sets) gets `Σ_{l∈G} T_lk ≤ |G| − 1`.
+    let groups = minimal_forbidden_groups(robot);
+    for blk in 0..blocks {
+        for g in &groups {
+            for k in 0..nt {
+                let ts: Option<Vec<Var>> = g.iter().map(|&l| gait[blk * n + l][k]).collect();
+                if let Some(ts) = ts {
+                    let name = g
+                        .iter()
+                        .map(|&l| (n + blk * n + l).to_string())
+                        .collect::<Vec<_>>()
+                        .join(",");
+                    m.add_constraint(
+                        format!("swing_group[{name},{}]", k + 1),
+                        sum(ts.iter().copied()).leq(g.len() as f64 - 1.0),
+                    )?;
+                }
+            }
+        }
+    }
+    for blk in 0..blocks {
+        for &(a, bb) in &robot.forbidden_pairs() {
+            let (ia, ib) = (blk * n + a, blk * n + bb);
+            for k in 0..nt {
+                if let (Some(ta), Some(tb)) = (gait[ia][k], gait[ib][k]) {
+                    m.add_constraint(
+                        format!("swing[{},{},{}]", n + ia, n + ib, k + 1),
+                        (ta + tb).leq(1.0),
+                    )?;
+                }
+            }
+        }
+    }
+    // S18: β = T·δ (exact products), σ_k = Σ_i β_ik, and the terrain cost q_d Σ σ_k².
+    let mut beta_by_phase: Vec<Vec<Var>> = vec![Vec::new(); nt];
+    for i in 0..nf {
+        let j = n + i;
+        let mut betas = Vec::new();
+        for k in 0..nt {
+            if let Some(t) = gait[i][k] {
+                let b = m.add_product(format!("beta[{j},{}]", k + 1), t, delta[i])?;
+                beta_by_phase[k].push(b);
+                betas.push(b);
+            }
+        }
+        if fm.beta_sum_equality {
+            m.add_constraint(
+                format!("beta_sum[{j}]"),
+                (sum(betas.iter().copied()) - delta[i]).equals(0.0),
+            )?;
+        }
+    }
+    let mut cost = QuadExpr::new();
+    for (k, betas) in beta_by_phase.iter().enumerate() {
+        if betas.is_empty() {
+            continue;
+        }
+        let sigma = sum(betas.iter().copied());
+        if fm.exact_terrain_square {
+            let tau =
+                m.add_integer_square(format!("tau[{}]", k + 1), sigma, 0.0, max_group as f64)?;
+            cost += s.terrain_weight * tau;
+        } else {
+            cost += s.terrain_weight * square(sigma);
+        }
+    }
+    Ok(GaitTerms {
+        phase,
+        cost,
+        vars: GaitVars::Matrix { t: gait },
+    })
+}
+
+/// Admissible ordered partitions of the legs into swing groups (each group a singleton or allowed
+/// to swing together), at most `limit` of them; `None` when there are more.
+pub fn swing_patterns(robot: &Robot, limit: usize) -> Option<Vec<Vec<Vec<usize>>>> {
+    fn rec(
+        robot: &Robot,
+        left: &mut [usize],
+        cur: &mut Vec<Vec<usize>>,
+        out: &mut Vec<Vec<Vec<usize>>>,
+        limit: usize,
+    ) -> bool {
+        if left.is_empty() {
+            out.push(cur.clone());
+            return out.len() <= limit;
+        }
+        // Every non-empty subset of the remaining legs that may swing together, as the next group.
+        let k = left.len();
+        for mask in 1u32..(1u32 << k) {
+            let group: Vec<usize> = (0..k)
+                .filter(|b| mask & (1 << b) != 0)
+                .map(|b| left[b])
+                .collect();
+            if group.len() > 1 && !robot.can_swing_together(&group) {
+                continue;
+            }
+            let rest: Vec<usize> = (0..k)
+                .filter(|b| mask & (1 << b) == 0)
+                .map(|b| left[b])
+                .collect();
+            let mut rest = rest;
+            cur.push(group);
+            let ok = rec(robot, &mut rest, cur, out, limit);
+            cur.pop();
+            if !ok {
+                return false;
+            }
+        }
+        true
+    }
+    let n = robot.legs.len();
+    if n > 16 {
+        return None;
+    }
+    let mut out = Vec::new();
+    let ok = rec(
+        robot,
+        &mut (0..n).collect::<Vec<usize>>(),
+        &mut Vec::new(),
+        &mut out,
+        limit,
+    );
+    ok.then_some(out)
+}
+
+/// Most patterns per block the pattern encoding accepts.
+pub const MAX_PATTERNS: usize = 2000;
+
+/// The per-block swing-pattern encoding (Decision 8): one binary per movable block and admissible
+/// ordered partition of its legs into swing groups. A step's phase is its block's start phase
+/// `S_β` plus its group's position; consecutive blocks may not swing a leg in adjacent phases; the
+/// terrain cost `q_d Σ_g (Σ_{ℓ∈g} δ_ℓ)² = q_d (Σ_ℓ δ_ℓ + 2 Σ_{a<b same group} δ_a δ_b)` is exact,
+/// with `w_ab ≥ Q_ab + δ_a + δ_b − 2`, `w_ab ≥ 0` for the product of the pair's "same group"
+/// indicator `Q_ab` and the two δ (exact at integer points because `w_ab` is minimised).
+fn pattern_gait(
+    m: &mut Model,
+    robot: &Robot,
+    nf: usize,
+    delta: &[Var],
+    s: &ContactSettings,
+    first: &FirstPhase<'_>,
+) -> Result<GaitTerms, PlannerError> {
+    let (last_swing, first) = (first.last_swing, first.rule);
+    let n = robot.legs.len();
+    let blocks = nf / n;
+    let patterns =
+        swing_patterns(robot, MAX_PATTERNS).ok_or_else(|| PlannerError::InvalidField {
+            field: "robot.swing_sets".into(),
+            message: format!(
+                "more than {MAX_PATTERNS} swing patterns per block: use the matrix gait encoding"
+            ),
+        })?;
+    let nt = nf as f64;
+    let mut phase: Vec<LinExpr> = vec![LinExpr::new(); nf];
+    let mut cost = QuadExpr::new();
+    let mut prev_end: Option<LinExpr> = None;
+    let (mut starts, mut selections) = (Vec::with_capacity(blocks), Vec::with_capacity(blocks));
+    for blk in 0..blocks {
+        let b1 = blk + 1;
+        let start = m.integer(format!("S[{b1}]"), 1.0, nt)?;
+        let sel: Vec<Option<Var>> = patterns
+            .iter()
+            .enumerate()
+            .map(|(p, pat)| {
+                // First plan: the first group obeys the first-phase rule (FirstSwing). Later
+                // plans: no leg that swung last in the previous plan is in the first group (S15
+                // across plans).
+                let excluded = if last_swing.is_empty() {
+                    first.is_some_and(|r| !r.allows(&pat[0]))
+                } else {
+                    pat[0].iter().any(|l| last_swing.contains(l))
+                };
+                if blk == 0 && excluded {
+                    Ok(None)
+                } else {
+                    m.binary(format!("P[{b1},{p}]")).map(Some)
+                }
+            })
+            .collect::<Result<_, modeling::ModelError>>()?;
+        m.add_constraint(
+            format!("pattern_one[{b1}]"),
+            sum(sel.iter().flatten().copied()).equals(1.0),
+        )?;
+        if blk == 0 {
+            m.add_constraint("first", LinExpr::from(start).equals(1.0))?;
+        }
+        for l in 0..n {
+            let i = blk * n + l;
+            let offset = sum(patterns.iter().zip(&sel).filter_map(|(pat, v)| {
+                let g = pat.iter().position(|grp| grp.contains(&l)).unwrap_or(0);
+                v.map(|v| g as f64 * v)
+            }));
+            phase[i] = LinExpr::from(start) + offset;
+        }
+        let length = sum(patterns
+            .iter()
+            .zip(&sel)
+            .filter_map(|(pat, v)| v.map(|v| pat.len() as f64 * v)));
+        if let Some(end) = prev_end.take() {
+            m.add_constraint(
+                format!("order[{b1}]"),
+                (LinExpr::from(start) - end).geq(0.0),
+            )?;
+            for l in 0..n {
+                let i = blk * n + l;
+                m.add_constraint(
+                    format!("gap[{}]", n + i),
+                    (phase[i].clone() - phase[i - n].clone()).geq(2.0),
+                )?;
+            }
+        }
+        prev_end = Some(LinExpr::from(start) + length);
+        // Terrain cost of the block.
+        cost += s.terrain_weight * sum((0..n).map(|l| delta[blk * n + l]));
+        for a in 0..n {
+            for b in a + 1..n {
+                let same = sum(patterns.iter().zip(&sel).filter_map(|(pat, v)| {
+                    let together = pat.iter().any(|g| g.contains(&a) && g.contains(&b));
+                    if together {
+                        *v
+                    } else {
+                        None
+                    }
+                }));
+                if same.is_empty() {
+                    continue;
+                }
+                let (ja, jb) = (n + blk * n + a, n + blk * n + b);
+                let w = m.continuous(format!("pair[{ja},{jb}]"), 0.0, 1.0)?;
+                m.add_constraint(
+                    format!("pair[{ja},{jb}]"),
+                    (LinExpr::from(w) - same - delta[blk * n + a] - delta[blk * n + b]).geq(-2.0),
+                )?;
+                cost += 2.0 * s.terrain_weight * w;
+            }
+        }
+        starts.push(start);
+        selections.push(sel);
+    }
+    Ok(GaitTerms {
+        phase,
+        cost,
+        vars: GaitVars::Patterns {
+            start: starts,
+            select: selections,
+            patterns,
+        },
+    })
+}

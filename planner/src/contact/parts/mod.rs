@@ -1,0 +1,449 @@
+//! The stage-1 formulation as named, replaceable parts over a shared context.
+//!
+//! A [`ContactPart`] declares one piece of the model of FORMULATION.md §2.3–§2.4 into a
+//! [`ContactContext`], which holds the model and every variable the parts declared so far, with
+//! typed accessors (`cos(b)`, `trunk(b)`, `nominal_foot(j)`, `dz(j)`, `gait()`, ...). A
+//! [`ContactParts`] is the ordered list of parts that builds a [`ContactModel`]; a user replaces,
+//! removes or inserts parts by name, so writing a new formulation means writing the one part that
+//! differs, not copying the model.
+//!
+//! The standard list ([`ContactParts::from_formulation`]), in declaration order (which fixes the
+//! order of rows and columns, so lowered models and their snapshots are stable):
+//!
+//! | name | part | declares |
+//! |---|---|---|
+//! | `yaw` | [`YawPart`] | S2, S3 (sin/cos segment selections), S4, S6, S11 |
+//! | `reachability` | [`ReachabilityPart`] | the region pruning analysis (no rows) |
+//! | `footholds` | [`FootholdPart`] | S1, S7, S8: foot variables and their bounds |
+//! | `reach_shape` | [`ReachShapePart`] | S9, S10 |
+//! | `regions` | [`RegionPart`] | S13 (and the `region_box` valid rows) |
+//! | `terrain` | [`TerrainPart`] | S12, S17: `dz`, up/down indicators, `δ` |
+//! | `height_links` | [`HeightLinkPart`] | the `height_link` valid rows |
+//! | `gait` | [`GaitPart`] | S14–S16, S18 and the terrain term of J₁ (matrix or patterns) |
+//! | `objective` | [`ObjectivePart`] | J₁: goal, relative, `q_t Σ t`, the terrain term; minimise |
+//!
+//! Today's switches of [`ContactFormulation`] (σ² exact, Σβ = δ, phase windows, segment
+//! formulation, gait encoding, pruning) are the settings of these parts. A part that needs a
+//! variable another part declares gets a [`PlannerError::InvalidField`] naming both parts when
+//! that part was removed or runs later — never a panic.
+
+mod footholds;
+mod gait;
+mod objective;
+mod regions;
+mod terrain;
+mod yaw;
+
+pub use footholds::{FootholdPart, ReachShapePart, ReachabilityPart};
+pub use gait::{swing_patterns, GaitPart, GaitVars, MAX_PATTERNS};
+pub use objective::ObjectivePart;
+pub use regions::RegionPart;
+pub use terrain::{HeightLinkPart, TerrainPart};
+pub use yaw::{YawGridFn, YawPart};
+
+use super::model::{ContactFormulation, ContactModel, PlanInput};
+use super::reachability::{Interval, Reachability};
+use super::yaw::YawGrid;
+use crate::error::PlannerError;
+use modeling::{sum, LinExpr, Model, QuadExpr, Var};
+use std::sync::Arc;
+
+/// One named piece of the stage-1 model.
+pub trait ContactPart: Send + Sync {
+    /// The part's name in a [`ContactParts`] list (`yaw`, `gait`, ...).
+    fn name(&self) -> &str;
+    /// Declares the part's variables, constraints and objective terms into `cx`.
+    fn declare(&self, cx: &mut ContactContext) -> Result<(), PlannerError>;
+}
+
+/// The model being built and every variable the parts have declared.
+pub struct ContactContext<'i, 'a> {
+    /// The plan's input (robot, regions, stances, settings, formulation).
+    pub input: &'i PlanInput<'a>,
+    /// The model.
+    pub model: Model,
+    legs: usize,
+    steps: usize,
+    map: [Interval; 3],
+    pub(crate) yaw_grid: Option<YawGrid>,
+    pub(crate) yaw: Vec<Var>,
+    pub(crate) yaw_expr: Vec<LinExpr>,
+    pub(crate) cos: Vec<LinExpr>,
+    pub(crate) sin: Vec<LinExpr>,
+    pub(crate) reach: Option<Reachability>,
+    pub(crate) feet: Vec<[Var; 3]>,
+    pub(crate) pos: Vec<[LinExpr; 3]>,
+    pub(crate) region: Vec<Vec<Var>>,
+    pub(crate) region_ids: Vec<Vec<usize>>,
+    pub(crate) dz: Vec<Var>,
+    pub(crate) delta: Vec<Var>,
+    pub(crate) phase: Vec<LinExpr>,
+    pub(crate) gait: Option<GaitVars>,
+    pub(crate) terrain_cost: QuadExpr,
+    objective: QuadExpr,
+    part: String,
+}
+
+fn missing(part: &str, what: &str, declarer: &str) -> PlannerError {
+    PlannerError::InvalidField {
+        field: "formulation".into(),
+        message: format!(
+            "part `{part}` needs {what}, which the `{declarer}` part declares: it is not in the \
+             list, or it comes later"
+        ),
+    }
+}
+
+impl<'i, 'a> ContactContext<'i, 'a> {
+    fn new(input: &'i PlanInput<'a>) -> Self {
+        let n = input.robot.legs.len();
+        let nf = input.steps;
+        // Honest bounds: every foot lies in some region, so in the regions' bounding box. The
+        // start stance may sit a hair off its plane (explicit feet, or a previous plan's
+        // solution): its heights join the height range so that `dz` can absorb it.
+        let empty = Interval {
+            lo: f64::INFINITY,
+            hi: f64::NEG_INFINITY,
+        };
+        let mut map = [empty; 3];
+        for r in input.regions {
+            for v in r.vertices() {
+                for a in 0..3 {
+                    map[a].lo = map[a].lo.min(v[a]);
+                    map[a].hi = map[a].hi.max(v[a]);
+                }
+            }
+        }
+        for p in &input.start {
+            map[2].lo = map[2].lo.min(p[2]);
+            map[2].hi = map[2].hi.max(p[2]);
+        }
+        let pos = input
+            .start
+            .iter()
+            .map(|p| p.map(LinExpr::constant))
+            .collect();
+        ContactContext {
+            input,
+            model: Model::new(format!("contact_n{n}_nf{nf}")),
+            legs: n,
+            steps: nf,
+            map,
+            yaw_grid: None,
+            yaw: Vec::new(),
+            yaw_expr: vec![LinExpr::constant(input.start_yaw)],
+            cos: vec![LinExpr::constant(input.start_yaw.cos())],
+            sin: vec![LinExpr::constant(input.start_yaw.sin())],
+            reach: None,
+            feet: Vec::new(),
+            pos,
+            region: Vec::new(),
+            region_ids: Vec::new(),
+            dz: Vec::new(),
+            delta: Vec::new(),
+            phase: Vec::new(),
+            gait: None,
+            terrain_cost: QuadExpr::new(),
+            objective: QuadExpr::new(),
+            part: String::new(),
+        }
+    }
+
+    /// Number of legs `n`.
+    pub fn legs(&self) -> usize {
+        self.legs
+    }
+    /// Movable steps `N_f` (global steps `n..n+N_f−1`; `0..n` is the fixed initial stance).
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+    /// Movable blocks `N_f / n` (block 0 is the initial stance).
+    pub fn blocks(&self) -> usize {
+        self.steps / self.legs
+    }
+    /// The regions' bounding box (x, y, z; z also covers the start stance's heights).
+    pub fn map_bounds(&self) -> [Interval; 3] {
+        self.map
+    }
+    /// The yaw grid of the sin/cos segments (declared by `yaw`).
+    pub fn yaw_grid(&self) -> Result<&YawGrid, PlannerError> {
+        self.yaw_grid
+            .as_ref()
+            .ok_or_else(|| missing(&self.part, "the yaw grid", "yaw"))
+    }
+    fn block_expr(
+        &self,
+        v: &[LinExpr],
+        b: usize,
+        what: &str,
+        by: &str,
+    ) -> Result<LinExpr, PlannerError> {
+        v.get(b)
+            .cloned()
+            .ok_or_else(|| missing(&self.part, &format!("{what} of block {b}"), by))
+    }
+    /// The trunk yaw of block `b` (block 0: the start yaw, a constant).
+    pub fn yaw(&self, b: usize) -> Result<LinExpr, PlannerError> {
+        self.block_expr(&self.yaw_expr, b, "the yaw", "yaw")
+    }
+    /// The piecewise-linear cos of block `b`'s yaw (S3).
+    pub fn cos(&self, b: usize) -> Result<LinExpr, PlannerError> {
+        self.block_expr(&self.cos, b, "cos", "yaw")
+    }
+    /// The piecewise-linear sin of block `b`'s yaw (S3).
+    pub fn sin(&self, b: usize) -> Result<LinExpr, PlannerError> {
+        self.block_expr(&self.sin, b, "sin", "yaw")
+    }
+    /// The yaw variables of the movable blocks 1..=B.
+    pub fn yaw_vars(&self) -> &[Var] {
+        &self.yaw
+    }
+    /// The reachability analysis behind region pruning (declared by `reachability`; `None`
+    /// when pruning is off or the part was removed).
+    pub fn reachability(&self) -> Option<&Reachability> {
+        self.reach.as_ref()
+    }
+    /// Position `[x, y, z]` of global step `j` (constants for the initial stance).
+    pub fn foot(&self, j: usize) -> Result<[LinExpr; 3], PlannerError> {
+        self.pos.get(j).cloned().ok_or_else(|| {
+            missing(
+                &self.part,
+                &format!("the position of step {j}"),
+                "footholds",
+            )
+        })
+    }
+    /// The position variables of movable step `i` (global step `n + i`).
+    pub fn foot_vars(&self, i: usize) -> Result<[Var; 3], PlannerError> {
+        self.feet.get(i).copied().ok_or_else(|| {
+            missing(
+                &self.part,
+                &format!("the variables of movable step {i}"),
+                "footholds",
+            )
+        })
+    }
+    /// The trunk position `p_b` of block `b` (S7: the block's centroid in the plane).
+    pub fn trunk(&self, b: usize) -> Result<[LinExpr; 2], PlannerError> {
+        let n = self.legs;
+        let mut out = [LinExpr::new(), LinExpr::new()];
+        for (axis, slot) in out.iter_mut().enumerate() {
+            let mut terms = Vec::with_capacity(n);
+            for l in 0..n {
+                terms.push(self.foot(b * n + l)?[axis].clone());
+            }
+            *slot = sum(terms) * (1.0 / n as f64);
+        }
+        Ok(out)
+    }
+    /// The nominal foot `r_nom` of leg `l` about block `b`'s trunk and yaw (S8).
+    pub fn nominal_foot(&self, b: usize, l: usize) -> Result<[LinExpr; 2], PlannerError> {
+        let leg = &self.input.robot.legs[l];
+        let (cp, sp) = (leg.hip_angle.cos(), leg.hip_angle.sin());
+        let rad = leg.hip_radius;
+        let [px, py] = self.trunk(b)?;
+        let (c, s) = (self.cos(b)?, self.sin(b)?);
+        Ok([
+            px + rad * cp * c.clone() - rad * sp * s.clone(),
+            py + rad * sp * c + rad * cp * s,
+        ])
+    }
+    /// The region binaries of movable step `i` and the regions they stand for (empty binaries:
+    /// a single reachable region, no binary needed).
+    pub fn regions_of(&self, i: usize) -> Result<(&[Var], &[usize]), PlannerError> {
+        match (self.region.get(i), self.region_ids.get(i)) {
+            (Some(h), Some(ids)) => Ok((h, ids)),
+            _ => Err(missing(
+                &self.part,
+                &format!("the regions of movable step {i}"),
+                "regions",
+            )),
+        }
+    }
+    /// Height change `dz` of movable step `i` (S12).
+    pub fn dz(&self, i: usize) -> Result<Var, PlannerError> {
+        self.dz
+            .get(i)
+            .copied()
+            .ok_or_else(|| missing(&self.part, &format!("dz of movable step {i}"), "terrain"))
+    }
+    /// Height-change indicator `δ` of movable step `i` (S17).
+    pub fn delta(&self, i: usize) -> Result<Var, PlannerError> {
+        self.delta
+            .get(i)
+            .copied()
+            .ok_or_else(|| missing(&self.part, &format!("δ of movable step {i}"), "terrain"))
+    }
+    /// The phase `t` of movable step `i` as an affine expression of the gait variables.
+    pub fn phase(&self, i: usize) -> Result<LinExpr, PlannerError> {
+        self.phase.get(i).cloned().ok_or_else(|| {
+            missing(
+                &self.part,
+                &format!("the phase of movable step {i}"),
+                "gait",
+            )
+        })
+    }
+    /// The gait variables (matrix `T` or swing-pattern selections).
+    pub fn gait(&self) -> Result<&GaitVars, PlannerError> {
+        self.gait
+            .as_ref()
+            .ok_or_else(|| missing(&self.part, "the gait variables", "gait"))
+    }
+    /// The terrain term of J₁ declared by the gait part (`q_d Σ σ_k²`).
+    pub fn terrain_cost(&self) -> &QuadExpr {
+        &self.terrain_cost
+    }
+    /// Adds `term` to the objective (everything added is minimised once all parts ran).
+    pub fn add_objective(&mut self, term: QuadExpr) {
+        self.objective += term;
+    }
+}
+
+/// An ordered list of named parts that builds the stage-1 model.
+#[derive(Clone)]
+pub struct ContactParts {
+    parts: Vec<Arc<dyn ContactPart>>,
+}
+
+impl std::fmt::Debug for ContactParts {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_list().entries(self.names()).finish()
+    }
+}
+
+impl ContactParts {
+    /// The standard parts (module docs) with the settings of `fm`.
+    pub fn from_formulation(fm: &ContactFormulation) -> Self {
+        ContactParts {
+            parts: vec![
+                Arc::new(YawPart::new(fm.segments)),
+                Arc::new(ReachabilityPart {
+                    enabled: fm.region_pruning,
+                }),
+                Arc::new(FootholdPart),
+                Arc::new(ReachShapePart),
+                Arc::new(RegionPart {
+                    box_rows: fm.region_box_rows,
+                }),
+                Arc::new(TerrainPart),
+                Arc::new(HeightLinkPart {
+                    enabled: fm.height_links,
+                }),
+                Arc::new(GaitPart::from_formulation(fm)),
+                Arc::new(ObjectivePart),
+            ],
+        }
+    }
+    /// The names, in declaration order.
+    pub fn names(&self) -> Vec<&str> {
+        self.parts.iter().map(|p| p.name()).collect()
+    }
+    fn position(&self, name: &str) -> Result<usize, PlannerError> {
+        self.parts
+            .iter()
+            .position(|p| p.name() == name)
+            .ok_or_else(|| PlannerError::InvalidField {
+                field: "formulation".into(),
+                message: format!("no part named `{name}` (parts: {:?})", self.names()),
+            })
+    }
+    /// Replaces the part named `name` by `part` (at the same place).
+    pub fn replace(
+        mut self,
+        name: &str,
+        part: impl ContactPart + 'static,
+    ) -> Result<Self, PlannerError> {
+        let k = self.position(name)?;
+        self.parts[k] = Arc::new(part);
+        Ok(self)
+    }
+    /// Removes the part named `name`.
+    pub fn remove(mut self, name: &str) -> Result<Self, PlannerError> {
+        let k = self.position(name)?;
+        self.parts.remove(k);
+        Ok(self)
+    }
+    /// Inserts `part` right after the part named `name`.
+    pub fn insert_after(
+        mut self,
+        name: &str,
+        part: impl ContactPart + 'static,
+    ) -> Result<Self, PlannerError> {
+        let k = self.position(name)?;
+        self.parts.insert(k + 1, Arc::new(part));
+        Ok(self)
+    }
+    /// Inserts `part` right before the part named `name`.
+    pub fn insert_before(
+        mut self,
+        name: &str,
+        part: impl ContactPart + 'static,
+    ) -> Result<Self, PlannerError> {
+        let k = self.position(name)?;
+        self.parts.insert(k, Arc::new(part));
+        Ok(self)
+    }
+    /// Appends `part` at the end (its objective terms are minimised with the others).
+    pub fn push(mut self, part: impl ContactPart + 'static) -> Self {
+        self.parts.push(Arc::new(part));
+        self
+    }
+
+    /// Declares the model of one plan: every part in order, then minimises the sum of the
+    /// objective terms the parts added ([`ContactContext::add_objective`]), in the order added.
+    pub fn build(&self, input: &PlanInput) -> Result<ContactModel, PlannerError> {
+        check_input(input)?;
+        let mut cx = ContactContext::new(input);
+        for p in &self.parts {
+            cx.part = p.name().to_string();
+            p.declare(&mut cx)?;
+        }
+        let objective = std::mem::take(&mut cx.objective);
+        cx.model.minimize(objective)?;
+        let grid = cx
+            .yaw_grid
+            .take()
+            .ok_or_else(|| missing("(the model)", "the yaw grid to read yaws back", "yaw"))?;
+        Ok(ContactModel {
+            legs: cx.legs,
+            steps: cx.steps,
+            phases: cx.steps,
+            feet: cx.feet,
+            yaw: cx.yaw,
+            cos: cx.cos,
+            sin: cx.sin,
+            region: cx.region,
+            region_ids: cx.region_ids,
+            reachability: cx.reach,
+            phase: cx.phase,
+            dz: cx.dz,
+            delta: cx.delta,
+            gait: cx.gait,
+            yaw_grid: grid,
+            start: input.start.clone(),
+            start_yaw: input.start_yaw,
+            model: cx.model,
+        })
+    }
+}
+
+fn check_input(input: &PlanInput) -> Result<(), PlannerError> {
+    let n = input.robot.legs.len();
+    let nf = input.steps;
+    if n == 0
+        || nf == 0
+        || !nf.is_multiple_of(n)
+        || input.start.len() != n
+        || input.goal.len() != n
+        || input.regions.is_empty()
+    {
+        return Err(PlannerError::InvalidField {
+            field: "horizon.steps".into(),
+            message: format!(
+                "{nf} movable steps for {n} legs: must be a positive multiple of the number of legs"
+            ),
+        });
+    }
+    Ok(())
+}

@@ -1,0 +1,115 @@
+//! The stage-1 model as named parts (planner::contact::parts): the standard list declares
+//! exactly the model `ContactModel::build` declares; a list with a part missing or misnamed
+//! fails with an error naming the parts, never a panic; a user part reaches every variable
+//! through typed accessors and its objective terms are minimised with J₁.
+
+use modeling::{LinExpr, QuadExpr};
+use planner::contact::{ContactContext, ContactModel, ContactPart, ContactParts, ContactPlanner};
+use planner::scenario::{Horizon, Scenario};
+use planner::PlannerError;
+
+fn flat(steps: usize) -> Scenario {
+    let mut s = Scenario::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../scenarios/flat.json"
+    ))
+    .unwrap();
+    s.set_horizon(Horizon { steps, plans: 1 }).unwrap();
+    s
+}
+
+#[test]
+fn the_standard_parts_declare_the_model_of_contact_model_build() {
+    let s = flat(8);
+    let oa = solvers::OuterApproximation::new();
+    let input = ContactPlanner::new(&oa).first_input(&s);
+    let a = ContactModel::build(&input).unwrap();
+    let b = ContactParts::from_formulation(&input.formulation)
+        .build(&input)
+        .unwrap();
+    assert_eq!(a.model.dump(), b.model.dump());
+    assert_eq!(a.cos.len(), 1 + 8 / 4);
+    assert_eq!(a.dz.len(), 8);
+    assert!(a.gait.is_some());
+}
+
+#[test]
+fn missing_and_unknown_parts_are_errors_that_name_them() {
+    let s = flat(4);
+    let oa = solvers::OuterApproximation::new();
+    let input = ContactPlanner::new(&oa).first_input(&s);
+    let parts = ContactParts::from_formulation(&input.formulation);
+    let e = parts
+        .clone()
+        .remove("yaw")
+        .unwrap()
+        .build(&input)
+        .unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("part `reachability` needs the yaw grid, which the `yaw` part declares"),
+        "{e}"
+    );
+    let e = parts
+        .clone()
+        .remove("terrain")
+        .unwrap()
+        .build(&input)
+        .unwrap_err();
+    assert!(e.to_string().contains("the `terrain` part declares"), "{e}");
+    let e = parts
+        .replace("yaws", planner::contact::parts::ObjectivePart)
+        .unwrap_err();
+    assert!(e.to_string().contains("no part named `yaws`"), "{e}");
+}
+
+/// Keeps the trunk of every block at y ≥ `min_y` and rewards forward trunk motion.
+struct KeepLeft {
+    min_y: f64,
+}
+
+impl ContactPart for KeepLeft {
+    fn name(&self) -> &str {
+        "keep_left"
+    }
+    fn declare(&self, cx: &mut ContactContext) -> Result<(), PlannerError> {
+        for b in 1..=cx.blocks() {
+            let [_, py] = cx.trunk(b)?;
+            cx.model
+                .add_constraint(format!("keep_left[{b}]"), py.geq(self.min_y))?;
+        }
+        let [px, _] = cx.trunk(cx.blocks())?;
+        cx.add_objective(QuadExpr::from(-1.0 * px));
+        // Typed accessors reach the other parts' variables.
+        let _: LinExpr = cx.cos(1)? + cx.sin(1)?;
+        let _ = (cx.dz(0)?, cx.delta(0)?, cx.phase(0)?, cx.gait()?);
+        Ok(())
+    }
+}
+
+#[test]
+fn a_user_part_constrains_and_adds_to_the_objective() {
+    let s = flat(8);
+    let oa = solvers::OuterApproximation::new();
+    let planner = ContactPlanner::new(&oa);
+    let base = planner.plan(&s).unwrap();
+    let parts = ContactParts::from_formulation(&Default::default())
+        .insert_after("objective", KeepLeft { min_y: 0.02 })
+        .unwrap();
+    let custom = ContactPlanner::new(&oa).with_parts(parts).plan(&s).unwrap();
+    let n = 4;
+    for blk in custom.footsteps.chunks(n).skip(1) {
+        let y = blk.iter().map(|f| f.position[1]).sum::<f64>() / n as f64;
+        assert!(y >= 0.02 - 1e-6, "trunk y {y}");
+    }
+    let y_base = base
+        .footsteps
+        .chunks(n)
+        .last()
+        .unwrap()
+        .iter()
+        .map(|f| f.position[1])
+        .sum::<f64>()
+        / n as f64;
+    assert!(y_base < 0.02, "the rule must bind: base trunk y {y_base}");
+}
