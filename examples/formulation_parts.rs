@@ -12,7 +12,8 @@
 //!    encodings through the typed accessors (`regions_of`, `gait`). Scenario:
 //!    `scenarios/tilted.json` (boards rolled ±3°), threshold 2°.
 //!
-//! `cargo run --release --example formulation_parts`
+//! `cargo run --release --example formulation_parts [-- --export DIR]` (`--export` writes each
+//! variant's first-plan model as MPS for `scripts/scip_crosscheck.py DIR`).
 
 use modeling::{LinExpr, SegmentFormulation, Solution};
 use planner::contact::parts::YawPart;
@@ -111,6 +112,10 @@ pub struct Variant {
     pub plan: ContactPlan,
     /// Largest `‖(cos, sin)‖` over the blocks of the first plan's solution.
     pub max_cos_sin_norm: f64,
+    /// The first plan's model as free MPS (QUADOBJ), for the SCIP cross-check.
+    pub mps: String,
+    /// strider's optimum of that model.
+    pub first_objective: f64,
 }
 
 /// What [`run`] returns.
@@ -154,6 +159,8 @@ fn plan(
         parts: label.to_string(),
         objective: plan.solves.iter().map(|s| s.objective).sum(),
         max_cos_sin_norm: norm_of(&cm, &sol),
+        mps: cm.model.to_mps()?,
+        first_objective: sol.objective,
         plan,
     })
 }
@@ -205,9 +212,35 @@ pub fn run() -> Result<Summary, Box<dyn Error>> {
     Ok(Summary { yaw, slope, names })
 }
 
+/// Writes every variant's first-plan model (`NAME.mps`) and `manifest.json` (name, file,
+/// strider's objective) to `dir`, for `scripts/scip_crosscheck.py`.
+pub fn export(s: &Summary, dir: &std::path::Path) -> Result<(), Box<dyn Error>> {
+    std::fs::create_dir_all(dir)?;
+    let mut manifest = Vec::new();
+    for v in s.yaw.iter().chain(&s.slope) {
+        let name = v.parts.replace('/', "-");
+        let file = dir.join(format!("{name}.mps"));
+        std::fs::write(&file, &v.mps)?;
+        manifest.push(serde_json::json!({
+            "name": v.parts, "file": format!("{name}.mps"), "objective": v.first_objective
+        }));
+    }
+    std::fs::write(
+        dir.join("manifest.json"),
+        serde_json::to_string_pretty(&manifest)?,
+    )?;
+    Ok(())
+}
+
 #[allow(dead_code)]
 fn main() -> Result<(), Box<dyn Error>> {
     let s = run()?;
+    let args: Vec<String> = std::env::args().collect();
+    if let Some(k) = args.iter().position(|a| a == "--export") {
+        let dir = args.get(k + 1).ok_or("--export needs a directory")?;
+        export(&s, std::path::Path::new(dir))?;
+        println!("wrote {dir}/manifest.json and the models (scripts/scip_crosscheck.py {dir})");
+    }
     println!("standard parts: {}", s.names.join(", "));
     for v in s.yaw.iter().chain(&s.slope) {
         let gait: Vec<String> = v
