@@ -22,7 +22,7 @@
 use crate::contact::{ContactFormulation, ContactParts, ContactPlanner, ProgressFn};
 use crate::error::PlannerError;
 use crate::limits;
-use crate::motion::{MotionPlanner, SupportPolygonZmpPlanner, ZmpPlanner};
+use crate::motion::{MotionParts, MotionPlanner, SupportPolygonZmpPlanner, ZmpPlanner};
 use crate::plan::{NearRegion, Plan, Shortfall, StopReason, ZmpKind};
 use crate::scenario::{Region, Scenario};
 use crate::schedule::Schedule;
@@ -61,6 +61,9 @@ pub struct Pipeline<'s> {
     /// Stage-1 parts replacing the formulation's standard ones (`None`: the standard parts;
     /// [`crate::contact::parts`]).
     pub contact_parts: Option<ContactParts>,
+    /// Stage-2 parts replacing [`MotionParts::robust`] (`None`: the robust parts;
+    /// [`crate::motion::parts`]).
+    pub motion_parts: Option<MotionParts>,
 }
 
 impl<'s> Pipeline<'s> {
@@ -75,6 +78,7 @@ impl<'s> Pipeline<'s> {
             allow_partial: false,
             zmp: ZmpBaselines::default(),
             contact_parts: None,
+            motion_parts: None,
         }
     }
 
@@ -102,9 +106,12 @@ impl<'s> Pipeline<'s> {
             }
         }
         let schedule = Schedule::new(&contact, scenario)?;
-        let motion = MotionPlanner::new(self.motion_solver)
-            .with_options(self.options.clone())
-            .plan(&schedule, scenario)?;
+        let mut motion_planner =
+            MotionPlanner::new(self.motion_solver).with_options(self.options.clone());
+        if let Some(parts) = &self.motion_parts {
+            motion_planner = motion_planner.with_parts(parts.clone());
+        }
+        let motion = motion_planner.plan(&schedule, scenario)?;
         let tracking = || {
             ZmpPlanner::new(self.motion_solver)
                 .with_options(self.options.clone())

@@ -250,6 +250,7 @@ fn plan_scenario(scenario: &Scenario, solve: &SolveArgs) -> Result<Plan, Planner
         allow_partial: true,
         zmp: ZmpBaselines::Both,
         contact_parts: None,
+        motion_parts: None,
     };
     pipeline.run(scenario)
 }

@@ -99,6 +99,7 @@ pub fn plan(
         allow_partial,
         zmp: solve.zmp.into(),
         contact_parts: None,
+        motion_parts: None,
     };
     let t0 = Instant::now();
     let plan = pipeline.run(&scenario)?;

@@ -35,6 +35,17 @@ pub(crate) fn declare_com(
     schedule: &Schedule,
     ellipsoid: [f64; 3],
 ) -> Result<Vec<ComVars>, ModelError> {
+    let vars = declare_com_vars(m, schedule)?;
+    declare_boundary(m, schedule, &vars)?;
+    declare_ellipsoids(m, schedule, &vars, ellipsoid)?;
+    Ok(vars)
+}
+
+/// The CoM variables of every sample and their integration rows.
+pub(crate) fn declare_com_vars(
+    m: &mut Model,
+    schedule: &Schedule,
+) -> Result<Vec<ComVars>, ModelError> {
     let n = schedule.samples.len();
     let mut vars = Vec::with_capacity(n);
     for k in 0..n {
@@ -58,6 +69,16 @@ pub(crate) fn declare_com(
             )?;
         }
     }
+    Ok(vars)
+}
+
+/// `r_{1,xy} = r̄_{1,xy}` and `r_{n,xy} = r̄_{n,xy}`.
+pub(crate) fn declare_boundary(
+    m: &mut Model,
+    schedule: &Schedule,
+    vars: &[ComVars],
+) -> Result<(), ModelError> {
+    let n = vars.len();
     if let (Some(first), Some(last)) = (schedule.samples.first(), schedule.samples.last()) {
         for ax in 0..2 {
             m.add_constraint(
@@ -70,6 +91,16 @@ pub(crate) fn declare_com(
             )?;
         }
     }
+    Ok(())
+}
+
+/// The CoM ellipsoids `‖A_c⁻¹(r_k − r̄_k)‖ ≤ 1` (an infinite semi-axis drops that axis).
+pub(crate) fn declare_ellipsoids(
+    m: &mut Model,
+    schedule: &Schedule,
+    vars: &[ComVars],
+    ellipsoid: [f64; 3],
+) -> Result<(), ModelError> {
     for (k, s) in schedule.samples.iter().enumerate() {
         // An infinite semi-axis leaves that axis free (the support-polygon ZMP baseline).
         let entries: Vec<LinExpr> = (0..3)
@@ -78,5 +109,5 @@ pub(crate) fn declare_com(
             .collect();
         m.add_soc(format!("ellipsoid[{k}]"), LinExpr::constant(1.0), entries)?;
     }
-    Ok(vars)
+    Ok(())
 }

@@ -2,11 +2,13 @@
 //! baselines (§5's tracking QP, and the ZMP kept in the shrunk support polygon), all declared in the `modeling` DSL and solved through `&dyn Solver`.
 
 mod dynamics;
+pub mod parts;
 mod robust;
 mod trajectory;
 mod zmp;
 mod zmp_support;
 
+pub use parts::{MotionContext, MotionPart, MotionParts};
 pub use robust::MotionPlanner;
 pub use trajectory::{weighted_momentum_norm, ContactPoint, MotionPlan, MotionSample};
 pub use zmp::ZmpPlanner;

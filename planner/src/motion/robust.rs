@@ -7,8 +7,11 @@
 //! the momentum bound of §4.3 for the 8 sign vectors σ,
 //! `ω_σ·(k_O − m r̄ × ṙ) + m‖A_cᵀ(ω_σ × ṙ)‖ ≤ s_k`; and `‖(r̈_1, …, r̈_n)‖ ≤ a`.
 //! Objective: `min Σ s_k − w_ε Σ_{k≥2} ε_k + w_a a` (weights 1, 0.01, 1e-4 by default).
+//!
+//! The model is declared by the named parts of [`super::parts`] ([`MotionParts::robust`]).
 
-use super::dynamics::{declare_com, vec3, ComVars};
+use super::dynamics::ComVars;
+use super::parts::MotionParts;
 use super::trajectory::{ContactPoint, MotionPlan, MotionSample};
 use crate::cwc::{
     required_wrench_with_gravity, required_wrench_zero_cam_with_gravity, ConeCache, MarginParams,
@@ -28,6 +31,7 @@ pub const MOTION_CHECK_TOLERANCE: f64 = 1e-5;
 pub struct MotionPlanner<'s> {
     solver: &'s dyn Solver,
     options: Options,
+    parts: MotionParts,
 }
 
 /// The declared robust model and its handles.
@@ -107,7 +111,7 @@ fn feet_of(scenario: &Scenario, stance: &[usize], contacts: &[crate::cwc::Contac
         .join(", ")
 }
 
-fn cone_at(cache: &ConeCache, i: usize) -> Result<&WrenchCone, PlannerError> {
+pub(crate) fn cone_at(cache: &ConeCache, i: usize) -> Result<&WrenchCone, PlannerError> {
     cache
         .get_index(i)
         .map(|(_, c)| c)
@@ -117,7 +121,13 @@ fn cone_at(cache: &ConeCache, i: usize) -> Result<&WrenchCone, PlannerError> {
 }
 
 /// `w = (m r̈ − m g; k̇_O − r × m g)` as six affine expressions, `g = (0, 0, −g₀)`.
-fn wrench_exprs(m_: f64, g0: f64, r: &[Var; 3], rdd: &[Var; 3], kd: &[Var; 3]) -> [LinExpr; 6] {
+pub(crate) fn wrench_exprs(
+    m_: f64,
+    g0: f64,
+    r: &[Var; 3],
+    rdd: &[Var; 3],
+    kd: &[Var; 3],
+) -> [LinExpr; 6] {
     [
         m_ * rdd[0],
         m_ * rdd[1],
@@ -128,7 +138,7 @@ fn wrench_exprs(m_: f64, g0: f64, r: &[Var; 3], rdd: &[Var; 3], kd: &[Var; 3]) -
     ]
 }
 
-fn dot6(a: &[f64], w: &[LinExpr; 6]) -> LinExpr {
+pub(crate) fn dot6(a: &[f64], w: &[LinExpr; 6]) -> LinExpr {
     sum((0..6).map(|i| w[i].clone() * a[i]))
 }
 
@@ -257,7 +267,14 @@ impl<'s> MotionPlanner<'s> {
         MotionPlanner {
             solver,
             options: Options::default(),
+            parts: MotionParts::robust(),
         }
+    }
+    /// Declares the model with these parts instead of [`MotionParts::robust`] (e.g. one part
+    /// replaced; [`super::parts`]).
+    pub fn with_parts(mut self, parts: MotionParts) -> Self {
+        self.parts = parts;
+        self
     }
     /// Uses these solver options.
     pub fn with_options(mut self, options: Options) -> Self {
@@ -268,7 +285,7 @@ impl<'s> MotionPlanner<'s> {
     /// Declares the robust SOCP for `schedule` (exposed for export and benchmarks).
     pub fn model(&self, schedule: &Schedule, scenario: &Scenario) -> Result<Model, PlannerError> {
         let (cache, idx) = cones_of(schedule, scenario)?;
-        Ok(build(schedule, scenario, &cache, &idx)?.model)
+        Ok(self.parts.build(schedule, scenario, &cache, &idx)?.model)
     }
 
     /// Plans the robust motion.
@@ -279,7 +296,7 @@ impl<'s> MotionPlanner<'s> {
     ) -> Result<MotionPlan, PlannerError> {
         let t0 = Instant::now();
         let (cache, idx) = cones_of(schedule, scenario)?;
-        let rm = build(schedule, scenario, &cache, &idx)?;
+        let rm = self.parts.build(schedule, scenario, &cache, &idx)?;
         let build_seconds = t0.elapsed().as_secs_f64();
         let sol = self.solver.solve(&rm.model, &self.options)?;
         check_solution(&rm.model, &sol, "motion")?;
@@ -291,7 +308,7 @@ impl<'s> MotionPlanner<'s> {
             &idx,
             &rm.com,
             Some((&rm.k_o, &rm.kd_o)),
-            Some(&rm.s),
+            Some(rm.s.as_slice()).filter(|s| s.len() == schedule.samples.len()),
         )?;
         Ok(MotionPlan {
             seconds: sol.stats.seconds,
@@ -306,102 +323,8 @@ impl<'s> MotionPlanner<'s> {
     }
 }
 
-fn build(
-    schedule: &Schedule,
-    scenario: &Scenario,
-    cache: &ConeCache,
-    idx: &[usize],
-) -> Result<RobustModel, PlannerError> {
-    let ms = scenario.motion();
-    let mass = scenario.robot().mass;
-    let g0 = ms.gravity;
-    let ac = ms.com_ellipsoid;
-    let omega_w = ms.momentum_norm_weights;
-    let n = schedule.samples.len();
-    let mut m = Model::new(format!("motion_{}", scenario.name()));
-    let com = declare_com(&mut m, schedule, ac)?;
-    let mut k_o = Vec::with_capacity(n);
-    let mut kd_o = Vec::with_capacity(n);
-    let mut eps = Vec::with_capacity(n);
-    let mut s_b = Vec::with_capacity(n);
-    for k in 0..n {
-        k_o.push(vec3(&mut m, "kO", k)?);
-        kd_o.push(vec3(&mut m, "kdO", k)?);
-        eps.push(m.continuous(format!("eps[{k}]"), 0.0, f64::INFINITY)?);
-        s_b.push(m.continuous(format!("s[{k}]"), 0.0, f64::INFINITY)?);
-    }
-    for k in 0..n.saturating_sub(1) {
-        let dt = schedule.samples[k + 1].t - schedule.samples[k].t;
-        for ax in 0..3 {
-            m.add_constraint(
-                format!("momentum[{k}].{}", ["x", "y", "z"][ax]),
-                (k_o[k + 1][ax] - k_o[k][ax] - dt * kd_o[k + 1][ax]).equals(0.0),
-            )?;
-        }
-    }
-    for (k, s) in schedule.samples.iter().enumerate() {
-        let cone = cone_at(cache, idx[k])?;
-        let w = wrench_exprs(mass, g0, &com[k].r, &com[k].rdd, &kd_o[k]);
-        let nu = cone.scalings(&params(scenario, s.p_d))?;
-        for (i, row) in cone.inequalities().row_iter().enumerate() {
-            let a: Vec<f64> = row.iter().copied().collect();
-            m.add_constraint(
-                format!("cwc[{k},{i}]"),
-                (dot6(&a, &w) + nu[i] * eps[k]).leq(0.0),
-            )?;
-        }
-        for (i, row) in cone.equalities().row_iter().enumerate() {
-            let a: Vec<f64> = row.iter().copied().collect();
-            m.add_constraint(format!("cwc_eq[{k},{i}]"), dot6(&a, &w).equals(0.0))?;
-        }
-        // §4.3: the k_G bound for the 8 sign vectors.
-        let rb = s.r_bar;
-        for (q, sigma) in SIGNS.iter().enumerate() {
-            let om = Vector3::new(
-                omega_w[0] * sigma[0],
-                omega_w[1] * sigma[1],
-                omega_w[2] * sigma[2],
-            );
-            // ω·(m r̄ × ṙ) = m ṙ·(ω × r̄)
-            let c = om.cross(&rb);
-            let lin = s_b[k] - sum((0..3).map(|a| om[a] * k_o[k][a]))
-                + mass * sum((0..3).map(|a| c[a] * com[k].rd[a]));
-            // m A_cᵀ (ω × ṙ): rows of the skew matrix of ω, scaled by A_c (diagonal).
-            let rd = &com[k].rd;
-            let cross = [
-                om[1] * rd[2] - om[2] * rd[1],
-                om[2] * rd[0] - om[0] * rd[2],
-                om[0] * rd[1] - om[1] * rd[0],
-            ];
-            let entries: Vec<LinExpr> = cross
-                .into_iter()
-                .enumerate()
-                .map(|(a, e)| (mass * ac[a]) * e)
-                .collect();
-            m.add_soc(format!("kG[{k},{q}]"), lin, entries)?;
-        }
-    }
-    let a = m.continuous("a", 0.0, f64::INFINITY)?;
-    let acc: Vec<LinExpr> = com
-        .iter()
-        .flat_map(|c| c.rdd.iter().map(|&v| LinExpr::from(v)))
-        .collect();
-    m.add_soc("acceleration", a, acc)?;
-    let obj = ms.momentum_weight * sum(s_b.iter().copied())
-        - ms.margin_weight * sum(eps.iter().skip(1).copied())
-        + ms.acceleration_weight * a;
-    m.minimize(obj)?;
-    Ok(RobustModel {
-        model: m,
-        com,
-        k_o,
-        kd_o,
-        s: s_b,
-    })
-}
-
 /// The 8 sign vectors in the code's order (§4.3).
-const SIGNS: [[f64; 3]; 8] = [
+pub(crate) const SIGNS: [[f64; 3]; 8] = [
     [1.0, 1.0, 1.0],
     [1.0, 1.0, -1.0],
     [1.0, -1.0, 1.0],

@@ -1,0 +1,474 @@
+//! The robust stage-2 SOCP (FORMULATION.md §4.4) as named, replaceable parts.
+//!
+//! A [`MotionPart`] declares its piece of the model into a [`MotionContext`] in up to five
+//! phases, run for every part in list order: [`MotionPart::declare`] (whole-trajectory variables
+//! and rows), [`MotionPart::sample_vars`] (per sample `k`), [`MotionPart::rows`] (rows across
+//! samples), [`MotionPart::sample_rows`] (per sample `k`) and [`MotionPart::finish`] (global
+//! terms and the objective). Running the phases across parts keeps the declaration order of the
+//! model as it was written in one function, so lowered models stay byte-identical.
+//!
+//! The standard list ([`MotionParts::robust`]):
+//!
+//! | name | part | declares |
+//! |---|---|---|
+//! | `com` | [`ComPart`] | `r, ṙ, r̈` per sample, trapezoidal / backward-Euler integration |
+//! | `boundary` | [`BoundaryPart`] | `r_{1,xy} = r̄_{1,xy}`, `r_{n,xy} = r̄_{n,xy}` |
+//! | `ellipsoid` | [`EllipsoidPart`] | `‖A_c⁻¹(r_k − r̄_k)‖ ≤ 1` |
+//! | `momentum` | [`MomentumPart`] | `k_O, k̇_O` per sample, `k_{O,k+1} = k_{O,k} + Δt k̇_{O,k+1}` |
+//! | `margin` | [`MarginPart`] | `ε_k ≥ 0`, the CWC rows `a_i·w_k + ν_i ε_k ≤ 0`, `A_eq w_k = 0`; `−w_ε Σ_{k≥2} ε_k` |
+//! | `momentum_bound` | [`MomentumBoundPart`] | `s_k ≥ 0`, the k_G bound of §4.3 (8 cones); `w_s Σ s_k` |
+//! | `acceleration` | [`AccelerationPart`] | `‖(r̈_1, …, r̈_n)‖ ≤ a`; `w_a a` |
+
+use super::dynamics::{self, vec3, ComVars};
+use super::robust::{cone_at, dot6, params, wrench_exprs, RobustModel, SIGNS};
+use crate::cwc::ConeCache;
+use crate::error::PlannerError;
+use crate::scenario::Scenario;
+use crate::schedule::Schedule;
+use modeling::{sum, LinExpr, Model, QuadExpr, Var};
+use nalgebra::Vector3;
+use std::sync::Arc;
+
+/// One named piece of the stage-2 model; every phase defaults to declaring nothing.
+pub trait MotionPart: Send + Sync {
+    /// The part's name in a [`MotionParts`] list.
+    fn name(&self) -> &str;
+    /// Whole-trajectory variables and rows (phase 1).
+    fn declare(&self, _cx: &mut MotionContext) -> Result<(), PlannerError> {
+        Ok(())
+    }
+    /// Variables of sample `k` (phase 2).
+    fn sample_vars(&self, _cx: &mut MotionContext, _k: usize) -> Result<(), PlannerError> {
+        Ok(())
+    }
+    /// Rows across samples, after every variable (phase 3).
+    fn rows(&self, _cx: &mut MotionContext) -> Result<(), PlannerError> {
+        Ok(())
+    }
+    /// Rows of sample `k` (phase 4).
+    fn sample_rows(&self, _cx: &mut MotionContext, _k: usize) -> Result<(), PlannerError> {
+        Ok(())
+    }
+    /// Global terms and objective terms, after everything else (phase 5).
+    fn finish(&self, _cx: &mut MotionContext) -> Result<(), PlannerError> {
+        Ok(())
+    }
+}
+
+/// The stage-2 model being built and its variables.
+pub struct MotionContext<'a> {
+    /// The timed support schedule.
+    pub schedule: &'a Schedule,
+    /// The scenario (robot, motion settings).
+    pub scenario: &'a Scenario,
+    cache: &'a ConeCache,
+    cone_idx: &'a [usize],
+    /// The model.
+    pub model: Model,
+    pub(crate) com: Vec<ComVars>,
+    pub(crate) k_o: Vec<[Var; 3]>,
+    pub(crate) kd_o: Vec<[Var; 3]>,
+    pub(crate) eps: Vec<Var>,
+    pub(crate) bound: Vec<Var>,
+    objective: QuadExpr,
+    part: String,
+}
+
+fn missing(part: &str, what: &str, declarer: &str) -> PlannerError {
+    PlannerError::InvalidField {
+        field: "motion formulation".into(),
+        message: format!(
+            "part `{part}` needs {what}, which the `{declarer}` part declares: it is not in the \
+             list, or it comes later"
+        ),
+    }
+}
+
+impl<'a> MotionContext<'a> {
+    /// Samples of the schedule.
+    pub fn samples(&self) -> usize {
+        self.schedule.samples.len()
+    }
+    /// CoM position, velocity and acceleration variables of sample `k`.
+    pub fn com(&self, k: usize) -> Result<([Var; 3], [Var; 3], [Var; 3]), PlannerError> {
+        self.com
+            .get(k)
+            .map(|c| (c.r, c.rd, c.rdd))
+            .ok_or_else(|| missing(&self.part, &format!("the CoM of sample {k}"), "com"))
+    }
+    /// `k_O` and `k̇_O` of sample `k`.
+    pub fn momentum(&self, k: usize) -> Result<([Var; 3], [Var; 3]), PlannerError> {
+        match (self.k_o.get(k), self.kd_o.get(k)) {
+            (Some(a), Some(b)) => Ok((*a, *b)),
+            _ => Err(missing(
+                &self.part,
+                &format!("k_O of sample {k}"),
+                "momentum",
+            )),
+        }
+    }
+    /// The margin `ε_k` of sample `k`.
+    pub fn margin(&self, k: usize) -> Result<Var, PlannerError> {
+        self.eps
+            .get(k)
+            .copied()
+            .ok_or_else(|| missing(&self.part, &format!("ε of sample {k}"), "margin"))
+    }
+    /// The momentum bound `s_k` of sample `k`.
+    pub fn momentum_bound(&self, k: usize) -> Result<Var, PlannerError> {
+        self.bound
+            .get(k)
+            .copied()
+            .ok_or_else(|| missing(&self.part, &format!("s of sample {k}"), "momentum_bound"))
+    }
+    /// The required wrench `w_k = (m r̈ − m g; k̇_O − r × m g)` of sample `k` (§4.2).
+    pub fn wrench(&self, k: usize) -> Result<[LinExpr; 6], PlannerError> {
+        let (r, _, rdd) = self.com(k)?;
+        let (_, kd) = self.momentum(k)?;
+        let ms = self.scenario.motion();
+        Ok(wrench_exprs(
+            self.scenario.robot().mass,
+            ms.gravity,
+            &r,
+            &rdd,
+            &kd,
+        ))
+    }
+    /// The contact wrench cone of sample `k`.
+    pub fn cone(&self, k: usize) -> Result<&crate::cwc::WrenchCone, PlannerError> {
+        cone_at(self.cache, self.cone_idx[k])
+    }
+    /// Adds `term` to the objective (minimised once every part ran).
+    pub fn add_objective(&mut self, term: QuadExpr) {
+        self.objective += term;
+    }
+}
+
+/// An ordered list of named stage-2 parts.
+#[derive(Clone)]
+pub struct MotionParts {
+    parts: Vec<Arc<dyn MotionPart>>,
+}
+
+impl std::fmt::Debug for MotionParts {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_list().entries(self.names()).finish()
+    }
+}
+
+impl MotionParts {
+    /// The robust SOCP of §4.4 (module docs).
+    pub fn robust() -> Self {
+        MotionParts {
+            parts: vec![
+                Arc::new(ComPart),
+                Arc::new(BoundaryPart),
+                Arc::new(EllipsoidPart),
+                Arc::new(MomentumPart),
+                Arc::new(MarginPart),
+                Arc::new(MomentumBoundPart),
+                Arc::new(AccelerationPart),
+            ],
+        }
+    }
+    /// The names, in order.
+    pub fn names(&self) -> Vec<&str> {
+        self.parts.iter().map(|p| p.name()).collect()
+    }
+    fn position(&self, name: &str) -> Result<usize, PlannerError> {
+        self.parts
+            .iter()
+            .position(|p| p.name() == name)
+            .ok_or_else(|| PlannerError::InvalidField {
+                field: "motion formulation".into(),
+                message: format!("no part named `{name}` (parts: {:?})", self.names()),
+            })
+    }
+    /// Replaces the part named `name` by `part`.
+    pub fn replace(
+        mut self,
+        name: &str,
+        part: impl MotionPart + 'static,
+    ) -> Result<Self, PlannerError> {
+        let k = self.position(name)?;
+        self.parts[k] = Arc::new(part);
+        Ok(self)
+    }
+    /// Removes the part named `name`.
+    pub fn remove(mut self, name: &str) -> Result<Self, PlannerError> {
+        let k = self.position(name)?;
+        self.parts.remove(k);
+        Ok(self)
+    }
+    /// Inserts `part` right after the part named `name`.
+    pub fn insert_after(
+        mut self,
+        name: &str,
+        part: impl MotionPart + 'static,
+    ) -> Result<Self, PlannerError> {
+        let k = self.position(name)?;
+        self.parts.insert(k + 1, Arc::new(part));
+        Ok(self)
+    }
+    /// Appends `part`.
+    pub fn push(mut self, part: impl MotionPart + 'static) -> Self {
+        self.parts.push(Arc::new(part));
+        self
+    }
+
+    /// Declares the model: the five phases of the module docs over every part in order, then
+    /// minimises the objective terms.
+    pub(crate) fn build(
+        &self,
+        schedule: &Schedule,
+        scenario: &Scenario,
+        cache: &ConeCache,
+        cone_idx: &[usize],
+    ) -> Result<RobustModel, PlannerError> {
+        let mut cx = MotionContext {
+            schedule,
+            scenario,
+            cache,
+            cone_idx,
+            model: Model::new(format!("motion_{}", scenario.name())),
+            com: Vec::new(),
+            k_o: Vec::new(),
+            kd_o: Vec::new(),
+            eps: Vec::new(),
+            bound: Vec::new(),
+            objective: QuadExpr::new(),
+            part: String::new(),
+        };
+        let n = schedule.samples.len();
+        let each = |cx: &mut MotionContext, f: &dyn Fn(&dyn MotionPart, &mut MotionContext) -> Result<(), PlannerError>| {
+            for p in &self.parts {
+                cx.part = p.name().to_string();
+                f(p.as_ref(), cx)?;
+            }
+            Ok::<(), PlannerError>(())
+        };
+        each(&mut cx, &|p, cx| p.declare(cx))?;
+        for k in 0..n {
+            each(&mut cx, &|p, cx| p.sample_vars(cx, k))?;
+        }
+        each(&mut cx, &|p, cx| p.rows(cx))?;
+        for k in 0..n {
+            each(&mut cx, &|p, cx| p.sample_rows(cx, k))?;
+        }
+        each(&mut cx, &|p, cx| p.finish(cx))?;
+        let objective = std::mem::take(&mut cx.objective);
+        cx.model.minimize(objective)?;
+        if cx.com.len() != n || cx.k_o.len() != n {
+            return Err(missing(
+                "(reading the motion back)",
+                "the CoM and k_O of every sample",
+                "com` and `momentum",
+            ));
+        }
+        Ok(RobustModel {
+            model: cx.model,
+            com: cx.com,
+            k_o: cx.k_o,
+            kd_o: cx.kd_o,
+            s: cx.bound,
+        })
+    }
+}
+
+/// `r, ṙ, r̈` per sample and their integration (trapezoidal position, backward-Euler velocity).
+pub struct ComPart;
+
+impl MotionPart for ComPart {
+    fn name(&self) -> &str {
+        "com"
+    }
+    fn declare(&self, cx: &mut MotionContext) -> Result<(), PlannerError> {
+        cx.com = dynamics::declare_com_vars(&mut cx.model, cx.schedule)?;
+        Ok(())
+    }
+}
+
+/// The boundary conditions `r_{1,xy} = r̄_{1,xy}`, `r_{n,xy} = r̄_{n,xy}`.
+pub struct BoundaryPart;
+
+impl MotionPart for BoundaryPart {
+    fn name(&self) -> &str {
+        "boundary"
+    }
+    fn declare(&self, cx: &mut MotionContext) -> Result<(), PlannerError> {
+        dynamics::declare_boundary(&mut cx.model, cx.schedule, &cx.com)?;
+        Ok(())
+    }
+}
+
+/// The CoM ellipsoids `‖A_c⁻¹(r_k − r̄_k)‖ ≤ 1` (`motion.com_ellipsoid`).
+pub struct EllipsoidPart;
+
+impl MotionPart for EllipsoidPart {
+    fn name(&self) -> &str {
+        "ellipsoid"
+    }
+    fn declare(&self, cx: &mut MotionContext) -> Result<(), PlannerError> {
+        let ac = cx.scenario.motion().com_ellipsoid;
+        dynamics::declare_ellipsoids(&mut cx.model, cx.schedule, &cx.com, ac)?;
+        Ok(())
+    }
+}
+
+/// `k_O, k̇_O` per sample and `k_{O,k+1} = k_{O,k} + Δt k̇_{O,k+1}`.
+pub struct MomentumPart;
+
+impl MotionPart for MomentumPart {
+    fn name(&self) -> &str {
+        "momentum"
+    }
+    fn sample_vars(&self, cx: &mut MotionContext, k: usize) -> Result<(), PlannerError> {
+        let a = vec3(&mut cx.model, "kO", k)?;
+        let b = vec3(&mut cx.model, "kdO", k)?;
+        cx.k_o.push(a);
+        cx.kd_o.push(b);
+        Ok(())
+    }
+    fn rows(&self, cx: &mut MotionContext) -> Result<(), PlannerError> {
+        let n = cx.samples();
+        for k in 0..n.saturating_sub(1) {
+            let dt = cx.schedule.samples[k + 1].t - cx.schedule.samples[k].t;
+            let ((a, _), (b, bd)) = (cx.momentum(k)?, cx.momentum(k + 1)?);
+            for ax in 0..3 {
+                cx.model.add_constraint(
+                    format!("momentum[{k}].{}", ["x", "y", "z"][ax]),
+                    (b[ax] - a[ax] - dt * bd[ax]).equals(0.0),
+                )?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The CWC rows with the margin (§4.2, Decision 4) and `−w_ε Σ_{k≥2} ε_k`.
+pub struct MarginPart;
+
+impl MotionPart for MarginPart {
+    fn name(&self) -> &str {
+        "margin"
+    }
+    fn sample_vars(&self, cx: &mut MotionContext, k: usize) -> Result<(), PlannerError> {
+        let e = cx
+            .model
+            .continuous(format!("eps[{k}]"), 0.0, f64::INFINITY)?;
+        cx.eps.push(e);
+        Ok(())
+    }
+    fn sample_rows(&self, cx: &mut MotionContext, k: usize) -> Result<(), PlannerError> {
+        let w = cx.wrench(k)?;
+        let eps = cx.margin(k)?;
+        let p_d = cx.schedule.samples[k].p_d;
+        let cone = cx.cone(k)?;
+        let nu = cone.scalings(&params(cx.scenario, p_d))?;
+        let rows: Vec<Vec<f64>> = cone
+            .inequalities()
+            .row_iter()
+            .map(|r| r.iter().copied().collect())
+            .collect();
+        let eqs: Vec<Vec<f64>> = cone
+            .equalities()
+            .row_iter()
+            .map(|r| r.iter().copied().collect())
+            .collect();
+        for (i, a) in rows.iter().enumerate() {
+            cx.model.add_constraint(
+                format!("cwc[{k},{i}]"),
+                (dot6(a, &w) + nu[i] * eps).leq(0.0),
+            )?;
+        }
+        for (i, a) in eqs.iter().enumerate() {
+            cx.model
+                .add_constraint(format!("cwc_eq[{k},{i}]"), dot6(a, &w).equals(0.0))?;
+        }
+        Ok(())
+    }
+    fn finish(&self, cx: &mut MotionContext) -> Result<(), PlannerError> {
+        let w = cx.scenario.motion().margin_weight;
+        let total = -w * sum(cx.eps.iter().skip(1).copied());
+        cx.add_objective(total.into());
+        Ok(())
+    }
+}
+
+/// The convex bound of §4.3 on the centroidal momentum over the CoM ellipsoid, for the 8 sign
+/// vectors σ: `ω_σ·(k_O − m r̄ × ṙ) + m‖A_cᵀ(ω_σ × ṙ)‖ ≤ s_k`, and `w_s Σ s_k`.
+pub struct MomentumBoundPart;
+
+impl MotionPart for MomentumBoundPart {
+    fn name(&self) -> &str {
+        "momentum_bound"
+    }
+    fn sample_vars(&self, cx: &mut MotionContext, k: usize) -> Result<(), PlannerError> {
+        let s = cx.model.continuous(format!("s[{k}]"), 0.0, f64::INFINITY)?;
+        cx.bound.push(s);
+        Ok(())
+    }
+    fn sample_rows(&self, cx: &mut MotionContext, k: usize) -> Result<(), PlannerError> {
+        let ms = cx.scenario.motion();
+        let (mass, ac, omega_w) = (
+            cx.scenario.robot().mass,
+            ms.com_ellipsoid,
+            ms.momentum_norm_weights,
+        );
+        let (_, rd, _) = cx.com(k)?;
+        let (ko, _) = cx.momentum(k)?;
+        let s = cx.momentum_bound(k)?;
+        let rb = cx.schedule.samples[k].r_bar;
+        for (q, sigma) in SIGNS.iter().enumerate() {
+            let om = Vector3::new(
+                omega_w[0] * sigma[0],
+                omega_w[1] * sigma[1],
+                omega_w[2] * sigma[2],
+            );
+            // ω·(m r̄ × ṙ) = m ṙ·(ω × r̄)
+            let c = om.cross(&rb);
+            let lin =
+                s - sum((0..3).map(|a| om[a] * ko[a])) + mass * sum((0..3).map(|a| c[a] * rd[a]));
+            // m A_cᵀ (ω × ṙ): rows of the skew matrix of ω, scaled by A_c (diagonal).
+            let cross = [
+                om[1] * rd[2] - om[2] * rd[1],
+                om[2] * rd[0] - om[0] * rd[2],
+                om[0] * rd[1] - om[1] * rd[0],
+            ];
+            let entries: Vec<LinExpr> = cross
+                .into_iter()
+                .enumerate()
+                .map(|(a, e)| (mass * ac[a]) * e)
+                .collect();
+            cx.model.add_soc(format!("kG[{k},{q}]"), lin, entries)?;
+        }
+        Ok(())
+    }
+    fn finish(&self, cx: &mut MotionContext) -> Result<(), PlannerError> {
+        let w = cx.scenario.motion().momentum_weight;
+        let total = w * sum(cx.bound.iter().copied());
+        cx.add_objective(total.into());
+        Ok(())
+    }
+}
+
+/// `‖(r̈_1, …, r̈_n)‖ ≤ a` and `w_a a`.
+pub struct AccelerationPart;
+
+impl MotionPart for AccelerationPart {
+    fn name(&self) -> &str {
+        "acceleration"
+    }
+    fn finish(&self, cx: &mut MotionContext) -> Result<(), PlannerError> {
+        let a = cx.model.continuous("a", 0.0, f64::INFINITY)?;
+        let acc: Vec<LinExpr> = cx
+            .com
+            .iter()
+            .flat_map(|c| c.rdd.iter().map(|&v| LinExpr::from(v)))
+            .collect();
+        cx.model.add_soc("acceleration", a, acc)?;
+        let w = cx.scenario.motion().acceleration_weight;
+        cx.add_objective((w * a).into());
+        Ok(())
+    }
+}
