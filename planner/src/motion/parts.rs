@@ -29,6 +29,9 @@ use modeling::{sum, LinExpr, Model, QuadExpr, Var};
 use nalgebra::Vector3;
 use std::sync::Arc;
 
+/// The CoM variables `(r, ṙ, r̈)` of one sample.
+pub type ComTriple = ([Var; 3], [Var; 3], [Var; 3]);
+
 /// One named piece of the stage-2 model; every phase defaults to declaring nothing.
 pub trait MotionPart: Send + Sync {
     /// The part's name in a [`MotionParts`] list.
@@ -90,7 +93,7 @@ impl<'a> MotionContext<'a> {
         self.schedule.samples.len()
     }
     /// CoM position, velocity and acceleration variables of sample `k`.
-    pub fn com(&self, k: usize) -> Result<([Var; 3], [Var; 3], [Var; 3]), PlannerError> {
+    pub fn com(&self, k: usize) -> Result<ComTriple, PlannerError> {
         self.com
             .get(k)
             .map(|c| (c.r, c.rd, c.rdd))
