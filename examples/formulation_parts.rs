@@ -11,6 +11,10 @@
 //!    one of them lands on a region steeper than a threshold — written once for both gait
 //!    encodings through the typed accessors (`regions_of`, `gait`). Scenario:
 //!    `scenarios/tilted.json` (boards rolled ±3°), threshold 2°.
+//! 3. **The paper's terrain term** (`replace("terrain", ...)`, eq. 9): the foot's height
+//!    against the previous stance's mean height with `δ ∈ {0, γ_z}`, instead of the code's foot
+//!    against the same leg's previous foot with `δ ∈ {0, 1}`. Scenario: `scenarios/steps.json`,
+//!    8 steps, on the matrix encoding with quadratic σ² (what a non-binary δ needs).
 //!
 //! `cargo run --release --example formulation_parts [-- --export DIR]` (`--export` writes each
 //! variant's first-plan model as MPS for `scripts/scip_crosscheck.py DIR`).
@@ -101,6 +105,80 @@ impl ContactPart for SlopeAwareGait {
     }
 }
 
+/// The paper's terrain heuristic (eq. 9; FORMULATION.md §2.7 item 4) in place of the code's
+/// S17: `u_i = z_j − p_{b−1,z}` — the foot against the previous stance's mean height (the
+/// trunk height of S7 without its constant offset), not against the same leg's previous foot ×
+/// κ — and `δ_i = γ_z (up_i + down_i) ∈ {0, γ_z}` instead of `{0, 1}`. `dz` (S12) is declared as
+/// before. Because `δ` is no longer binary, the exact σ² secants, the swing-pattern pair terms
+/// and the height links (all exact for binary `δ` only) are not valid with it: use it with the
+/// matrix encoding, quadratic σ² and without `height_links`.
+pub struct PaperEq9Terrain;
+
+impl ContactPart for PaperEq9Terrain {
+    fn name(&self) -> &str {
+        "terrain"
+    }
+
+    fn declare(&self, cx: &mut ContactContext) -> Result<(), PlannerError> {
+        let input = cx.input;
+        let (robot, s) = (input.robot, input.settings);
+        let gz = s.height_threshold;
+        let n = cx.legs();
+        let [_, _, zmap] = cx.map_bounds();
+        let step = robot.max_step_height_change;
+        let (mut dzs, mut deltas) = (Vec::new(), Vec::new());
+        for i in 0..cx.steps() {
+            let j = n + i;
+            let b = j / n;
+            let z = cx.foot(j)?[2].clone();
+            let z_prev_foot = cx.foot(j - n)?[2].clone();
+            let mut prev = Vec::with_capacity(n);
+            for l in 0..n {
+                prev.push(cx.foot((b - 1) * n + l)?[2].clone());
+            }
+            let trunk_z = modeling::sum(prev) * (1.0 / n as f64);
+            let m = &mut cx.model;
+            let dz = m.continuous(format!("dz[{j}]"), -step, step)?;
+            m.add_constraint(
+                format!("height[{j}]"),
+                (LinExpr::from(dz) - z.clone() + z_prev_foot).equals(0.0),
+            )?;
+            let span = zmap.hi - zmap.lo;
+            let u = m.continuous(format!("u[{j}]"), -span, span)?;
+            m.add_constraint(
+                format!("u[{j}]"),
+                (LinExpr::from(u) - z + trunk_z).equals(0.0),
+            )?;
+            let up = m.binary(format!("up[{j}]"))?;
+            let down = m.binary(format!("down[{j}]"))?;
+            use modeling::Activation::{OnOne, OnZero};
+            m.add_implication(format!("up_on[{j}]"), up, OnOne, LinExpr::from(u).geq(gz))?;
+            m.add_implication(format!("up_off[{j}]"), up, OnZero, LinExpr::from(u).leq(gz))?;
+            m.add_implication(
+                format!("down_on[{j}]"),
+                down,
+                OnOne,
+                LinExpr::from(u).leq(-gz),
+            )?;
+            m.add_implication(
+                format!("down_off[{j}]"),
+                down,
+                OnZero,
+                LinExpr::from(u).geq(-gz),
+            )?;
+            let d = m.continuous(format!("delta[{j}]"), 0.0, gz)?;
+            m.add_constraint(
+                format!("delta[{j}]"),
+                (LinExpr::from(d) - gz * up - gz * down).equals(0.0),
+            )?;
+            dzs.push(dz);
+            deltas.push(d);
+        }
+        cx.set_heights(dzs, deltas);
+        Ok(())
+    }
+}
+
 /// One plan of the comparison.
 #[derive(Clone, Debug)]
 pub struct Variant {
@@ -125,6 +203,9 @@ pub struct Summary {
     pub yaw: [Variant; 2],
     /// tilted.json, standard and slope-aware parts, with the matrix and the pattern encodings.
     pub slope: Vec<Variant>,
+    /// steps.json (8 steps, matrix encoding, quadratic σ², no height links): the code's S17
+    /// and the paper's eq. 9 terrain part.
+    pub terrain: [Variant; 2],
     /// The standard parts' names.
     pub names: Vec<String>,
 }
@@ -209,7 +290,25 @@ pub fn run() -> Result<Summary, Box<dyn Error>> {
             &format!("slope-aware/{tag}"),
         )?);
     }
-    Ok(Summary { yaw, slope, names })
+    let mut steps = Scenario::from_file(format!("{dir}steps.json"))?;
+    steps.set_horizon(Horizon { steps: 8, plans: 1 })?;
+    let fm = ContactFormulation {
+        gait: planner::contact::GaitEncoding::Matrix,
+        exact_terrain_square: false,
+        height_links: false,
+        ..ContactFormulation::default()
+    };
+    let paper = ContactParts::from_formulation(&fm).replace("terrain", PaperEq9Terrain)?;
+    let terrain = [
+        plan(&steps, fm, None, "code-s17")?,
+        plan(&steps, fm, Some(paper), "paper-eq9")?,
+    ];
+    Ok(Summary {
+        yaw,
+        slope,
+        terrain,
+        names,
+    })
 }
 
 /// Writes every variant's first-plan model (`NAME.mps`) and `manifest.json` (name, file,
@@ -217,7 +316,7 @@ pub fn run() -> Result<Summary, Box<dyn Error>> {
 pub fn export(s: &Summary, dir: &std::path::Path) -> Result<(), Box<dyn Error>> {
     std::fs::create_dir_all(dir)?;
     let mut manifest = Vec::new();
-    for v in s.yaw.iter().chain(&s.slope) {
+    for v in s.yaw.iter().chain(&s.slope).chain(&s.terrain) {
         let name = v.parts.replace('/', "-");
         let file = dir.join(format!("{name}.mps"));
         std::fs::write(&file, &v.mps)?;
@@ -242,7 +341,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         println!("wrote {dir}/manifest.json and the models (scripts/scip_crosscheck.py {dir})");
     }
     println!("standard parts: {}", s.names.join(", "));
-    for v in s.yaw.iter().chain(&s.slope) {
+    for v in s.yaw.iter().chain(&s.slope).chain(&s.terrain) {
         let gait: Vec<String> = v
             .plan
             .phases

@@ -228,6 +228,18 @@ fn formulation_parts_replace_the_yaw_and_extend_the_gait() {
         assert_eq!(steep_pairs(aware), 0, "{}", aware.parts);
         assert!(aware.objective >= plain.objective - 1e-6);
     }
+    // The paper's terrain term (δ ∈ {0, γ_z}) replaces the code's (δ ∈ {0, 1}): the plan still
+    // walks the platforms, and its terrain cost all but vanishes.
+    let [code, paper] = &s.terrain;
+    assert_eq!((code.parts.as_str(), paper.parts.as_str()), ("code-s17", "paper-eq9"));
+    assert!(code.plan.footsteps.iter().any(|f| f.position[2] > 0.02));
+    assert!(paper.plan.footsteps.iter().any(|f| f.position[2] > 0.02));
+    assert!(
+        paper.objective < code.objective - 100.0,
+        "{} vs {}",
+        paper.objective,
+        code.objective
+    );
     // Both encodings give the same optimum, with and without the rule.
     for k in 0..2 {
         let (a, b) = (&s.slope[k], &s.slope[k + 2]);

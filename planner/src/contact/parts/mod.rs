@@ -294,6 +294,48 @@ impl<'i, 'a> ContactContext<'i, 'a> {
     pub fn terrain_cost(&self) -> &QuadExpr {
         &self.terrain_cost
     }
+    /// Records the yaw part's declarations (for a replacement `yaw` part): the grid, the yaw
+    /// variables of blocks 1..=B and their cos / sin expressions (block 0's are the start yaw's
+    /// constants, kept).
+    pub fn set_yaw(&mut self, grid: YawGrid, yaw: Vec<Var>, cos: Vec<LinExpr>, sin: Vec<LinExpr>) {
+        self.yaw_expr.truncate(1);
+        self.yaw_expr.extend(yaw.iter().map(|&v| LinExpr::from(v)));
+        self.cos.truncate(1);
+        self.cos.extend(cos);
+        self.sin.truncate(1);
+        self.sin.extend(sin);
+        self.yaw = yaw;
+        self.yaw_grid = Some(grid);
+    }
+    /// Records the reachability analysis (for a replacement `reachability` part).
+    pub fn set_reachability(&mut self, reach: Option<Reachability>) {
+        self.reach = reach;
+    }
+    /// Records the foot variables of the movable steps (for a replacement `footholds` part).
+    pub fn set_feet(&mut self, feet: Vec<[Var; 3]>) {
+        self.pos.truncate(self.legs);
+        self.pos
+            .extend(feet.iter().map(|f| [f[0].into(), f[1].into(), f[2].into()]));
+        self.feet = feet;
+    }
+    /// Records the region binaries and their region indices per movable step (for a
+    /// replacement `regions` part; an empty binary list means a single region).
+    pub fn set_regions(&mut self, region: Vec<Vec<Var>>, region_ids: Vec<Vec<usize>>) {
+        self.region = region;
+        self.region_ids = region_ids;
+    }
+    /// Records `dz` and `δ` per movable step (for a replacement `terrain` part).
+    pub fn set_heights(&mut self, dz: Vec<Var>, delta: Vec<Var>) {
+        self.dz = dz;
+        self.delta = delta;
+    }
+    /// Records the phases, the terrain term and the gait variables (for a replacement `gait`
+    /// part).
+    pub fn set_gait(&mut self, phase: Vec<LinExpr>, terrain_cost: QuadExpr, vars: GaitVars) {
+        self.phase = phase;
+        self.terrain_cost = terrain_cost;
+        self.gait = Some(vars);
+    }
     /// Adds `term` to the objective (everything added is minimised once all parts ran).
     pub fn add_objective(&mut self, term: QuadExpr) {
         self.objective += term;
