@@ -231,7 +231,10 @@ fn formulation_parts_replace_the_yaw_and_extend_the_gait() {
     // The paper's terrain term (δ ∈ {0, γ_z}) replaces the code's (δ ∈ {0, 1}): the plan still
     // walks the platforms, and its terrain cost all but vanishes.
     let [code, paper] = &s.terrain;
-    assert_eq!((code.parts.as_str(), paper.parts.as_str()), ("code-s17", "paper-eq9"));
+    assert_eq!(
+        (code.parts.as_str(), paper.parts.as_str()),
+        ("code-s17", "paper-eq9")
+    );
     assert!(code.plan.footsteps.iter().any(|f| f.position[2] > 0.02));
     assert!(paper.plan.footsteps.iter().any(|f| f.position[2] > 0.02));
     assert!(
