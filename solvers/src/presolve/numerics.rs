@@ -30,8 +30,10 @@ pub(crate) struct ColInfo<'a> {
     pub name: &'a str,
 }
 
-/// True when tightening a continuous bound from `old` to `new` is worth it.
-fn worth(old: f64, new: f64, other: f64) -> bool {
+/// True when tightening a continuous bound from `old` to `new` (the other side of the column
+/// is `other`) is worth it: the step exceeds [`CONT_MIN_STEP`] of `max(1, width)`, or `old` is
+/// infinite. The one test used by propagation and probing.
+pub(crate) fn worth_tightening(old: f64, new: f64, other: f64) -> bool {
     if !old.is_finite() {
         return true;
     }
@@ -71,7 +73,7 @@ pub(crate) fn tighten_hi(
         if cand >= hi[j] {
             return Ok(false);
         }
-    } else if !worth(hi[j], cand, lo[j]) && cand >= lo[j] {
+    } else if !worth_tightening(hi[j], cand, lo[j]) && cand >= lo[j] {
         return Ok(false);
     }
     if cand < lo[j] {
@@ -118,7 +120,7 @@ pub(crate) fn tighten_lo(
         if cand <= lo[j] {
             return Ok(false);
         }
-    } else if !worth(lo[j], cand, hi[j]) && cand <= hi[j] {
+    } else if !worth_tightening(lo[j], cand, hi[j]) && cand <= hi[j] {
         return Ok(false);
     }
     if cand > hi[j] {

@@ -7,7 +7,7 @@
 //! `lⱼ ← max(lⱼ, min(lⱼ⁰, lⱼ¹))`, `uⱼ ← min(uⱼ, max(uⱼ⁰, uⱼ¹))` — every feasible point has
 //! `z = 0` or `z = 1`, so it lies in one of the two propagated boxes.
 
-use super::numerics::CONT_MIN_STEP;
+use super::numerics::worth_tightening;
 use super::propagator::Propagator;
 use super::Infeasible;
 
@@ -89,11 +89,11 @@ pub(crate) fn probe(
                     let nh = h0[k].max(h1[k]);
                     let integral = prop.is_integral(k);
                     let mut changed = false;
-                    if nl > lo[k] && (integral || step_ok(lo[k], nl, hi[k])) {
+                    if nl > lo[k] && (integral || worth_tightening(lo[k], nl, hi[k])) {
                         lo[k] = nl.min(hi[k]);
                         changed = true;
                     }
-                    if nh < hi[k] && (integral || step_ok(hi[k], nh, lo[k])) {
+                    if nh < hi[k] && (integral || worth_tightening(hi[k], nh, lo[k])) {
                         hi[k] = nh.max(lo[k]);
                         changed = true;
                     }
@@ -105,16 +105,4 @@ pub(crate) fn probe(
         }
     }
     Ok(out)
-}
-
-fn step_ok(old: f64, new: f64, other: f64) -> bool {
-    if !old.is_finite() {
-        return true;
-    }
-    let width = if other.is_finite() {
-        (old - other).abs()
-    } else {
-        old.abs()
-    };
-    (old - new).abs() > CONT_MIN_STEP * width.max(1.0)
 }
