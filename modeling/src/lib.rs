@@ -71,7 +71,7 @@ pub use reform::integer_square::IntegerSquare;
 pub use reform::product::Product;
 pub use reform::segment::{Segment, SegmentFormulation, SegmentSelection};
 pub use solver::{
-    gap_closed, gap_tolerance, relative_gap, Capabilities, Options, Solution, SolveError, Solver,
-    Stats, Status,
+    gap_closed, gap_tolerance, relative_gap, restore_sense, Capabilities, Options, Solution,
+    SolveError, Solver, Stats, Status,
 };
 pub use variable::{Var, VarData, VarKind};

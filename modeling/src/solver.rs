@@ -9,7 +9,7 @@ use std::time::Duration;
 use thiserror::Error;
 
 /// Settings every backend accepts. Defaults: no time limit, relative gap 1e-4, absolute gap
-/// 1e-6, one thread, silent, no node limit, seed 0 (deterministic).
+/// 1e-6, one thread, silent, no node or iteration limit, seed 0 (deterministic).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Options {
     /// Wall-clock limit.
@@ -22,8 +22,13 @@ pub struct Options {
     pub threads: usize,
     /// Print solver progress.
     pub verbose: bool,
-    /// Limit on branch-and-bound nodes (or master iterations).
+    /// Limit on branch-and-bound nodes (our branch-and-bound, HiGHS's MIP search); a solve it
+    /// stops ends with [`Status::NodeLimit`].
     pub node_limit: Option<u64>,
+    /// Limit on the iterations of an iterative engine: outer-approximation master iterations
+    /// (unset: `OaSettings::iteration_limit`, 500); a solve it stops ends with
+    /// [`Status::IterationLimit`]. Ignored by the other backends.
+    pub iteration_limit: Option<u64>,
     /// Random seed.
     pub seed: u64,
     /// Solve the continuous relaxation (integrality dropped) instead of refusing integers.
@@ -39,6 +44,7 @@ impl Default for Options {
             threads: 1,
             verbose: false,
             node_limit: None,
+            iteration_limit: None,
             seed: 0,
             relax_integrality: false,
         }
@@ -82,6 +88,11 @@ impl Options {
         self.node_limit = Some(n);
         self
     }
+    /// Sets the iteration limit (outer-approximation master iterations).
+    pub fn iteration_limit(mut self, n: u64) -> Self {
+        self.iteration_limit = Some(n);
+        self
+    }
     /// Asks for the continuous relaxation.
     pub fn relax_integrality(mut self, r: bool) -> Self {
         self.relax_integrality = r;
@@ -109,8 +120,12 @@ pub enum Status {
     AlmostInfeasible,
     /// Stopped by the time limit (a solution is present if an incumbent was found).
     TimeLimit,
-    /// Stopped by the node or iteration limit.
+    /// Stopped by a node limit ([`Options::node_limit`] on branch-and-bound nodes; for HiGHS
+    /// also its leaf or improving-solution limit, `kSolutionLimit`).
     NodeLimit,
+    /// Stopped by an iteration limit: interior-point or simplex iterations (Clarabel's
+    /// `MaxIterations`, HiGHS's `kIterationLimit`) or outer-approximation master iterations.
+    IterationLimit,
     /// Stopped for numerical reasons.
     NumericalError,
     /// Anything else the backend reported.
@@ -129,9 +144,21 @@ impl Status {
             Status::AlmostInfeasible => "almost-infeasible",
             Status::TimeLimit => "time-limit",
             Status::NodeLimit => "node-limit",
+            Status::IterationLimit => "iteration-limit",
             Status::NumericalError => "numerical-error",
             Status::Other => "other",
         }
+    }
+}
+
+impl Status {
+    /// True when a limit (time, nodes, iterations) stopped the solve: the solution carries the
+    /// incumbent if one was found, and the honest bound.
+    pub fn is_limit(self) -> bool {
+        matches!(
+            self,
+            Status::TimeLimit | Status::NodeLimit | Status::IterationLimit
+        )
     }
 }
 
@@ -150,8 +177,12 @@ pub struct Stats {
     pub nodes: u64,
     /// Relaxations (or subproblems) solved.
     pub relaxations: u64,
-    /// Simplex / interior-point / master iterations.
-    pub iterations: u64,
+    /// Simplex or interior-point iterations summed over every continuous solve the backend
+    /// counted (HiGHS, Clarabel, good_lp, branch-and-bound relaxations; 0 for outer
+    /// approximation, which does not track them).
+    pub solver_iterations: u64,
+    /// Outer-approximation master iterations (master MILP solves); 0 for the other backends.
+    pub master_iterations: u64,
     /// Root relaxation bound before presolve.
     pub root_bound: Option<f64>,
     /// Root relaxation bound after presolve.
@@ -204,6 +235,18 @@ impl Solution {
     /// Relative gap [`relative_gap`]`(objective, best_bound)` (NaN if either is missing).
     pub fn gap(&self) -> f64 {
         relative_gap(self.objective, self.best_bound)
+    }
+}
+
+/// The model's sense of a value `v` of a lowered **minimisation** objective: `−v` when the model
+/// maximises (`negated`: the lowered objective is the negation of the model's), else `v`. The
+/// one place every backend and engine restores the sign of a maximised objective (values,
+/// bounds, root bounds, log lines).
+pub fn restore_sense(v: f64, negated: bool) -> f64 {
+    if negated {
+        -v
+    } else {
+        v
     }
 }
 

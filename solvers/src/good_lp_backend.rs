@@ -58,30 +58,6 @@ impl GoodLp {
     }
 }
 
-fn unsupported(class: ProblemClass, relax: bool) -> Option<SolveError> {
-    let hint = match class {
-        ProblemClass::Lp | ProblemClass::Milp => return None,
-        ProblemClass::Qp => ": microlp is linear only; use Highs or Clarabel",
-        ProblemClass::Miqp if relax => ": microlp is linear only; use Highs or Clarabel",
-        ProblemClass::Miqp => ": microlp is linear only; use BranchAndBound or OuterApproximation",
-        ProblemClass::Socp => ": microlp has no cones; use Clarabel",
-        ProblemClass::Misocp => ": microlp has no cones; use BranchAndBound or OuterApproximation",
-    };
-    Some(SolveError::Unsupported {
-        backend: NAME.into(),
-        class,
-        hint: hint.into(),
-    })
-}
-
-fn restore(v: f64, negated: bool) -> f64 {
-    if negated {
-        -v
-    } else {
-        v
-    }
-}
-
 /// The rows of a CSC matrix as sparse row vectors.
 fn rows_of(form: &MilpForm) -> Vec<Vec<(usize, f64)>> {
     let mut rows = vec![Vec::new(); form.num_rows()];
@@ -113,9 +89,7 @@ impl Solver for GoodLp {
 
     fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {
         let start = Instant::now();
-        if let Some(e) = unsupported(model.class(), options.relax_integrality) {
-            return Err(e);
-        }
+        crate::common::support::unsupported(self, model.class(), options.relax_integrality)?;
         let form = MilpForm::from_model(model)?;
         let integral = form.has_integers() && !options.relax_integrality;
         let rows = rows_of(&form);
@@ -253,7 +227,7 @@ fn run(
     let objective = form.model_objective(&values);
     let best_bound = match (status, stats.best_bound) {
         (Status::Optimal, _) if !integral => objective,
-        (_, Some(b)) if b.is_finite() => restore(b + form.offset, form.negated),
+        (_, Some(b)) if b.is_finite() => modeling::restore_sense(b + form.offset, form.negated),
         _ => f64::NAN,
     };
     Ok(Solution {
@@ -263,7 +237,7 @@ fn run(
         best_bound,
         stats: Stats {
             nodes: stats.nodes_solved,
-            iterations: stats.lp_iterations,
+            solver_iterations: stats.lp_iterations,
             ..Stats::default()
         },
         backend: NAME.into(),

@@ -25,7 +25,7 @@
 //! | `Infeasible` / `Unbounded` | proven (for B&B, an unbounded relaxation without incumbent is settled by a feasibility solve) |
 //! | `AlmostInfeasible` | infeasible to reduced accuracy only (Clarabel's `AlmostPrimalInfeasible`; B&B when only such nodes remained) |
 //! | `InfeasibleOrUnbounded` | one of the two, not told apart |
-//! | `TimeLimit` / `NodeLimit` | a limit stopped the search; the incumbent (if any) and the honest bound are returned |
+//! | `TimeLimit` / `NodeLimit` / `IterationLimit` | a limit stopped the search (wall clock; branch-and-bound nodes; interior-point, simplex or outer-approximation master iterations); the incumbent (if any) and the honest bound are returned ([`modeling::Status::is_limit`]) |
 //! | `NumericalError` | the gap could not be closed for numerical reasons (failed or almost-unbounded nodes, a stalled outer approximation, an unexpected master status); the incumbent and the honest bound are returned |
 //!
 //! `AlmostPrimalInfeasible` and `AlmostDualInfeasible` relaxations are never proofs: B&B keeps
@@ -40,11 +40,13 @@
 //!
 //! [`presolve`] (bound tightening, big-M coefficient tightening, node propagation) is shared by
 //! the two mixed-integer engines. [`relaxation`] is the interface between branch-and-bound and the
-//! continuous solver it runs on.
+//! continuous solver it runs on; its two implementations live beside their backends:
+//! [`clarabel_backend::ClarabelRelaxations`] and [`highs::HighsRelaxations`].
 #![warn(missing_docs)]
 
 pub mod bnb;
 pub mod clarabel_backend;
+mod common;
 pub mod good_lp_backend;
 pub mod highs;
 pub mod oa;

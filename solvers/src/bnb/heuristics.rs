@@ -56,25 +56,37 @@ pub(crate) struct DiveOutcome {
     pub point: Option<Vec<f64>>,
 }
 
-/// Fractional diving from the point `x` of the node with box `lo`, `hi` (see the module docs).
-/// `cutoff` is the incumbent value less the gap (minimisation form); no new solve starts after
-/// `deadline`.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn fractional_dive(
-    relax: &mut dyn Relaxation,
-    lo: &[f64],
-    hi: &[f64],
-    x: &[f64],
-    integer_cols: &[usize],
-    tol: f64,
-    max_solves: usize,
-    cutoff: f64,
-    deadline: Option<Instant>,
-    rule: DiveRule,
-) -> DiveOutcome {
+/// Where one dive starts and what it may spend.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct DiveParams<'a> {
+    /// Lower column bounds of the node the dive starts from.
+    pub lo: &'a [f64],
+    /// Upper column bounds of that node.
+    pub hi: &'a [f64],
+    /// The node's relaxation point.
+    pub x: &'a [f64],
+    /// The integer columns.
+    pub integer_cols: &'a [usize],
+    /// Integrality tolerance (`BnbSettings::integrality_tol`).
+    pub integrality_tol: f64,
+    /// Relaxations the dive may solve (`BnbSettings::dive_max_solves`).
+    pub max_solves: usize,
+    /// The incumbent value less the gap (minimisation form): a relaxation value at or above it
+    /// ends the dive.
+    pub cutoff: f64,
+    /// No new solve starts after this instant.
+    pub deadline: Option<Instant>,
+    /// The variable rule (`BnbSettings::dive_rule`).
+    pub rule: DiveRule,
+}
+
+/// Fractional diving from `p.x` in the box `p.lo`, `p.hi` (see the module docs).
+pub(crate) fn fractional_dive(relax: &mut dyn Relaxation, p: &DiveParams<'_>) -> DiveOutcome {
+    let (integer_cols, tol, max_solves) = (p.integer_cols, p.integrality_tol, p.max_solves);
+    let (cutoff, deadline, rule) = (p.cutoff, p.deadline, p.rule);
     let mut out = DiveOutcome::default();
-    let (mut lo, mut hi) = (lo.to_vec(), hi.to_vec());
-    let mut x = x.to_vec();
+    let (mut lo, mut hi) = (p.lo.to_vec(), p.hi.to_vec());
+    let mut x = p.x.to_vec();
     while (out.solves as usize) < max_solves && deadline.is_none_or(|d| Instant::now() < d) {
         for ((v, &l), &h) in x.iter_mut().zip(lo.iter()).zip(hi.iter()) {
             *v = v.max(l).min(h);
@@ -172,6 +184,26 @@ mod tests {
         assert_eq!(h, vec![0.0, 2.0, 1.0]);
     }
 
+    fn params<'a>(
+        lo: &'a [f64],
+        hi: &'a [f64],
+        x: &'a [f64],
+        max_solves: usize,
+        cutoff: f64,
+    ) -> DiveParams<'a> {
+        DiveParams {
+            lo,
+            hi,
+            x,
+            integer_cols: &[0, 1],
+            integrality_tol: 1e-6,
+            max_solves,
+            cutoff,
+            deadline: None,
+            rule: DiveRule::Fractional,
+        }
+    }
+
     #[test]
     fn dive_reaches_an_integral_point() {
         let lo = vec![0.0; 3];
@@ -179,49 +211,16 @@ mod tests {
         let mut toy = Toy;
         let root = toy.solve(&lo, &hi);
         assert_eq!(root.x, vec![1.0, 0.5, 0.0]);
-        let out = fractional_dive(
-            &mut toy,
-            &lo,
-            &hi,
-            &root.x,
-            &[0, 1],
-            1e-6,
-            10,
-            0.0,
-            None,
-            DiveRule::Fractional,
-        );
+        let out = fractional_dive(&mut toy, &params(&lo, &hi, &root.x, 10, 0.0));
         let p = out.point.expect("integral point");
         // x1 = 0.5 rounds up → (0.5, 1, 0); x0 = 0.5 up is infeasible, so it backtracks down.
         assert_eq!(p, vec![0.0, 1.0, 0.5]);
         assert_eq!(out.solves, 3);
         // The budget stops it early.
-        let out = fractional_dive(
-            &mut toy,
-            &lo,
-            &hi,
-            &root.x,
-            &[0, 1],
-            1e-6,
-            2,
-            0.0,
-            None,
-            DiveRule::Fractional,
-        );
+        let out = fractional_dive(&mut toy, &params(&lo, &hi, &root.x, 2, 0.0));
         assert!(out.point.is_none());
         // A cutoff below every relaxation value stops the dive.
-        let out = fractional_dive(
-            &mut toy,
-            &lo,
-            &hi,
-            &root.x,
-            &[0, 1],
-            1e-6,
-            10,
-            -5.0,
-            None,
-            DiveRule::Fractional,
-        );
+        let out = fractional_dive(&mut toy, &params(&lo, &hi, &root.x, 10, -5.0));
         assert!(out.point.is_none());
     }
 }

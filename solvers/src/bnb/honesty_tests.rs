@@ -62,7 +62,7 @@ impl RelaxationFactory for Injecting {
     }
     fn build(&self, lowered: &Lowered) -> Result<Box<dyn Relaxation>, SolveError> {
         Ok(Box::new(InjectingRelax {
-            inner: ClarabelRelaxationFactory::default().build(lowered)?,
+            inner: ClarabelRelaxations::default().build(lowered)?,
             inject: self.0,
         }))
     }

@@ -1,7 +1,11 @@
 //! [`BranchAndBound`]: our branch-and-bound for MILP, MIQP and MISOCP (continuous models are
 //! accepted too: the root is the answer), on continuous relaxations behind the
-//! [`RelaxationFactory`] trait — Clarabel by default ([`ClarabelRelaxationFactory`]), HiGHS or any
-//! other solver through [`BranchAndBound::with_relaxation`].
+//! [`RelaxationFactory`] trait — Clarabel by default ([`ClarabelRelaxations`]), HiGHS
+//! ([`HighsRelaxations`]) or any other solver through [`BranchAndBound::with_relaxation`]. The
+//! relaxations live beside their backends: `clarabel_backend/relaxation.rs` and
+//! `highs/relaxation.rs`.
+//!
+//! [`HighsRelaxations`]: crate::highs::HighsRelaxations
 //!
 //! The problem, in `Lowered`'s minimisation form (a maximisation is negated and restored at the
 //! end):
@@ -21,7 +25,6 @@
 //!   reliability / strong branching optional).
 //! - `heuristics.rs` — rounding (+ repair by re-solving with the integers fixed) and fractional
 //!   diving.
-//! - `relaxation_clarabel.rs` — the Clarabel relaxation, built once and updated in place.
 //! - `presolve_adapter.rs` — the single call site of [`crate::presolve`] (root presolve, node
 //!   propagation).
 //! - `search.rs` — the loop; `stats.rs` — counters and the progress log.
@@ -36,7 +39,6 @@
 mod branching;
 mod heuristics;
 mod presolve_adapter;
-mod relaxation_clarabel;
 mod search;
 mod settings;
 mod stats;
@@ -47,9 +49,9 @@ mod honesty_tests;
 #[cfg(test)]
 mod tests;
 
-pub use relaxation_clarabel::{ClarabelRelaxation, ClarabelRelaxationFactory};
 pub use settings::{BnbSettings, BranchingRule, ChildOrder, DiveRule};
 
+use crate::clarabel_backend::ClarabelRelaxations;
 use crate::relaxation::RelaxationFactory;
 use modeling::{Capabilities, Model, Options, Solution, SolveError, Solver};
 
@@ -91,7 +93,7 @@ impl std::fmt::Debug for BranchAndBound {
 impl BranchAndBound {
     /// Branch-and-bound on Clarabel relaxations with default settings.
     pub fn new() -> Self {
-        Self::with_relaxation(Box::new(ClarabelRelaxationFactory::default()))
+        Self::with_relaxation(Box::new(ClarabelRelaxations::default()))
     }
 
     /// Branch-and-bound on relaxations built by `factory` (e.g. HiGHS LP/QP relaxations).

@@ -46,6 +46,8 @@ use super::presolve_adapter::{self, NodePropagator, RootPresolve};
 use super::settings::{BnbSettings, ChildOrder};
 use super::stats::{Counters, Progress};
 use super::tree::{self, BoundChange, Branch, Node, OpenNodes};
+use crate::common::incumbent::Incumbents;
+use crate::common::termination::{self, Limit};
 use crate::relaxation::{RelaxResult, RelaxStatus, Relaxation, RelaxationFactory};
 use modeling::{Lowered, Model, Options, Solution, SolveError, Stats, Status};
 use std::time::Instant;
@@ -53,21 +55,7 @@ use std::time::Instant;
 /// Backend name.
 pub(crate) const NAME: &str = "branch-and-bound";
 
-/// Why the loop stopped early.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Stop {
-    Time,
-    Nodes,
-}
-
-struct Incumbent {
-    x: Vec<f64>,
-    /// Minimisation-form objective in the original model.
-    obj: f64,
-}
-
 struct Search<'a> {
-    model: &'a Model,
     options: &'a Options,
     settings: &'a BnbSettings,
     original: Lowered,
@@ -77,7 +65,7 @@ struct Search<'a> {
     relax: Box<dyn Relaxation>,
     propagator: Option<NodePropagator>,
     pc: Pseudocosts,
-    incumbent: Option<Incumbent>,
+    incumbents: Incumbents<'a>,
     open: OpenNodes,
     counters: Counters,
     progress: Progress,
@@ -164,8 +152,8 @@ pub(crate) fn solve(
         }
     }
     let n = work.columns.len();
+    let incumbents = Incumbents::new(model, &original.objective, settings.check_tol);
     let mut search = Search {
-        model,
         options,
         settings,
         root_lo: work.columns.iter().map(|c| c.lo).collect(),
@@ -175,7 +163,7 @@ pub(crate) fn solve(
         relax,
         propagator,
         pc: Pseudocosts::new(n),
-        incumbent: None,
+        incumbents,
         open: OpenNodes::default(),
         counters: extra,
         progress,
@@ -212,7 +200,7 @@ pub(crate) fn solve(
         };
         sol.stats.nodes += f.stats.nodes;
         sol.stats.relaxations += f.stats.relaxations;
-        sol.stats.iterations += f.stats.iterations;
+        sol.stats.solver_iterations += f.stats.solver_iterations;
         sol.stats.seconds = start.elapsed().as_secs_f64();
     }
     Ok(sol)
@@ -221,17 +209,14 @@ pub(crate) fn solve(
 /// The loop's result: stopped by a limit, unbounded, or complete.
 enum Outcome {
     Complete,
-    Stopped(Stop),
+    Stopped(Limit),
     Unbounded,
 }
 
 impl Search<'_> {
+    /// `v` (minimisation form) in the model's sense ([`modeling::restore_sense`]).
     fn to_model(&self, v: f64) -> f64 {
-        if self.original.objective.negated {
-            -v
-        } else {
-            v
-        }
+        self.incumbents.to_model(v)
     }
 
     /// The pruning tolerance at incumbent value `inc` ([`modeling::gap_tolerance`]).
@@ -241,7 +226,7 @@ impl Search<'_> {
 
     /// True if a node with lower bound `bound` cannot improve the incumbent enough.
     fn prunable(&self, bound: f64) -> bool {
-        match &self.incumbent {
+        match self.incumbents.best() {
             Some(inc) => inc.obj - bound <= self.gap_tol(inc.obj),
             None => false,
         }
@@ -249,7 +234,7 @@ impl Search<'_> {
 
     /// Values below this can still improve the incumbent (+∞ without one).
     fn cutoff(&self) -> f64 {
-        match &self.incumbent {
+        match self.incumbents.best() {
             Some(inc) => inc.obj - self.gap_tol(inc.obj),
             None => f64::INFINITY,
         }
@@ -285,16 +270,13 @@ impl Search<'_> {
             .min(self.dropped_bound)
             .min(self.almost_bound)
             .min(extra);
-        match &self.incumbent {
-            Some(inc) => b.min(inc.obj),
-            None => b,
-        }
+        b.min(self.incumbents.ub())
     }
 
     fn log(&mut self, force: bool, extra: f64) {
         let inc = self
-            .incumbent
-            .as_ref()
+            .incumbents
+            .best()
             .map_or(f64::NAN, |i| self.to_model(i.obj));
         let bound = self.to_model(self.global_bound(extra));
         let open = self.open.len();
@@ -309,31 +291,23 @@ impl Search<'_> {
         }
     }
 
-    /// Accepts `x` as incumbent if it passes `Model::check` and improves. Returns `true` if
-    /// the point passed the check.
+    /// Clamps `x` into the original bounds and offers it to the incumbent store
+    /// ([`Incumbents::offer`]); a new incumbent switches the queue to best bound and is logged.
+    /// Returns `true` if the point passed the check (improving or not).
     fn offer(&mut self, mut x: Vec<f64>, source: &str) -> bool {
         self.clamp(&mut x);
-        let violations = self.model.check_point(&x, self.settings.check_tol);
-        if !violations.is_empty() {
-            return false;
-        }
-        let obj = self.original.objective.min_value(&x);
-        if !obj.is_finite() {
-            return false;
-        }
-        let better = self.incumbent.as_ref().is_none_or(|inc| obj < inc.obj);
-        if better {
-            self.incumbent = Some(Incumbent { x, obj });
+        let offer = self.incumbents.offer(x);
+        if offer.improved() {
             self.counters.incumbents += 1;
             self.open.switch_to_best_bound();
             let msg = format!(
                 "incumbent {:.9e} from {source} at node {}",
-                self.to_model(obj),
+                self.to_model(self.incumbents.ub()),
                 self.counters.nodes
             );
             self.progress.message(&msg);
         }
-        true
+        offer.feasible()
     }
 
     /// Rounds the integers of `x`, checks, and if that fails and `repair` is on, fixes the
@@ -365,18 +339,18 @@ impl Search<'_> {
         }
         if dive && self.settings.dive_max_solves > 0 {
             let cutoff = self.cutoff();
-            let out = heuristics::fractional_dive(
-                self.relax.as_mut(),
+            let params = heuristics::DiveParams {
                 lo,
                 hi,
                 x,
-                &self.integer_cols,
-                self.settings.integrality_tol,
-                self.settings.dive_max_solves,
+                integer_cols: &self.integer_cols,
+                integrality_tol: self.settings.integrality_tol,
+                max_solves: self.settings.dive_max_solves,
                 cutoff,
-                self.options.time_limit.map(|t| self.start + t),
-                self.settings.dive_rule,
-            );
+                deadline: self.options.time_limit.map(|t| self.start + t),
+                rule: self.settings.dive_rule,
+            };
+            let out = heuristics::fractional_dive(self.relax.as_mut(), &params);
             self.counters.dives += 1;
             self.counters.relaxations += out.solves;
             self.counters.iterations += out.iterations;
@@ -410,13 +384,13 @@ impl Search<'_> {
                 continue;
             }
             let stop = if self.time_up() {
-                Some(Stop::Time)
+                Some(Limit::Time)
             } else if self
                 .options
                 .node_limit
                 .is_some_and(|l| self.counters.nodes >= l)
             {
-                Some(Stop::Nodes)
+                Some(Limit::Nodes)
             } else {
                 None
             };
@@ -476,7 +450,7 @@ impl Search<'_> {
                 if self.time_up() {
                     // Stopped by the deadline: the node stays open (its bound is kept).
                     self.open.push(node);
-                    return Some(Outcome::Stopped(Stop::Time));
+                    return Some(Outcome::Stopped(Limit::Time));
                 }
                 let msg = format!("node {}: relaxation failed ({msg})", node.id);
                 self.progress.message(&msg);
@@ -712,6 +686,30 @@ impl Search<'_> {
         }
     }
 
+    /// The final status ([`termination`] decides a completed search with an incumbent).
+    fn status(&self, outcome: Outcome, bound: f64) -> Status {
+        match outcome {
+            Outcome::Unbounded if self.incumbents.is_some() || self.integer_cols.is_empty() => {
+                Status::Unbounded
+            }
+            Outcome::Unbounded => Status::InfeasibleOrUnbounded,
+            Outcome::Stopped(limit) => limit.status(),
+            Outcome::Complete => match self.incumbents.best() {
+                Some(inc) => {
+                    let exact =
+                        !(self.uncertain || (self.integer_cols.is_empty() && self.root_almost));
+                    // Without failed nodes, the bound left out of the almost-infeasible ones.
+                    let certain = (self.dropped_bound >= f64::INFINITY)
+                        .then(|| self.open.min_bound().min(inc.obj));
+                    termination::complete(inc.obj, bound, certain, exact, self.options)
+                }
+                None if self.dropped_bound < f64::INFINITY => Status::NumericalError,
+                None if self.almost_bound < f64::INFINITY => Status::AlmostInfeasible,
+                None => Status::Infeasible,
+            },
+        }
+    }
+
     /// Builds the [`Solution`].
     fn finish(
         &mut self,
@@ -721,38 +719,8 @@ impl Search<'_> {
     ) -> Solution {
         self.log(true, f64::INFINITY);
         let bound = self.global_bound(f64::INFINITY);
-        let closed = |b: f64, inc: &Incumbent| modeling::gap_closed(inc.obj, b, self.options);
-        let status = match outcome {
-            Outcome::Unbounded if self.incumbent.is_some() || self.integer_cols.is_empty() => {
-                Status::Unbounded
-            }
-            Outcome::Unbounded => Status::InfeasibleOrUnbounded,
-            Outcome::Stopped(Stop::Time) => Status::TimeLimit,
-            Outcome::Stopped(Stop::Nodes) => Status::NodeLimit,
-            Outcome::Complete => match &self.incumbent {
-                Some(inc) if closed(bound, inc) => {
-                    if self.uncertain || (self.integer_cols.is_empty() && self.root_almost) {
-                        Status::AlmostOptimal
-                    } else {
-                        Status::Optimal
-                    }
-                }
-                Some(inc) if self.dropped_bound >= f64::INFINITY => {
-                    // Open only through almost-infeasible nodes.
-                    let without = self.open.min_bound().min(inc.obj);
-                    if closed(without, inc) {
-                        Status::AlmostOptimal
-                    } else {
-                        Status::NumericalError
-                    }
-                }
-                Some(_) => Status::NumericalError,
-                None if self.dropped_bound < f64::INFINITY => Status::NumericalError,
-                None if self.almost_bound < f64::INFINITY => Status::AlmostInfeasible,
-                None => Status::Infeasible,
-            },
-        };
-        let mut sol = match (&self.incumbent, status) {
+        let status = self.status(outcome, bound);
+        let mut sol = match (self.incumbents.best(), status) {
             (None, _) | (_, Status::InfeasibleOrUnbounded) => Solution::without_point(status, NAME),
             (Some(inc), _) => Solution {
                 status,
@@ -775,12 +743,13 @@ impl Search<'_> {
             seconds: self.start.elapsed().as_secs_f64(),
             nodes: self.counters.nodes,
             relaxations: self.counters.relaxations,
-            iterations: self.counters.iterations,
+            solver_iterations: self.counters.iterations,
             root_bound: match unpresolved_root {
                 None => root,
                 Some(v) => v.map(|v| self.to_model(v)),
             },
             root_bound_presolved: if presolve_ran { root } else { None },
+            master_iterations: 0,
             cuts: 0,
         };
         let c = &self.counters;

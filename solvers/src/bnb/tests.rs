@@ -500,7 +500,7 @@ impl RelaxationFactory for Counting {
     fn build(&self, lowered: &Lowered) -> Result<Box<dyn Relaxation>, SolveError> {
         self.builds.set(self.builds.get() + 1);
         Ok(Box::new(CountingRelax {
-            inner: ClarabelRelaxationFactory::default().build(lowered)?,
+            inner: ClarabelRelaxations::default().build(lowered)?,
             solves: self.solves.clone(),
         }))
     }
@@ -657,7 +657,7 @@ fn measure_footsteps() -> TestResult {
             println!(
                 "{:<16} {:<10} {:<10} obj {:>12.6} bound {:>12.6} nodes {:>6} relax {:>6} iters {:>7} root {:?} presolved {:?} {:.3}s",
                 m.name(), label, s.status.name(), s.objective, s.best_bound, s.stats.nodes, s.stats.relaxations,
-                s.stats.iterations, s.stats.root_bound, s.stats.root_bound_presolved, t.elapsed().as_secs_f64()
+                s.stats.solver_iterations, s.stats.root_bound, s.stats.root_bound_presolved, t.elapsed().as_secs_f64()
             );
             if s.has_point() {
                 assert_checked(&m, &s);
@@ -696,7 +696,7 @@ fn measure_in_place_vs_rebuild() -> TestResult {
                 (lo, hi)
             })
             .collect();
-        let f = ClarabelRelaxationFactory::default();
+        let f = ClarabelRelaxations::default();
         let t = std::time::Instant::now();
         let mut r = f.build(&l)?;
         let a: Vec<_> = boxes.iter().map(|(lo, hi)| r.solve(lo, hi)).collect();

@@ -43,6 +43,7 @@ pub use ffi::{CallStatus, HighsError, HighsModel, NewCol, NewRow};
 pub use relaxation::HighsRelaxations;
 pub use status::ModelStatus;
 
+use crate::common::{support, termination};
 use modeling::{
     Capabilities, MilpForm, Model, Options, ProblemClass, Solution, SolveError, Solver, Stats,
     Status,
@@ -185,42 +186,9 @@ fn lp_file_names(names: &[String]) -> Vec<String> {
         .collect()
 }
 
-/// Why HiGHS cannot take a model of `class` (`None` when it can).
-fn unsupported(class: ProblemClass, relax: bool) -> Option<SolveError> {
-    let hint = match class {
-        ProblemClass::Lp | ProblemClass::Milp | ProblemClass::Qp => return None,
-        ProblemClass::Miqp if relax => return None,
-        ProblemClass::Miqp => {
-            ": HiGHS 1.16 refuses a quadratic objective with integers; use BranchAndBound or \
-             OuterApproximation (or Options::relax_integrality for the QP relaxation)"
-        }
-        ProblemClass::Socp => {
-            ": HiGHS has no cone constraints; use Clarabel (or BranchAndBound / \
-             OuterApproximation for mixed-integer cone programs)"
-        }
-        ProblemClass::Misocp => {
-            ": HiGHS has no cone constraints; use BranchAndBound or OuterApproximation"
-        }
-    };
-    Some(SolveError::Unsupported {
-        backend: NAME.into(),
-        class,
-        hint: hint.into(),
-    })
-}
-
 fn finish(mut s: Solution, start: Instant) -> Solution {
     s.stats.seconds = start.elapsed().as_secs_f64();
     s
-}
-
-/// The model's sense of a value of the loaded (minimisation) objective.
-fn restore(v: f64, negated: bool) -> f64 {
-    if negated {
-        -v
-    } else {
-        v
-    }
 }
 
 /// A run interrupted by our deadline callback after the deadline is a time limit.
@@ -228,17 +196,6 @@ fn interrupted_is_time_limit(status: ModelStatus, deadline: Option<Instant>) -> 
     match (status, deadline) {
         (ModelStatus::Interrupt, Some(d)) if Instant::now() >= d => ModelStatus::TimeLimit,
         _ => status,
-    }
-}
-
-/// The status to report for a MIP run that HiGHS called `status`, with incumbent `ub` and dual
-/// bound `lb` (minimisation form): `Optimal` only when [`modeling::gap_closed`] holds.
-fn honest_mip_status(st: Status, ub: f64, lb: Option<f64>, options: &Options) -> Status {
-    match (st, lb) {
-        (Status::Optimal, Some(lb)) if !modeling::gap_closed(ub, lb, options) => {
-            Status::AlmostOptimal
-        }
-        _ => st,
     }
 }
 
@@ -257,7 +214,7 @@ fn extract(
     })?;
     if integral && st == Status::Optimal && h.has_feasible_point() {
         let lb = h.mip_dual_bound().filter(|b| !b.is_nan());
-        st = honest_mip_status(st, h.objective_value(), lb, options);
+        st = termination::certified(st, h.objective_value(), lb, options);
     }
     let mut sol = Solution::without_point(st, NAME);
     let may_have_point = matches!(
@@ -266,12 +223,13 @@ fn extract(
             | Status::AlmostOptimal
             | Status::TimeLimit
             | Status::NodeLimit
+            | Status::IterationLimit
             | Status::Other
     );
     if may_have_point && h.has_feasible_point() {
         let (x, _) = h.primal_solution()?;
         sol.values = x;
-        sol.objective = restore(h.objective_value(), negated);
+        sol.objective = modeling::restore_sense(h.objective_value(), negated);
     } else if st == Status::Optimal && h.num_cols() > 0 {
         return Err(SolveError::Backend {
             backend: NAME.into(),
@@ -281,7 +239,7 @@ fn extract(
     if integral {
         if sol.has_point() {
             if let Some(b) = h.mip_dual_bound().filter(|b| b.is_finite()) {
-                sol.best_bound = restore(b, negated);
+                sol.best_bound = modeling::restore_sense(b, negated);
             }
         }
     } else if st == Status::Optimal {
@@ -289,7 +247,7 @@ fn extract(
     }
     sol.stats = Stats {
         nodes: if integral { h.mip_node_count() } else { 0 },
-        iterations: h.iteration_count(),
+        solver_iterations: h.iteration_count(),
         ..Stats::default()
     };
     Ok(finish(sol, start))
@@ -358,9 +316,7 @@ impl Solver for Highs {
     }
 
     fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {
-        if let Some(e) = unsupported(model.class(), options.relax_integrality) {
-            return Err(e);
-        }
+        support::unsupported(self, model.class(), options.relax_integrality)?;
         self.solve_form(&MilpForm::from_model(model)?, options)
     }
 }
@@ -373,9 +329,7 @@ impl Highs {
     pub fn solve_form(&self, form: &MilpForm, options: &Options) -> Result<Solution, SolveError> {
         let start = Instant::now();
         if form.has_integers() && form.is_quadratic() && !options.relax_integrality {
-            if let Some(e) = unsupported(ProblemClass::Miqp, false) {
-                return Err(e);
-            }
+            support::unsupported(self, ProblemClass::Miqp, false)?;
         }
         if form.num_cols() == 0 {
             return Ok(solve_without_columns(form, start));
@@ -391,7 +345,7 @@ impl Highs {
             let st = disambiguate(form, integral, options, deadline)?;
             let mut s = Solution::without_point(st, NAME);
             s.stats.nodes = if integral { h.mip_node_count() } else { 0 };
-            s.stats.iterations = h.iteration_count();
+            s.stats.solver_iterations = h.iteration_count();
             return Ok(finish(s, start));
         }
         extract(&h, status, form.negated, integral, options, start)

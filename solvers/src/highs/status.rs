@@ -8,7 +8,8 @@
 //! | `kUnbounded` | `Unbounded` |
 //! | `kUnboundedOrInfeasible` | `InfeasibleOrUnbounded` (the backend tries to tell them apart first) |
 //! | `kTimeLimit` | `TimeLimit` |
-//! | `kIterationLimit`, `kSolutionLimit` (node, leaf or improving-solution limit) | `NodeLimit` |
+//! | `kIterationLimit` | `IterationLimit` |
+//! | `kSolutionLimit` (node, leaf or improving-solution limit) | `NodeLimit` |
 //! | `kObjectiveBound`, `kObjectiveTarget`, `kInterrupt`, `kHighsInterrupt`, `kUnknown` | `Other` |
 //! | `kNotset`, `kLoadError`, `kModelError`, `kPresolveError`, `kSolveError`, `kPostsolveError`, `kMemoryLimit` | `SolveError::Backend` |
 
@@ -130,7 +131,8 @@ impl ModelStatus {
             ModelStatus::Unbounded => Ok(Status::Unbounded),
             ModelStatus::UnboundedOrInfeasible => Ok(Status::InfeasibleOrUnbounded),
             ModelStatus::TimeLimit => Ok(Status::TimeLimit),
-            ModelStatus::IterationLimit | ModelStatus::SolutionLimit => Ok(Status::NodeLimit),
+            ModelStatus::IterationLimit => Ok(Status::IterationLimit),
+            ModelStatus::SolutionLimit => Ok(Status::NodeLimit),
             ModelStatus::ObjectiveBound
             | ModelStatus::ObjectiveTarget
             | ModelStatus::Interrupt
@@ -184,7 +186,7 @@ mod tests {
         );
         assert_eq!(
             ModelStatus::IterationLimit.to_status(),
-            Ok(Status::NodeLimit)
+            Ok(Status::IterationLimit)
         );
         assert_eq!(ModelStatus::Interrupt.to_status(), Ok(Status::Other));
         for s in [

@@ -157,7 +157,7 @@ fn qp_with_cross_term_uses_half_xqx_convention() {
         "{:?}",
         s.values
     );
-    assert!(s.stats.iterations > 0);
+    assert!(s.stats.solver_iterations > 0);
 }
 
 #[test]
@@ -591,20 +591,20 @@ fn solve_form_refuses_miqp_forms_and_solves_the_others() {
 fn optimal_is_reported_only_with_the_gap_closed() {
     let o = Options::default().rel_gap(1e-4).abs_gap(1e-6);
     assert_eq!(
-        super::honest_mip_status(Status::Optimal, 10.0, Some(10.0 - 5e-4), &o),
+        crate::common::termination::certified(Status::Optimal, 10.0, Some(10.0 - 5e-4), &o),
         Status::Optimal
     );
     assert_eq!(
-        super::honest_mip_status(Status::Optimal, 10.0, Some(9.9), &o),
+        crate::common::termination::certified(Status::Optimal, 10.0, Some(9.9), &o),
         Status::AlmostOptimal
     );
     // |ub| < 1: HiGHS's |ub|-relative gap is stricter than ours, so its optimum stays optimal.
     assert_eq!(
-        super::honest_mip_status(Status::Optimal, 0.01, Some(0.01 - 5e-5), &o),
+        crate::common::termination::certified(Status::Optimal, 0.01, Some(0.01 - 5e-5), &o),
         Status::Optimal
     );
     assert_eq!(
-        super::honest_mip_status(Status::TimeLimit, 10.0, Some(0.0), &o),
+        crate::common::termination::certified(Status::TimeLimit, 10.0, Some(0.0), &o),
         Status::TimeLimit
     );
 }

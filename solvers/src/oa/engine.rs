@@ -5,6 +5,8 @@ use super::master::Master;
 use super::nonlinear::Nonlinear;
 use super::subproblem::{self, SubStatus};
 use super::{Cut, OaSettings, NAME};
+use crate::common::incumbent::Incumbents;
+use crate::common::termination::{self, Limit};
 use crate::highs::ModelStatus;
 use crate::presolve::presolve;
 use crate::Clarabel;
@@ -15,25 +17,16 @@ use std::time::Instant;
 /// Tolerance (relative) under which a cone counts as active at a subproblem solution.
 const ACTIVE_TOL: f64 = 1e-5;
 
-/// The best point found so far.
-struct Incumbent {
-    /// Values by model variable.
-    x: Vec<f64>,
-    /// Minimisation-form objective.
-    obj: f64,
-}
-
 /// Everything one run keeps.
 struct Run<'a> {
     model: &'a Model,
     options: &'a Options,
-    settings: &'a OaSettings,
     original: Lowered,
     start: Instant,
     /// The time limit as an instant.
     deadline: Option<Instant>,
     stats: Stats,
-    best: Option<Incumbent>,
+    incumbents: Incumbents<'a>,
 }
 
 impl Run<'_> {
@@ -46,39 +39,25 @@ impl Run<'_> {
         self.time_left().is_some_and(|t| t <= 0.0)
     }
 
+    /// `v` (minimisation form) in the model's sense ([`modeling::restore_sense`]).
     fn to_model(&self, v: f64) -> f64 {
-        if self.original.objective.negated {
-            -v
-        } else {
-            v
-        }
+        self.incumbents.to_model(v)
     }
 
-    /// Offers `x` (values by model variable) as an incumbent: integral columns are rounded, the
-    /// point is checked in the original model, and kept if it improves. Returns whether it did.
+    /// Rounds the integral columns of `x` (values by model variable) and offers it to the
+    /// incumbent store ([`Incumbents::offer`]). Returns whether it became the incumbent.
     fn offer(&mut self, mut x: Vec<f64>) -> bool {
         for (v, c) in x.iter_mut().zip(&self.original.columns) {
             if c.kind.is_integral() {
                 *v = v.round();
             }
         }
-        if !self
-            .model
-            .check_point(&x, self.settings.check_tol)
-            .is_empty()
-        {
-            return false;
-        }
-        let obj = self.original.objective.min_value(&x);
-        if !obj.is_finite() || self.best.as_ref().is_some_and(|b| b.obj <= obj) {
-            return false;
-        }
-        self.best = Some(Incumbent { x, obj });
-        true
+        self.incumbents.offer(x).improved()
     }
 
+    /// The incumbent's minimisation-form objective (`+∞` without one).
     fn ub(&self) -> f64 {
-        self.best.as_ref().map_or(f64::INFINITY, |b| b.obj)
+        self.incumbents.ub()
     }
 
     /// The workspace's gap test ([`modeling::gap_closed`]) for the incumbent and `lb`.
@@ -86,30 +65,20 @@ impl Run<'_> {
         modeling::gap_closed(self.ub(), lb, self.options)
     }
 
-    /// The status when the loop cannot make progress: `Optimal` only if the gap is closed;
-    /// `AlmostOptimal` if it is within 100 times the tolerance (the cut tolerance limits how
-    /// far it closes); else `NumericalError`. The incumbent and the proven bound are returned
-    /// either way, so the reported gap is the true one.
-    fn stalled(&self, lb: f64) -> Status {
-        let ub = self.ub();
-        if !ub.is_finite() || !lb.is_finite() {
-            return Status::NumericalError;
-        }
-        if self.converged(lb) {
-            return Status::Optimal;
-        }
-        if ub - lb <= 100.0 * modeling::gap_tolerance(ub, self.options) {
-            Status::AlmostOptimal
-        } else {
-            Status::NumericalError
-        }
+    /// The status of a loop that cannot make progress, from [`termination::stalled`]: `Optimal`
+    /// only if the gap is closed anyway; `AlmostOptimal` within
+    /// [`termination::STALL_FACTOR`] × the tolerance (the cut tolerance limits how far it
+    /// closes); else `NumericalError`. The incumbent and the proven bound are returned either
+    /// way, so the reported gap is the true one.
+    fn stall_status(&self, lb: f64) -> Status {
+        termination::stalled(self.ub(), lb, self.options)
     }
 
     /// The final solution.
     fn finish(mut self, status: Status, lb: f64) -> Solution {
         self.stats.seconds = self.start.elapsed().as_secs_f64();
         let backend = NAME.to_string();
-        match self.best.take() {
+        match self.incumbents.take() {
             Some(b) => {
                 let bound = if status == Status::Optimal {
                     lb.min(b.obj)
@@ -155,15 +124,15 @@ pub(crate) fn run(
     let start = Instant::now();
     let original = modeling::lower(model)?;
     let clarabel = Clarabel::default().tolerance(settings.subproblem_tol);
+    let incumbents = Incumbents::new(model, &original.objective, settings.check_tol);
     let mut run = Run {
         model,
         options,
-        settings,
         original,
         start,
         deadline: options.time_limit.and_then(|t| start.checked_add(t)),
         stats: Stats::default(),
-        best: None,
+        incumbents,
     };
     let n = run.original.columns.len();
     let has_integers = run.original.columns.iter().any(|c| c.kind.is_integral());
@@ -234,25 +203,25 @@ pub(crate) fn run(
         let c = &run.original.columns[j];
         c.kind == VarKind::Binary || (c.lo >= 0.0 && c.hi <= 1.0)
     });
-    let max_iter = options.node_limit.unwrap_or(settings.max_iterations);
+    let max_iter = options.iteration_limit.unwrap_or(settings.iteration_limit);
     let mut visited: HashSet<Vec<i64>> = HashSet::new();
     let mut lb = f64::NEG_INFINITY;
 
     // 4. The loop.
     let status = loop {
-        if run.stats.iterations >= max_iter {
-            break Status::NodeLimit;
+        if run.stats.master_iterations >= max_iter {
+            break Limit::Iterations.status();
         }
         if run.out_of_time() {
-            break Status::TimeLimit;
+            break Limit::Time.status();
         }
-        run.stats.iterations += 1;
-        let warm = run.best.as_ref().map(|b| nl.extend_point(&b.x, total));
+        run.stats.master_iterations += 1;
+        let warm = run.incumbents.best().map(|b| nl.extend_point(&b.x, total));
         let t_master = Instant::now();
         let out = match master.solve(run.deadline, warm.as_deref()) {
             Ok(out) => out,
             // A failed master keeps the incumbent (and the bound so far).
-            Err(e) if run.best.is_some() => {
+            Err(e) if run.incumbents.is_some() => {
                 if options.verbose {
                     eprintln!("[{NAME}] {e}; stopping with the incumbent");
                 }
@@ -267,14 +236,14 @@ pub(crate) fn run(
             ModelStatus::Infeasible => {
                 // Every cut is valid, so an infeasible master with an incumbent means the
                 // incumbent is optimal up to the tolerances; without one the model is infeasible.
-                if run.best.is_some() {
+                if run.incumbents.is_some() {
                     lb = run.ub();
                     break Status::Optimal;
                 }
                 break Status::Infeasible;
             }
             ModelStatus::Unbounded | ModelStatus::UnboundedOrInfeasible => {
-                break if relaxation_unbounded || run.best.is_some() {
+                break if relaxation_unbounded || run.incumbents.is_some() {
                     Status::Unbounded
                 } else {
                     Status::InfeasibleOrUnbounded
@@ -287,13 +256,13 @@ pub(crate) fn run(
                 }
                 break Status::TimeLimit;
             }
-            other if run.best.is_some() => {
+            other if run.incumbents.is_some() => {
                 // An unexpected answer: stop honestly, keeping the incumbent and the bound.
                 if options.verbose {
                     eprintln!(
                         "[{NAME}] master MILP ended with status {other} at iteration {}; \
                          stopping with the incumbent",
-                        run.stats.iterations
+                        run.stats.master_iterations
                     );
                 }
                 lb = lb.max(out.bound);
@@ -304,7 +273,7 @@ pub(crate) fn run(
                     backend: NAME.to_string(),
                     message: format!(
                         "master MILP ended with status {other} at iteration {}",
-                        run.stats.iterations
+                        run.stats.master_iterations
                     ),
                 })
             }
@@ -360,7 +329,7 @@ pub(crate) fn run(
             eprintln!(
                 "[{NAME}] it {:>3}  LB {:.8e}  UB {:.8e}  cuts {:>5} (+{})  master {:.3}s \
                  ({} nodes)  total {:.3}s",
-                run.stats.iterations,
+                run.stats.master_iterations,
                 run.to_model(lb),
                 run.to_model(run.ub()),
                 run.stats.cuts,
@@ -377,8 +346,8 @@ pub(crate) fn run(
             // Nothing is violated at x̂ and ŷ's subproblem is solved: converged up to the cut
             // tolerance. Any remaining (tiny) violation still gets its cut once.
             let (strict, worst) = nl.violated_cuts(&xm, 0.0);
-            if strict.is_empty() || worst <= 1e-12 || run.best.is_some() {
-                break run.stalled(lb);
+            if strict.is_empty() || worst <= 1e-12 || run.incumbents.is_some() {
+                break run.stall_status(lb);
             }
             new_cuts = strict;
         }
@@ -386,7 +355,7 @@ pub(crate) fn run(
         run.stats.cuts += added as u64;
         if added == 0 {
             // Every cut was degenerate: the master would return the same point again.
-            break run.stalled(lb);
+            break run.stall_status(lb);
         }
     };
     Ok(run.finish(status, lb))
@@ -470,24 +439,21 @@ mod tests {
         m.minimize(LinExpr::from(x))?;
         let options = Options::default().rel_gap(1e-4).abs_gap(1e-6);
         let settings = OaSettings::default();
-        let run = Run {
+        let mut run = Run {
             model: &m,
             options: &options,
-            settings: &settings,
             original: modeling::lower(&m)?,
             start: Instant::now(),
             deadline: None,
             stats: Stats::default(),
-            best: Some(Incumbent {
-                x: vec![10.0],
-                obj: 10.0,
-            }),
+            incumbents: Incumbents::new(&m, &modeling::lower(&m)?.objective, settings.check_tol),
         };
+        assert!(run.offer(vec![10.0]));
         // Tolerance at ub = 10: max(1e-6, 1e-4 · 10) = 1e-3.
-        assert_eq!(run.stalled(10.0 - 0.9e-3), Status::Optimal);
-        assert_eq!(run.stalled(10.0 - 50e-3), Status::AlmostOptimal);
-        assert_eq!(run.stalled(10.0 - 0.5), Status::NumericalError);
-        assert_eq!(run.stalled(f64::NEG_INFINITY), Status::NumericalError);
+        assert_eq!(run.stall_status(10.0 - 0.9e-3), Status::Optimal);
+        assert_eq!(run.stall_status(10.0 - 50e-3), Status::AlmostOptimal);
+        assert_eq!(run.stall_status(10.0 - 0.5), Status::NumericalError);
+        assert_eq!(run.stall_status(f64::NEG_INFINITY), Status::NumericalError);
         // The final solution carries the proven bound, not the incumbent.
         let s = run.finish(Status::AlmostOptimal, 9.95);
         assert_eq!(s.status, Status::AlmostOptimal);

@@ -102,9 +102,9 @@ fn unexpected_master_status_keeps_the_incumbent() -> Result<(), Box<dyn std::err
     let (m, _) = miqp()?;
     let exact = OuterApproximation::default().solve(&m, &Options::default())?;
     assert!(
-        exact.stats.iterations >= 3,
+        exact.stats.master_iterations >= 3,
         "{} iterations",
-        exact.stats.iterations
+        exact.stats.master_iterations
     );
     master::hook::set(Some((3, ModelStatus::Unknown)));
     let s = OuterApproximation::default().solve(&m, &Options::default())?;
@@ -117,7 +117,7 @@ fn unexpected_master_status_keeps_the_incumbent() -> Result<(), Box<dyn std::err
         "bound {}",
         s.best_bound
     );
-    assert_eq!(s.stats.iterations, 3);
+    assert_eq!(s.stats.master_iterations, 3);
     // Without an incumbent yet, the failure is an error that names the status.
     master::hook::set(Some((1, ModelStatus::Unknown)));
     let e = OuterApproximation::default()

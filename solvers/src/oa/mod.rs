@@ -34,13 +34,14 @@
 //! cut is violated at `x̂`, then `x̂` is feasible within the cut tolerance and the master value
 //! equals its objective, so the loop has converged up to that tolerance and stops.
 //! Maximisation is handled through the negated (minimisation) objective of [`Lowered`].
-//! Limits: `Options::node_limit` caps master iterations ([`Status::NodeLimit`]), the time limit
-//! gives [`Status::TimeLimit`]; both return the best incumbent. Statistics: `iterations` master
-//! solves, `nodes` HiGHS nodes over all masters, `cuts`, `relaxations` Clarabel solves,
+//! Limits: `Options::iteration_limit` (else [`OaSettings::iteration_limit`]) caps master
+//! iterations ([`Status::IterationLimit`]), the time limit gives [`Status::TimeLimit`]; both
+//! return the best incumbent (`Options::node_limit` does not apply: the masters run to their
+//! end). Statistics: `master_iterations` master solves, `solver_iterations` 0 (not tracked), `nodes` HiGHS nodes over all masters, `cuts`, `relaxations` Clarabel solves,
 //! `root_bound` / `root_bound_presolved`, seconds.
 //!
 //! [`Lowered`]: modeling::Lowered
-//! [`Status::NodeLimit`]: modeling::Status::NodeLimit
+//! [`Status::IterationLimit`]: modeling::Status::IterationLimit
 //! [`Status::TimeLimit`]: modeling::Status::TimeLimit
 
 mod engine;
@@ -71,8 +72,8 @@ pub(crate) struct Cut {
 pub struct OaSettings {
     /// Presolve before building the master ([`PresolveSettings::off`] disables it).
     pub presolve: PresolveSettings,
-    /// Master iterations when `Options::node_limit` is not set. Default 500.
-    pub max_iterations: u64,
+    /// Master iterations when `Options::iteration_limit` is not set. Default 500.
+    pub iteration_limit: u64,
     /// A nonlinear term violated by more than this (relative) at the master point gets a cut.
     /// Default 1e-7.
     pub cut_tol: f64,
@@ -97,7 +98,7 @@ impl Default for OaSettings {
     fn default() -> Self {
         OaSettings {
             presolve: PresolveSettings::default(),
-            max_iterations: 500,
+            iteration_limit: 500,
             cut_tol: 1e-7,
             check_tol: 1e-6,
             max_secants: 64,

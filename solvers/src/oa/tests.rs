@@ -259,7 +259,7 @@ fn random_miqps_agree_with_enumeration() {
         let s = solve(&m);
         let bf = brute_force(&m);
         agree(&m, &s, bf);
-        iters += s.stats.iterations;
+        iters += s.stats.master_iterations;
         cuts += s.stats.cuts;
     }
     eprintln!("30 MIQPs: {iters} master iterations, {cuts} cuts");
@@ -275,7 +275,7 @@ fn random_misocps_agree_with_enumeration() {
         let s = solve(&m);
         let bf = brute_force(&m);
         agree(&m, &s, bf);
-        iters += s.stats.iterations;
+        iters += s.stats.master_iterations;
         cuts += s.stats.cuts;
     }
     eprintln!("20 MISOCPs: {iters} master iterations, {cuts} cuts");
@@ -367,19 +367,19 @@ fn milp_is_one_master_solve_and_matches_highs() {
         s.objective,
         h.objective
     );
-    assert_eq!(s.stats.iterations, 1);
+    assert_eq!(s.stats.master_iterations, 1);
     assert!(m.check(&s, 1e-6).is_empty());
 }
 
 #[test]
 fn iteration_limit_returns_the_incumbent() {
     let m = random_miqp(77, 7, 3);
-    let o = Options::default().node_limit(1);
+    let o = Options::default().iteration_limit(1);
     let s = OuterApproximation::default().solve(&m, &o).unwrap();
     let full = solve(&m);
-    if full.stats.iterations > 1 {
-        assert_eq!(s.status, Status::NodeLimit);
-        assert_eq!(s.stats.iterations, 1);
+    if full.stats.master_iterations > 1 {
+        assert_eq!(s.status, Status::IterationLimit);
+        assert_eq!(s.stats.master_iterations, 1);
         if s.has_point() {
             assert!(m.check(&s, 1e-6).is_empty());
             assert!(s.objective >= full.objective - 1e-6);
@@ -583,7 +583,7 @@ fn footstep_region_assignment_agrees_with_enumeration() {
             "{}: obj {:.6} it {} cuts {} nodes {} relax {} root {:?} → {:?} {:.3}s",
             m.name(),
             s.objective,
-            s.stats.iterations,
+            s.stats.master_iterations,
             s.stats.cuts,
             s.stats.nodes,
             s.stats.relaxations,
@@ -613,5 +613,5 @@ fn a_square_of_a_fixed_binary_still_counts_in_the_bound() {
     .unwrap();
     let s = solve(&m);
     agree(&m, &s, brute_force(&m));
-    assert!(s.stats.iterations <= 5, "{:?}", s.stats);
+    assert!(s.stats.master_iterations <= 5, "{:?}", s.stats);
 }

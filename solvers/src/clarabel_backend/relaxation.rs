@@ -38,7 +38,7 @@ use modeling::{CscMatrix, Lowered, SolveError};
 /// Builds [`ClarabelRelaxation`]s (name `clarabel`). Defaults: 200 iterations per solve,
 /// tolerance 1e-8, no time limit per solve.
 #[derive(Clone, Debug, PartialEq)]
-pub struct ClarabelRelaxationFactory {
+pub struct ClarabelRelaxations {
     /// Interior-point iteration limit per relaxation.
     pub max_iter: u32,
     /// Gap and feasibility tolerance.
@@ -47,9 +47,9 @@ pub struct ClarabelRelaxationFactory {
     pub time_limit: Option<f64>,
 }
 
-impl Default for ClarabelRelaxationFactory {
+impl Default for ClarabelRelaxations {
     fn default() -> Self {
-        ClarabelRelaxationFactory {
+        ClarabelRelaxations {
             max_iter: 200,
             tolerance: 1e-8,
             time_limit: None,
@@ -57,7 +57,7 @@ impl Default for ClarabelRelaxationFactory {
     }
 }
 
-impl ClarabelRelaxationFactory {
+impl ClarabelRelaxations {
     /// The factory with default settings.
     pub fn new() -> Self {
         Self::default()
@@ -74,7 +74,7 @@ impl ClarabelRelaxationFactory {
     }
 }
 
-impl RelaxationFactory for ClarabelRelaxationFactory {
+impl RelaxationFactory for ClarabelRelaxations {
     fn name(&self) -> &str {
         clarabel_backend::NAME
     }
@@ -224,7 +224,7 @@ impl Layout {
 /// module documentation for the layout and the update rules).
 pub struct ClarabelRelaxation {
     lowered: Lowered,
-    cfg: ClarabelRelaxationFactory,
+    cfg: ClarabelRelaxations,
     has_lo: Vec<bool>,
     has_hi: Vec<bool>,
     layout: Layout,
@@ -242,7 +242,7 @@ pub struct ClarabelRelaxation {
 
 impl ClarabelRelaxation {
     /// Builds the relaxation of `l` (integrality dropped) and its solver.
-    pub fn new(l: &Lowered, cfg: ClarabelRelaxationFactory) -> Result<Self, SolveError> {
+    pub fn new(l: &Lowered, cfg: ClarabelRelaxations) -> Result<Self, SolveError> {
         let has_lo: Vec<bool> = l
             .columns
             .iter()
@@ -609,8 +609,7 @@ mod tests {
     fn in_place_updates_match_fresh_solves() -> Result<(), ModelError> {
         let m = model()?;
         let l = lower(&m)?;
-        let mut r =
-            ClarabelRelaxation::new(&l, ClarabelRelaxationFactory::default()).expect("builds");
+        let mut r = ClarabelRelaxation::new(&l, ClarabelRelaxations::default()).expect("builds");
         let inf = f64::INFINITY;
         let base_lo: Vec<f64> = l.columns.iter().map(|c| c.lo).collect();
         let base_hi: Vec<f64> = l.columns.iter().map(|c| c.hi).collect();
@@ -665,8 +664,7 @@ mod tests {
     #[test]
     fn empty_domain_is_infeasible_without_solving() -> Result<(), ModelError> {
         let l = lower(&model()?)?;
-        let mut r =
-            ClarabelRelaxation::new(&l, ClarabelRelaxationFactory::default()).expect("builds");
+        let mut r = ClarabelRelaxation::new(&l, ClarabelRelaxations::default()).expect("builds");
         let mut lo: Vec<f64> = l.columns.iter().map(|c| c.lo).collect();
         let hi: Vec<f64> = l.columns.iter().map(|c| c.hi).collect();
         lo[2] = 2.0;
@@ -711,8 +709,7 @@ mod tests {
     #[test]
     fn a_passed_deadline_stops_the_solve() -> Result<(), ModelError> {
         let l = lower(&model()?)?;
-        let mut r =
-            ClarabelRelaxation::new(&l, ClarabelRelaxationFactory::default()).expect("builds");
+        let mut r = ClarabelRelaxation::new(&l, ClarabelRelaxations::default()).expect("builds");
         let lo: Vec<f64> = l.columns.iter().map(|c| c.lo).collect();
         let hi: Vec<f64> = l.columns.iter().map(|c| c.hi).collect();
         assert_eq!(r.solve(&lo, &hi).status, RelaxStatus::Optimal);

@@ -20,7 +20,7 @@
 //! | `PrimalInfeasible` | `Infeasible` |
 //! | `AlmostPrimalInfeasible` | `AlmostInfeasible` (never `Infeasible`: not certified) |
 //! | `DualInfeasible`, `AlmostDualInfeasible` | `Unbounded` |
-//! | `MaxIterations` | `NodeLimit` (the iteration limit) |
+//! | `MaxIterations` | `IterationLimit` |
 //! | `MaxTime` | `TimeLimit` |
 //! | `NumericalError`, `InsufficientProgress` | `NumericalError` |
 //! | `Unsolved`, `CallbackTerminated` | `Other` |
@@ -29,6 +29,14 @@
 //! Integer variables are refused with [`SolveError::Unsupported`] (naming `BranchAndBound` and
 //! `OuterApproximation`) unless [`Options::relax_integrality`] asks for the continuous relaxation.
 //! Deterministic: one thread, the QDLDL factorisation, no randomness.
+//!
+//! [`ClarabelRelaxations`] (in `relaxation.rs`, beside the backend as
+//! [`HighsRelaxations`](crate::highs::HighsRelaxations) is beside HiGHS) builds the
+//! branch-and-bound relaxations on Clarabel, updated in place between nodes.
+
+mod relaxation;
+
+pub use relaxation::{ClarabelRelaxation, ClarabelRelaxations};
 
 use clarabel::algebra::CscMatrix as ClCsc;
 use clarabel::solver::{
@@ -47,7 +55,7 @@ pub const NAME: &str = "clarabel";
 /// tolerances (1e-8 gap and feasibility), presolve on for one-shot solves.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Clarabel {
-    /// Interior-point iteration limit (`MaxIterations` maps to [`Status::NodeLimit`]).
+    /// Interior-point iteration limit (`MaxIterations` maps to [`Status::IterationLimit`]).
     pub max_iter: u32,
     /// Gap and feasibility tolerance (Clarabel's `tol_gap_abs`, `tol_gap_rel`, `tol_feas`).
     pub tolerance: f64,
@@ -101,8 +109,7 @@ impl Clarabel {
         let status = map_status(sol.status);
         let mut out = if matches!(status, Status::Optimal | Status::AlmostOptimal) {
             let x = sol.x.clone();
-            let min_obj = form.min_objective(&x);
-            let obj = if form.negated { -min_obj } else { min_obj };
+            let obj = modeling::restore_sense(form.min_objective(&x), form.negated);
             Solution {
                 status,
                 values: x,
@@ -114,7 +121,7 @@ impl Clarabel {
         } else {
             Solution::without_point(status, NAME)
         };
-        out.stats.iterations = u64::from(sol.iterations);
+        out.stats.solver_iterations = u64::from(sol.iterations);
         out.stats.relaxations = 1;
         out.stats.seconds = start.elapsed().as_secs_f64();
         Ok(out)
@@ -179,7 +186,7 @@ pub(crate) fn map_status(s: SolverStatus) -> Status {
         SolverStatus::PrimalInfeasible => Status::Infeasible,
         SolverStatus::AlmostPrimalInfeasible => Status::AlmostInfeasible,
         SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => Status::Unbounded,
-        SolverStatus::MaxIterations => Status::NodeLimit,
+        SolverStatus::MaxIterations => Status::IterationLimit,
         SolverStatus::MaxTime => Status::TimeLimit,
         SolverStatus::NumericalError | SolverStatus::InsufficientProgress => Status::NumericalError,
         SolverStatus::Unsolved | SolverStatus::CallbackTerminated => Status::Other,
@@ -255,27 +262,14 @@ impl Solver for Clarabel {
     }
 
     fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {
-        let class = model.class();
-        if class.is_mixed_integer() && !options.relax_integrality {
-            return Err(SolveError::Unsupported {
-                backend: NAME.to_string(),
-                class,
-                hint: ": use BranchAndBound or OuterApproximation (or set \
-                       Options::relax_integrality to solve the continuous relaxation)"
-                    .to_string(),
-            });
-        }
+        crate::common::support::unsupported(self, model.class(), options.relax_integrality)?;
         let start = Instant::now();
         let form = ConicForm::from_model(model)?;
         let mut sol = if form.num_cols() == 0 {
             // Nothing to optimise: the constant objective if the (constant) rows hold.
             let feasible = model.check_point(&[], 1e-9).is_empty();
             if feasible {
-                let obj = if form.negated {
-                    -form.offset
-                } else {
-                    form.offset
-                };
+                let obj = modeling::restore_sense(form.offset, form.negated);
                 Solution {
                     status: Status::Optimal,
                     values: Vec::new(),
@@ -321,7 +315,7 @@ mod tests {
         assert_eq!(map_status(AlmostPrimalInfeasible), Status::AlmostInfeasible);
         assert_eq!(map_status(DualInfeasible), Status::Unbounded);
         assert_eq!(map_status(AlmostDualInfeasible), Status::Unbounded);
-        assert_eq!(map_status(MaxIterations), Status::NodeLimit);
+        assert_eq!(map_status(MaxIterations), Status::IterationLimit);
         assert_eq!(map_status(MaxTime), Status::TimeLimit);
         assert_eq!(map_status(NumericalError), Status::NumericalError);
         assert_eq!(map_status(InsufficientProgress), Status::NumericalError);
@@ -344,7 +338,7 @@ mod tests {
         assert!((s.value(x) - 3.0).abs() < 1e-6 && (s.value(y) - 1.0).abs() < 1e-6);
         assert_checked(&m, &s);
         assert_eq!(s.backend, "clarabel");
-        assert!(s.stats.iterations > 0);
+        assert!(s.stats.solver_iterations > 0);
         Ok(())
     }
 
@@ -516,7 +510,7 @@ mod tests {
     }
 
     #[test]
-    fn iteration_limit_maps_to_node_limit() -> Result<(), ModelError> {
+    fn iteration_limit_maps_to_iteration_limit() -> Result<(), ModelError> {
         let mut m = Model::new("lim");
         let x = m.continuous("x", f64::NEG_INFINITY, f64::INFINITY)?;
         let y = m.continuous("y", f64::NEG_INFINITY, f64::INFINITY)?;
@@ -526,7 +520,7 @@ mod tests {
             .max_iter(1)
             .solve(&m, &Options::default())
             .expect("runs");
-        assert_eq!(s.status, Status::NodeLimit);
+        assert_eq!(s.status, Status::IterationLimit);
         assert!(!s.has_point());
         Ok(())
     }

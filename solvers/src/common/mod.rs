@@ -1,0 +1,13 @@
+//! What every backend and engine would otherwise repeat, written once:
+//!
+//! - [`support`]: `SolveError::Unsupported` derived from a backend's
+//!   [`Capabilities`](modeling::Capabilities);
+//! - [`incumbent`]: the incumbent store of the mixed-integer engines and its one `offer`;
+//! - [`termination`]: the gap and termination policy (`Optimal` / `AlmostOptimal` /
+//!   `NumericalError` from incumbent, bound and tolerances; the status of each limit).
+//!
+//! Restoring a maximised objective is [`modeling::restore_sense`].
+
+pub(crate) mod incumbent;
+pub(crate) mod support;
+pub(crate) mod termination;

@@ -1,0 +1,120 @@
+//! `Unsupported` derived from [`Capabilities`]: a backend refuses a class exactly when its
+//! [`Solver::capabilities`] does not claim it (or, with [`Options::relax_integrality`], does not
+//! claim its continuous relaxation), and the hint names the backends of this crate that do.
+//!
+//! [`Options::relax_integrality`]: modeling::Options::relax_integrality
+
+use crate::{BranchAndBound, Clarabel, GoodLp, Highs, OuterApproximation};
+use modeling::{Capabilities, ProblemClass, SolveError, Solver};
+
+/// The continuous relaxation of `class` (integrality dropped).
+pub(crate) fn continuous(class: ProblemClass) -> ProblemClass {
+    match class {
+        ProblemClass::Lp | ProblemClass::Milp => ProblemClass::Lp,
+        ProblemClass::Qp | ProblemClass::Miqp => ProblemClass::Qp,
+        ProblemClass::Socp | ProblemClass::Misocp => ProblemClass::Socp,
+    }
+}
+
+/// Every backend of the crate, with the type name a user writes.
+fn catalogue() -> Vec<(&'static str, Box<dyn Solver>)> {
+    vec![
+        ("Highs", Box::new(Highs)),
+        ("Clarabel", Box::new(Clarabel::new())),
+        ("BranchAndBound", Box::new(BranchAndBound::new())),
+        ("OuterApproximation", Box::new(OuterApproximation::new())),
+        ("GoodLp", Box::new(GoodLp)),
+    ]
+}
+
+/// `"A"`, `"A or B"`, `"A, B or C"`.
+fn or_list(names: &[&str]) -> String {
+    match names {
+        [] => String::new(),
+        [one] => (*one).to_string(),
+        [init @ .., last] => format!("{} or {last}", init.join(", ")),
+    }
+}
+
+/// `Ok` when `backend` (named `name`, with capabilities `caps`) solves a model of `class`
+/// under `relax_integrality`; else [`SolveError::Unsupported`] with the model's class and a hint
+/// derived from the capabilities: what the backend solves, the other backends that solve the
+/// class, and (for a mixed-integer class whose relaxation it solves) `Options::relax_integrality`.
+pub(crate) fn check(
+    name: &str,
+    caps: &Capabilities,
+    class: ProblemClass,
+    relax_integrality: bool,
+) -> Result<(), SolveError> {
+    let needed = if relax_integrality {
+        continuous(class)
+    } else {
+        class
+    };
+    if caps.supports(needed) {
+        return Ok(());
+    }
+    let own: Vec<&str> = caps.classes.iter().map(|c| c.name()).collect();
+    let others: Vec<&str> = catalogue()
+        .iter()
+        .filter(|(_, s)| s.name() != name && s.capabilities().supports(needed))
+        .map(|(t, _)| *t)
+        .collect();
+    let mut hint = format!(": {name} solves {}", or_list(&own));
+    if !others.is_empty() {
+        hint.push_str(&format!("; use {}", or_list(&others)));
+    }
+    let relaxed = continuous(class);
+    if class.is_mixed_integer() && !relax_integrality && caps.supports(relaxed) {
+        hint.push_str(&format!(
+            " (or Options::relax_integrality for the {} relaxation)",
+            relaxed.name()
+        ));
+    }
+    Err(SolveError::Unsupported {
+        backend: name.to_string(),
+        class,
+        hint,
+    })
+}
+
+/// [`check`] for a [`Solver`] and its own [`Solver::capabilities`].
+pub(crate) fn unsupported(
+    solver: &dyn Solver,
+    class: ProblemClass,
+    relax_integrality: bool,
+) -> Result<(), SolveError> {
+    check(
+        solver.name(),
+        &solver.capabilities(),
+        class,
+        relax_integrality,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn refusals_follow_the_capabilities_and_name_the_alternatives() {
+        let e = unsupported(&Highs, ProblemClass::Miqp, false).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "highs cannot solve MIQP problems: highs solves LP, MILP or QP; use BranchAndBound \
+             or OuterApproximation (or Options::relax_integrality for the QP relaxation)"
+        );
+        assert!(unsupported(&Highs, ProblemClass::Miqp, true).is_ok());
+        let e = unsupported(&GoodLp, ProblemClass::Socp, false).unwrap_err();
+        assert!(e
+            .to_string()
+            .contains("use Clarabel, BranchAndBound or OuterApproximation"));
+        for (_, s) in catalogue() {
+            let caps = s.capabilities();
+            for class in [ProblemClass::Lp, ProblemClass::Misocp] {
+                let ok = check("x", &caps, class, false).is_ok();
+                assert_eq!(ok, caps.supports(class));
+            }
+        }
+    }
+}
