@@ -3,7 +3,7 @@
 //!
 //! - **Rounding**: every integer column of a relaxation point is rounded to the nearest integer
 //!   (continuous columns kept). If the rounded point fails the check, the search may *repair* it:
-//!   fix the integer columns at the rounded values ([`fix_integers`]) and re-solve the continuous
+//!   fix the integer columns at the rounded values ([`fix_integers`](crate::common::fixing::fix_integers)) and re-solve the continuous
 //!   part.
 //! - **Fractional diving**: from a node's relaxation, repeatedly bound the least fractional
 //!   candidate to its nearest integer (`x ≤ ⌊v⌋` or `x ≥ ⌈v⌉`) and re-solve, backtracking once
@@ -24,25 +24,6 @@ pub(crate) fn round_integers(x: &[f64], integer_cols: &[usize]) -> Vec<f64> {
         }
     }
     r
-}
-
-/// Bounds equal to `lo`, `hi` with every integer column fixed at its (rounded) value in `point`,
-/// clamped into the bounds.
-pub(crate) fn fix_integers(
-    lo: &[f64],
-    hi: &[f64],
-    point: &[f64],
-    integer_cols: &[usize],
-) -> (Vec<f64>, Vec<f64>) {
-    let (mut l, mut h) = (lo.to_vec(), hi.to_vec());
-    for &j in integer_cols {
-        if let Some(&v) = point.get(j) {
-            let v = v.round().clamp(lo[j], hi[j]);
-            l[j] = v;
-            h[j] = v;
-        }
-    }
-    (l, h)
 }
 
 /// What one dive did.
@@ -176,12 +157,9 @@ mod tests {
     }
 
     #[test]
-    fn rounding_and_fixing() {
+    fn rounding() {
         let x = [0.4, 2.6, 0.3];
         assert_eq!(round_integers(&x, &[0, 1]), vec![0.0, 3.0, 0.3]);
-        let (l, h) = fix_integers(&[0.0, 0.0, 0.0], &[1.0, 2.0, 1.0], &x, &[0, 1]);
-        assert_eq!(l, vec![0.0, 2.0, 0.0]);
-        assert_eq!(h, vec![0.0, 2.0, 1.0]);
     }
 
     fn params<'a>(

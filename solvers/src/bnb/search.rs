@@ -318,7 +318,7 @@ impl Search<'_> {
             return true;
         }
         if repair && self.settings.repair && !self.integer_cols.is_empty() {
-            let (lo, hi) = heuristics::fix_integers(
+            let (lo, hi) = crate::common::fixing::fix_integers(
                 &self.root_lo,
                 &self.root_hi,
                 &rounded,

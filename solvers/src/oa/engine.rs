@@ -5,6 +5,7 @@ use super::master::Master;
 use super::nonlinear::Nonlinear;
 use super::subproblem::{self, SubStatus};
 use super::{Cut, OaSettings, NAME};
+use crate::common::fixing;
 use crate::common::incumbent::Incumbents;
 use crate::common::termination::{self, Limit};
 use crate::highs::ModelStatus;
@@ -298,7 +299,7 @@ pub(crate) fn run(
         let fresh = visited.insert(key);
         // A MILP master point accepted as incumbent needs no subproblem.
         if fresh && !(nl.is_empty() && accepted) {
-            let fixed = subproblem::fixed(&lowered, &xn);
+            let fixed = fixing::fixed_copy(&lowered, &xn);
             let sub = subproblem::solve(&fixed, &clarabel, run.time_left())?;
             run.stats.relaxations += 1;
             match sub.status {

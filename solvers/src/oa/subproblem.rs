@@ -91,22 +91,8 @@ pub(crate) fn solve(
     })
 }
 
-/// A copy of `l` with the integer columns fixed to `y` (one value per column; only integral
-/// columns are read) and integrality dropped.
-pub(crate) fn fixed(l: &Lowered, y: &[f64]) -> Lowered {
-    let mut f = l.clone();
-    for (j, c) in f.columns.iter_mut().enumerate() {
-        if c.kind.is_integral() {
-            let v = y[j].round().clamp(c.lo, c.hi);
-            c.lo = v;
-            c.hi = v;
-            c.kind = VarKind::Continuous;
-        }
-    }
-    f
-}
-
-/// The feasibility problem of `l` (typically a [`fixed`] copy): one more column `σ ≥ 0`, the
+/// The feasibility problem of `l` (typically a fixed-integer copy,
+/// [`fixed_copy`](crate::common::fixing::fixed_copy)): one more column `σ ≥ 0`, the
 /// objective `σ`, and every cone relaxed to `‖e‖ ≤ t + σ`. Its optimum is 0 iff `l` is feasible.
 pub(crate) fn feasibility(l: &Lowered) -> Lowered {
     let mut f = l.clone();
