@@ -8,30 +8,31 @@ use crate::variable::Var;
 use std::time::Duration;
 use thiserror::Error;
 
-/// Settings every backend accepts. Defaults: no time limit, relative gap 1e-4, absolute gap
-/// 1e-6, one thread, silent, no node or iteration limit, seed 0 (deterministic).
+/// Settings every backend accepts. Each field documents its default ([`Options::default`]);
+/// [`Options::validate`] checks them once, at the start of a solve.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Options {
-    /// Wall-clock limit.
+    /// Wall-clock limit. Default: none.
     pub time_limit: Option<Duration>,
-    /// Relative optimality gap for mixed-integer solves.
+    /// Relative optimality gap for mixed-integer solves (finite, ≥ 0). Default `1e-4`.
     pub rel_gap: f64,
-    /// Absolute optimality gap for mixed-integer solves.
+    /// Absolute optimality gap for mixed-integer solves (finite, ≥ 0). Default `1e-6`.
     pub abs_gap: f64,
-    /// Threads (1 = deterministic).
+    /// Threads (≥ 1; 1 = deterministic). Default `1`.
     pub threads: usize,
-    /// Print solver progress.
+    /// Print solver progress. Default `false`.
     pub verbose: bool,
     /// Limit on branch-and-bound nodes (our branch-and-bound, HiGHS's MIP search); a solve it
-    /// stops ends with [`Status::NodeLimit`].
+    /// stops ends with [`Status::NodeLimit`]. Default: none.
     pub node_limit: Option<u64>,
     /// Limit on the iterations of an iterative engine: outer-approximation master iterations
     /// (unset: `OaSettings::iteration_limit`, 500); a solve it stops ends with
-    /// [`Status::IterationLimit`]. Ignored by the other backends.
+    /// [`Status::IterationLimit`]. Ignored by the other backends. Default: none.
     pub iteration_limit: Option<u64>,
-    /// Random seed.
+    /// Random seed. Default `0` (deterministic).
     pub seed: u64,
     /// Solve the continuous relaxation (integrality dropped) instead of refusing integers.
+    /// Default `false`.
     pub relax_integrality: bool,
 }
 
@@ -52,6 +53,27 @@ impl Default for Options {
 }
 
 impl Options {
+    /// Checks every field against its documented range: `rel_gap` and `abs_gap` finite and
+    /// ≥ 0, `threads` ≥ 1. The error names the field.
+    pub fn validate(&self) -> Result<(), SolveError> {
+        let gap = |g: f64| g.is_finite() && g >= 0.0;
+        let expected = "a finite number ≥ 0";
+        SolveError::check_setting(
+            gap(self.rel_gap),
+            "options",
+            "rel_gap",
+            self.rel_gap,
+            expected,
+        )?;
+        SolveError::check_setting(
+            gap(self.abs_gap),
+            "options",
+            "abs_gap",
+            self.abs_gap,
+            expected,
+        )?;
+        SolveError::check_setting(self.threads >= 1, "options", "threads", self.threads, "≥ 1")
+    }
     /// Sets the time limit in seconds.
     /// `+∞` (or anything too large for a `Duration`) means no limit; NaN and negative values
     /// are treated as 0 (stop at once) — callers that take user input should reject them first.
@@ -283,6 +305,21 @@ mod gap_tests {
     use super::*;
 
     #[test]
+    fn validate_names_the_field() {
+        assert_eq!(Options::default().validate(), Ok(()));
+        let e = Options::default().rel_gap(f64::NAN).validate().unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "options: invalid setting `rel_gap`: NaN is not a finite number ≥ 0"
+        );
+        let o = Options {
+            threads: 0,
+            ..Options::default()
+        };
+        assert!(o.validate().unwrap_err().to_string().contains("`threads`"));
+    }
+
+    #[test]
     fn one_definition_of_the_gap() {
         let o = Options::default().rel_gap(0.1).abs_gap(0.0);
         // |ub| < 1: the denominator is 1.
@@ -359,6 +396,38 @@ pub enum SolveError {
         /// What it said.
         message: String,
     },
+    /// A setting is out of its valid range (found by a `validate()` before the solve starts).
+    #[error("{owner}: invalid setting `{field}`: {message}")]
+    InvalidSetting {
+        /// Whose setting: `options`, or the settings type (`BnbSettings`, `OaSettings`, …).
+        owner: String,
+        /// The field.
+        field: String,
+        /// What is wrong, with the valid range.
+        message: String,
+    },
+}
+
+impl SolveError {
+    /// [`SolveError::InvalidSetting`] unless `ok`: `value` of `owner`'s `field` must satisfy
+    /// `expected` (e.g. "a finite number ≥ 0").
+    pub fn check_setting(
+        ok: bool,
+        owner: &str,
+        field: &str,
+        value: impl std::fmt::Display,
+        expected: &str,
+    ) -> Result<(), SolveError> {
+        if ok {
+            Ok(())
+        } else {
+            Err(SolveError::InvalidSetting {
+                owner: owner.to_string(),
+                field: field.to_string(),
+                message: format!("{value} is not {expected}"),
+            })
+        }
+    }
 }
 
 /// A backend: answers a capability query and turns a model into a solution.

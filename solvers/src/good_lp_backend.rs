@@ -88,6 +88,7 @@ impl Solver for GoodLp {
     }
 
     fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {
+        options.validate()?;
         let start = Instant::now();
         crate::common::support::unsupported(self, model.class(), options.relax_integrality)?;
         let form = MilpForm::from_model(model)?;

@@ -90,6 +90,8 @@ pub(crate) fn solve(
     settings: &BnbSettings,
     factory: &dyn RelaxationFactory,
 ) -> Result<Solution, SolveError> {
+    options.validate()?;
+    settings.validate()?;
     let start = Instant::now();
     let original = modeling::lower(model)?;
     let mut work = original.clone();
@@ -139,7 +141,7 @@ pub(crate) fn solve(
     // presolve changed the model and `bound` is the original model's root (if solved).
     let mut unpresolved_root: Option<Option<f64>> = presolve_changed.then_some(None);
     let mut extra = Counters::default();
-    if presolve_changed && settings.report_unpresolved_root {
+    if presolve_changed && settings.root_bound_before_presolve {
         let mut r = factory.build(&original)?;
         r.set_deadline(deadline);
         let lo: Vec<f64> = original.columns.iter().map(|c| c.lo).collect();

@@ -1,8 +1,10 @@
-//! [`BnbSettings`]: the knobs of the branch-and-bound engine, as a builder with documented
-//! defaults (Clarabel's `DefaultSettings` shape). Gap tolerances, node and time limits and
+//! [`BnbSettings`]: the knobs of the branch-and-bound engine, as a builder with the default
+//! documented on each field (Clarabel's `DefaultSettings` shape) and checked once by
+//! [`BnbSettings::validate`] when a solve starts. Gap tolerances, node and time limits and
 //! verbosity come from [`modeling::Options`], not from here.
 
 use crate::presolve::PresolveSettings;
+use modeling::SolveError;
 
 /// How the branching variable is chosen among the fractional integer columns.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -86,9 +88,11 @@ pub struct BnbSettings {
     pub branching: BranchingRule,
     /// Child visited first while plunging. Default: [`ChildOrder::Rounding`].
     pub child_order: ChildOrder,
-    /// A value within this distance of an integer counts as integral. Default `1e-6`.
+    /// A value within this distance of an integer counts as integral (in `[1e-9, 0.1]`).
+    /// Default `1e-6`.
     pub integrality_tol: f64,
-    /// Tolerance of the [`modeling::Model::check`] every incumbent must pass. Default `1e-6`.
+    /// Tolerance of the [`modeling::Model::check`] every incumbent must pass (in
+    /// `[1e-12, 1e-2]`). Default `1e-6`.
     pub check_tol: f64,
     /// Run root presolve (bound and big-M coefficient tightening) when available. Default `true`.
     pub presolve: bool,
@@ -101,7 +105,7 @@ pub struct BnbSettings {
     pub propagation_rounds: usize,
     /// Also solve the un-presolved root relaxation to report `Stats::root_bound` when presolve
     /// changed the model. Default `true`.
-    pub report_unpresolved_root: bool,
+    pub root_bound_before_presolve: bool,
     /// Try rounding the relaxation point at every node that runs heuristics. Default `true`.
     pub rounding: bool,
     /// When a rounded point fails the check, fix the integers and re-solve the continuous part.
@@ -114,7 +118,7 @@ pub struct BnbSettings {
     pub dive_max_solves: usize,
     /// The dive's variable rule. Default [`DiveRule::Up`].
     pub dive_rule: DiveRule,
-    /// Seconds between progress lines when `Options::verbose`. Default `1.0`.
+    /// Seconds between progress lines when `Options::verbose` (finite, > 0). Default `1.0`.
     pub log_interval: f64,
 }
 
@@ -129,7 +133,7 @@ impl Default for BnbSettings {
             presolve_settings: PresolveSettings::default(),
             node_propagation: true,
             propagation_rounds: 1,
-            report_unpresolved_root: true,
+            root_bound_before_presolve: true,
             rounding: true,
             repair: true,
             dive_frequency: 50,
@@ -141,6 +145,20 @@ impl Default for BnbSettings {
 }
 
 impl BnbSettings {
+    /// Checks the fields with a range (`integrality_tol`, `check_tol`, `log_interval`); the
+    /// error names the field. Called once at the start of every solve.
+    pub fn validate(&self) -> Result<(), SolveError> {
+        let owner = "BnbSettings";
+        let t = self.integrality_tol;
+        let ok = (1e-9..=0.1).contains(&t);
+        SolveError::check_setting(ok, owner, "integrality_tol", t, "in [1e-9, 0.1]")?;
+        let t = self.check_tol;
+        let ok = (1e-12..=1e-2).contains(&t);
+        SolveError::check_setting(ok, owner, "check_tol", t, "in [1e-12, 1e-2]")?;
+        let t = self.log_interval;
+        let ok = t.is_finite() && t > 0.0;
+        SolveError::check_setting(ok, owner, "log_interval", t, "a finite number > 0")
+    }
     /// Sets the branching rule.
     pub fn branching(mut self, rule: BranchingRule) -> Self {
         self.branching = rule;
@@ -182,8 +200,8 @@ impl BnbSettings {
         self
     }
     /// Turns the un-presolved root solve (for `Stats::root_bound`) on or off.
-    pub fn report_unpresolved_root(mut self, on: bool) -> Self {
-        self.report_unpresolved_root = on;
+    pub fn root_bound_before_presolve(mut self, on: bool) -> Self {
+        self.root_bound_before_presolve = on;
         self
     }
     /// Turns the rounding heuristic on or off.
@@ -246,6 +264,20 @@ mod tests {
                 reliability: 1,
                 strong_candidates: 4
             }
+        );
+    }
+
+    #[test]
+    fn validate_names_the_field() {
+        assert_eq!(BnbSettings::default().validate(), Ok(()));
+        let s = BnbSettings {
+            check_tol: f64::NAN,
+            ..BnbSettings::default()
+        };
+        let e = s.validate().unwrap_err().to_string();
+        assert!(
+            e.contains("BnbSettings") && e.contains("`check_tol`"),
+            "{e}"
         );
     }
 

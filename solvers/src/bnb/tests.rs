@@ -515,7 +515,7 @@ fn pluggable_relaxation_is_built_once() -> TestResult {
         builds: builds.clone(),
         solves: solves.clone(),
     }))
-    .with_settings(BnbSettings::default().report_unpresolved_root(false));
+    .with_settings(BnbSettings::default().root_bound_before_presolve(false));
     assert_eq!(b.relaxation_name(), "counting");
     let s = b.solve(&m, &Options::default())?;
     assert_eq!(s.status, Status::Optimal);

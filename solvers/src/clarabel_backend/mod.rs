@@ -51,13 +51,15 @@ use std::time::Instant;
 /// Backend name.
 pub const NAME: &str = "clarabel";
 
-/// The Clarabel interior-point solver (LP, QP, SOCP). Defaults: 200 iterations, Clarabel's
-/// tolerances (1e-8 gap and feasibility), presolve on for one-shot solves.
+/// The Clarabel interior-point solver (LP, QP, SOCP), presolve on for one-shot solves. The
+/// default is documented on each field; [`Clarabel::validate`] checks them once per solve.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Clarabel {
-    /// Interior-point iteration limit (`MaxIterations` maps to [`Status::IterationLimit`]).
+    /// Interior-point iteration limit (≥ 1; `MaxIterations` maps to
+    /// [`Status::IterationLimit`]). Default `200`.
     pub max_iter: u32,
-    /// Gap and feasibility tolerance (Clarabel's `tol_gap_abs`, `tol_gap_rel`, `tol_feas`).
+    /// Gap and feasibility tolerance (Clarabel's `tol_gap_abs`, `tol_gap_rel`, `tol_feas`; in
+    /// `[1e-12, 1e-3]`). Default `1e-8`.
     pub tolerance: f64,
 }
 
@@ -70,10 +72,23 @@ impl Default for Clarabel {
     }
 }
 
+/// The checks shared by [`Clarabel`] and [`ClarabelRelaxations`]: `max_iter` ≥ 1, `tolerance`
+/// in `[1e-12, 1e-3]`.
+pub(crate) fn validate_ipm(owner: &str, max_iter: u32, tolerance: f64) -> Result<(), SolveError> {
+    SolveError::check_setting(max_iter >= 1, owner, "max_iter", max_iter, "≥ 1")?;
+    let ok = (1e-12..=1e-3).contains(&tolerance);
+    SolveError::check_setting(ok, owner, "tolerance", tolerance, "in [1e-12, 1e-3]")
+}
+
 impl Clarabel {
     /// The backend with default settings.
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// Checks `max_iter` (≥ 1) and `tolerance` (in `[1e-12, 1e-3]`); the error names the field.
+    pub fn validate(&self) -> Result<(), SolveError> {
+        validate_ipm("Clarabel", self.max_iter, self.tolerance)
     }
 
     /// Sets the iteration limit.
@@ -134,6 +149,8 @@ impl Clarabel {
         options: &Options,
         updatable: bool,
     ) -> Result<DefaultSettings<f64>, SolveError> {
+        options.validate()?;
+        self.validate()?;
         settings(
             self.max_iter,
             self.tolerance,

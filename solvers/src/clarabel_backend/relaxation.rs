@@ -35,15 +35,15 @@ use clarabel::algebra::CscMatrix as ClCsc;
 use clarabel::solver::{DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 use modeling::{CscMatrix, Lowered, SolveError};
 
-/// Builds [`ClarabelRelaxation`]s (name `clarabel`). Defaults: 200 iterations per solve,
-/// tolerance 1e-8, no time limit per solve.
+/// Builds [`ClarabelRelaxation`]s (name `clarabel`). The default is documented on each field;
+/// [`ClarabelRelaxations::validate`] checks them once, when a relaxation is built.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ClarabelRelaxations {
-    /// Interior-point iteration limit per relaxation.
+    /// Interior-point iteration limit per relaxation (≥ 1). Default `200`.
     pub max_iter: u32,
-    /// Gap and feasibility tolerance.
+    /// Gap and feasibility tolerance (in `[1e-12, 1e-3]`). Default `1e-8`.
     pub tolerance: f64,
-    /// Time limit per relaxation solve, seconds.
+    /// Time limit per relaxation solve, seconds (≥ 0). Default: none.
     pub time_limit: Option<f64>,
 }
 
@@ -61,6 +61,14 @@ impl ClarabelRelaxations {
     /// The factory with default settings.
     pub fn new() -> Self {
         Self::default()
+    }
+    /// Checks `max_iter` (≥ 1), `tolerance` (in `[1e-12, 1e-3]`) and `time_limit` (≥ 0, not
+    /// NaN); the error names the field.
+    pub fn validate(&self) -> Result<(), SolveError> {
+        let owner = "ClarabelRelaxations";
+        clarabel_backend::validate_ipm(owner, self.max_iter, self.tolerance)?;
+        let t = self.time_limit.unwrap_or(0.0);
+        SolveError::check_setting(t >= 0.0, owner, "time_limit", t, "≥ 0")
     }
     /// Sets the iteration limit per relaxation.
     pub fn max_iter(mut self, n: u32) -> Self {
@@ -80,6 +88,7 @@ impl RelaxationFactory for ClarabelRelaxations {
     }
 
     fn build(&self, lowered: &Lowered) -> Result<Box<dyn Relaxation>, SolveError> {
+        self.validate()?;
         Ok(Box::new(ClarabelRelaxation::new(lowered, self.clone())?))
     }
 }

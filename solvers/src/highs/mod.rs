@@ -327,6 +327,7 @@ impl Highs {
     /// a `MilpForm` themselves (an outer-approximation master, a presolved copy). A form with
     /// integers and a Hessian is refused as an MIQP unless `options.relax_integrality`.
     pub fn solve_form(&self, form: &MilpForm, options: &Options) -> Result<Solution, SolveError> {
+        options.validate()?;
         let start = Instant::now();
         if form.has_integers() && form.is_quadratic() && !options.relax_integrality {
             support::unsupported(self, ProblemClass::Miqp, false)?;

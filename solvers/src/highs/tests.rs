@@ -329,12 +329,12 @@ fn zero_time_limit_reports_time_limit_on_a_milp() {
 }
 
 #[test]
-fn option_errors_are_backend_errors() {
+fn invalid_options_are_refused_before_highs_sees_them() {
     let e = Highs.solve(&lp_max(), &opts().rel_gap(-1.0)).unwrap_err();
     match e {
-        SolveError::Backend { backend, message } => {
-            assert_eq!(backend, "highs");
-            assert!(message.contains("mip_rel_gap"), "{message}");
+        SolveError::InvalidSetting { owner, field, .. } => {
+            assert_eq!(owner, "options");
+            assert_eq!(field, "rel_gap");
         }
         other => panic!("{other:?}"),
     }

@@ -122,6 +122,8 @@ pub(crate) fn run(
     options: &Options,
     settings: &OaSettings,
 ) -> Result<Solution, SolveError> {
+    options.validate()?;
+    settings.validate()?;
     let start = Instant::now();
     let original = modeling::lower(model)?;
     let clarabel = Clarabel::default().tolerance(settings.subproblem_tol);

@@ -67,17 +67,19 @@ pub(crate) struct Cut {
     pub hi: f64,
 }
 
-/// Settings of [`OuterApproximation`]. Gaps, limits and verbosity come from [`Options`].
+/// Settings of [`OuterApproximation`], the default documented on each field and checked once by
+/// [`OaSettings::validate`] when a solve starts. Gaps, limits and verbosity come from
+/// [`Options`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct OaSettings {
     /// Presolve before building the master ([`PresolveSettings::off`] disables it).
     pub presolve: PresolveSettings,
     /// Master iterations when `Options::iteration_limit` is not set. Default 500.
     pub iteration_limit: u64,
-    /// A nonlinear term violated by more than this (relative) at the master point gets a cut.
-    /// Default 1e-7.
+    /// A nonlinear term violated by more than this (relative) at the master point gets a cut
+    /// (finite, ≥ 0). Default 1e-7.
     pub cut_tol: f64,
-    /// Tolerance of [`Model::check`] for incumbents. Default 1e-6.
+    /// Tolerance of [`Model::check`] for incumbents (in `[1e-12, 1e-2]`). Default 1e-6.
     pub check_tol: f64,
     /// Linearise squares of one integer column with at most this many integer steps exactly by
     /// secants (0 = never). Default 64.
@@ -86,7 +88,7 @@ pub struct OaSettings {
     pub axis_cut_dim: usize,
     /// Also solve the relaxation before presolve (for `Stats::root_bound`). Default true.
     pub root_bound_before_presolve: bool,
-    /// Clarabel tolerance of the subproblems. Default 1e-9.
+    /// Clarabel tolerance of the subproblems (in `[1e-12, 1e-3]`). Default 1e-9.
     pub subproblem_tol: f64,
     /// Keep HiGHS's MIP heuristics (RINS, RENS, root reduced cost, feasibility jump) on in the
     /// master. Default false: incumbents come from the subproblems, and on small masters these
@@ -129,6 +131,23 @@ impl Default for OaSettings {
 pub struct OuterApproximation {
     /// Engine settings.
     pub settings: OaSettings,
+}
+
+impl OaSettings {
+    /// Checks the fields with a range (`cut_tol`, `check_tol`, `subproblem_tol`); the error
+    /// names the field. Called once at the start of every solve.
+    pub fn validate(&self) -> Result<(), SolveError> {
+        let owner = "OaSettings";
+        let t = self.cut_tol;
+        let ok = t.is_finite() && t >= 0.0;
+        SolveError::check_setting(ok, owner, "cut_tol", t, "a finite number ≥ 0")?;
+        let t = self.check_tol;
+        let ok = (1e-12..=1e-2).contains(&t);
+        SolveError::check_setting(ok, owner, "check_tol", t, "in [1e-12, 1e-2]")?;
+        let t = self.subproblem_tol;
+        let ok = (1e-12..=1e-3).contains(&t);
+        SolveError::check_setting(ok, owner, "subproblem_tol", t, "in [1e-12, 1e-3]")
+    }
 }
 
 impl OuterApproximation {

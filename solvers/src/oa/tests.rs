@@ -615,3 +615,25 @@ fn a_square_of_a_fixed_binary_still_counts_in_the_bound() {
     agree(&m, &s, brute_force(&m));
     assert!(s.stats.master_iterations <= 5, "{:?}", s.stats);
 }
+
+#[test]
+fn invalid_settings_are_refused_naming_the_field() {
+    let mut m = Model::new("v");
+    let x = m.continuous("x", 0.0, 1.0).unwrap();
+    m.minimize(LinExpr::from(x)).unwrap();
+    let oa = OuterApproximation::with_settings(OaSettings {
+        subproblem_tol: 0.5,
+        ..OaSettings::default()
+    });
+    let e = oa.solve(&m, &Options::default()).unwrap_err().to_string();
+    assert!(
+        e.contains("OaSettings") && e.contains("`subproblem_tol`"),
+        "{e}"
+    );
+    let c = Clarabel {
+        max_iter: 0,
+        ..Clarabel::default()
+    };
+    let e = c.solve(&m, &Options::default()).unwrap_err().to_string();
+    assert!(e.contains("Clarabel") && e.contains("`max_iter`"), "{e}");
+}
