@@ -42,6 +42,18 @@
 //! the two mixed-integer engines. [`relaxation`] is the interface between branch-and-bound and the
 //! continuous solver it runs on; its two implementations live beside their backends:
 //! [`clarabel_backend::ClarabelRelaxations`] and [`highs::HighsRelaxations`].
+//!
+//! ## Written once
+//!
+//! What every backend would otherwise repeat lives in the private module `common`:
+//! `Unsupported` derived from [`modeling::Solver::capabilities`] (the hint names the backends
+//! that do solve the class), the incumbent store and its one `offer` (checked in the original
+//! model, finite objective, strictly better), the gap and termination policy (one status per
+//! outcome and per limit) and the fixed-integer problem. Restoring a maximised objective is
+//! [`modeling::restore_sense`]. Settings document their default on each field and are checked
+//! once per solve by `validate()` ([`modeling::Options::validate`],
+//! [`bnb::BnbSettings::validate`], [`oa::OaSettings::validate`], [`Clarabel::validate`]), which
+//! names the field in [`modeling::SolveError::InvalidSetting`].
 #![warn(missing_docs)]
 
 pub mod bnb;

@@ -33,7 +33,7 @@
 //! `BnbSettings::check_tol`, 1e-6) after its integer values are rounded; a failing point is
 //! repaired (integers fixed, continuous part re-solved) or rejected. Gaps, node and time limits
 //! and verbosity come from [`Options`]; limits return the best incumbent with
-//! `NodeLimit`/`TimeLimit` (or no point without one) and an honest `best_bound`. The search is
+//! `NodeLimit`/`TimeLimit` ([`Options::node_limit`], the deadline; or no point without one) and an honest `best_bound`. The search is
 //! single-threaded and deterministic (`Options::threads` is ignored: one worker).
 
 mod branching;
