@@ -1,7 +1,7 @@
 //! The outer-approximation loop (see the module documentation of [`super`]): presolve, root
 //! relaxations, master solves, cuts, fixed-integer subproblems, incumbents and termination.
 
-use super::master::Master;
+use super::master::{Master, MasterOutcome};
 use super::nonlinear::Nonlinear;
 use super::subproblem::{self, SubStatus};
 use super::{Cut, OaSettings, NAME};
@@ -13,6 +13,7 @@ use crate::presolve::presolve;
 use crate::Clarabel;
 use modeling::{Lowered, Model, Options, Solution, SolveError, Stats, Status, VarKind};
 use std::collections::HashSet;
+use std::ops::ControlFlow;
 use std::time::Instant;
 
 /// Tolerance (relative) under which a cone counts as active at a subproblem solution.
@@ -137,139 +138,248 @@ pub(crate) fn run(
         stats: Stats::default(),
         incumbents,
     };
-    let n = run.original.columns.len();
     let has_integers = run.original.columns.iter().any(|c| c.kind.is_integral());
     if !has_integers || options.relax_integrality {
         return continuous(run, &clarabel);
     }
-
     // 1. Presolve (same variable space).
+    let Some(lowered) = presolved(&run, settings) else {
+        return Ok(run.finish(Status::Infeasible, f64::NAN));
+    };
+    // 2. Root relaxations.
+    let root = root_relaxations(&mut run, &lowered, &clarabel, settings)?;
+    if root.status == SubStatus::Infeasible {
+        return Ok(run.finish(Status::Infeasible, f64::NAN));
+    }
+    // 3. Master, 4. the loop.
+    let mut state = Loop::new(&mut run, lowered, &root, clarabel, settings)?;
+    let status = loop {
+        if let ControlFlow::Break(status) = state.iterate(&mut run)? {
+            break status;
+        }
+    };
+    Ok(run.finish(status, state.lb))
+}
+
+/// The presolved copy of the original model, `None` when presolve proves it infeasible.
+fn presolved(run: &Run<'_>, settings: &OaSettings) -> Option<Lowered> {
     let mut lowered = run.original.clone();
     match presolve(&mut lowered, &settings.presolve) {
         Ok(report) => {
-            if options.verbose {
+            if run.options.verbose {
                 eprintln!("[{NAME}] {report}");
             }
+            Some(lowered)
         }
         Err(e) => {
-            if options.verbose {
+            if run.options.verbose {
                 eprintln!("[{NAME}] presolve: {e}");
             }
-            return Ok(run.finish(Status::Infeasible, f64::NAN));
+            None
         }
     }
+}
 
-    // 2. Root relaxations.
+/// Solves the root relaxation of `lowered` (and of the original model first, for
+/// `Stats::root_bound`, when `settings.root_bound_before_presolve`); records the root bounds.
+fn root_relaxations(
+    run: &mut Run<'_>,
+    lowered: &Lowered,
+    clarabel: &Clarabel,
+    settings: &OaSettings,
+) -> Result<subproblem::SubResult, SolveError> {
     if settings.root_bound_before_presolve {
-        let r0 = subproblem::solve(&run.original, &clarabel, run.time_left())?;
+        let r0 = subproblem::solve(&run.original, clarabel, run.time_left())?;
         run.stats.relaxations += 1;
         if matches!(r0.status, SubStatus::Optimal { .. }) {
             run.stats.root_bound = Some(run.to_model(r0.objective));
         }
     }
-    let root = subproblem::solve(&lowered, &clarabel, run.time_left())?;
+    let root = subproblem::solve(lowered, clarabel, run.time_left())?;
     run.stats.relaxations += 1;
-    let mut relaxation_unbounded = false;
-    match root.status {
-        SubStatus::Infeasible => return Ok(run.finish(Status::Infeasible, f64::NAN)),
-        SubStatus::Unbounded => relaxation_unbounded = true,
-        // Not a proof: the master decides.
-        SubStatus::AlmostInfeasible => {}
-        SubStatus::Optimal { .. } => {
-            run.stats.root_bound_presolved = Some(run.to_model(root.objective));
-            if !settings.root_bound_before_presolve {
-                run.stats.root_bound = run.stats.root_bound_presolved;
-            }
-        }
-        SubStatus::Failed(_) => {}
-    }
-
-    // 3. Master.
-    let nl = Nonlinear::build(&lowered, n, settings.max_secants);
-    let mut master = Master::new(
-        &lowered,
-        nl.squares.len(),
-        options,
-        settings.master_heuristics,
-    )?;
-    let total = master.num_cols();
-    let mut cuts = nl.initial_cuts(settings.axis_cut_dim);
     if matches!(root.status, SubStatus::Optimal { .. }) {
-        cuts.extend(nl.cuts_at(&root.x, ACTIVE_TOL));
+        run.stats.root_bound_presolved = Some(run.to_model(root.objective));
+        if !settings.root_bound_before_presolve {
+            run.stats.root_bound = run.stats.root_bound_presolved;
+        }
     }
-    run.stats.cuts += master.add_cuts(&cuts)? as u64;
+    Ok(root)
+}
 
-    let int_cols: Vec<usize> = (0..n)
-        .filter(|&j| lowered.columns[j].kind.is_integral())
-        .collect();
-    let pure_binary = int_cols.iter().all(|&j| {
-        let c = &run.original.columns[j];
-        c.kind == VarKind::Binary || (c.lo >= 0.0 && c.hi <= 1.0)
-    });
-    let max_iter = options.iteration_limit.unwrap_or(settings.iteration_limit);
-    let mut visited: HashSet<Vec<i64>> = HashSet::new();
-    let mut lb = f64::NEG_INFINITY;
+/// The state of the master loop between iterations.
+struct Loop<'s> {
+    settings: &'s OaSettings,
+    clarabel: Clarabel,
+    /// The presolved model.
+    lowered: Lowered,
+    nl: Nonlinear,
+    master: Master,
+    /// Model columns.
+    n: usize,
+    /// Master columns (model columns and epigraphs).
+    total: usize,
+    int_cols: Vec<usize>,
+    pure_binary: bool,
+    /// Master iterations allowed.
+    max_iter: u64,
+    /// Integer assignments whose subproblem was solved.
+    visited: HashSet<Vec<i64>>,
+    /// The proven lower bound (minimisation form).
+    lb: f64,
+    /// The root relaxation was proven unbounded.
+    relaxation_unbounded: bool,
+}
 
-    // 4. The loop.
-    let status = loop {
-        if run.stats.master_iterations >= max_iter {
-            break Limit::Iterations.status();
+impl<'s> Loop<'s> {
+    /// Builds the master on `lowered` with the initial cuts (and the cuts at the root point).
+    fn new(
+        run: &mut Run<'_>,
+        lowered: Lowered,
+        root: &subproblem::SubResult,
+        clarabel: Clarabel,
+        settings: &'s OaSettings,
+    ) -> Result<Self, SolveError> {
+        let n = run.original.columns.len();
+        let nl = Nonlinear::build(&lowered, n, settings.max_secants);
+        let mut master = Master::new(
+            &lowered,
+            nl.squares.len(),
+            run.options,
+            settings.master_heuristics,
+        )?;
+        let mut cuts = nl.initial_cuts(settings.axis_cut_dim);
+        if matches!(root.status, SubStatus::Optimal { .. }) {
+            cuts.extend(nl.cuts_at(&root.x, ACTIVE_TOL));
+        }
+        run.stats.cuts += master.add_cuts(&cuts)? as u64;
+        let int_cols: Vec<usize> = (0..n)
+            .filter(|&j| lowered.columns[j].kind.is_integral())
+            .collect();
+        let pure_binary = int_cols.iter().all(|&j| {
+            let c = &run.original.columns[j];
+            c.kind == VarKind::Binary || (c.lo >= 0.0 && c.hi <= 1.0)
+        });
+        Ok(Loop {
+            settings,
+            clarabel,
+            total: master.num_cols(),
+            lowered,
+            nl,
+            master,
+            n,
+            int_cols,
+            pure_binary,
+            max_iter: run
+                .options
+                .iteration_limit
+                .unwrap_or(settings.iteration_limit),
+            visited: HashSet::new(),
+            lb: f64::NEG_INFINITY,
+            relaxation_unbounded: root.status == SubStatus::Unbounded,
+        })
+    }
+
+    /// One master iteration: limits, master solve, cuts at its point, the subproblem, the
+    /// convergence and stall tests. `Break` ends the loop with that status.
+    fn iterate(&mut self, run: &mut Run<'_>) -> Result<ControlFlow<Status>, SolveError> {
+        if run.stats.master_iterations >= self.max_iter {
+            return Ok(ControlFlow::Break(Limit::Iterations.status()));
         }
         if run.out_of_time() {
-            break Limit::Time.status();
+            return Ok(ControlFlow::Break(Limit::Time.status()));
         }
         run.stats.master_iterations += 1;
-        let warm = run.incumbents.best().map(|b| nl.extend_point(&b.x, total));
+        let warm = run
+            .incumbents
+            .best()
+            .map(|b| self.nl.extend_point(&b.x, self.total));
         let t_master = Instant::now();
-        let out = match master.solve(run.deadline, warm.as_deref()) {
+        let out = match self.master.solve(run.deadline, warm.as_deref()) {
             Ok(out) => out,
             // A failed master keeps the incumbent (and the bound so far).
             Err(e) if run.incumbents.is_some() => {
-                if options.verbose {
+                if run.options.verbose {
                     eprintln!("[{NAME}] {e}; stopping with the incumbent");
                 }
-                break Status::NumericalError;
+                return Ok(ControlFlow::Break(Status::NumericalError));
             }
             Err(e) => return Err(e),
         };
         let master_secs = t_master.elapsed().as_secs_f64();
         run.stats.nodes += out.nodes;
-        match out.status {
-            ModelStatus::Optimal | ModelStatus::ModelEmpty => {}
-            ModelStatus::Infeasible => {
-                // Every cut is valid, so an infeasible master with an incumbent means the
-                // incumbent is optimal up to the tolerances; without one the model is infeasible.
-                if run.incumbents.is_some() {
-                    lb = run.ub();
-                    break Status::Optimal;
-                }
-                break Status::Infeasible;
+        if let ControlFlow::Break(s) = self.master_status(run, &out)? {
+            return Ok(ControlFlow::Break(s));
+        }
+        self.lb = self.lb.max(out.bound);
+        let xm = match out.x {
+            Some(xm) if xm.len() >= self.total => xm,
+            _ => return Ok(ControlFlow::Break(Status::Other)),
+        };
+        if run.converged(self.lb) {
+            return Ok(ControlFlow::Break(Status::Optimal));
+        }
+        let new_cuts = match self.cuts_at_point(run, &xm)? {
+            ControlFlow::Continue(cuts) => cuts,
+            ControlFlow::Break(s) => return Ok(ControlFlow::Break(s)),
+        };
+        if run.options.verbose {
+            eprintln!(
+                "[{NAME}] it {:>3}  LB {:.8e}  UB {:.8e}  cuts {:>5} (+{})  master {:.3}s \
+                 ({} nodes)  total {:.3}s",
+                run.stats.master_iterations,
+                run.to_model(self.lb),
+                run.to_model(run.ub()),
+                run.stats.cuts,
+                new_cuts.len(),
+                master_secs,
+                out.nodes,
+                run.start.elapsed().as_secs_f64()
+            );
+        }
+        self.add_cuts_or_stop(run, &xm, new_cuts)
+    }
+
+    /// The master's status: `Continue` when it has a point to work with; else the status the
+    /// loop ends with (updating the bound, and offering a point at a time limit).
+    fn master_status(
+        &mut self,
+        run: &mut Run<'_>,
+        out: &MasterOutcome,
+    ) -> Result<ControlFlow<Status>, SolveError> {
+        let stop = match out.status {
+            ModelStatus::Optimal | ModelStatus::ModelEmpty => return Ok(ControlFlow::Continue(())),
+            // Every cut is valid, so an infeasible master with an incumbent means the
+            // incumbent is optimal up to the tolerances; without one the model is infeasible.
+            ModelStatus::Infeasible if run.incumbents.is_some() => {
+                self.lb = run.ub();
+                Status::Optimal
             }
+            ModelStatus::Infeasible => Status::Infeasible,
             ModelStatus::Unbounded | ModelStatus::UnboundedOrInfeasible => {
-                break if relaxation_unbounded || run.incumbents.is_some() {
+                if self.relaxation_unbounded || run.incumbents.is_some() {
                     Status::Unbounded
                 } else {
                     Status::InfeasibleOrUnbounded
-                };
+                }
             }
             ModelStatus::TimeLimit => {
-                lb = lb.max(out.bound);
+                self.lb = self.lb.max(out.bound);
                 if let Some(x) = &out.x {
-                    run.offer(x[..n].to_vec());
+                    run.offer(x[..self.n].to_vec());
                 }
-                break Status::TimeLimit;
+                Limit::Time.status()
             }
             other if run.incumbents.is_some() => {
                 // An unexpected answer: stop honestly, keeping the incumbent and the bound.
-                if options.verbose {
+                if run.options.verbose {
                     eprintln!(
                         "[{NAME}] master MILP ended with status {other} at iteration {}; \
                          stopping with the incumbent",
                         run.stats.master_iterations
                     );
                 }
-                lb = lb.max(out.bound);
-                break Status::NumericalError;
+                self.lb = self.lb.max(out.bound);
+                Status::NumericalError
             }
             other => {
                 return Err(SolveError::Backend {
@@ -280,88 +390,91 @@ pub(crate) fn run(
                     ),
                 })
             }
-        }
-        lb = lb.max(out.bound);
-        let Some(xm) = out.x else {
-            break Status::Other;
         };
-        if xm.len() < total {
-            break Status::Other;
-        }
-        if run.converged(lb) {
-            break Status::Optimal;
-        }
-        let xn = xm[..n].to_vec();
-        let (mut new_cuts, _worst) = nl.violated_cuts(&xm, settings.cut_tol);
+        Ok(ControlFlow::Break(stop))
+    }
+
+    /// The cuts violated at the master point `xm`; the point itself is offered when nothing is
+    /// violated, and a new integer assignment gets its subproblem `NLP(ŷ)` (cuts at its
+    /// solution, or infeasibility cuts). `Break(Unbounded)` for an unbounded subproblem.
+    fn cuts_at_point(
+        &mut self,
+        run: &mut Run<'_>,
+        xm: &[f64],
+    ) -> Result<ControlFlow<Status, Vec<Cut>>, SolveError> {
+        let xn = xm[..self.n].to_vec();
+        let (mut new_cuts, _worst) = self.nl.violated_cuts(xm, self.settings.cut_tol);
         let mut accepted = false;
         if new_cuts.is_empty() {
             accepted = run.offer(xn.clone());
         }
-        let key: Vec<i64> = int_cols.iter().map(|&j| xn[j].round() as i64).collect();
-        let fresh = visited.insert(key);
+        let key: Vec<i64> = self
+            .int_cols
+            .iter()
+            .map(|&j| xn[j].round() as i64)
+            .collect();
+        let fresh = self.visited.insert(key);
         // A MILP master point accepted as incumbent needs no subproblem.
-        if fresh && !(nl.is_empty() && accepted) {
-            let fixed = fixing::fixed_copy(&lowered, &xn);
-            let sub = subproblem::solve(&fixed, &clarabel, run.time_left())?;
-            run.stats.relaxations += 1;
-            match sub.status {
-                SubStatus::Optimal { .. } => {
-                    let mut x = sub.x;
-                    for &j in &int_cols {
-                        x[j] = fixed.columns[j].lo;
-                    }
-                    new_cuts.extend(nl.cuts_at(&x, ACTIVE_TOL));
-                    run.offer(x);
+        if !fresh || (self.nl.is_empty() && accepted) {
+            return Ok(ControlFlow::Continue(new_cuts));
+        }
+        let fixed = fixing::fixed_copy(&self.lowered, &xn);
+        let sub = subproblem::solve(&fixed, &self.clarabel, run.time_left())?;
+        run.stats.relaxations += 1;
+        match sub.status {
+            SubStatus::Optimal { .. } => {
+                let mut x = sub.x;
+                for &j in &self.int_cols {
+                    x[j] = fixed.columns[j].lo;
                 }
-                SubStatus::Infeasible => {
-                    new_cuts.extend(infeasible_cuts(&nl, &fixed, &clarabel, &mut run)?);
-                    if pure_binary {
-                        new_cuts.push(no_good(&int_cols, &xn));
-                    }
-                }
-                SubStatus::AlmostInfeasible => {
-                    // Not a proof: the cone cuts at the feasibility minimiser are valid anyway,
-                    // but a no-good cut would exclude ŷ for good.
-                    new_cuts.extend(infeasible_cuts(&nl, &fixed, &clarabel, &mut run)?);
-                }
-                SubStatus::Unbounded => break Status::Unbounded,
-                SubStatus::Failed(_) => {}
+                new_cuts.extend(self.nl.cuts_at(&x, ACTIVE_TOL));
+                run.offer(x);
             }
+            SubStatus::Infeasible => {
+                new_cuts.extend(infeasible_cuts(&self.nl, &fixed, &self.clarabel, run)?);
+                if self.pure_binary {
+                    new_cuts.push(no_good(&self.int_cols, &xn));
+                }
+            }
+            SubStatus::AlmostInfeasible => {
+                // Not a proof: the cone cuts at the feasibility minimiser are valid anyway,
+                // but a no-good cut would exclude ŷ for good.
+                new_cuts.extend(infeasible_cuts(&self.nl, &fixed, &self.clarabel, run)?);
+            }
+            SubStatus::Unbounded => return Ok(ControlFlow::Break(Status::Unbounded)),
+            SubStatus::Failed(_) => {}
         }
-        if options.verbose {
-            eprintln!(
-                "[{NAME}] it {:>3}  LB {:.8e}  UB {:.8e}  cuts {:>5} (+{})  master {:.3}s \
-                 ({} nodes)  total {:.3}s",
-                run.stats.master_iterations,
-                run.to_model(lb),
-                run.to_model(run.ub()),
-                run.stats.cuts,
-                new_cuts.len(),
-                master_secs,
-                out.nodes,
-                run.start.elapsed().as_secs_f64()
-            );
-        }
-        if run.converged(lb) {
-            break Status::Optimal;
+        Ok(ControlFlow::Continue(new_cuts))
+    }
+
+    /// Ends the loop when the gap is closed or it stalls ([`Run::stall_status`]); else adds
+    /// `new_cuts` to the master.
+    fn add_cuts_or_stop(
+        &mut self,
+        run: &mut Run<'_>,
+        xm: &[f64],
+        mut new_cuts: Vec<Cut>,
+    ) -> Result<ControlFlow<Status>, SolveError> {
+        if run.converged(self.lb) {
+            return Ok(ControlFlow::Break(Status::Optimal));
         }
         if new_cuts.is_empty() {
             // Nothing is violated at x̂ and ŷ's subproblem is solved: converged up to the cut
             // tolerance. Any remaining (tiny) violation still gets its cut once.
-            let (strict, worst) = nl.violated_cuts(&xm, 0.0);
+            let (strict, worst) = self.nl.violated_cuts(xm, 0.0);
             if strict.is_empty() || worst <= 1e-12 || run.incumbents.is_some() {
-                break run.stall_status(lb);
+                return Ok(ControlFlow::Break(run.stall_status(self.lb)));
             }
             new_cuts = strict;
         }
-        let added = master.add_cuts(&new_cuts)?;
+        let added = self.master.add_cuts(&new_cuts)?;
         run.stats.cuts += added as u64;
         if added == 0 {
             // Every cut was degenerate: the master would return the same point again.
-            break run.stall_status(lb);
+            return Ok(ControlFlow::Break(run.stall_status(self.lb)));
         }
-    };
-    Ok(run.finish(status, lb))
+        Ok(ControlFlow::Continue(()))
+    }
 }
 
 /// Cuts for an infeasible `NLP(ŷ)`: the gradient cuts of the cones violated at the minimiser of
