@@ -96,23 +96,12 @@ pub(crate) fn solve(
     let original = modeling::lower(model)?;
     let mut work = original.clone();
     let progress = Progress::new(start, settings.log_interval, options.verbose);
-    let mut presolve_ran = false;
-    let mut presolve_changed = false;
-    if settings.presolve {
-        match presolve_adapter::presolve_root(&mut work, &settings.presolve_settings) {
-            RootPresolve::Done { report, changed } => {
-                presolve_ran = true;
-                presolve_changed = changed;
-                progress.message(&report.to_string());
-            }
-            RootPresolve::Infeasible(reason) => {
-                progress.message(&format!("presolve: {reason}"));
-                let mut s = Solution::without_point(Status::Infeasible, NAME);
-                s.stats.seconds = start.elapsed().as_secs_f64();
-                return Ok(s);
-            }
-        }
-    }
+    let Some((presolve_ran, presolve_changed)) = root_presolve(&mut work, settings, &progress)
+    else {
+        let mut s = Solution::without_point(Status::Infeasible, NAME);
+        s.stats.seconds = start.elapsed().as_secs_f64();
+        return Ok(s);
+    };
     let deadline = options.time_limit.and_then(|t| start.checked_add(t));
     let mut relax = factory.build(&work)?;
     relax.set_deadline(deadline);
@@ -142,16 +131,7 @@ pub(crate) fn solve(
     let mut unpresolved_root: Option<Option<f64>> = presolve_changed.then_some(None);
     let mut extra = Counters::default();
     if presolve_changed && settings.root_bound_before_presolve {
-        let mut r = factory.build(&original)?;
-        r.set_deadline(deadline);
-        let lo: Vec<f64> = original.columns.iter().map(|c| c.lo).collect();
-        let hi: Vec<f64> = original.columns.iter().map(|c| c.hi).collect();
-        let res = r.solve(&lo, &hi);
-        extra.relaxations += 1;
-        extra.iterations += res.iterations;
-        if res.status == RelaxStatus::Optimal {
-            unpresolved_root = Some(Some(res.objective));
-        }
+        unpresolved_root = Some(root_bound(factory, &original, deadline, &mut extra)?);
     }
     let n = work.columns.len();
     let incumbents = Incumbents::new(model, &original.objective, settings.check_tol);
@@ -179,32 +159,85 @@ pub(crate) fn solve(
         root_almost: false,
     };
     let outcome = search.run();
-    let mut sol = search.finish(outcome, unpresolved_root, presolve_ran);
+    let sol = search.finish(outcome, unpresolved_root, presolve_ran);
     if sol.status == Status::InfeasibleOrUnbounded {
-        // A proven unbounded relaxation without an incumbent: the model is unbounded if it is
-        // feasible. Tell the two apart with the feasibility problem (objective 0, which cannot
-        // be unbounded) in the time that is left.
-        let mut feas = model.clone();
-        feas.minimize(modeling::LinExpr::constant(0.0))?;
-        let mut o = options.clone();
-        if let Some(d) = deadline {
-            o.time_limit = Some(d.saturating_duration_since(Instant::now()));
-        }
-        let f = solve(&feas, &o, settings, factory)?;
-        sol.status = match f.status {
-            Status::Optimal | Status::AlmostOptimal if f.has_point() => {
-                sol.values = f.values;
-                sol.objective = model.objective_value(&sol.values);
-                Status::Unbounded
-            }
-            Status::Infeasible => Status::Infeasible,
-            _ => Status::InfeasibleOrUnbounded,
-        };
-        sol.stats.nodes += f.stats.nodes;
-        sol.stats.relaxations += f.stats.relaxations;
-        sol.stats.solver_iterations += f.stats.solver_iterations;
-        sol.stats.seconds = start.elapsed().as_secs_f64();
+        return settle_unbounded(sol, model, options, settings, factory, start, deadline);
     }
+    Ok(sol)
+}
+
+/// Root presolve of `work` when `settings.presolve`: `Some((ran, changed))`, or `None` when it
+/// proves the model infeasible.
+fn root_presolve(
+    work: &mut Lowered,
+    settings: &BnbSettings,
+    progress: &Progress,
+) -> Option<(bool, bool)> {
+    if !settings.presolve {
+        return Some((false, false));
+    }
+    match presolve_adapter::presolve_root(work, &settings.presolve_settings) {
+        RootPresolve::Done { report, changed } => {
+            progress.message(&report.to_string());
+            Some((true, changed))
+        }
+        RootPresolve::Infeasible(reason) => {
+            progress.message(&format!("presolve: {reason}"));
+            None
+        }
+    }
+}
+
+/// The root relaxation bound of the un-presolved `original` (for `Stats::root_bound`), `None`
+/// when that solve is not optimal; its solve is counted in `counters`.
+fn root_bound(
+    factory: &dyn RelaxationFactory,
+    original: &Lowered,
+    deadline: Option<Instant>,
+    counters: &mut Counters,
+) -> Result<Option<f64>, SolveError> {
+    let mut r = factory.build(original)?;
+    r.set_deadline(deadline);
+    let lo: Vec<f64> = original.columns.iter().map(|c| c.lo).collect();
+    let hi: Vec<f64> = original.columns.iter().map(|c| c.hi).collect();
+    let res = r.solve(&lo, &hi);
+    counters.relaxations += 1;
+    counters.iterations += res.iterations;
+    Ok((res.status == RelaxStatus::Optimal).then_some(res.objective))
+}
+
+/// A proven unbounded relaxation without an incumbent: the model is unbounded if it is
+/// feasible. Tells the two apart with the feasibility problem (objective 0, which cannot be
+/// unbounded) in the time that is left.
+fn settle_unbounded(
+    mut sol: Solution,
+    model: &Model,
+    options: &Options,
+    settings: &BnbSettings,
+    factory: &dyn RelaxationFactory,
+    start: Instant,
+    deadline: Option<Instant>,
+) -> Result<Solution, SolveError> {
+    let mut feas = model.clone();
+    feas.minimize(modeling::LinExpr::constant(0.0))?;
+    let mut o = options.clone();
+    if let Some(d) = deadline {
+        o.time_limit = Some(d.saturating_duration_since(Instant::now()));
+    }
+    let f = solve(&feas, &o, settings, factory)?;
+    sol.status = match f.status {
+        Status::Optimal | Status::AlmostOptimal if f.has_point() => {
+            sol.values = f.values;
+            sol.objective = model.objective_value(&sol.values);
+            Status::Unbounded
+        }
+        Status::Infeasible => Status::Infeasible,
+        _ => Status::InfeasibleOrUnbounded,
+    };
+    sol.stats.nodes += f.stats.nodes;
+    sol.stats.relaxations += f.stats.relaxations;
+    sol.stats.solver_iterations += f.stats.solver_iterations;
+    sol.stats.seconds = start.elapsed().as_secs_f64();
     Ok(sol)
 }
 
@@ -409,44 +442,60 @@ impl Search<'_> {
         Outcome::Complete
     }
 
-    /// Processes one node; `Some` ends the search.
-    fn process(&mut self, node: Node, lo: &mut Vec<f64>, hi: &mut Vec<f64>) -> Option<Outcome> {
-        tree::apply(&node.link, &self.root_lo, &self.root_hi, lo, hi);
-        // Propagate the branched column.
-        let mut link = node.link.clone();
-        if let (Some(p), Some(b)) = (&self.propagator, &node.branch) {
-            let (before_lo, before_hi) = (lo.clone(), hi.clone());
-            if p.propagate(lo, hi, &[b.col]).is_err() {
-                self.counters.propagation_pruned += 1;
-                return None;
-            }
-            let changes: Vec<BoundChange> = (0..lo.len())
-                .filter(|&j| lo[j] != before_lo[j] || hi[j] != before_hi[j])
-                .map(|j| BoundChange {
-                    col: j,
-                    lo: lo[j],
-                    hi: hi[j],
-                })
-                .collect();
-            link = tree::extend(&link, changes);
+    /// Propagates the branched column of `node` in its box `lo`, `hi` (when node propagation
+    /// is on): the node's chain of bound changes extended by what propagation tightened, or
+    /// `None` when propagation proves the node infeasible.
+    fn propagate_branch(
+        &mut self,
+        node: &Node,
+        lo: &mut [f64],
+        hi: &mut [f64],
+    ) -> Option<Option<std::rc::Rc<tree::Link>>> {
+        let link = node.link.clone();
+        let (Some(p), Some(b)) = (&self.propagator, &node.branch) else {
+            return Some(link);
+        };
+        let (before_lo, before_hi) = (lo.to_vec(), hi.to_vec());
+        if p.propagate(lo, hi, &[b.col]).is_err() {
+            self.counters.propagation_pruned += 1;
+            return None;
         }
-        let mut r = self.solve_relaxation(lo, hi);
-        let is_root = node.depth == 0;
-        match &r.status {
-            RelaxStatus::Optimal => {}
-            RelaxStatus::Infeasible => return None,
-            RelaxStatus::Unbounded => return Some(Outcome::Unbounded),
+        let changes: Vec<BoundChange> = (0..lo.len())
+            .filter(|&j| lo[j] != before_lo[j] || hi[j] != before_hi[j])
+            .map(|j| BoundChange {
+                col: j,
+                lo: lo[j],
+                hi: hi[j],
+            })
+            .collect();
+        Some(tree::extend(&link, changes))
+    }
+
+    /// A node whose relaxation is not `Optimal`: pruned (infeasible), the end of the search
+    /// (unbounded, or the deadline — the node stays open), or split / dropped without a proof
+    /// ([`Self::split_failed`]). `Some` ends the search.
+    fn not_optimal(
+        &mut self,
+        node: Node,
+        link: Option<std::rc::Rc<tree::Link>>,
+        lo: &[f64],
+        hi: &[f64],
+        status: &RelaxStatus,
+    ) -> Option<Outcome> {
+        match status {
+            RelaxStatus::Optimal | RelaxStatus::Infeasible => None,
+            RelaxStatus::Unbounded => Some(Outcome::Unbounded),
             RelaxStatus::AlmostInfeasible => {
                 let msg = format!("node {}: infeasible to reduced accuracy only", node.id);
                 self.progress.message(&msg);
                 self.split_failed(&node, link, lo, hi, true);
-                return None;
+                None
             }
             RelaxStatus::AlmostUnbounded => {
                 let msg = format!("node {}: unbounded to reduced accuracy only", node.id);
                 self.progress.message(&msg);
                 self.split_failed(&node, link, lo, hi, false);
-                return None;
+                None
             }
             RelaxStatus::Failed(msg) => {
                 if self.time_up() {
@@ -457,8 +506,19 @@ impl Search<'_> {
                 let msg = format!("node {}: relaxation failed ({msg})", node.id);
                 self.progress.message(&msg);
                 self.split_failed(&node, link, lo, hi, false);
-                return None;
+                None
             }
+        }
+    }
+
+    /// Processes one node; `Some` ends the search.
+    fn process(&mut self, node: Node, lo: &mut Vec<f64>, hi: &mut Vec<f64>) -> Option<Outcome> {
+        tree::apply(&node.link, &self.root_lo, &self.root_hi, lo, hi);
+        let link = self.propagate_branch(&node, lo, hi)?;
+        let mut r = self.solve_relaxation(lo, hi);
+        let is_root = node.depth == 0;
+        if r.status != RelaxStatus::Optimal {
+            return self.not_optimal(node, link, lo, hi, &r.status);
         }
         // Into the node's box: a reduced-accuracy point may sit slightly outside, and a value
         // outside would give a child with the parent's box (no progress).
