@@ -27,12 +27,12 @@ fn catalogue() -> Vec<(&'static str, Box<dyn Solver>)> {
     ]
 }
 
-/// `"A"`, `"A or B"`, `"A, B or C"`.
-fn or_list(names: &[&str]) -> String {
+/// `"A"`, `"A or B"`, `"A, B or C"` (with `conj` = "or").
+fn list(names: &[&str], conj: &str) -> String {
     match names {
         [] => String::new(),
         [one] => (*one).to_string(),
-        [init @ .., last] => format!("{} or {last}", init.join(", ")),
+        [init @ .., last] => format!("{} {conj} {last}", init.join(", ")),
     }
 }
 
@@ -60,9 +60,9 @@ pub(crate) fn check(
         .filter(|(_, s)| s.name() != name && s.capabilities().supports(needed))
         .map(|(t, _)| *t)
         .collect();
-    let mut hint = format!(": {name} solves {}", or_list(&own));
+    let mut hint = format!(": {name} solves {}", list(&own, "and"));
     if !others.is_empty() {
-        hint.push_str(&format!("; use {}", or_list(&others)));
+        hint.push_str(&format!("; use {}", list(&others, "or")));
     }
     let relaxed = continuous(class);
     if class.is_mixed_integer() && !relax_integrality && caps.supports(relaxed) {
@@ -101,7 +101,7 @@ mod tests {
         let e = unsupported(&Highs, ProblemClass::Miqp, false).unwrap_err();
         assert_eq!(
             e.to_string(),
-            "highs cannot solve MIQP problems: highs solves LP, MILP or QP; use BranchAndBound \
+            "highs cannot solve MIQP problems: highs solves LP, MILP and QP; use BranchAndBound \
              or OuterApproximation (or Options::relax_integrality for the QP relaxation)"
         );
         assert!(unsupported(&Highs, ProblemClass::Miqp, true).is_ok());
