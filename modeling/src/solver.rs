@@ -305,6 +305,14 @@ mod gap_tests {
     use super::*;
 
     #[test]
+    fn each_limit_has_its_own_status() {
+        assert_eq!(Status::NodeLimit.name(), "node-limit");
+        assert_eq!(Status::IterationLimit.name(), "iteration-limit");
+        assert!(Status::TimeLimit.is_limit() && Status::IterationLimit.is_limit());
+        assert!(!Status::Optimal.is_limit());
+    }
+
+    #[test]
     fn validate_names_the_field() {
         assert_eq!(Options::default().validate(), Ok(()));
         let e = Options::default().rel_gap(f64::NAN).validate().unwrap_err();
