@@ -8,25 +8,31 @@ use crate::variable::Var;
 use std::time::Duration;
 use thiserror::Error;
 
-/// Settings every backend accepts. Defaults: no time limit, relative gap 1e-4, absolute gap
-/// 1e-6, one thread, silent, no node limit, seed 0 (deterministic).
+/// Settings every backend accepts. Each field documents its default ([`Options::default`]);
+/// [`Options::validate`] checks them once, at the start of a solve.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Options {
-    /// Wall-clock limit.
+    /// Wall-clock limit. Default: none.
     pub time_limit: Option<Duration>,
-    /// Relative optimality gap for mixed-integer solves.
+    /// Relative optimality gap for mixed-integer solves (finite, ≥ 0). Default `1e-4`.
     pub rel_gap: f64,
-    /// Absolute optimality gap for mixed-integer solves.
+    /// Absolute optimality gap for mixed-integer solves (finite, ≥ 0). Default `1e-6`.
     pub abs_gap: f64,
-    /// Threads (1 = deterministic).
+    /// Threads (≥ 1; 1 = deterministic). Default `1`.
     pub threads: usize,
-    /// Print solver progress.
+    /// Print solver progress. Default `false`.
     pub verbose: bool,
-    /// Limit on branch-and-bound nodes (or master iterations).
+    /// Limit on branch-and-bound nodes (our branch-and-bound, HiGHS's MIP search); a solve it
+    /// stops ends with [`Status::NodeLimit`]. Default: none.
     pub node_limit: Option<u64>,
-    /// Random seed.
+    /// Limit on the iterations of an iterative engine: outer-approximation master iterations
+    /// (unset: `OaSettings::iteration_limit`, 500); a solve it stops ends with
+    /// [`Status::IterationLimit`]. Ignored by the other backends. Default: none.
+    pub iteration_limit: Option<u64>,
+    /// Random seed. Default `0` (deterministic).
     pub seed: u64,
     /// Solve the continuous relaxation (integrality dropped) instead of refusing integers.
+    /// Default `false`.
     pub relax_integrality: bool,
 }
 
@@ -39,6 +45,7 @@ impl Default for Options {
             threads: 1,
             verbose: false,
             node_limit: None,
+            iteration_limit: None,
             seed: 0,
             relax_integrality: false,
         }
@@ -46,6 +53,27 @@ impl Default for Options {
 }
 
 impl Options {
+    /// Checks every field against its documented range: `rel_gap` and `abs_gap` finite and
+    /// ≥ 0, `threads` ≥ 1. The error names the field.
+    pub fn validate(&self) -> Result<(), SolveError> {
+        let gap = |g: f64| g.is_finite() && g >= 0.0;
+        let expected = "a finite number ≥ 0";
+        SolveError::check_setting(
+            gap(self.rel_gap),
+            "options",
+            "rel_gap",
+            self.rel_gap,
+            expected,
+        )?;
+        SolveError::check_setting(
+            gap(self.abs_gap),
+            "options",
+            "abs_gap",
+            self.abs_gap,
+            expected,
+        )?;
+        SolveError::check_setting(self.threads >= 1, "options", "threads", self.threads, "≥ 1")
+    }
     /// Sets the time limit in seconds.
     /// `+∞` (or anything too large for a `Duration`) means no limit; NaN and negative values
     /// are treated as 0 (stop at once) — callers that take user input should reject them first.
@@ -82,6 +110,11 @@ impl Options {
         self.node_limit = Some(n);
         self
     }
+    /// Sets the iteration limit (outer-approximation master iterations).
+    pub fn iteration_limit(mut self, n: u64) -> Self {
+        self.iteration_limit = Some(n);
+        self
+    }
     /// Asks for the continuous relaxation.
     pub fn relax_integrality(mut self, r: bool) -> Self {
         self.relax_integrality = r;
@@ -109,8 +142,12 @@ pub enum Status {
     AlmostInfeasible,
     /// Stopped by the time limit (a solution is present if an incumbent was found).
     TimeLimit,
-    /// Stopped by the node or iteration limit.
+    /// Stopped by a node limit ([`Options::node_limit`] on branch-and-bound nodes; for HiGHS
+    /// also its leaf or improving-solution limit, `kSolutionLimit`).
     NodeLimit,
+    /// Stopped by an iteration limit: interior-point or simplex iterations (Clarabel's
+    /// `MaxIterations`, HiGHS's `kIterationLimit`) or outer-approximation master iterations.
+    IterationLimit,
     /// Stopped for numerical reasons.
     NumericalError,
     /// Anything else the backend reported.
@@ -129,9 +166,21 @@ impl Status {
             Status::AlmostInfeasible => "almost-infeasible",
             Status::TimeLimit => "time-limit",
             Status::NodeLimit => "node-limit",
+            Status::IterationLimit => "iteration-limit",
             Status::NumericalError => "numerical-error",
             Status::Other => "other",
         }
+    }
+}
+
+impl Status {
+    /// True when a limit (time, nodes, iterations) stopped the solve: the solution carries the
+    /// incumbent if one was found, and the honest bound.
+    pub fn is_limit(self) -> bool {
+        matches!(
+            self,
+            Status::TimeLimit | Status::NodeLimit | Status::IterationLimit
+        )
     }
 }
 
@@ -150,8 +199,12 @@ pub struct Stats {
     pub nodes: u64,
     /// Relaxations (or subproblems) solved.
     pub relaxations: u64,
-    /// Simplex / interior-point / master iterations.
-    pub iterations: u64,
+    /// Simplex or interior-point iterations summed over every continuous solve the backend
+    /// counted (HiGHS, Clarabel, good_lp, branch-and-bound relaxations; 0 for outer
+    /// approximation, which does not track them).
+    pub solver_iterations: u64,
+    /// Outer-approximation master iterations (master MILP solves); 0 for the other backends.
+    pub master_iterations: u64,
     /// Root relaxation bound before presolve.
     pub root_bound: Option<f64>,
     /// Root relaxation bound after presolve.
@@ -207,6 +260,18 @@ impl Solution {
     }
 }
 
+/// The model's sense of a value `v` of a lowered **minimisation** objective: `−v` when the model
+/// maximises (`negated`: the lowered objective is the negation of the model's), else `v`. The
+/// one place every backend and engine restores the sign of a maximised objective (values,
+/// bounds, root bounds, log lines).
+pub fn restore_sense(v: f64, negated: bool) -> f64 {
+    if negated {
+        -v
+    } else {
+        v
+    }
+}
+
 /// **The** relative optimality gap of the workspace: `|ub − lb| / max(1, |ub|)` for an
 /// incumbent value `ub` and a proven bound `lb` (both in the same sense). NaN if either is NaN;
 /// `+∞` if exactly one is infinite. Every engine (branch-and-bound, outer approximation, the
@@ -238,6 +303,29 @@ pub fn gap_closed(ub: f64, lb: f64, options: &Options) -> bool {
 #[cfg(test)]
 mod gap_tests {
     use super::*;
+
+    #[test]
+    fn each_limit_has_its_own_status() {
+        assert_eq!(Status::NodeLimit.name(), "node-limit");
+        assert_eq!(Status::IterationLimit.name(), "iteration-limit");
+        assert!(Status::TimeLimit.is_limit() && Status::IterationLimit.is_limit());
+        assert!(!Status::Optimal.is_limit());
+    }
+
+    #[test]
+    fn validate_names_the_field() {
+        assert_eq!(Options::default().validate(), Ok(()));
+        let e = Options::default().rel_gap(f64::NAN).validate().unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "options: invalid setting `rel_gap`: NaN is not a finite number ≥ 0"
+        );
+        let o = Options {
+            threads: 0,
+            ..Options::default()
+        };
+        assert!(o.validate().unwrap_err().to_string().contains("`threads`"));
+    }
 
     #[test]
     fn one_definition_of_the_gap() {
@@ -316,6 +404,38 @@ pub enum SolveError {
         /// What it said.
         message: String,
     },
+    /// A setting is out of its valid range (found by a `validate()` before the solve starts).
+    #[error("{owner}: invalid setting `{field}`: {message}")]
+    InvalidSetting {
+        /// Whose setting: `options`, or the settings type (`BnbSettings`, `OaSettings`, …).
+        owner: String,
+        /// The field.
+        field: String,
+        /// What is wrong, with the valid range.
+        message: String,
+    },
+}
+
+impl SolveError {
+    /// [`SolveError::InvalidSetting`] unless `ok`: `value` of `owner`'s `field` must satisfy
+    /// `expected` (e.g. "a finite number ≥ 0").
+    pub fn check_setting(
+        ok: bool,
+        owner: &str,
+        field: &str,
+        value: impl std::fmt::Display,
+        expected: &str,
+    ) -> Result<(), SolveError> {
+        if ok {
+            Ok(())
+        } else {
+            Err(SolveError::InvalidSetting {
+                owner: owner.to_string(),
+                field: field.to_string(),
+                message: format!("{value} is not {expected}"),
+            })
+        }
+    }
 }
 
 /// A backend: answers a capability query and turns a model into a solution.

@@ -46,6 +46,8 @@ use super::presolve_adapter::{self, NodePropagator, RootPresolve};
 use super::settings::{BnbSettings, ChildOrder};
 use super::stats::{Counters, Progress};
 use super::tree::{self, BoundChange, Branch, Node, OpenNodes};
+use crate::common::incumbent::Incumbents;
+use crate::common::termination::{self, Limit};
 use crate::relaxation::{RelaxResult, RelaxStatus, Relaxation, RelaxationFactory};
 use modeling::{Lowered, Model, Options, Solution, SolveError, Stats, Status};
 use std::time::Instant;
@@ -53,21 +55,7 @@ use std::time::Instant;
 /// Backend name.
 pub(crate) const NAME: &str = "branch-and-bound";
 
-/// Why the loop stopped early.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Stop {
-    Time,
-    Nodes,
-}
-
-struct Incumbent {
-    x: Vec<f64>,
-    /// Minimisation-form objective in the original model.
-    obj: f64,
-}
-
 struct Search<'a> {
-    model: &'a Model,
     options: &'a Options,
     settings: &'a BnbSettings,
     original: Lowered,
@@ -77,7 +65,7 @@ struct Search<'a> {
     relax: Box<dyn Relaxation>,
     propagator: Option<NodePropagator>,
     pc: Pseudocosts,
-    incumbent: Option<Incumbent>,
+    incumbents: Incumbents<'a>,
     open: OpenNodes,
     counters: Counters,
     progress: Progress,
@@ -102,27 +90,18 @@ pub(crate) fn solve(
     settings: &BnbSettings,
     factory: &dyn RelaxationFactory,
 ) -> Result<Solution, SolveError> {
+    options.validate()?;
+    settings.validate()?;
     let start = Instant::now();
     let original = modeling::lower(model)?;
     let mut work = original.clone();
     let progress = Progress::new(start, settings.log_interval, options.verbose);
-    let mut presolve_ran = false;
-    let mut presolve_changed = false;
-    if settings.presolve {
-        match presolve_adapter::presolve_root(&mut work, &settings.presolve_settings) {
-            RootPresolve::Done { report, changed } => {
-                presolve_ran = true;
-                presolve_changed = changed;
-                progress.message(&report.to_string());
-            }
-            RootPresolve::Infeasible(reason) => {
-                progress.message(&format!("presolve: {reason}"));
-                let mut s = Solution::without_point(Status::Infeasible, NAME);
-                s.stats.seconds = start.elapsed().as_secs_f64();
-                return Ok(s);
-            }
-        }
-    }
+    let Some((presolve_ran, presolve_changed)) = root_presolve(&mut work, settings, &progress)
+    else {
+        let mut s = Solution::without_point(Status::Infeasible, NAME);
+        s.stats.seconds = start.elapsed().as_secs_f64();
+        return Ok(s);
+    };
     let deadline = options.time_limit.and_then(|t| start.checked_add(t));
     let mut relax = factory.build(&work)?;
     relax.set_deadline(deadline);
@@ -151,21 +130,12 @@ pub(crate) fn solve(
     // presolve changed the model and `bound` is the original model's root (if solved).
     let mut unpresolved_root: Option<Option<f64>> = presolve_changed.then_some(None);
     let mut extra = Counters::default();
-    if presolve_changed && settings.report_unpresolved_root {
-        let mut r = factory.build(&original)?;
-        r.set_deadline(deadline);
-        let lo: Vec<f64> = original.columns.iter().map(|c| c.lo).collect();
-        let hi: Vec<f64> = original.columns.iter().map(|c| c.hi).collect();
-        let res = r.solve(&lo, &hi);
-        extra.relaxations += 1;
-        extra.iterations += res.iterations;
-        if res.status == RelaxStatus::Optimal {
-            unpresolved_root = Some(Some(res.objective));
-        }
+    if presolve_changed && settings.root_bound_before_presolve {
+        unpresolved_root = Some(root_bound(factory, &original, deadline, &mut extra)?);
     }
     let n = work.columns.len();
+    let incumbents = Incumbents::new(model, &original.objective, settings.check_tol);
     let mut search = Search {
-        model,
         options,
         settings,
         root_lo: work.columns.iter().map(|c| c.lo).collect(),
@@ -175,7 +145,7 @@ pub(crate) fn solve(
         relax,
         propagator,
         pc: Pseudocosts::new(n),
-        incumbent: None,
+        incumbents,
         open: OpenNodes::default(),
         counters: extra,
         progress,
@@ -189,49 +159,99 @@ pub(crate) fn solve(
         root_almost: false,
     };
     let outcome = search.run();
-    let mut sol = search.finish(outcome, unpresolved_root, presolve_ran);
+    let sol = search.finish(outcome, unpresolved_root, presolve_ran);
     if sol.status == Status::InfeasibleOrUnbounded {
-        // A proven unbounded relaxation without an incumbent: the model is unbounded if it is
-        // feasible. Tell the two apart with the feasibility problem (objective 0, which cannot
-        // be unbounded) in the time that is left.
-        let mut feas = model.clone();
-        feas.minimize(modeling::LinExpr::constant(0.0))?;
-        let mut o = options.clone();
-        if let Some(d) = deadline {
-            o.time_limit = Some(d.saturating_duration_since(Instant::now()));
-        }
-        let f = solve(&feas, &o, settings, factory)?;
-        sol.status = match f.status {
-            Status::Optimal | Status::AlmostOptimal if f.has_point() => {
-                sol.values = f.values;
-                sol.objective = model.objective_value(&sol.values);
-                Status::Unbounded
-            }
-            Status::Infeasible => Status::Infeasible,
-            _ => Status::InfeasibleOrUnbounded,
-        };
-        sol.stats.nodes += f.stats.nodes;
-        sol.stats.relaxations += f.stats.relaxations;
-        sol.stats.iterations += f.stats.iterations;
-        sol.stats.seconds = start.elapsed().as_secs_f64();
+        return settle_unbounded(sol, model, options, settings, factory, start, deadline);
     }
+    Ok(sol)
+}
+
+/// Root presolve of `work` when `settings.presolve`: `Some((ran, changed))`, or `None` when it
+/// proves the model infeasible.
+fn root_presolve(
+    work: &mut Lowered,
+    settings: &BnbSettings,
+    progress: &Progress,
+) -> Option<(bool, bool)> {
+    if !settings.presolve {
+        return Some((false, false));
+    }
+    match presolve_adapter::presolve_root(work, &settings.presolve_settings) {
+        RootPresolve::Done { report, changed } => {
+            progress.message(&report.to_string());
+            Some((true, changed))
+        }
+        RootPresolve::Infeasible(reason) => {
+            progress.message(&format!("presolve: {reason}"));
+            None
+        }
+    }
+}
+
+/// The root relaxation bound of the un-presolved `original` (for `Stats::root_bound`), `None`
+/// when that solve is not optimal; its solve is counted in `counters`.
+fn root_bound(
+    factory: &dyn RelaxationFactory,
+    original: &Lowered,
+    deadline: Option<Instant>,
+    counters: &mut Counters,
+) -> Result<Option<f64>, SolveError> {
+    let mut r = factory.build(original)?;
+    r.set_deadline(deadline);
+    let lo: Vec<f64> = original.columns.iter().map(|c| c.lo).collect();
+    let hi: Vec<f64> = original.columns.iter().map(|c| c.hi).collect();
+    let res = r.solve(&lo, &hi);
+    counters.relaxations += 1;
+    counters.iterations += res.iterations;
+    Ok((res.status == RelaxStatus::Optimal).then_some(res.objective))
+}
+
+/// A proven unbounded relaxation without an incumbent: the model is unbounded if it is
+/// feasible. Tells the two apart with the feasibility problem (objective 0, which cannot be
+/// unbounded) in the time that is left.
+fn settle_unbounded(
+    mut sol: Solution,
+    model: &Model,
+    options: &Options,
+    settings: &BnbSettings,
+    factory: &dyn RelaxationFactory,
+    start: Instant,
+    deadline: Option<Instant>,
+) -> Result<Solution, SolveError> {
+    let mut feas = model.clone();
+    feas.minimize(modeling::LinExpr::constant(0.0))?;
+    let mut o = options.clone();
+    if let Some(d) = deadline {
+        o.time_limit = Some(d.saturating_duration_since(Instant::now()));
+    }
+    let f = solve(&feas, &o, settings, factory)?;
+    sol.status = match f.status {
+        Status::Optimal | Status::AlmostOptimal if f.has_point() => {
+            sol.values = f.values;
+            sol.objective = model.objective_value(&sol.values);
+            Status::Unbounded
+        }
+        Status::Infeasible => Status::Infeasible,
+        _ => Status::InfeasibleOrUnbounded,
+    };
+    sol.stats.nodes += f.stats.nodes;
+    sol.stats.relaxations += f.stats.relaxations;
+    sol.stats.solver_iterations += f.stats.solver_iterations;
+    sol.stats.seconds = start.elapsed().as_secs_f64();
     Ok(sol)
 }
 
 /// The loop's result: stopped by a limit, unbounded, or complete.
 enum Outcome {
     Complete,
-    Stopped(Stop),
+    Stopped(Limit),
     Unbounded,
 }
 
 impl Search<'_> {
+    /// `v` (minimisation form) in the model's sense ([`modeling::restore_sense`]).
     fn to_model(&self, v: f64) -> f64 {
-        if self.original.objective.negated {
-            -v
-        } else {
-            v
-        }
+        self.incumbents.to_model(v)
     }
 
     /// The pruning tolerance at incumbent value `inc` ([`modeling::gap_tolerance`]).
@@ -241,7 +261,7 @@ impl Search<'_> {
 
     /// True if a node with lower bound `bound` cannot improve the incumbent enough.
     fn prunable(&self, bound: f64) -> bool {
-        match &self.incumbent {
+        match self.incumbents.best() {
             Some(inc) => inc.obj - bound <= self.gap_tol(inc.obj),
             None => false,
         }
@@ -249,7 +269,7 @@ impl Search<'_> {
 
     /// Values below this can still improve the incumbent (+∞ without one).
     fn cutoff(&self) -> f64 {
-        match &self.incumbent {
+        match self.incumbents.best() {
             Some(inc) => inc.obj - self.gap_tol(inc.obj),
             None => f64::INFINITY,
         }
@@ -285,16 +305,13 @@ impl Search<'_> {
             .min(self.dropped_bound)
             .min(self.almost_bound)
             .min(extra);
-        match &self.incumbent {
-            Some(inc) => b.min(inc.obj),
-            None => b,
-        }
+        b.min(self.incumbents.ub())
     }
 
     fn log(&mut self, force: bool, extra: f64) {
         let inc = self
-            .incumbent
-            .as_ref()
+            .incumbents
+            .best()
             .map_or(f64::NAN, |i| self.to_model(i.obj));
         let bound = self.to_model(self.global_bound(extra));
         let open = self.open.len();
@@ -309,31 +326,23 @@ impl Search<'_> {
         }
     }
 
-    /// Accepts `x` as incumbent if it passes `Model::check` and improves. Returns `true` if
-    /// the point passed the check.
+    /// Clamps `x` into the original bounds and offers it to the incumbent store
+    /// ([`Incumbents::offer`]); a new incumbent switches the queue to best bound and is logged.
+    /// Returns `true` if the point passed the check (improving or not).
     fn offer(&mut self, mut x: Vec<f64>, source: &str) -> bool {
         self.clamp(&mut x);
-        let violations = self.model.check_point(&x, self.settings.check_tol);
-        if !violations.is_empty() {
-            return false;
-        }
-        let obj = self.original.objective.min_value(&x);
-        if !obj.is_finite() {
-            return false;
-        }
-        let better = self.incumbent.as_ref().is_none_or(|inc| obj < inc.obj);
-        if better {
-            self.incumbent = Some(Incumbent { x, obj });
+        let offer = self.incumbents.offer(x);
+        if offer.improved() {
             self.counters.incumbents += 1;
             self.open.switch_to_best_bound();
             let msg = format!(
                 "incumbent {:.9e} from {source} at node {}",
-                self.to_model(obj),
+                self.to_model(self.incumbents.ub()),
                 self.counters.nodes
             );
             self.progress.message(&msg);
         }
-        true
+        offer.feasible()
     }
 
     /// Rounds the integers of `x`, checks, and if that fails and `repair` is on, fixes the
@@ -344,7 +353,7 @@ impl Search<'_> {
             return true;
         }
         if repair && self.settings.repair && !self.integer_cols.is_empty() {
-            let (lo, hi) = heuristics::fix_integers(
+            let (lo, hi) = crate::common::fixing::fix_integers(
                 &self.root_lo,
                 &self.root_hi,
                 &rounded,
@@ -365,18 +374,18 @@ impl Search<'_> {
         }
         if dive && self.settings.dive_max_solves > 0 {
             let cutoff = self.cutoff();
-            let out = heuristics::fractional_dive(
-                self.relax.as_mut(),
+            let params = heuristics::DiveParams {
                 lo,
                 hi,
                 x,
-                &self.integer_cols,
-                self.settings.integrality_tol,
-                self.settings.dive_max_solves,
+                integer_cols: &self.integer_cols,
+                integrality_tol: self.settings.integrality_tol,
+                max_solves: self.settings.dive_max_solves,
                 cutoff,
-                self.options.time_limit.map(|t| self.start + t),
-                self.settings.dive_rule,
-            );
+                deadline: self.options.time_limit.map(|t| self.start + t),
+                rule: self.settings.dive_rule,
+            };
+            let out = heuristics::fractional_dive(self.relax.as_mut(), &params);
             self.counters.dives += 1;
             self.counters.relaxations += out.solves;
             self.counters.iterations += out.iterations;
@@ -410,13 +419,13 @@ impl Search<'_> {
                 continue;
             }
             let stop = if self.time_up() {
-                Some(Stop::Time)
+                Some(Limit::Time)
             } else if self
                 .options
                 .node_limit
                 .is_some_and(|l| self.counters.nodes >= l)
             {
-                Some(Stop::Nodes)
+                Some(Limit::Nodes)
             } else {
                 None
             };
@@ -433,56 +442,83 @@ impl Search<'_> {
         Outcome::Complete
     }
 
-    /// Processes one node; `Some` ends the search.
-    fn process(&mut self, node: Node, lo: &mut Vec<f64>, hi: &mut Vec<f64>) -> Option<Outcome> {
-        tree::apply(&node.link, &self.root_lo, &self.root_hi, lo, hi);
-        // Propagate the branched column.
-        let mut link = node.link.clone();
-        if let (Some(p), Some(b)) = (&self.propagator, &node.branch) {
-            let (before_lo, before_hi) = (lo.clone(), hi.clone());
-            if p.propagate(lo, hi, &[b.col]).is_err() {
-                self.counters.propagation_pruned += 1;
-                return None;
-            }
-            let changes: Vec<BoundChange> = (0..lo.len())
-                .filter(|&j| lo[j] != before_lo[j] || hi[j] != before_hi[j])
-                .map(|j| BoundChange {
-                    col: j,
-                    lo: lo[j],
-                    hi: hi[j],
-                })
-                .collect();
-            link = tree::extend(&link, changes);
+    /// Propagates the branched column of `node` in its box `lo`, `hi` (when node propagation
+    /// is on): the node's chain of bound changes extended by what propagation tightened, or
+    /// `None` when propagation proves the node infeasible.
+    fn propagate_branch(
+        &mut self,
+        node: &Node,
+        lo: &mut [f64],
+        hi: &mut [f64],
+    ) -> Option<Option<std::rc::Rc<tree::Link>>> {
+        let link = node.link.clone();
+        let (Some(p), Some(b)) = (&self.propagator, &node.branch) else {
+            return Some(link);
+        };
+        let (before_lo, before_hi) = (lo.to_vec(), hi.to_vec());
+        if p.propagate(lo, hi, &[b.col]).is_err() {
+            self.counters.propagation_pruned += 1;
+            return None;
         }
-        let mut r = self.solve_relaxation(lo, hi);
-        let is_root = node.depth == 0;
-        match &r.status {
-            RelaxStatus::Optimal => {}
-            RelaxStatus::Infeasible => return None,
-            RelaxStatus::Unbounded => return Some(Outcome::Unbounded),
+        let changes: Vec<BoundChange> = (0..lo.len())
+            .filter(|&j| lo[j] != before_lo[j] || hi[j] != before_hi[j])
+            .map(|j| BoundChange {
+                col: j,
+                lo: lo[j],
+                hi: hi[j],
+            })
+            .collect();
+        Some(tree::extend(&link, changes))
+    }
+
+    /// A node whose relaxation is not `Optimal`: pruned (infeasible), the end of the search
+    /// (unbounded, or the deadline — the node stays open), or split / dropped without a proof
+    /// ([`Self::split_failed`]). `Some` ends the search.
+    fn not_optimal(
+        &mut self,
+        node: Node,
+        link: Option<std::rc::Rc<tree::Link>>,
+        lo: &[f64],
+        hi: &[f64],
+        status: &RelaxStatus,
+    ) -> Option<Outcome> {
+        match status {
+            RelaxStatus::Optimal | RelaxStatus::Infeasible => None,
+            RelaxStatus::Unbounded => Some(Outcome::Unbounded),
             RelaxStatus::AlmostInfeasible => {
                 let msg = format!("node {}: infeasible to reduced accuracy only", node.id);
                 self.progress.message(&msg);
                 self.split_failed(&node, link, lo, hi, true);
-                return None;
+                None
             }
             RelaxStatus::AlmostUnbounded => {
                 let msg = format!("node {}: unbounded to reduced accuracy only", node.id);
                 self.progress.message(&msg);
                 self.split_failed(&node, link, lo, hi, false);
-                return None;
+                None
             }
             RelaxStatus::Failed(msg) => {
                 if self.time_up() {
                     // Stopped by the deadline: the node stays open (its bound is kept).
                     self.open.push(node);
-                    return Some(Outcome::Stopped(Stop::Time));
+                    return Some(Outcome::Stopped(Limit::Time));
                 }
                 let msg = format!("node {}: relaxation failed ({msg})", node.id);
                 self.progress.message(&msg);
                 self.split_failed(&node, link, lo, hi, false);
-                return None;
+                None
             }
+        }
+    }
+
+    /// Processes one node; `Some` ends the search.
+    fn process(&mut self, node: Node, lo: &mut Vec<f64>, hi: &mut Vec<f64>) -> Option<Outcome> {
+        tree::apply(&node.link, &self.root_lo, &self.root_hi, lo, hi);
+        let link = self.propagate_branch(&node, lo, hi)?;
+        let mut r = self.solve_relaxation(lo, hi);
+        let is_root = node.depth == 0;
+        if r.status != RelaxStatus::Optimal {
+            return self.not_optimal(node, link, lo, hi, &r.status);
         }
         // Into the node's box: a reduced-accuracy point may sit slightly outside, and a value
         // outside would give a child with the parent's box (no progress).
@@ -712,6 +748,30 @@ impl Search<'_> {
         }
     }
 
+    /// The final status ([`termination`] decides a completed search with an incumbent).
+    fn status(&self, outcome: Outcome, bound: f64) -> Status {
+        match outcome {
+            Outcome::Unbounded if self.incumbents.is_some() || self.integer_cols.is_empty() => {
+                Status::Unbounded
+            }
+            Outcome::Unbounded => Status::InfeasibleOrUnbounded,
+            Outcome::Stopped(limit) => limit.status(),
+            Outcome::Complete => match self.incumbents.best() {
+                Some(inc) => {
+                    let exact =
+                        !(self.uncertain || (self.integer_cols.is_empty() && self.root_almost));
+                    // Without failed nodes, the bound left out of the almost-infeasible ones.
+                    let certain = (self.dropped_bound >= f64::INFINITY)
+                        .then(|| self.open.min_bound().min(inc.obj));
+                    termination::complete(inc.obj, bound, certain, exact, self.options)
+                }
+                None if self.dropped_bound < f64::INFINITY => Status::NumericalError,
+                None if self.almost_bound < f64::INFINITY => Status::AlmostInfeasible,
+                None => Status::Infeasible,
+            },
+        }
+    }
+
     /// Builds the [`Solution`].
     fn finish(
         &mut self,
@@ -721,38 +781,8 @@ impl Search<'_> {
     ) -> Solution {
         self.log(true, f64::INFINITY);
         let bound = self.global_bound(f64::INFINITY);
-        let closed = |b: f64, inc: &Incumbent| modeling::gap_closed(inc.obj, b, self.options);
-        let status = match outcome {
-            Outcome::Unbounded if self.incumbent.is_some() || self.integer_cols.is_empty() => {
-                Status::Unbounded
-            }
-            Outcome::Unbounded => Status::InfeasibleOrUnbounded,
-            Outcome::Stopped(Stop::Time) => Status::TimeLimit,
-            Outcome::Stopped(Stop::Nodes) => Status::NodeLimit,
-            Outcome::Complete => match &self.incumbent {
-                Some(inc) if closed(bound, inc) => {
-                    if self.uncertain || (self.integer_cols.is_empty() && self.root_almost) {
-                        Status::AlmostOptimal
-                    } else {
-                        Status::Optimal
-                    }
-                }
-                Some(inc) if self.dropped_bound >= f64::INFINITY => {
-                    // Open only through almost-infeasible nodes.
-                    let without = self.open.min_bound().min(inc.obj);
-                    if closed(without, inc) {
-                        Status::AlmostOptimal
-                    } else {
-                        Status::NumericalError
-                    }
-                }
-                Some(_) => Status::NumericalError,
-                None if self.dropped_bound < f64::INFINITY => Status::NumericalError,
-                None if self.almost_bound < f64::INFINITY => Status::AlmostInfeasible,
-                None => Status::Infeasible,
-            },
-        };
-        let mut sol = match (&self.incumbent, status) {
+        let status = self.status(outcome, bound);
+        let mut sol = match (self.incumbents.best(), status) {
             (None, _) | (_, Status::InfeasibleOrUnbounded) => Solution::without_point(status, NAME),
             (Some(inc), _) => Solution {
                 status,
@@ -775,12 +805,13 @@ impl Search<'_> {
             seconds: self.start.elapsed().as_secs_f64(),
             nodes: self.counters.nodes,
             relaxations: self.counters.relaxations,
-            iterations: self.counters.iterations,
+            solver_iterations: self.counters.iterations,
             root_bound: match unpresolved_root {
                 None => root,
                 Some(v) => v.map(|v| self.to_model(v)),
             },
             root_bound_presolved: if presolve_ran { root } else { None },
+            master_iterations: 0,
             cuts: 0,
         };
         let c = &self.counters;

@@ -1,39 +1,34 @@
 //! The outer-approximation loop (see the module documentation of [`super`]): presolve, root
 //! relaxations, master solves, cuts, fixed-integer subproblems, incumbents and termination.
 
-use super::master::Master;
+use super::master::{Master, MasterOutcome};
 use super::nonlinear::Nonlinear;
 use super::subproblem::{self, SubStatus};
 use super::{Cut, OaSettings, NAME};
+use crate::common::fixing;
+use crate::common::incumbent::Incumbents;
+use crate::common::termination::{self, Limit};
 use crate::highs::ModelStatus;
 use crate::presolve::presolve;
 use crate::Clarabel;
 use modeling::{Lowered, Model, Options, Solution, SolveError, Stats, Status, VarKind};
 use std::collections::HashSet;
+use std::ops::ControlFlow;
 use std::time::Instant;
 
 /// Tolerance (relative) under which a cone counts as active at a subproblem solution.
 const ACTIVE_TOL: f64 = 1e-5;
 
-/// The best point found so far.
-struct Incumbent {
-    /// Values by model variable.
-    x: Vec<f64>,
-    /// Minimisation-form objective.
-    obj: f64,
-}
-
 /// Everything one run keeps.
 struct Run<'a> {
     model: &'a Model,
     options: &'a Options,
-    settings: &'a OaSettings,
     original: Lowered,
     start: Instant,
     /// The time limit as an instant.
     deadline: Option<Instant>,
     stats: Stats,
-    best: Option<Incumbent>,
+    incumbents: Incumbents<'a>,
 }
 
 impl Run<'_> {
@@ -46,39 +41,25 @@ impl Run<'_> {
         self.time_left().is_some_and(|t| t <= 0.0)
     }
 
+    /// `v` (minimisation form) in the model's sense ([`modeling::restore_sense`]).
     fn to_model(&self, v: f64) -> f64 {
-        if self.original.objective.negated {
-            -v
-        } else {
-            v
-        }
+        self.incumbents.to_model(v)
     }
 
-    /// Offers `x` (values by model variable) as an incumbent: integral columns are rounded, the
-    /// point is checked in the original model, and kept if it improves. Returns whether it did.
+    /// Rounds the integral columns of `x` (values by model variable) and offers it to the
+    /// incumbent store ([`Incumbents::offer`]). Returns whether it became the incumbent.
     fn offer(&mut self, mut x: Vec<f64>) -> bool {
         for (v, c) in x.iter_mut().zip(&self.original.columns) {
             if c.kind.is_integral() {
                 *v = v.round();
             }
         }
-        if !self
-            .model
-            .check_point(&x, self.settings.check_tol)
-            .is_empty()
-        {
-            return false;
-        }
-        let obj = self.original.objective.min_value(&x);
-        if !obj.is_finite() || self.best.as_ref().is_some_and(|b| b.obj <= obj) {
-            return false;
-        }
-        self.best = Some(Incumbent { x, obj });
-        true
+        self.incumbents.offer(x).improved()
     }
 
+    /// The incumbent's minimisation-form objective (`+∞` without one).
     fn ub(&self) -> f64 {
-        self.best.as_ref().map_or(f64::INFINITY, |b| b.obj)
+        self.incumbents.ub()
     }
 
     /// The workspace's gap test ([`modeling::gap_closed`]) for the incumbent and `lb`.
@@ -86,30 +67,20 @@ impl Run<'_> {
         modeling::gap_closed(self.ub(), lb, self.options)
     }
 
-    /// The status when the loop cannot make progress: `Optimal` only if the gap is closed;
-    /// `AlmostOptimal` if it is within 100 times the tolerance (the cut tolerance limits how
-    /// far it closes); else `NumericalError`. The incumbent and the proven bound are returned
-    /// either way, so the reported gap is the true one.
-    fn stalled(&self, lb: f64) -> Status {
-        let ub = self.ub();
-        if !ub.is_finite() || !lb.is_finite() {
-            return Status::NumericalError;
-        }
-        if self.converged(lb) {
-            return Status::Optimal;
-        }
-        if ub - lb <= 100.0 * modeling::gap_tolerance(ub, self.options) {
-            Status::AlmostOptimal
-        } else {
-            Status::NumericalError
-        }
+    /// The status of a loop that cannot make progress, from [`termination::stalled`]: `Optimal`
+    /// only if the gap is closed anyway; `AlmostOptimal` within
+    /// [`termination::STALL_FACTOR`] × the tolerance (the cut tolerance limits how far it
+    /// closes); else `NumericalError`. The incumbent and the proven bound are returned either
+    /// way, so the reported gap is the true one.
+    fn stall_status(&self, lb: f64) -> Status {
+        termination::stalled(self.ub(), lb, self.options)
     }
 
     /// The final solution.
     fn finish(mut self, status: Status, lb: f64) -> Solution {
         self.stats.seconds = self.start.elapsed().as_secs_f64();
         let backend = NAME.to_string();
-        match self.best.take() {
+        match self.incumbents.take() {
             Some(b) => {
                 let bound = if status == Status::Optimal {
                     lb.min(b.obj)
@@ -152,216 +123,211 @@ pub(crate) fn run(
     options: &Options,
     settings: &OaSettings,
 ) -> Result<Solution, SolveError> {
+    options.validate()?;
+    settings.validate()?;
     let start = Instant::now();
     let original = modeling::lower(model)?;
     let clarabel = Clarabel::default().tolerance(settings.subproblem_tol);
+    let incumbents = Incumbents::new(model, &original.objective, settings.check_tol);
     let mut run = Run {
         model,
         options,
-        settings,
         original,
         start,
         deadline: options.time_limit.and_then(|t| start.checked_add(t)),
         stats: Stats::default(),
-        best: None,
+        incumbents,
     };
-    let n = run.original.columns.len();
     let has_integers = run.original.columns.iter().any(|c| c.kind.is_integral());
     if !has_integers || options.relax_integrality {
         return continuous(run, &clarabel);
     }
-
     // 1. Presolve (same variable space).
+    let Some(lowered) = presolved(&run, settings) else {
+        return Ok(run.finish(Status::Infeasible, f64::NAN));
+    };
+    // 2. Root relaxations.
+    let root = root_relaxations(&mut run, &lowered, &clarabel, settings)?;
+    if root.status == SubStatus::Infeasible {
+        return Ok(run.finish(Status::Infeasible, f64::NAN));
+    }
+    // 3. Master, 4. the loop.
+    let mut state = Loop::new(&mut run, lowered, &root, clarabel, settings)?;
+    let status = loop {
+        if let ControlFlow::Break(status) = state.iterate(&mut run)? {
+            break status;
+        }
+    };
+    Ok(run.finish(status, state.lb))
+}
+
+/// The presolved copy of the original model, `None` when presolve proves it infeasible.
+fn presolved(run: &Run<'_>, settings: &OaSettings) -> Option<Lowered> {
     let mut lowered = run.original.clone();
     match presolve(&mut lowered, &settings.presolve) {
         Ok(report) => {
-            if options.verbose {
+            if run.options.verbose {
                 eprintln!("[{NAME}] {report}");
             }
+            Some(lowered)
         }
         Err(e) => {
-            if options.verbose {
+            if run.options.verbose {
                 eprintln!("[{NAME}] presolve: {e}");
             }
-            return Ok(run.finish(Status::Infeasible, f64::NAN));
+            None
         }
     }
+}
 
-    // 2. Root relaxations.
+/// Solves the root relaxation of `lowered` (and of the original model first, for
+/// `Stats::root_bound`, when `settings.root_bound_before_presolve`); records the root bounds.
+fn root_relaxations(
+    run: &mut Run<'_>,
+    lowered: &Lowered,
+    clarabel: &Clarabel,
+    settings: &OaSettings,
+) -> Result<subproblem::SubResult, SolveError> {
     if settings.root_bound_before_presolve {
-        let r0 = subproblem::solve(&run.original, &clarabel, run.time_left())?;
+        let r0 = subproblem::solve(&run.original, clarabel, run.time_left())?;
         run.stats.relaxations += 1;
         if matches!(r0.status, SubStatus::Optimal { .. }) {
             run.stats.root_bound = Some(run.to_model(r0.objective));
         }
     }
-    let root = subproblem::solve(&lowered, &clarabel, run.time_left())?;
+    let root = subproblem::solve(lowered, clarabel, run.time_left())?;
     run.stats.relaxations += 1;
-    let mut relaxation_unbounded = false;
-    match root.status {
-        SubStatus::Infeasible => return Ok(run.finish(Status::Infeasible, f64::NAN)),
-        SubStatus::Unbounded => relaxation_unbounded = true,
-        // Not a proof: the master decides.
-        SubStatus::AlmostInfeasible => {}
-        SubStatus::Optimal { .. } => {
-            run.stats.root_bound_presolved = Some(run.to_model(root.objective));
-            if !settings.root_bound_before_presolve {
-                run.stats.root_bound = run.stats.root_bound_presolved;
-            }
-        }
-        SubStatus::Failed(_) => {}
-    }
-
-    // 3. Master.
-    let nl = Nonlinear::build(&lowered, n, settings.max_secants);
-    let mut master = Master::new(
-        &lowered,
-        nl.squares.len(),
-        options,
-        settings.master_heuristics,
-    )?;
-    let total = master.num_cols();
-    let mut cuts = nl.initial_cuts(settings.axis_cut_dim);
     if matches!(root.status, SubStatus::Optimal { .. }) {
-        cuts.extend(nl.cuts_at(&root.x, ACTIVE_TOL));
+        run.stats.root_bound_presolved = Some(run.to_model(root.objective));
+        if !settings.root_bound_before_presolve {
+            run.stats.root_bound = run.stats.root_bound_presolved;
+        }
     }
-    run.stats.cuts += master.add_cuts(&cuts)? as u64;
+    Ok(root)
+}
 
-    let int_cols: Vec<usize> = (0..n)
-        .filter(|&j| lowered.columns[j].kind.is_integral())
-        .collect();
-    let pure_binary = int_cols.iter().all(|&j| {
-        let c = &run.original.columns[j];
-        c.kind == VarKind::Binary || (c.lo >= 0.0 && c.hi <= 1.0)
-    });
-    let max_iter = options.node_limit.unwrap_or(settings.max_iterations);
-    let mut visited: HashSet<Vec<i64>> = HashSet::new();
-    let mut lb = f64::NEG_INFINITY;
+/// The state of the master loop between iterations.
+struct Loop<'s> {
+    settings: &'s OaSettings,
+    clarabel: Clarabel,
+    /// The presolved model.
+    lowered: Lowered,
+    nl: Nonlinear,
+    master: Master,
+    /// Model columns.
+    n: usize,
+    /// Master columns (model columns and epigraphs).
+    total: usize,
+    int_cols: Vec<usize>,
+    pure_binary: bool,
+    /// Master iterations allowed.
+    max_iter: u64,
+    /// Integer assignments whose subproblem was solved.
+    visited: HashSet<Vec<i64>>,
+    /// The proven lower bound (minimisation form).
+    lb: f64,
+    /// The root relaxation was proven unbounded.
+    relaxation_unbounded: bool,
+}
 
-    // 4. The loop.
-    let status = loop {
-        if run.stats.iterations >= max_iter {
-            break Status::NodeLimit;
+impl<'s> Loop<'s> {
+    /// Builds the master on `lowered` with the initial cuts (and the cuts at the root point).
+    fn new(
+        run: &mut Run<'_>,
+        lowered: Lowered,
+        root: &subproblem::SubResult,
+        clarabel: Clarabel,
+        settings: &'s OaSettings,
+    ) -> Result<Self, SolveError> {
+        let n = run.original.columns.len();
+        let nl = Nonlinear::build(&lowered, n, settings.max_secants);
+        let mut master = Master::new(
+            &lowered,
+            nl.squares.len(),
+            run.options,
+            settings.master_heuristics,
+        )?;
+        let mut cuts = nl.initial_cuts(settings.axis_cut_dim);
+        if matches!(root.status, SubStatus::Optimal { .. }) {
+            cuts.extend(nl.cuts_at(&root.x, ACTIVE_TOL));
+        }
+        run.stats.cuts += master.add_cuts(&cuts)? as u64;
+        let int_cols: Vec<usize> = (0..n)
+            .filter(|&j| lowered.columns[j].kind.is_integral())
+            .collect();
+        let pure_binary = int_cols.iter().all(|&j| {
+            let c = &run.original.columns[j];
+            c.kind == VarKind::Binary || (c.lo >= 0.0 && c.hi <= 1.0)
+        });
+        Ok(Loop {
+            settings,
+            clarabel,
+            total: master.num_cols(),
+            lowered,
+            nl,
+            master,
+            n,
+            int_cols,
+            pure_binary,
+            max_iter: run
+                .options
+                .iteration_limit
+                .unwrap_or(settings.iteration_limit),
+            visited: HashSet::new(),
+            lb: f64::NEG_INFINITY,
+            relaxation_unbounded: root.status == SubStatus::Unbounded,
+        })
+    }
+
+    /// One master iteration: limits, master solve, cuts at its point, the subproblem, the
+    /// convergence and stall tests. `Break` ends the loop with that status.
+    fn iterate(&mut self, run: &mut Run<'_>) -> Result<ControlFlow<Status>, SolveError> {
+        if run.stats.master_iterations >= self.max_iter {
+            return Ok(ControlFlow::Break(Limit::Iterations.status()));
         }
         if run.out_of_time() {
-            break Status::TimeLimit;
+            return Ok(ControlFlow::Break(Limit::Time.status()));
         }
-        run.stats.iterations += 1;
-        let warm = run.best.as_ref().map(|b| nl.extend_point(&b.x, total));
+        run.stats.master_iterations += 1;
+        let warm = run
+            .incumbents
+            .best()
+            .map(|b| self.nl.extend_point(&b.x, self.total));
         let t_master = Instant::now();
-        let out = match master.solve(run.deadline, warm.as_deref()) {
+        let out = match self.master.solve(run.deadline, warm.as_deref()) {
             Ok(out) => out,
             // A failed master keeps the incumbent (and the bound so far).
-            Err(e) if run.best.is_some() => {
-                if options.verbose {
+            Err(e) if run.incumbents.is_some() => {
+                if run.options.verbose {
                     eprintln!("[{NAME}] {e}; stopping with the incumbent");
                 }
-                break Status::NumericalError;
+                return Ok(ControlFlow::Break(Status::NumericalError));
             }
             Err(e) => return Err(e),
         };
         let master_secs = t_master.elapsed().as_secs_f64();
         run.stats.nodes += out.nodes;
-        match out.status {
-            ModelStatus::Optimal | ModelStatus::ModelEmpty => {}
-            ModelStatus::Infeasible => {
-                // Every cut is valid, so an infeasible master with an incumbent means the
-                // incumbent is optimal up to the tolerances; without one the model is infeasible.
-                if run.best.is_some() {
-                    lb = run.ub();
-                    break Status::Optimal;
-                }
-                break Status::Infeasible;
-            }
-            ModelStatus::Unbounded | ModelStatus::UnboundedOrInfeasible => {
-                break if relaxation_unbounded || run.best.is_some() {
-                    Status::Unbounded
-                } else {
-                    Status::InfeasibleOrUnbounded
-                };
-            }
-            ModelStatus::TimeLimit => {
-                lb = lb.max(out.bound);
-                if let Some(x) = &out.x {
-                    run.offer(x[..n].to_vec());
-                }
-                break Status::TimeLimit;
-            }
-            other if run.best.is_some() => {
-                // An unexpected answer: stop honestly, keeping the incumbent and the bound.
-                if options.verbose {
-                    eprintln!(
-                        "[{NAME}] master MILP ended with status {other} at iteration {}; \
-                         stopping with the incumbent",
-                        run.stats.iterations
-                    );
-                }
-                lb = lb.max(out.bound);
-                break Status::NumericalError;
-            }
-            other => {
-                return Err(SolveError::Backend {
-                    backend: NAME.to_string(),
-                    message: format!(
-                        "master MILP ended with status {other} at iteration {}",
-                        run.stats.iterations
-                    ),
-                })
-            }
+        if let ControlFlow::Break(s) = self.master_status(run, &out)? {
+            return Ok(ControlFlow::Break(s));
         }
-        lb = lb.max(out.bound);
-        let Some(xm) = out.x else {
-            break Status::Other;
+        self.lb = self.lb.max(out.bound);
+        let xm = match out.x {
+            Some(xm) if xm.len() >= self.total => xm,
+            _ => return Ok(ControlFlow::Break(Status::Other)),
         };
-        if xm.len() < total {
-            break Status::Other;
+        if run.converged(self.lb) {
+            return Ok(ControlFlow::Break(Status::Optimal));
         }
-        if run.converged(lb) {
-            break Status::Optimal;
-        }
-        let xn = xm[..n].to_vec();
-        let (mut new_cuts, _worst) = nl.violated_cuts(&xm, settings.cut_tol);
-        let mut accepted = false;
-        if new_cuts.is_empty() {
-            accepted = run.offer(xn.clone());
-        }
-        let key: Vec<i64> = int_cols.iter().map(|&j| xn[j].round() as i64).collect();
-        let fresh = visited.insert(key);
-        // A MILP master point accepted as incumbent needs no subproblem.
-        if fresh && !(nl.is_empty() && accepted) {
-            let fixed = subproblem::fixed(&lowered, &xn);
-            let sub = subproblem::solve(&fixed, &clarabel, run.time_left())?;
-            run.stats.relaxations += 1;
-            match sub.status {
-                SubStatus::Optimal { .. } => {
-                    let mut x = sub.x;
-                    for &j in &int_cols {
-                        x[j] = fixed.columns[j].lo;
-                    }
-                    new_cuts.extend(nl.cuts_at(&x, ACTIVE_TOL));
-                    run.offer(x);
-                }
-                SubStatus::Infeasible => {
-                    new_cuts.extend(infeasible_cuts(&nl, &fixed, &clarabel, &mut run)?);
-                    if pure_binary {
-                        new_cuts.push(no_good(&int_cols, &xn));
-                    }
-                }
-                SubStatus::AlmostInfeasible => {
-                    // Not a proof: the cone cuts at the feasibility minimiser are valid anyway,
-                    // but a no-good cut would exclude ŷ for good.
-                    new_cuts.extend(infeasible_cuts(&nl, &fixed, &clarabel, &mut run)?);
-                }
-                SubStatus::Unbounded => break Status::Unbounded,
-                SubStatus::Failed(_) => {}
-            }
-        }
-        if options.verbose {
+        let new_cuts = match self.cuts_at_point(run, &xm)? {
+            ControlFlow::Continue(cuts) => cuts,
+            ControlFlow::Break(s) => return Ok(ControlFlow::Break(s)),
+        };
+        if run.options.verbose {
             eprintln!(
                 "[{NAME}] it {:>3}  LB {:.8e}  UB {:.8e}  cuts {:>5} (+{})  master {:.3}s \
                  ({} nodes)  total {:.3}s",
-                run.stats.iterations,
-                run.to_model(lb),
+                run.stats.master_iterations,
+                run.to_model(self.lb),
                 run.to_model(run.ub()),
                 run.stats.cuts,
                 new_cuts.len(),
@@ -370,26 +336,145 @@ pub(crate) fn run(
                 run.start.elapsed().as_secs_f64()
             );
         }
-        if run.converged(lb) {
-            break Status::Optimal;
+        self.add_cuts_or_stop(run, &xm, new_cuts)
+    }
+
+    /// The master's status: `Continue` when it has a point to work with; else the status the
+    /// loop ends with (updating the bound, and offering a point at a time limit).
+    fn master_status(
+        &mut self,
+        run: &mut Run<'_>,
+        out: &MasterOutcome,
+    ) -> Result<ControlFlow<Status>, SolveError> {
+        let stop = match out.status {
+            ModelStatus::Optimal | ModelStatus::ModelEmpty => return Ok(ControlFlow::Continue(())),
+            // Every cut is valid, so an infeasible master with an incumbent means the
+            // incumbent is optimal up to the tolerances; without one the model is infeasible.
+            ModelStatus::Infeasible if run.incumbents.is_some() => {
+                self.lb = run.ub();
+                Status::Optimal
+            }
+            ModelStatus::Infeasible => Status::Infeasible,
+            ModelStatus::Unbounded | ModelStatus::UnboundedOrInfeasible => {
+                if self.relaxation_unbounded || run.incumbents.is_some() {
+                    Status::Unbounded
+                } else {
+                    Status::InfeasibleOrUnbounded
+                }
+            }
+            ModelStatus::TimeLimit => {
+                self.lb = self.lb.max(out.bound);
+                if let Some(x) = &out.x {
+                    run.offer(x[..self.n].to_vec());
+                }
+                Limit::Time.status()
+            }
+            other if run.incumbents.is_some() => {
+                // An unexpected answer: stop honestly, keeping the incumbent and the bound.
+                if run.options.verbose {
+                    eprintln!(
+                        "[{NAME}] master MILP ended with status {other} at iteration {}; \
+                         stopping with the incumbent",
+                        run.stats.master_iterations
+                    );
+                }
+                self.lb = self.lb.max(out.bound);
+                Status::NumericalError
+            }
+            other => {
+                return Err(SolveError::Backend {
+                    backend: NAME.to_string(),
+                    message: format!(
+                        "master MILP ended with status {other} at iteration {}",
+                        run.stats.master_iterations
+                    ),
+                })
+            }
+        };
+        Ok(ControlFlow::Break(stop))
+    }
+
+    /// The cuts violated at the master point `xm`; the point itself is offered when nothing is
+    /// violated, and a new integer assignment gets its subproblem `NLP(ŷ)` (cuts at its
+    /// solution, or infeasibility cuts). `Break(Unbounded)` for an unbounded subproblem.
+    fn cuts_at_point(
+        &mut self,
+        run: &mut Run<'_>,
+        xm: &[f64],
+    ) -> Result<ControlFlow<Status, Vec<Cut>>, SolveError> {
+        let xn = xm[..self.n].to_vec();
+        let (mut new_cuts, _worst) = self.nl.violated_cuts(xm, self.settings.cut_tol);
+        let mut accepted = false;
+        if new_cuts.is_empty() {
+            accepted = run.offer(xn.clone());
+        }
+        let key: Vec<i64> = self
+            .int_cols
+            .iter()
+            .map(|&j| xn[j].round() as i64)
+            .collect();
+        let fresh = self.visited.insert(key);
+        // A MILP master point accepted as incumbent needs no subproblem.
+        if !fresh || (self.nl.is_empty() && accepted) {
+            return Ok(ControlFlow::Continue(new_cuts));
+        }
+        let fixed = fixing::fixed_copy(&self.lowered, &xn);
+        let sub = subproblem::solve(&fixed, &self.clarabel, run.time_left())?;
+        run.stats.relaxations += 1;
+        match sub.status {
+            SubStatus::Optimal { .. } => {
+                let mut x = sub.x;
+                for &j in &self.int_cols {
+                    x[j] = fixed.columns[j].lo;
+                }
+                new_cuts.extend(self.nl.cuts_at(&x, ACTIVE_TOL));
+                run.offer(x);
+            }
+            SubStatus::Infeasible => {
+                new_cuts.extend(infeasible_cuts(&self.nl, &fixed, &self.clarabel, run)?);
+                if self.pure_binary {
+                    new_cuts.push(no_good(&self.int_cols, &xn));
+                }
+            }
+            SubStatus::AlmostInfeasible => {
+                // Not a proof: the cone cuts at the feasibility minimiser are valid anyway,
+                // but a no-good cut would exclude ŷ for good.
+                new_cuts.extend(infeasible_cuts(&self.nl, &fixed, &self.clarabel, run)?);
+            }
+            SubStatus::Unbounded => return Ok(ControlFlow::Break(Status::Unbounded)),
+            SubStatus::Failed(_) => {}
+        }
+        Ok(ControlFlow::Continue(new_cuts))
+    }
+
+    /// Ends the loop when the gap is closed or it stalls ([`Run::stall_status`]); else adds
+    /// `new_cuts` to the master.
+    fn add_cuts_or_stop(
+        &mut self,
+        run: &mut Run<'_>,
+        xm: &[f64],
+        mut new_cuts: Vec<Cut>,
+    ) -> Result<ControlFlow<Status>, SolveError> {
+        if run.converged(self.lb) {
+            return Ok(ControlFlow::Break(Status::Optimal));
         }
         if new_cuts.is_empty() {
             // Nothing is violated at x̂ and ŷ's subproblem is solved: converged up to the cut
             // tolerance. Any remaining (tiny) violation still gets its cut once.
-            let (strict, worst) = nl.violated_cuts(&xm, 0.0);
-            if strict.is_empty() || worst <= 1e-12 || run.best.is_some() {
-                break run.stalled(lb);
+            let (strict, worst) = self.nl.violated_cuts(xm, 0.0);
+            if strict.is_empty() || worst <= 1e-12 || run.incumbents.is_some() {
+                return Ok(ControlFlow::Break(run.stall_status(self.lb)));
             }
             new_cuts = strict;
         }
-        let added = master.add_cuts(&new_cuts)?;
+        let added = self.master.add_cuts(&new_cuts)?;
         run.stats.cuts += added as u64;
         if added == 0 {
             // Every cut was degenerate: the master would return the same point again.
-            break run.stalled(lb);
+            return Ok(ControlFlow::Break(run.stall_status(self.lb)));
         }
-    };
-    Ok(run.finish(status, lb))
+        Ok(ControlFlow::Continue(()))
+    }
 }
 
 /// Cuts for an infeasible `NLP(ŷ)`: the gradient cuts of the cones violated at the minimiser of
@@ -470,24 +555,21 @@ mod tests {
         m.minimize(LinExpr::from(x))?;
         let options = Options::default().rel_gap(1e-4).abs_gap(1e-6);
         let settings = OaSettings::default();
-        let run = Run {
+        let mut run = Run {
             model: &m,
             options: &options,
-            settings: &settings,
             original: modeling::lower(&m)?,
             start: Instant::now(),
             deadline: None,
             stats: Stats::default(),
-            best: Some(Incumbent {
-                x: vec![10.0],
-                obj: 10.0,
-            }),
+            incumbents: Incumbents::new(&m, &modeling::lower(&m)?.objective, settings.check_tol),
         };
+        assert!(run.offer(vec![10.0]));
         // Tolerance at ub = 10: max(1e-6, 1e-4 · 10) = 1e-3.
-        assert_eq!(run.stalled(10.0 - 0.9e-3), Status::Optimal);
-        assert_eq!(run.stalled(10.0 - 50e-3), Status::AlmostOptimal);
-        assert_eq!(run.stalled(10.0 - 0.5), Status::NumericalError);
-        assert_eq!(run.stalled(f64::NEG_INFINITY), Status::NumericalError);
+        assert_eq!(run.stall_status(10.0 - 0.9e-3), Status::Optimal);
+        assert_eq!(run.stall_status(10.0 - 50e-3), Status::AlmostOptimal);
+        assert_eq!(run.stall_status(10.0 - 0.5), Status::NumericalError);
+        assert_eq!(run.stall_status(f64::NEG_INFINITY), Status::NumericalError);
         // The final solution carries the proven bound, not the incumbent.
         let s = run.finish(Status::AlmostOptimal, 9.95);
         assert_eq!(s.status, Status::AlmostOptimal);

@@ -34,13 +34,14 @@
 //! cut is violated at `x̂`, then `x̂` is feasible within the cut tolerance and the master value
 //! equals its objective, so the loop has converged up to that tolerance and stops.
 //! Maximisation is handled through the negated (minimisation) objective of [`Lowered`].
-//! Limits: `Options::node_limit` caps master iterations ([`Status::NodeLimit`]), the time limit
-//! gives [`Status::TimeLimit`]; both return the best incumbent. Statistics: `iterations` master
-//! solves, `nodes` HiGHS nodes over all masters, `cuts`, `relaxations` Clarabel solves,
+//! Limits: `Options::iteration_limit` (else [`OaSettings::iteration_limit`]) caps master
+//! iterations ([`Status::IterationLimit`]), the time limit gives [`Status::TimeLimit`]; both
+//! return the best incumbent (`Options::node_limit` does not apply: the masters run to their
+//! end). Statistics: `master_iterations` master solves, `solver_iterations` 0 (not tracked), `nodes` HiGHS nodes over all masters, `cuts`, `relaxations` Clarabel solves,
 //! `root_bound` / `root_bound_presolved`, seconds.
 //!
 //! [`Lowered`]: modeling::Lowered
-//! [`Status::NodeLimit`]: modeling::Status::NodeLimit
+//! [`Status::IterationLimit`]: modeling::Status::IterationLimit
 //! [`Status::TimeLimit`]: modeling::Status::TimeLimit
 
 mod engine;
@@ -66,17 +67,19 @@ pub(crate) struct Cut {
     pub hi: f64,
 }
 
-/// Settings of [`OuterApproximation`]. Gaps, limits and verbosity come from [`Options`].
+/// Settings of [`OuterApproximation`], the default documented on each field and checked once by
+/// [`OaSettings::validate`] when a solve starts. Gaps, limits and verbosity come from
+/// [`Options`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct OaSettings {
     /// Presolve before building the master ([`PresolveSettings::off`] disables it).
     pub presolve: PresolveSettings,
-    /// Master iterations when `Options::node_limit` is not set. Default 500.
-    pub max_iterations: u64,
-    /// A nonlinear term violated by more than this (relative) at the master point gets a cut.
-    /// Default 1e-7.
+    /// Master iterations when `Options::iteration_limit` is not set. Default 500.
+    pub iteration_limit: u64,
+    /// A nonlinear term violated by more than this (relative) at the master point gets a cut
+    /// (finite, ≥ 0). Default 1e-7.
     pub cut_tol: f64,
-    /// Tolerance of [`Model::check`] for incumbents. Default 1e-6.
+    /// Tolerance of [`Model::check`] for incumbents (in `[1e-12, 1e-2]`). Default 1e-6.
     pub check_tol: f64,
     /// Linearise squares of one integer column with at most this many integer steps exactly by
     /// secants (0 = never). Default 64.
@@ -85,7 +88,7 @@ pub struct OaSettings {
     pub axis_cut_dim: usize,
     /// Also solve the relaxation before presolve (for `Stats::root_bound`). Default true.
     pub root_bound_before_presolve: bool,
-    /// Clarabel tolerance of the subproblems. Default 1e-9.
+    /// Clarabel tolerance of the subproblems (in `[1e-12, 1e-3]`). Default 1e-9.
     pub subproblem_tol: f64,
     /// Keep HiGHS's MIP heuristics (RINS, RENS, root reduced cost, feasibility jump) on in the
     /// master. Default false: incumbents come from the subproblems, and on small masters these
@@ -97,7 +100,7 @@ impl Default for OaSettings {
     fn default() -> Self {
         OaSettings {
             presolve: PresolveSettings::default(),
-            max_iterations: 500,
+            iteration_limit: 500,
             cut_tol: 1e-7,
             check_tol: 1e-6,
             max_secants: 64,
@@ -128,6 +131,23 @@ impl Default for OaSettings {
 pub struct OuterApproximation {
     /// Engine settings.
     pub settings: OaSettings,
+}
+
+impl OaSettings {
+    /// Checks the fields with a range (`cut_tol`, `check_tol`, `subproblem_tol`); the error
+    /// names the field. Called once at the start of every solve.
+    pub fn validate(&self) -> Result<(), SolveError> {
+        let owner = "OaSettings";
+        let t = self.cut_tol;
+        let ok = t.is_finite() && t >= 0.0;
+        SolveError::check_setting(ok, owner, "cut_tol", t, "a finite number ≥ 0")?;
+        let t = self.check_tol;
+        let ok = (1e-12..=1e-2).contains(&t);
+        SolveError::check_setting(ok, owner, "check_tol", t, "in [1e-12, 1e-2]")?;
+        let t = self.subproblem_tol;
+        let ok = (1e-12..=1e-3).contains(&t);
+        SolveError::check_setting(ok, owner, "subproblem_tol", t, "in [1e-12, 1e-3]")
+    }
 }
 
 impl OuterApproximation {

@@ -20,7 +20,7 @@
 //! | `PrimalInfeasible` | `Infeasible` |
 //! | `AlmostPrimalInfeasible` | `AlmostInfeasible` (never `Infeasible`: not certified) |
 //! | `DualInfeasible`, `AlmostDualInfeasible` | `Unbounded` |
-//! | `MaxIterations` | `NodeLimit` (the iteration limit) |
+//! | `MaxIterations` | `IterationLimit` |
 //! | `MaxTime` | `TimeLimit` |
 //! | `NumericalError`, `InsufficientProgress` | `NumericalError` |
 //! | `Unsolved`, `CallbackTerminated` | `Other` |
@@ -29,6 +29,14 @@
 //! Integer variables are refused with [`SolveError::Unsupported`] (naming `BranchAndBound` and
 //! `OuterApproximation`) unless [`Options::relax_integrality`] asks for the continuous relaxation.
 //! Deterministic: one thread, the QDLDL factorisation, no randomness.
+//!
+//! [`ClarabelRelaxations`] (in `relaxation.rs`, beside the backend as
+//! [`HighsRelaxations`](crate::highs::HighsRelaxations) is beside HiGHS) builds the
+//! branch-and-bound relaxations on Clarabel, updated in place between nodes.
+
+mod relaxation;
+
+pub use relaxation::{ClarabelRelaxation, ClarabelRelaxations};
 
 use clarabel::algebra::CscMatrix as ClCsc;
 use clarabel::solver::{
@@ -43,13 +51,15 @@ use std::time::Instant;
 /// Backend name.
 pub const NAME: &str = "clarabel";
 
-/// The Clarabel interior-point solver (LP, QP, SOCP). Defaults: 200 iterations, Clarabel's
-/// tolerances (1e-8 gap and feasibility), presolve on for one-shot solves.
+/// The Clarabel interior-point solver (LP, QP, SOCP), presolve on for one-shot solves. The
+/// default is documented on each field; [`Clarabel::validate`] checks them once per solve.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Clarabel {
-    /// Interior-point iteration limit (`MaxIterations` maps to [`Status::NodeLimit`]).
+    /// Interior-point iteration limit (≥ 1; `MaxIterations` maps to
+    /// [`Status::IterationLimit`]). Default `200`.
     pub max_iter: u32,
-    /// Gap and feasibility tolerance (Clarabel's `tol_gap_abs`, `tol_gap_rel`, `tol_feas`).
+    /// Gap and feasibility tolerance (Clarabel's `tol_gap_abs`, `tol_gap_rel`, `tol_feas`; in
+    /// `[1e-12, 1e-3]`). Default `1e-8`.
     pub tolerance: f64,
 }
 
@@ -62,10 +72,23 @@ impl Default for Clarabel {
     }
 }
 
+/// The checks shared by [`Clarabel`] and [`ClarabelRelaxations`]: `max_iter` ≥ 1, `tolerance`
+/// in `[1e-12, 1e-3]`.
+pub(crate) fn validate_ipm(owner: &str, max_iter: u32, tolerance: f64) -> Result<(), SolveError> {
+    SolveError::check_setting(max_iter >= 1, owner, "max_iter", max_iter, "≥ 1")?;
+    let ok = (1e-12..=1e-3).contains(&tolerance);
+    SolveError::check_setting(ok, owner, "tolerance", tolerance, "in [1e-12, 1e-3]")
+}
+
 impl Clarabel {
     /// The backend with default settings.
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// Checks `max_iter` (≥ 1) and `tolerance` (in `[1e-12, 1e-3]`); the error names the field.
+    pub fn validate(&self) -> Result<(), SolveError> {
+        validate_ipm("Clarabel", self.max_iter, self.tolerance)
     }
 
     /// Sets the iteration limit.
@@ -101,8 +124,7 @@ impl Clarabel {
         let status = map_status(sol.status);
         let mut out = if matches!(status, Status::Optimal | Status::AlmostOptimal) {
             let x = sol.x.clone();
-            let min_obj = form.min_objective(&x);
-            let obj = if form.negated { -min_obj } else { min_obj };
+            let obj = modeling::restore_sense(form.min_objective(&x), form.negated);
             Solution {
                 status,
                 values: x,
@@ -114,7 +136,7 @@ impl Clarabel {
         } else {
             Solution::without_point(status, NAME)
         };
-        out.stats.iterations = u64::from(sol.iterations);
+        out.stats.solver_iterations = u64::from(sol.iterations);
         out.stats.relaxations = 1;
         out.stats.seconds = start.elapsed().as_secs_f64();
         Ok(out)
@@ -127,6 +149,8 @@ impl Clarabel {
         options: &Options,
         updatable: bool,
     ) -> Result<DefaultSettings<f64>, SolveError> {
+        options.validate()?;
+        self.validate()?;
         settings(
             self.max_iter,
             self.tolerance,
@@ -179,7 +203,7 @@ pub(crate) fn map_status(s: SolverStatus) -> Status {
         SolverStatus::PrimalInfeasible => Status::Infeasible,
         SolverStatus::AlmostPrimalInfeasible => Status::AlmostInfeasible,
         SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => Status::Unbounded,
-        SolverStatus::MaxIterations => Status::NodeLimit,
+        SolverStatus::MaxIterations => Status::IterationLimit,
         SolverStatus::MaxTime => Status::TimeLimit,
         SolverStatus::NumericalError | SolverStatus::InsufficientProgress => Status::NumericalError,
         SolverStatus::Unsolved | SolverStatus::CallbackTerminated => Status::Other,
@@ -255,27 +279,14 @@ impl Solver for Clarabel {
     }
 
     fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {
-        let class = model.class();
-        if class.is_mixed_integer() && !options.relax_integrality {
-            return Err(SolveError::Unsupported {
-                backend: NAME.to_string(),
-                class,
-                hint: ": use BranchAndBound or OuterApproximation (or set \
-                       Options::relax_integrality to solve the continuous relaxation)"
-                    .to_string(),
-            });
-        }
+        crate::common::support::unsupported(self, model.class(), options.relax_integrality)?;
         let start = Instant::now();
         let form = ConicForm::from_model(model)?;
         let mut sol = if form.num_cols() == 0 {
             // Nothing to optimise: the constant objective if the (constant) rows hold.
             let feasible = model.check_point(&[], 1e-9).is_empty();
             if feasible {
-                let obj = if form.negated {
-                    -form.offset
-                } else {
-                    form.offset
-                };
+                let obj = modeling::restore_sense(form.offset, form.negated);
                 Solution {
                     status: Status::Optimal,
                     values: Vec::new(),
@@ -321,7 +332,7 @@ mod tests {
         assert_eq!(map_status(AlmostPrimalInfeasible), Status::AlmostInfeasible);
         assert_eq!(map_status(DualInfeasible), Status::Unbounded);
         assert_eq!(map_status(AlmostDualInfeasible), Status::Unbounded);
-        assert_eq!(map_status(MaxIterations), Status::NodeLimit);
+        assert_eq!(map_status(MaxIterations), Status::IterationLimit);
         assert_eq!(map_status(MaxTime), Status::TimeLimit);
         assert_eq!(map_status(NumericalError), Status::NumericalError);
         assert_eq!(map_status(InsufficientProgress), Status::NumericalError);
@@ -344,7 +355,7 @@ mod tests {
         assert!((s.value(x) - 3.0).abs() < 1e-6 && (s.value(y) - 1.0).abs() < 1e-6);
         assert_checked(&m, &s);
         assert_eq!(s.backend, "clarabel");
-        assert!(s.stats.iterations > 0);
+        assert!(s.stats.solver_iterations > 0);
         Ok(())
     }
 
@@ -516,7 +527,7 @@ mod tests {
     }
 
     #[test]
-    fn iteration_limit_maps_to_node_limit() -> Result<(), ModelError> {
+    fn iteration_limit_maps_to_iteration_limit() -> Result<(), ModelError> {
         let mut m = Model::new("lim");
         let x = m.continuous("x", f64::NEG_INFINITY, f64::INFINITY)?;
         let y = m.continuous("y", f64::NEG_INFINITY, f64::INFINITY)?;
@@ -526,7 +537,7 @@ mod tests {
             .max_iter(1)
             .solve(&m, &Options::default())
             .expect("runs");
-        assert_eq!(s.status, Status::NodeLimit);
+        assert_eq!(s.status, Status::IterationLimit);
         assert!(!s.has_point());
         Ok(())
     }

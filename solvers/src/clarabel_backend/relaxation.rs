@@ -35,21 +35,21 @@ use clarabel::algebra::CscMatrix as ClCsc;
 use clarabel::solver::{DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 use modeling::{CscMatrix, Lowered, SolveError};
 
-/// Builds [`ClarabelRelaxation`]s (name `clarabel`). Defaults: 200 iterations per solve,
-/// tolerance 1e-8, no time limit per solve.
+/// Builds [`ClarabelRelaxation`]s (name `clarabel`). The default is documented on each field;
+/// [`ClarabelRelaxations::validate`] checks them once, when a relaxation is built.
 #[derive(Clone, Debug, PartialEq)]
-pub struct ClarabelRelaxationFactory {
-    /// Interior-point iteration limit per relaxation.
+pub struct ClarabelRelaxations {
+    /// Interior-point iteration limit per relaxation (≥ 1). Default `200`.
     pub max_iter: u32,
-    /// Gap and feasibility tolerance.
+    /// Gap and feasibility tolerance (in `[1e-12, 1e-3]`). Default `1e-8`.
     pub tolerance: f64,
-    /// Time limit per relaxation solve, seconds.
+    /// Time limit per relaxation solve, seconds (≥ 0). Default: none.
     pub time_limit: Option<f64>,
 }
 
-impl Default for ClarabelRelaxationFactory {
+impl Default for ClarabelRelaxations {
     fn default() -> Self {
-        ClarabelRelaxationFactory {
+        ClarabelRelaxations {
             max_iter: 200,
             tolerance: 1e-8,
             time_limit: None,
@@ -57,10 +57,18 @@ impl Default for ClarabelRelaxationFactory {
     }
 }
 
-impl ClarabelRelaxationFactory {
+impl ClarabelRelaxations {
     /// The factory with default settings.
     pub fn new() -> Self {
         Self::default()
+    }
+    /// Checks `max_iter` (≥ 1), `tolerance` (in `[1e-12, 1e-3]`) and `time_limit` (≥ 0, not
+    /// NaN); the error names the field.
+    pub fn validate(&self) -> Result<(), SolveError> {
+        let owner = "ClarabelRelaxations";
+        clarabel_backend::validate_ipm(owner, self.max_iter, self.tolerance)?;
+        let t = self.time_limit.unwrap_or(0.0);
+        SolveError::check_setting(t >= 0.0, owner, "time_limit", t, "≥ 0")
     }
     /// Sets the iteration limit per relaxation.
     pub fn max_iter(mut self, n: u32) -> Self {
@@ -74,12 +82,13 @@ impl ClarabelRelaxationFactory {
     }
 }
 
-impl RelaxationFactory for ClarabelRelaxationFactory {
+impl RelaxationFactory for ClarabelRelaxations {
     fn name(&self) -> &str {
         clarabel_backend::NAME
     }
 
     fn build(&self, lowered: &Lowered) -> Result<Box<dyn Relaxation>, SolveError> {
+        self.validate()?;
         Ok(Box::new(ClarabelRelaxation::new(lowered, self.clone())?))
     }
 }
@@ -224,7 +233,7 @@ impl Layout {
 /// module documentation for the layout and the update rules).
 pub struct ClarabelRelaxation {
     lowered: Lowered,
-    cfg: ClarabelRelaxationFactory,
+    cfg: ClarabelRelaxations,
     has_lo: Vec<bool>,
     has_hi: Vec<bool>,
     layout: Layout,
@@ -242,7 +251,7 @@ pub struct ClarabelRelaxation {
 
 impl ClarabelRelaxation {
     /// Builds the relaxation of `l` (integrality dropped) and its solver.
-    pub fn new(l: &Lowered, cfg: ClarabelRelaxationFactory) -> Result<Self, SolveError> {
+    pub fn new(l: &Lowered, cfg: ClarabelRelaxations) -> Result<Self, SolveError> {
         let has_lo: Vec<bool> = l
             .columns
             .iter()
@@ -609,8 +618,7 @@ mod tests {
     fn in_place_updates_match_fresh_solves() -> Result<(), ModelError> {
         let m = model()?;
         let l = lower(&m)?;
-        let mut r =
-            ClarabelRelaxation::new(&l, ClarabelRelaxationFactory::default()).expect("builds");
+        let mut r = ClarabelRelaxation::new(&l, ClarabelRelaxations::default()).expect("builds");
         let inf = f64::INFINITY;
         let base_lo: Vec<f64> = l.columns.iter().map(|c| c.lo).collect();
         let base_hi: Vec<f64> = l.columns.iter().map(|c| c.hi).collect();
@@ -665,8 +673,7 @@ mod tests {
     #[test]
     fn empty_domain_is_infeasible_without_solving() -> Result<(), ModelError> {
         let l = lower(&model()?)?;
-        let mut r =
-            ClarabelRelaxation::new(&l, ClarabelRelaxationFactory::default()).expect("builds");
+        let mut r = ClarabelRelaxation::new(&l, ClarabelRelaxations::default()).expect("builds");
         let mut lo: Vec<f64> = l.columns.iter().map(|c| c.lo).collect();
         let hi: Vec<f64> = l.columns.iter().map(|c| c.hi).collect();
         lo[2] = 2.0;
@@ -711,8 +718,7 @@ mod tests {
     #[test]
     fn a_passed_deadline_stops_the_solve() -> Result<(), ModelError> {
         let l = lower(&model()?)?;
-        let mut r =
-            ClarabelRelaxation::new(&l, ClarabelRelaxationFactory::default()).expect("builds");
+        let mut r = ClarabelRelaxation::new(&l, ClarabelRelaxations::default()).expect("builds");
         let lo: Vec<f64> = l.columns.iter().map(|c| c.lo).collect();
         let hi: Vec<f64> = l.columns.iter().map(|c| c.hi).collect();
         assert_eq!(r.solve(&lo, &hi).status, RelaxStatus::Optimal);
