@@ -175,11 +175,11 @@ impl<'s> ContactPlanner<'s> {
         options.rel_gap = input.settings.mip_gap;
         let sol = self.solver.solve(&cm.model, &options)?;
         let usable = matches!(sol.status, Status::Optimal | Status::AlmostOptimal)
-            || (matches!(sol.status, Status::TimeLimit | Status::NodeLimit) && sol.has_point());
+            || (sol.status.is_limit() && sol.has_point());
         if !usable || !sol.has_point() {
             let hint = match sol.status {
                 Status::Infeasible => "the goal or the next region may be out of reach: check the regions' gaps against the reach box, and `horizon.steps`".to_string(),
-                Status::TimeLimit | Status::NodeLimit => "no incumbent before the limit: raise the time limit or shorten `horizon.steps`".to_string(),
+                s if s.is_limit() => "no incumbent before the limit: raise the time limit or shorten `horizon.steps`".to_string(),
                 _ => format!("the {} backend could not solve the model", sol.backend),
             };
             return Err(PlannerError::NoPlan {
