@@ -312,7 +312,7 @@ impl Solution {
     fn seconds(&self) -> f64 {
         self.sol.stats.seconds
     }
-    /// Branch-and-bound nodes (or master iterations).
+    /// Branch-and-bound nodes (outer approximation: the nodes of its HiGHS master MIPs, summed).
     #[getter]
     fn nodes(&self) -> u64 {
         self.sol.stats.nodes

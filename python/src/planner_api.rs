@@ -322,8 +322,8 @@ impl Plan {
     fn contact_seconds(&self) -> Vec<f64> {
         self.p.contact_solves.iter().map(|s| s.seconds).collect()
     }
-    /// Stage-1 branch-and-bound nodes (outer approximation: master iterations) of each receding
-    /// plan.
+    /// Stage-1 branch-and-bound nodes of each receding plan (outer approximation: the nodes of
+    /// its HiGHS master MIPs, summed).
     #[getter]
     fn contact_nodes(&self) -> Vec<u64> {
         self.p.contact_solves.iter().map(|s| s.nodes).collect()
