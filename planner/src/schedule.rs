@@ -18,7 +18,7 @@
 //! Swing paths: every planned footstep gets its [`SwingPath`] (knots of [`crate::swing`]) timed
 //! over its phase's swing interval.
 
-use crate::contact::ContactPlan;
+use crate::contact::{ContactPlan, Phase};
 use crate::cwc::Contact;
 use crate::error::PlannerError;
 use crate::scenario::Scenario;
@@ -71,161 +71,220 @@ fn mean(ps: &[Vector3<f64>]) -> Vector3<f64> {
     ps.iter().fold(Vector3::zeros(), |a, p| a + p) / ps.len().max(1) as f64
 }
 
-impl Schedule {
-    /// Builds the schedule of `plan` with the timing of `scenario.motion()`.
-    pub fn new(plan: &ContactPlan, scenario: &Scenario) -> Result<Schedule, PlannerError> {
+/// A `motion` field error with `message`.
+fn bad(message: String) -> PlannerError {
+    PlannerError::InvalidField {
+        field: "motion".into(),
+        message,
+    }
+}
+
+/// The position of footstep `idx` of `plan`.
+fn pos(plan: &ContactPlan, idx: usize) -> Vector3<f64> {
+    let p = plan.footsteps[idx].position;
+    Vector3::new(p[0], p[1], p[2])
+}
+
+/// The contact (position, region normal, friction) of footstep `idx` of `plan`.
+fn contact_of(
+    plan: &ContactPlan,
+    scenario: &Scenario,
+    idx: usize,
+) -> Result<Contact, PlannerError> {
+    let f = &plan.footsteps[idx];
+    let r = scenario
+        .regions()
+        .iter()
+        .position(|r| r.name() == f.region)
+        .ok_or_else(|| {
+            bad(format!(
+                "footstep {idx} names unknown region `{}`",
+                f.region
+            ))
+        })?;
+    let nrm = scenario.regions()[r].normal();
+    Ok(Contact::new(
+        Vector3::new(f.position[0], f.position[1], f.position[2]),
+        Vector3::new(nrm[0], nrm[1], nrm[2]),
+        scenario.region_friction(r),
+    ))
+}
+
+/// The number of samples `[a, a + dt, …) < b` of an interval of length `len`.
+fn interval_steps(len: f64, dt: f64) -> f64 {
+    (len / dt - 1e-9).ceil().max(1.0)
+}
+
+/// The support intervals of a plan before sampling.
+struct Timeline {
+    /// Support intervals in time order.
+    intervals: Vec<Interval>,
+    /// For each interval: the feet (footstep indices per leg) before (lift-off) and after
+    /// (touchdown).
+    feet_at: Vec<(Vec<usize>, Vec<usize>)>,
+    /// Per phase: (footstep landed on, leg, shape) of each swinging leg.
+    shapes: Vec<Vec<(usize, usize, SwingShape)>>,
+    /// End time of the plan.
+    end: f64,
+}
+
+impl Timeline {
+    /// Walks through the phases of `plan`, timing every swing and hold.
+    fn new(plan: &ContactPlan, scenario: &Scenario) -> Result<Timeline, PlannerError> {
         let ms = scenario.motion();
-        let robot = scenario.robot();
-        let n = robot.legs.len();
-        let bad = |message: String| PlannerError::InvalidField {
-            field: "motion".into(),
-            message,
-        };
-        if !(ms.dt > 0.0)
-            || !(ms.phase_hold > 0.0)
-            || !(ms.min_swing > 0.0)
-            || !(ms.swing_speed > 0.0)
-        {
-            return Err(bad(
-                "dt, phase_hold, min_swing and swing_speed must be positive".into(),
-            ));
-        }
-        if plan.footsteps.len() < n || !plan.footsteps.len().is_multiple_of(n) {
-            return Err(bad(format!(
-                "{} footsteps for {n} legs",
-                plan.footsteps.len()
-            )));
-        }
-        let h = robot.com_height;
-        let region_of = |name: &str| scenario.regions().iter().position(|r| r.name() == name);
+        let n = scenario.robot().legs.len();
         // Current foothold (footstep index) of every leg while walking through the phases.
         let mut current: Vec<usize> = (0..n).collect();
-        let contact_of = |idx: usize| -> Result<Contact, PlannerError> {
-            let f = &plan.footsteps[idx];
-            let r = region_of(&f.region).ok_or_else(|| {
-                bad(format!(
-                    "footstep {idx} names unknown region `{}`",
-                    f.region
-                ))
-            })?;
-            let nrm = scenario.regions()[r].normal();
-            Ok(Contact::new(
-                Vector3::new(f.position[0], f.position[1], f.position[2]),
-                Vector3::new(nrm[0], nrm[1], nrm[2]),
-                scenario.region_friction(r),
-            ))
-        };
-        let pos = |idx: usize| {
-            let p = plan.footsteps[idx].position;
-            Vector3::new(p[0], p[1], p[2])
-        };
-        // Next footstep of each leg after `idx` (same leg, next block).
-        let mut intervals = Vec::new();
         let mut t = ms.first_hold + ms.phase_hold / 2.0;
-        intervals.push(Interval {
-            start: 0.0,
-            end: t,
-            swing: Vec::new(),
-            phase: None,
-        });
-        // For each interval: the feet before (lift-off) and after (touchdown).
-        let mut feet_at: Vec<(Vec<usize>, Vec<usize>)> = vec![(current.clone(), current.clone())];
-        // Per phase: (footstep landed on, leg, shape) of each swinging leg.
-        let mut shapes: Vec<Vec<(usize, usize, SwingShape)>> = Vec::new();
+        let mut tl = Timeline {
+            intervals: vec![Interval {
+                start: 0.0,
+                end: t,
+                swing: Vec::new(),
+                phase: None,
+            }],
+            feet_at: vec![(current.clone(), current.clone())],
+            shapes: Vec::new(),
+            end: 0.0,
+        };
         for (k, ph) in plan.phases.iter().enumerate() {
-            let swing: Vec<usize> = ph.swing.iter().filter_map(|l| robot.leg_index(l)).collect();
-            if swing.is_empty() || swing.len() != ph.swing.len() {
-                return Err(bad(format!(
-                    "phase {} has no (known) swinging legs",
-                    ph.index
-                )));
-            }
             let before = current.clone();
-            let mut duration = ms.min_swing;
-            let mut phase_shapes = Vec::new();
-            for &l in &swing {
-                // The footstep's position in the list (not its `index` field, which a plan file
-                // may get wrong: `Plan::validate` reports that and still builds the schedule).
-                let next = plan
-                    .footsteps
-                    .iter()
-                    .position(|f| f.phase == ph.index && f.leg_index == l)
-                    .ok_or_else(|| {
-                        bad(format!(
-                            "phase {} swings {} but no footstep lands",
-                            ph.index, robot.legs[l].name
-                        ))
-                    })?;
-                let (a, b) = (pos(current[l]), pos(next));
-                let shape = SwingShape::plan(a, b, scenario.regions(), ms.swing_clearance);
-                let top = shape.points.iter().fold(a.z.max(b.z), |m, p| m.max(p.z));
-                let path = (top - a.z) + ((b - a).xy()).norm() + (top - b.z);
-                duration = duration.max(path / ms.swing_speed);
-                phase_shapes.push((next, l, shape));
-                current[l] = next;
-            }
-            shapes.push(phase_shapes);
+            let (swing, duration) = tl.swing_phase(plan, scenario, ph, &mut current)?;
             if stance_count(n, &swing) < 2 {
                 return Err(bad(format!(
                     "phase {} leaves fewer than 2 feet on the ground",
                     ph.index
                 )));
             }
-            intervals.push(Interval {
+            tl.intervals.push(Interval {
                 start: t,
                 end: t + duration,
                 swing,
                 phase: Some(k + 1),
             });
-            feet_at.push((before, current.clone()));
+            tl.feet_at.push((before, current.clone()));
             t += duration;
             let hold = if k + 1 == plan.phases.len() {
                 ms.phase_hold / 2.0 + ms.final_recovery
             } else {
                 ms.phase_hold
             };
-            intervals.push(Interval {
+            tl.intervals.push(Interval {
                 start: t,
                 end: t + hold,
                 swing: Vec::new(),
                 phase: None,
             });
-            feet_at.push((current.clone(), current.clone()));
+            tl.feet_at.push((current.clone(), current.clone()));
             t += hold;
         }
+        tl.end = t;
+        Ok(tl)
+    }
+
+    /// Plans the swings of phase `ph` from the feet `current` (updated to the touchdowns),
+    /// records their shapes and returns the swinging legs and the phase's swing duration.
+    fn swing_phase(
+        &mut self,
+        plan: &ContactPlan,
+        scenario: &Scenario,
+        ph: &Phase,
+        current: &mut [usize],
+    ) -> Result<(Vec<usize>, f64), PlannerError> {
+        let ms = scenario.motion();
+        let robot = scenario.robot();
+        let swing: Vec<usize> = ph.swing.iter().filter_map(|l| robot.leg_index(l)).collect();
+        if swing.is_empty() || swing.len() != ph.swing.len() {
+            return Err(bad(format!(
+                "phase {} has no (known) swinging legs",
+                ph.index
+            )));
+        }
+        let mut duration = ms.min_swing;
+        let mut phase_shapes = Vec::new();
+        for &l in &swing {
+            // The footstep's position in the list (not its `index` field, which a plan file
+            // may get wrong: `Plan::validate` reports that and still builds the schedule).
+            let next = plan
+                .footsteps
+                .iter()
+                .position(|f| f.phase == ph.index && f.leg_index == l)
+                .ok_or_else(|| {
+                    bad(format!(
+                        "phase {} swings {} but no footstep lands",
+                        ph.index, robot.legs[l].name
+                    ))
+                })?;
+            let (a, b) = (pos(plan, current[l]), pos(plan, next));
+            let shape = SwingShape::plan(a, b, scenario.regions(), ms.swing_clearance);
+            let top = shape.points.iter().fold(a.z.max(b.z), |m, p| m.max(p.z));
+            let path = (top - a.z) + ((b - a).xy()).norm() + (top - b.z);
+            duration = duration.max(path / ms.swing_speed);
+            phase_shapes.push((next, l, shape));
+            current[l] = next;
+        }
+        self.shapes.push(phase_shapes);
+        Ok((swing, duration))
+    }
+
+    /// Rejects timelines with too many samples or a zero-length interval.
+    fn check(&self, dt: f64) -> Result<(), PlannerError> {
         // Bound the samples before allocating them: a swing's time grows with the step's length,
         // so far-apart footholds (e.g. a plan file with huge coordinates) would ask for billions.
-        let count = intervals.iter().fold(1.0f64, |a, iv| {
-            a + ((iv.end - iv.start) / ms.dt - 1e-9).ceil().max(1.0)
-        });
+        let count = self
+            .intervals
+            .iter()
+            .fold(1.0f64, |a, iv| a + interval_steps(iv.end - iv.start, dt));
         if !(count <= crate::limits::MAX_SAMPLES as f64) {
             return Err(PlannerError::InvalidField {
                 field: "schedule".into(),
                 message: format!(
                     "these footsteps and motion.dt = {} s give {count:.3e} motion samples over \
-                     {t:.3e} s, more than the limit of {} (planner::limits::MAX_SAMPLES)",
-                    ms.dt,
+                     {:.3e} s, more than the limit of {} (planner::limits::MAX_SAMPLES)",
+                    dt,
+                    self.end,
                     crate::limits::MAX_SAMPLES
                 ),
             });
         }
-        if let Some(ii) = intervals.iter().position(|iv| !(iv.end - iv.start > 1e-9)) {
+        if let Some(ii) = self
+            .intervals
+            .iter()
+            .position(|iv| !(iv.end - iv.start > 1e-9))
+        {
             return Err(bad(format!("support interval {ii} has zero length")));
         }
+        Ok(())
+    }
+
+    /// Samples every interval every `dt`, then adds the end time (§3).
+    fn samples(
+        &self,
+        plan: &ContactPlan,
+        scenario: &Scenario,
+    ) -> Result<Vec<Sample>, PlannerError> {
+        let ms = scenario.motion();
+        let n = scenario.robot().legs.len();
+        let lift_height = Vector3::new(0.0, 0.0, scenario.robot().com_height);
+        let centroid =
+            |feet: &[usize]| mean(&feet.iter().map(|&i| pos(plan, i)).collect::<Vec<_>>());
         let mut samples = Vec::new();
-        for (ii, iv) in intervals.iter().enumerate() {
-            let (before, after) = &feet_at[ii];
+        for (ii, iv) in self.intervals.iter().enumerate() {
+            let (before, after) = &self.feet_at[ii];
             let stance: Vec<usize> = (0..n).filter(|l| !iv.swing.contains(l)).collect();
             let contacts: Vec<Contact> = stance
                 .iter()
-                .map(|&l| contact_of(before[l]))
+                .map(|&l| contact_of(plan, scenario, before[l]))
                 .collect::<Result<_, _>>()?;
-            let p_d = mean(&stance.iter().map(|&l| pos(before[l])).collect::<Vec<_>>());
-            let lift = mean(&before.iter().map(|&i| pos(i)).collect::<Vec<_>>())
-                + Vector3::new(0.0, 0.0, h);
-            let land = mean(&after.iter().map(|&i| pos(i)).collect::<Vec<_>>())
-                + Vector3::new(0.0, 0.0, h);
-            let steps = ((iv.end - iv.start) / ms.dt - 1e-9).ceil().max(1.0) as usize;
+            let p_d = mean(
+                &stance
+                    .iter()
+                    .map(|&l| pos(plan, before[l]))
+                    .collect::<Vec<_>>(),
+            );
+            let lift = centroid(before) + lift_height;
+            let land = centroid(after) + lift_height;
+            let steps = interval_steps(iv.end - iv.start, ms.dt) as usize;
             for m in 0..steps {
                 let ts = iv.start + m as f64 * ms.dt;
                 let s = ((ts - iv.start) / (iv.end - iv.start)).clamp(0.0, 1.0);
@@ -242,12 +301,21 @@ impl Schedule {
         }
         // The end time, copying the previous sample's data (§3).
         if let Some(last) = samples.last().cloned() {
-            samples.push(Sample { t, ..last });
+            samples.push(Sample {
+                t: self.end,
+                ..last
+            });
         }
-        let swings = intervals
+        Ok(samples)
+    }
+
+    /// The timed swing path of every planned footstep, in phase order.
+    fn swings(&self, plan: &ContactPlan, scenario: &Scenario) -> Vec<SwingPath> {
+        let robot = scenario.robot();
+        self.intervals
             .iter()
             .filter_map(|iv| Some((iv, iv.phase?)))
-            .zip(&shapes)
+            .zip(&self.shapes)
             .flat_map(|((iv, k), phase_shapes)| {
                 phase_shapes.iter().map(move |(step, l, shape)| SwingPath {
                     footstep: *step,
@@ -256,9 +324,36 @@ impl Schedule {
                     knots: shape.timed(iv.start, iv.end),
                 })
             })
-            .collect();
+            .collect()
+    }
+}
+
+impl Schedule {
+    /// Builds the schedule of `plan` with the timing of `scenario.motion()`.
+    pub fn new(plan: &ContactPlan, scenario: &Scenario) -> Result<Schedule, PlannerError> {
+        let ms = scenario.motion();
+        let n = scenario.robot().legs.len();
+        if !(ms.dt > 0.0)
+            || !(ms.phase_hold > 0.0)
+            || !(ms.min_swing > 0.0)
+            || !(ms.swing_speed > 0.0)
+        {
+            return Err(bad(
+                "dt, phase_hold, min_swing and swing_speed must be positive".into(),
+            ));
+        }
+        if plan.footsteps.len() < n || !plan.footsteps.len().is_multiple_of(n) {
+            return Err(bad(format!(
+                "{} footsteps for {n} legs",
+                plan.footsteps.len()
+            )));
+        }
+        let timeline = Timeline::new(plan, scenario)?;
+        timeline.check(ms.dt)?;
+        let samples = timeline.samples(plan, scenario)?;
+        let swings = timeline.swings(plan, scenario);
         Ok(Schedule {
-            intervals,
+            intervals: timeline.intervals,
             samples,
             swings,
         })
