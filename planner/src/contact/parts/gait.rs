@@ -163,15 +163,7 @@ fn minimal_forbidden_groups(robot: &Robot) -> Vec<Vec<usize>> {
 
 /// The smallest number of phases a block needs: legs / largest swing group.
 fn phases_per_block(robot: &Robot) -> usize {
-    let n = robot.legs.len();
-    let max_group = robot
-        .swing_groups()
-        .iter()
-        .map(Vec::len)
-        .max()
-        .unwrap_or(1)
-        .max(1);
-    n.div_ceil(max_group)
+    robot.legs.len().div_ceil(max_swing_group(robot))
 }
 
 /// What constrains a plan's first phase: the legs that swung last in the previous plan (S15
@@ -179,6 +171,17 @@ fn phases_per_block(robot: &Robot) -> usize {
 struct FirstPhase<'a> {
     last_swing: &'a [usize],
     rule: Option<FirstPhaseRule>,
+}
+
+/// The largest swing group of `robot` (at least 1).
+fn max_swing_group(robot: &Robot) -> usize {
+    robot
+        .swing_groups()
+        .iter()
+        .map(Vec::len)
+        .max()
+        .unwrap_or(1)
+        .max(1)
 }
 
 /// The paper's transition matrix `T` (S14–S16, S18, σ² of J₁).
@@ -191,18 +194,43 @@ fn matrix_gait(
     fm: ContactFormulation,
     first: &FirstPhase<'_>,
 ) -> Result<GaitTerms, PlannerError> {
-    let (last_swing, first) = (first.last_swing, first.rule);
+    let n = robot.legs.len();
+    let gait = transition_matrix(m, robot, nf, fm)?;
+    first_phase_rows(m, &gait, n, first)?;
+    if fm.no_empty_phases {
+        no_empty_phases(m, &gait, n, nf)?;
+    }
+    let phase: Vec<LinExpr> = gait
+        .iter()
+        .map(|row| {
+            sum(row
+                .iter()
+                .enumerate()
+                .filter_map(|(k, v)| v.map(|v| (k as f64 + 1.0) * v)))
+        })
+        .collect();
+    block_order(m, &phase, n, nf)?;
+    swing_exclusions(m, robot, &gait, nf)?;
+    let cost = matrix_terrain_cost(m, robot, &gait, delta, s, fm)?;
+    Ok(GaitTerms {
+        phase,
+        cost,
+        vars: GaitVars::Matrix { t: gait },
+    })
+}
+
+/// The binaries `T[j, k]` of every movable step (within its phase window when
+/// `fm.phase_windows`) and their rows `Σ_k T[j, k] = 1` (S14).
+fn transition_matrix(
+    m: &mut Model,
+    robot: &Robot,
+    nf: usize,
+    fm: ContactFormulation,
+) -> Result<Vec<Vec<Option<Var>>>, PlannerError> {
     let n = robot.legs.len();
     let blocks = nf / n;
     let nt = nf;
     let per_block = phases_per_block(robot);
-    let max_group = robot
-        .swing_groups()
-        .iter()
-        .map(Vec::len)
-        .max()
-        .unwrap_or(1)
-        .max(1);
     let mut gait: Vec<Vec<Option<Var>>> = Vec::with_capacity(nf);
     for i in 0..nf {
         let j = n + i;
@@ -230,6 +258,18 @@ fn matrix_gait(
         )?;
         gait.push(row);
     }
+    Ok(gait)
+}
+
+/// The first phase: the first-phase rule (FirstSwing) for the first plan, else S15 across plans
+/// (a leg that swung last in the previous plan waits one phase), on the phase-1 column of `T`.
+fn first_phase_rows(
+    m: &mut Model,
+    gait: &[Vec<Option<Var>>],
+    n: usize,
+    first: &FirstPhase<'_>,
+) -> Result<(), PlannerError> {
+    let (last_swing, first) = (first.last_swing, first.rule);
     if last_swing.is_empty() {
         // First plan: the first-phase rule (FirstSwing), on the phase-1 column of T.
         let t1 = |l: usize| gait.get(l).and_then(|r| r.first()).copied().flatten();
@@ -254,27 +294,32 @@ fn matrix_gait(
             }
         }
     }
-    if fm.no_empty_phases {
-        for k in 0..nt.saturating_sub(1) {
-            let now = sum(gait.iter().filter_map(|row| row[k]));
-            let next = sum(gait.iter().filter_map(|row| row[k + 1]));
-            if !next.is_empty() {
-                m.add_constraint(
-                    format!("no_empty[{}]", k + 1),
-                    (next - (n as f64) * now).leq(0.0),
-                )?;
-            }
+    Ok(())
+}
+
+/// No empty phase before a used one: `Σ_i T[i, k+1] ≤ n Σ_i T[i, k]`.
+fn no_empty_phases(
+    m: &mut Model,
+    gait: &[Vec<Option<Var>>],
+    n: usize,
+    nt: usize,
+) -> Result<(), PlannerError> {
+    for k in 0..nt.saturating_sub(1) {
+        let now = sum(gait.iter().filter_map(|row| row[k]));
+        let next = sum(gait.iter().filter_map(|row| row[k + 1]));
+        if !next.is_empty() {
+            m.add_constraint(
+                format!("no_empty[{}]", k + 1),
+                (next - (n as f64) * now).leq(0.0),
+            )?;
         }
     }
-    let phase: Vec<LinExpr> = gait
-        .iter()
-        .map(|row| {
-            sum(row
-                .iter()
-                .enumerate()
-                .filter_map(|(k, v)| v.map(|v| (k as f64 + 1.0) * v)))
-        })
-        .collect();
+    Ok(())
+}
+
+/// S15: every step of a block swings after all steps of the previous block, and at least two
+/// phases after the same leg's previous step.
+fn block_order(m: &mut Model, phase: &[LinExpr], n: usize, nf: usize) -> Result<(), PlannerError> {
     for i in n..nf {
         let j = n + i;
         let block_start = (i / n - 1) * n;
@@ -289,6 +334,19 @@ fn matrix_gait(
             (phase[i].clone() - phase[i - n].clone()).geq(2.0),
         )?;
     }
+    Ok(())
+}
+
+/// S16: per block and phase, no forbidden group (beyond pairs) and no forbidden pair swings
+/// together.
+fn swing_exclusions(
+    m: &mut Model,
+    robot: &Robot,
+    gait: &[Vec<Option<Var>>],
+    nf: usize,
+) -> Result<(), PlannerError> {
+    let n = robot.legs.len();
+    let (blocks, nt) = (nf / n, nf);
     // S16 beyond pairs: a group whose pairs may all swing together but which is not allowed as a
     // whole (overlapping swing sets) gets `Σ_{l∈G} T_lk ≤ |G| − 1`.
     let groups = minimal_forbidden_groups(robot);
@@ -323,13 +381,27 @@ fn matrix_gait(
             }
         }
     }
-    // S18: β = T·δ (exact products), σ_k = Σ_i β_ik, and the terrain cost q_d Σ σ_k².
+    Ok(())
+}
+
+/// S18: β = T·δ (exact products), σ_k = Σ_i β_ik, and the terrain cost q_d Σ σ_k².
+fn matrix_terrain_cost(
+    m: &mut Model,
+    robot: &Robot,
+    gait: &[Vec<Option<Var>>],
+    delta: &[Var],
+    s: &ContactSettings,
+    fm: ContactFormulation,
+) -> Result<QuadExpr, PlannerError> {
+    let n = robot.legs.len();
+    let nt = gait.len();
+    let max_group = max_swing_group(robot);
     let mut beta_by_phase: Vec<Vec<Var>> = vec![Vec::new(); nt];
-    for i in 0..nf {
+    for (i, row) in gait.iter().enumerate() {
         let j = n + i;
         let mut betas = Vec::new();
         for k in 0..nt {
-            if let Some(t) = gait[i][k] {
+            if let Some(t) = row[k] {
                 let b = m.add_product(format!("beta[{j},{}]", k + 1), t, delta[i])?;
                 beta_by_phase[k].push(b);
                 betas.push(b);
@@ -356,11 +428,7 @@ fn matrix_gait(
             cost += s.terrain_weight * square(sigma);
         }
     }
-    Ok(GaitTerms {
-        phase,
-        cost,
-        vars: GaitVars::Matrix { t: gait },
-    })
+    Ok(cost)
 }
 
 /// Admissible ordered partitions of the legs into swing groups (each group a singleton or allowed
@@ -433,7 +501,6 @@ fn pattern_gait(
     s: &ContactSettings,
     first: &FirstPhase<'_>,
 ) -> Result<GaitTerms, PlannerError> {
-    let (last_swing, first) = (first.last_swing, first.rule);
     let n = robot.legs.len();
     let blocks = nf / n;
     let patterns =
@@ -451,29 +518,7 @@ fn pattern_gait(
     for blk in 0..blocks {
         let b1 = blk + 1;
         let start = m.integer(format!("S[{b1}]"), 1.0, nt)?;
-        let sel: Vec<Option<Var>> = patterns
-            .iter()
-            .enumerate()
-            .map(|(p, pat)| {
-                // First plan: the first group obeys the first-phase rule (FirstSwing). Later
-                // plans: no leg that swung last in the previous plan is in the first group (S15
-                // across plans).
-                let excluded = if last_swing.is_empty() {
-                    first.is_some_and(|r| !r.allows(&pat[0]))
-                } else {
-                    pat[0].iter().any(|l| last_swing.contains(l))
-                };
-                if blk == 0 && excluded {
-                    Ok(None)
-                } else {
-                    m.binary(format!("P[{b1},{p}]")).map(Some)
-                }
-            })
-            .collect::<Result<_, modeling::ModelError>>()?;
-        m.add_constraint(
-            format!("pattern_one[{b1}]"),
-            sum(sel.iter().flatten().copied()).equals(1.0),
-        )?;
+        let sel = pattern_selection(m, &patterns, blk, first)?;
         if blk == 0 {
             m.add_constraint("first", LinExpr::from(start).equals(1.0))?;
         }
@@ -505,28 +550,8 @@ fn pattern_gait(
         prev_end = Some(LinExpr::from(start) + length);
         // Terrain cost of the block.
         cost += s.terrain_weight * sum((0..n).map(|l| delta[blk * n + l]));
-        for a in 0..n {
-            for b in a + 1..n {
-                let same = sum(patterns.iter().zip(&sel).filter_map(|(pat, v)| {
-                    let together = pat.iter().any(|g| g.contains(&a) && g.contains(&b));
-                    if together {
-                        *v
-                    } else {
-                        None
-                    }
-                }));
-                if same.is_empty() {
-                    continue;
-                }
-                let (ja, jb) = (n + blk * n + a, n + blk * n + b);
-                let w = m.continuous(format!("pair[{ja},{jb}]"), 0.0, 1.0)?;
-                m.add_constraint(
-                    format!("pair[{ja},{jb}]"),
-                    (LinExpr::from(w) - same - delta[blk * n + a] - delta[blk * n + b]).geq(-2.0),
-                )?;
-                cost += 2.0 * s.terrain_weight * w;
-            }
-        }
+        let block_delta = &delta[blk * n..blk * n + n];
+        pattern_pair_costs(m, &mut cost, &patterns, &sel, blk, block_delta, s)?;
         starts.push(start);
         selections.push(sel);
     }
@@ -539,4 +564,77 @@ fn pattern_gait(
             patterns,
         },
     })
+}
+
+/// The selection binaries `P[b, p]` of block `blk` (`None` for the first block's patterns the
+/// first phase excludes) and their row `Σ_p P[b, p] = 1`.
+fn pattern_selection(
+    m: &mut Model,
+    patterns: &[Vec<Vec<usize>>],
+    blk: usize,
+    first: &FirstPhase<'_>,
+) -> Result<Vec<Option<Var>>, PlannerError> {
+    let (last_swing, first) = (first.last_swing, first.rule);
+    let b1 = blk + 1;
+    let sel: Vec<Option<Var>> = patterns
+        .iter()
+        .enumerate()
+        .map(|(p, pat)| {
+            // First plan: the first group obeys the first-phase rule (FirstSwing). Later
+            // plans: no leg that swung last in the previous plan is in the first group (S15
+            // across plans).
+            let excluded = if last_swing.is_empty() {
+                first.is_some_and(|r| !r.allows(&pat[0]))
+            } else {
+                pat[0].iter().any(|l| last_swing.contains(l))
+            };
+            if blk == 0 && excluded {
+                Ok(None)
+            } else {
+                m.binary(format!("P[{b1},{p}]")).map(Some)
+            }
+        })
+        .collect::<Result<_, modeling::ModelError>>()?;
+    m.add_constraint(
+        format!("pattern_one[{b1}]"),
+        sum(sel.iter().flatten().copied()).equals(1.0),
+    )?;
+    Ok(sel)
+}
+
+/// Block `blk`'s pair terms of the terrain cost (`block_delta`: the block's δ): per pair of legs
+/// that may share a group, `w_ab` with `w_ab ≥ Q_ab + δ_a + δ_b − 2`, adding `2 q_d w_ab` to `cost`.
+fn pattern_pair_costs(
+    m: &mut Model,
+    cost: &mut QuadExpr,
+    patterns: &[Vec<Vec<usize>>],
+    sel: &[Option<Var>],
+    blk: usize,
+    block_delta: &[Var],
+    s: &ContactSettings,
+) -> Result<(), PlannerError> {
+    let n = block_delta.len();
+    for a in 0..n {
+        for b in a + 1..n {
+            let same = sum(patterns.iter().zip(sel).filter_map(|(pat, v)| {
+                let together = pat.iter().any(|g| g.contains(&a) && g.contains(&b));
+                if together {
+                    *v
+                } else {
+                    None
+                }
+            }));
+            if same.is_empty() {
+                continue;
+            }
+            let (ja, jb) = (n + blk * n + a, n + blk * n + b);
+            let w = m.continuous(format!("pair[{ja},{jb}]"), 0.0, 1.0)?;
+            m.add_constraint(
+                format!("pair[{ja},{jb}]"),
+                (LinExpr::from(w) - same - block_delta[a] - block_delta[b]).geq(-2.0),
+            )?;
+            *cost += 2.0 * s.terrain_weight * w;
+        }
+    }
+    Ok(())
 }
