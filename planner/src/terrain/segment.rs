@@ -192,7 +192,64 @@ pub(crate) fn segment(map: &HeightMap, s: &TerrainSettings) -> Segmentation {
     let traversable = trav.iter().filter(|&&t| t).count();
     let unknown = map.heights().iter().filter(|z| !z.is_finite()).count();
 
-    // Step 3: components of the traversable mask (dimensions fit u32: MAX_PIXELS bounds them).
+    let members = traversable_components(&trav, w, h);
+    let mut segments: Vec<Vec<usize>> = Vec::new();
+    for cells in members {
+        let planar = fit_plane(&cell_points(map, &cells)).is_some_and(|f| f.rms <= s.max_roughness);
+        if planar {
+            segments.push(cells);
+        } else {
+            split_creased(map, &fits, &cells, s, &mut segments);
+        }
+    }
+
+    // Step 4: regrow over the window band, then refit.
+    let mut labels = vec![0u32; w * h];
+    let mut planes: Vec<Option<PlaneFit>> = segments
+        .iter()
+        .map(|cells| fit_plane(&cell_points(map, cells)))
+        .collect();
+    for (k, cells) in segments.iter().enumerate() {
+        if planes[k].is_some() {
+            for &c in cells {
+                labels[c] = k as u32 + 1;
+            }
+        }
+    }
+    regrow(map, s, &planes, &mut labels, &mut segments);
+    for (k, cells) in segments.iter_mut().enumerate() {
+        cells.sort_unstable();
+        if planes[k].is_some() {
+            planes[k] = fit_plane(&cell_points(map, cells));
+        }
+    }
+    // Renumber the segments that have a plane.
+    let mut out_planes = Vec::new();
+    let mut out_cells = Vec::new();
+    let mut remap = vec![0u32; segments.len() + 1];
+    for (k, p) in planes.iter().enumerate() {
+        if let Some(p) = p {
+            out_planes.push(*p);
+            out_cells.push(segments[k].len());
+            remap[k + 1] = out_planes.len() as u32;
+        }
+    }
+    for l in labels.iter_mut() {
+        *l = remap[*l as usize];
+    }
+    Segmentation {
+        labels,
+        planes: out_planes,
+        cells: out_cells,
+        traversable,
+        unknown,
+    }
+}
+
+/// Step 3: the 4-connected components of the traversable mask `trav` (`w × h`), each as its cells
+/// in row-major order.
+fn traversable_components(trav: &[bool], w: usize, h: usize) -> Vec<Vec<usize>> {
+    // Dimensions fit u32: MAX_PIXELS bounds them.
     let mask = GrayImage::from_fn(w as u32, h as u32, |x, y| {
         Luma([if trav[y as usize * w + x as usize] {
             255
@@ -209,64 +266,64 @@ pub(crate) fn segment(map: &HeightMap, s: &TerrainSettings) -> Segmentation {
             members[l - 1].push(c);
         }
     }
+    members
+}
 
-    let mut labels = vec![0u32; w * h];
-    let mut segments: Vec<Vec<usize>> = Vec::new();
-    for cells in members {
-        let planar = fit_plane(&cell_points(map, &cells)).is_some_and(|f| f.rms <= s.max_roughness);
-        if planar {
-            segments.push(cells);
+/// Splits a creased component `cells` into `segments`: floods from the smoothest unassigned cell
+/// over the cells whose local normal is within merge_angle of the seed's.
+fn split_creased(
+    map: &HeightMap,
+    fits: &[Option<LocalFit>],
+    cells: &[usize],
+    s: &TerrainSettings,
+    segments: &mut Vec<Vec<usize>>,
+) {
+    let (w, h) = (map.width(), map.height());
+    let mut order = cells.to_vec();
+    order.sort_by(|&a, &b| {
+        let ra = fits[a].map_or(f64::INFINITY, |f| f.rms);
+        let rb = fits[b].map_or(f64::INFINITY, |f| f.rms);
+        ra.total_cmp(&rb).then(a.cmp(&b))
+    });
+    let in_comp: std::collections::HashSet<usize> = cells.iter().copied().collect();
+    let mut taken: std::collections::HashSet<usize> = std::collections::HashSet::new();
+    for &seed in &order {
+        if taken.contains(&seed) {
             continue;
         }
-        // Split a creased component: flood from the smoothest unassigned cell over the cells whose
-        // local normal is within merge_angle of the seed's.
-        let mut order = cells.clone();
-        order.sort_by(|&a, &b| {
-            let ra = fits[a].map_or(f64::INFINITY, |f| f.rms);
-            let rb = fits[b].map_or(f64::INFINITY, |f| f.rms);
-            ra.total_cmp(&rb).then(a.cmp(&b))
-        });
-        let in_comp: std::collections::HashSet<usize> = cells.iter().copied().collect();
-        let mut taken: std::collections::HashSet<usize> = std::collections::HashSet::new();
-        for &seed in &order {
-            if taken.contains(&seed) {
-                continue;
-            }
-            let Some(f0) = fits[seed] else { continue };
-            let mut seg = vec![seed];
-            taken.insert(seed);
-            let mut head = 0;
-            while head < seg.len() {
-                let c = seg[head];
-                head += 1;
-                for n in neighbours4(c, w, h) {
-                    if !in_comp.contains(&n) || taken.contains(&n) {
-                        continue;
-                    }
-                    let Some(fl) = fits[n] else { continue };
-                    if angle_deg(&fl.normal, &f0.normal) <= s.merge_angle_deg {
-                        taken.insert(n);
-                        seg.push(n);
-                    }
+        let Some(f0) = fits[seed] else { continue };
+        let mut seg = vec![seed];
+        taken.insert(seed);
+        let mut head = 0;
+        while head < seg.len() {
+            let c = seg[head];
+            head += 1;
+            for n in neighbours4(c, w, h) {
+                if !in_comp.contains(&n) || taken.contains(&n) {
+                    continue;
+                }
+                let Some(fl) = fits[n] else { continue };
+                if angle_deg(&fl.normal, &f0.normal) <= s.merge_angle_deg {
+                    taken.insert(n);
+                    seg.push(n);
                 }
             }
-            seg.sort_unstable();
-            segments.push(seg);
         }
+        seg.sort_unstable();
+        segments.push(seg);
     }
+}
 
-    // Step 4: regrow over the window band, then refit.
-    let mut planes: Vec<Option<PlaneFit>> = segments
-        .iter()
-        .map(|cells| fit_plane(&cell_points(map, cells)))
-        .collect();
-    for (k, cells) in segments.iter().enumerate() {
-        if planes[k].is_some() {
-            for &c in cells {
-                labels[c] = k as u32 + 1;
-            }
-        }
-    }
+/// Step 4's regrowing: `window / 2` rings, each labelling the unlabelled finite neighbours of the
+/// last ring within max_roughness of a labelled plane (the best-fitting plane wins).
+fn regrow(
+    map: &HeightMap,
+    s: &TerrainSettings,
+    planes: &[Option<PlaneFit>],
+    labels: &mut [u32],
+    segments: &mut [Vec<usize>],
+) {
+    let (w, h) = (map.width(), map.height());
     let mut frontier: Vec<usize> = (0..w * h).filter(|&c| labels[c] != 0).collect();
     for _ring in 0..s.window / 2 {
         let mut claims: Vec<(usize, u32, f64)> = Vec::new();
@@ -299,33 +356,6 @@ pub(crate) fn segment(map: &HeightMap, s: &TerrainSettings) -> Segmentation {
             frontier.push(n);
             segments[l as usize - 1].push(n);
         }
-    }
-    for (k, cells) in segments.iter_mut().enumerate() {
-        cells.sort_unstable();
-        if planes[k].is_some() {
-            planes[k] = fit_plane(&cell_points(map, cells));
-        }
-    }
-    // Renumber the segments that have a plane.
-    let mut out_planes = Vec::new();
-    let mut out_cells = Vec::new();
-    let mut remap = vec![0u32; segments.len() + 1];
-    for (k, p) in planes.iter().enumerate() {
-        if let Some(p) = p {
-            out_planes.push(*p);
-            out_cells.push(segments[k].len());
-            remap[k + 1] = out_planes.len() as u32;
-        }
-    }
-    for l in labels.iter_mut() {
-        *l = remap[*l as usize];
-    }
-    Segmentation {
-        labels,
-        planes: out_planes,
-        cells: out_cells,
-        traversable,
-        unknown,
     }
 }
 
