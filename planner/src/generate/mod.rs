@@ -329,20 +329,7 @@ pub fn generate(
         ),
     })?;
     robot.validate()?;
-    let (sx, sy) = robot.legs.iter().fold((0.0, 0.0), |(a, b), l| {
-        let o = l.nominal_offset(0.0);
-        (a + o[0], b + o[1])
-    });
-    if sx.hypot(sy) > 1e-9 {
-        return Err(PlannerError::Generate {
-            family: fam.name.to_owned(),
-            seed,
-            message: format!(
-                "robot {}: the nominal foot offsets must sum to zero (the witness walk takes the trunk at the stance centroid, S7); they sum to ({sx:.4}, {sy:.4})",
-                robot.name
-            ),
-        });
-    }
+    check_centred_offsets(fam, seed, robot)?;
     let specs = fam.all_params();
     let resolved = Resolved::new(fam.name, &specs, params)?;
     let geom = Geometry::of(robot);
@@ -363,75 +350,20 @@ pub fn generate(
             robot.name
         ))
     })?;
-
-    // Horizon from the walk.
-    let legs = robot.num_legs();
-    let blocks = walk.len().saturating_sub(1).max(1);
-    let steps = match resolved.int("steps") {
-        0 => legs * if legs == 4 { 3 } else { 2 },
-        n => {
-            let n = n as usize;
-            if n.checked_rem(legs) != Some(0) {
-                return Err(PlannerError::InvalidField {
-                    field: "params.steps".into(),
-                    message: format!("{n} is not a multiple of the robot's {legs} legs"),
-                });
-            }
-            n
-        }
-    };
-    let plans = match resolved.int("plans") {
-        0 => blocks.div_ceil((steps / legs).max(1)) + 1,
-        n => n as usize,
-    };
-
-    let start = design.path[0];
-    let goal = design.path[design.path.len() - 1];
-    let mut source = format!("strider generate {} --seed {seed}", fam.name);
-    if geom.robot != "littledog" {
-        source.push_str(&format!(" --robot {}", geom.robot));
+    let (steps, plans) = horizon(&resolved, robot.num_legs(), walk.len())?;
+    let value = ScenarioFile {
+        fam,
+        seed,
+        robot,
+        geom: &geom,
+        resolved: &resolved,
+        specs: &specs,
+        design: &design,
+        walk: &walk,
+        steps,
+        plans,
     }
-    for p in resolved.non_default_pairs(&specs) {
-        source.push_str(&format!(" --param {p}"));
-    }
-    let regions: Vec<Value> = design
-        .regions
-        .iter()
-        .map(|(name, vs)| {
-            json!({
-                "name": name,
-                "vertices": vs.iter().map(|v| Value::Array(v.iter().map(|&x| num(x)).collect())).collect::<Vec<_>>(),
-            })
-        })
-        .collect();
-    let mut top = Map::new();
-    top.insert("name".into(), json!(format!("{}_{seed}", fam.name)));
-    top.insert(
-        "description".into(),
-        json!(format!(
-            "{} Generated; a witness walk of {} blocks reaches the goal.",
-            design.description,
-            walk.len() - 1
-        )),
-    );
-    top.insert("source".into(), json!(source));
-    top.insert(
-        "generator".into(),
-        json!({"family": fam.name, "seed": seed, "robot": geom.robot, "params": resolved.to_json()}),
-    );
-    top.insert("robot".into(), robot_json(robot));
-    top.insert("friction".into(), num(resolved.num("friction")));
-    top.insert("regions".into(), Value::Array(regions));
-    top.insert(
-        "start".into(),
-        json!({"position": [num(start[0]), num(start[1])], "yaw": num(start[2])}),
-    );
-    top.insert(
-        "goal".into(),
-        json!({"position": [num(goal[0]), num(goal[1])], "yaw": num(goal[2])}),
-    );
-    top.insert("horizon".into(), json!({"steps": steps, "plans": plans}));
-    let value = Value::Object(top);
+    .to_json();
     let scenario = Scenario::from_json_value(&value)
         .map_err(|e| fail(format!("the generated scenario does not load: {e}")))?;
     let witness: Vec<TrunkPose> = walk
@@ -456,6 +388,132 @@ pub fn generate(
         scenario,
         witness,
     })
+}
+
+/// Rejects a robot whose nominal foot offsets do not sum to zero (the witness walk takes the
+/// trunk at the stance centroid, S7).
+fn check_centred_offsets(fam: &Family, seed: u64, robot: &Robot) -> Result<(), PlannerError> {
+    let (sx, sy) = robot.legs.iter().fold((0.0, 0.0), |(a, b), l| {
+        let o = l.nominal_offset(0.0);
+        (a + o[0], b + o[1])
+    });
+    if sx.hypot(sy) > 1e-9 {
+        return Err(PlannerError::Generate {
+            family: fam.name.to_owned(),
+            seed,
+            message: format!(
+                "robot {}: the nominal foot offsets must sum to zero (the witness walk takes the trunk at the stance centroid, S7); they sum to ({sx:.4}, {sy:.4})",
+                robot.name
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// The horizon `(steps, plans)` from the `steps` and `plans` parameters (0: from the witness walk
+/// of `walk_len` poses) for a robot with `legs` legs.
+fn horizon(
+    resolved: &Resolved,
+    legs: usize,
+    walk_len: usize,
+) -> Result<(usize, usize), PlannerError> {
+    let blocks = walk_len.saturating_sub(1).max(1);
+    let steps = match resolved.int("steps") {
+        0 => legs * if legs == 4 { 3 } else { 2 },
+        n => {
+            let n = n as usize;
+            if n.checked_rem(legs) != Some(0) {
+                return Err(PlannerError::InvalidField {
+                    field: "params.steps".into(),
+                    message: format!("{n} is not a multiple of the robot's {legs} legs"),
+                });
+            }
+            n
+        }
+    };
+    let plans = match resolved.int("plans") {
+        0 => blocks.div_ceil((steps / legs).max(1)) + 1,
+        n => n as usize,
+    };
+    Ok((steps, plans))
+}
+
+/// Everything the generated scenario file is written from.
+struct ScenarioFile<'a> {
+    fam: &'a Family,
+    seed: u64,
+    robot: &'a Robot,
+    geom: &'a Geometry,
+    resolved: &'a Resolved,
+    specs: &'a [ParamSpec],
+    design: &'a Design,
+    walk: &'a [[f64; 3]],
+    steps: usize,
+    plans: usize,
+}
+
+impl ScenarioFile<'_> {
+    /// The command line that regenerates the file.
+    fn source(&self) -> String {
+        let (fam, seed) = (self.fam, self.seed);
+        let mut source = format!("strider generate {} --seed {seed}", fam.name);
+        if self.geom.robot != "littledog" {
+            source.push_str(&format!(" --robot {}", self.geom.robot));
+        }
+        for p in self.resolved.non_default_pairs(self.specs) {
+            source.push_str(&format!(" --param {p}"));
+        }
+        source
+    }
+
+    /// The scenario file's JSON (with `regions`).
+    fn to_json(&self) -> Value {
+        let (fam, seed, design, resolved) = (self.fam, self.seed, self.design, self.resolved);
+        let start = design.path[0];
+        let goal = design.path[design.path.len() - 1];
+        let source = self.source();
+        let regions: Vec<Value> = design
+            .regions
+            .iter()
+            .map(|(name, vs)| {
+                json!({
+                    "name": name,
+                    "vertices": vs.iter().map(|v| Value::Array(v.iter().map(|&x| num(x)).collect())).collect::<Vec<_>>(),
+                })
+            })
+            .collect();
+        let mut top = Map::new();
+        top.insert("name".into(), json!(format!("{}_{seed}", fam.name)));
+        top.insert(
+            "description".into(),
+            json!(format!(
+                "{} Generated; a witness walk of {} blocks reaches the goal.",
+                design.description,
+                self.walk.len() - 1
+            )),
+        );
+        top.insert("source".into(), json!(source));
+        top.insert(
+            "generator".into(),
+            json!({"family": fam.name, "seed": seed, "robot": self.geom.robot, "params": resolved.to_json()}),
+        );
+        top.insert("robot".into(), robot_json(self.robot));
+        top.insert("friction".into(), num(resolved.num("friction")));
+        top.insert("regions".into(), Value::Array(regions));
+        top.insert(
+            "start".into(),
+            json!({"position": [num(start[0]), num(start[1])], "yaw": num(start[2])}),
+        );
+        top.insert(
+            "goal".into(),
+            json!({"position": [num(goal[0]), num(goal[1])], "yaw": num(goal[2])}),
+        );
+        top.insert(
+            "horizon".into(),
+            json!({"steps": self.steps, "plans": self.plans}),
+        );
+        Value::Object(top)
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
