@@ -83,23 +83,8 @@ pub(crate) fn section(
     prefix: &str,
 ) -> Result<Section, PlannerError> {
     let h = p.num("height");
-    let lim = g.dz - HEIGHT_SLACK;
-    if h > lim + 1e-12 {
-        return Err(robot_limit(
-            "height",
-            format!(
-                "{h} exceeds {lim:.3} m, robot {}'s step height limit {} less {HEIGHT_SLACK} (S12)",
-                g.robot, g.dz
-            ),
-        ));
-    }
     let (size, sj) = (p.num("size"), p.num("size_jitter"));
-    // 6–9 vertices with angular jitter ±¼ step: the largest gap is ≤ π/2, so the inradius is at
-    // least r cos(π/4); a foot needs FOOT_MARGIN + 1 mm.
-    let dmin = 2.0 * (FOOT_MARGIN + 0.001) / (PI / 4.0).cos();
-    if size - sj < dmin - 1e-12 {
-        return Err(robot_limit("size_jitter", format!("size − size_jitter = {:.4} m is below {dmin:.4} m: a foot must stay {FOOT_MARGIN} m inside the smallest stone", size - sj)));
-    }
+    check_limits(g, h, size, sj)?;
     let mut m = 1usize;
     while 2.0 * g.hx / m as f64 > 0.9 * g.stride() {
         m += 1;
@@ -129,68 +114,17 @@ pub(crate) fn section(
             }
         }
     }
-    let mut stones = Vec::new();
-    for q in &spots {
-        // Keep clear of the landings: near them the stone shrinks and is not shifted.
-        let room_x = (q[0] - x0).min(x_end - q[0]) - CLEARANCE;
-        let mut r = 0.5 * (size + jitter(rng, sj));
-        let (pts, inr) = polygon(rng, 1.0);
-        let shift_ok = room_x > r + 0.02;
-        r = r.min(room_x);
-        let inr = inr * r;
-        let room = if shift_ok {
-            (inr - FOOT_MARGIN - 0.001).max(0.0)
-        } else {
-            0.0
-        };
-        let room = room.min(0.5 * (s - 2.0 * r - CLEARANCE)).max(0.0);
-        let (dx, dy) = (
-            jitter(rng, room / 2f64.sqrt()),
-            jitter(rng, room / 2f64.sqrt()),
-        );
-        stones.push(Stone {
-            outline: pts
-                .iter()
-                .map(|v| [q[0] + dx + r * v[0], q[1] + dy + r * v[1]])
-                .collect(),
-            z: z0 + unif(rng, 0.0, h),
-        });
-    }
-    // Scatter extra stones over the field.
-    let hw = landing_half_width(g);
-    let extra = p.int("extra").max(0) as usize;
-    let mut placed = 0;
-    for _ in 0..extra * 20 {
-        if placed == extra {
-            break;
-        }
-        let r = 0.5 * (size + jitter(rng, sj));
-        let c = [
-            unif(rng, x0 + r + 0.02, x_end - r - 0.02),
-            unif(rng, -hw + r, hw - r),
-        ];
-        if x_end - x0 < 2.0 * r + 0.05 {
-            break;
-        }
-        let (pts, _) = polygon(rng, r);
-        let z = z0 + unif(rng, 0.0, h);
-        let candidate = Stone {
-            outline: pts.iter().map(|v| [c[0] + v[0], c[1] + v[1]]).collect(),
-            z,
-        };
-        let b = candidate.bbox();
-        let clear = stones.iter().all(|o: &Stone| {
-            let a = o.bbox();
-            a[0] > b[1] + CLEARANCE
-                || b[0] > a[1] + CLEARANCE
-                || a[2] > b[3] + CLEARANCE
-                || b[2] > a[3] + CLEARANCE
-        });
-        if clear {
-            stones.push(candidate);
-            placed += 1;
-        }
-    }
+    let field = Field {
+        x0,
+        x_end,
+        z0,
+        h,
+        size,
+        sj,
+        s,
+    };
+    let mut stones: Vec<Stone> = spots.iter().map(|q| field.spot_stone(rng, q)).collect();
+    field.scatter(g, rng, p.int("extra").max(0) as usize, &mut stones);
     let stones = merge(stones);
     let regions = stones
         .iter()
@@ -206,4 +140,108 @@ pub(crate) fn section(
             stones.len()
         ),
     })
+}
+
+/// Rejects a stone height `h` above the robot's step limit and stones (`size ± sj`) too small
+/// for a foot.
+fn check_limits(g: &Geometry, h: f64, size: f64, sj: f64) -> Result<(), PlannerError> {
+    let lim = g.dz - HEIGHT_SLACK;
+    if h > lim + 1e-12 {
+        return Err(robot_limit(
+            "height",
+            format!(
+                "{h} exceeds {lim:.3} m, robot {}'s step height limit {} less {HEIGHT_SLACK} (S12)",
+                g.robot, g.dz
+            ),
+        ));
+    }
+    // 6–9 vertices with angular jitter ±¼ step: the largest gap is ≤ π/2, so the inradius is at
+    // least r cos(π/4); a foot needs FOOT_MARGIN + 1 mm.
+    let dmin = 2.0 * (FOOT_MARGIN + 0.001) / (PI / 4.0).cos();
+    if size - sj < dmin - 1e-12 {
+        return Err(robot_limit("size_jitter", format!("size − size_jitter = {:.4} m is below {dmin:.4} m: a foot must stay {FOOT_MARGIN} m inside the smallest stone", size - sj)));
+    }
+    Ok(())
+}
+
+/// The rubble field between the landings `x0` and `x_end`: ground height `z0`, stone tops up to
+/// `h` above it, stone size `size ± sj`, witness stride `s`.
+struct Field {
+    x0: f64,
+    x_end: f64,
+    z0: f64,
+    h: f64,
+    size: f64,
+    sj: f64,
+    s: f64,
+}
+
+impl Field {
+    /// The stone under the witness foot spot `q`.
+    fn spot_stone(&self, rng: &mut Rng, q: &[f64; 2]) -> Stone {
+        let (x0, x_end, s) = (self.x0, self.x_end, self.s);
+        // Keep clear of the landings: near them the stone shrinks and is not shifted.
+        let room_x = (q[0] - x0).min(x_end - q[0]) - CLEARANCE;
+        let mut r = 0.5 * (self.size + jitter(rng, self.sj));
+        let (pts, inr) = polygon(rng, 1.0);
+        let shift_ok = room_x > r + 0.02;
+        r = r.min(room_x);
+        let inr = inr * r;
+        let room = if shift_ok {
+            (inr - FOOT_MARGIN - 0.001).max(0.0)
+        } else {
+            0.0
+        };
+        let room = room.min(0.5 * (s - 2.0 * r - CLEARANCE)).max(0.0);
+        let (dx, dy) = (
+            jitter(rng, room / 2f64.sqrt()),
+            jitter(rng, room / 2f64.sqrt()),
+        );
+        Stone {
+            outline: pts
+                .iter()
+                .map(|v| [q[0] + dx + r * v[0], q[1] + dy + r * v[1]])
+                .collect(),
+            z: self.z0 + unif(rng, 0.0, self.h),
+        }
+    }
+
+    /// Scatters up to `extra` more stones over the field (at most `20 · extra` tries), each
+    /// clear of the `stones` already placed.
+    fn scatter(&self, g: &Geometry, rng: &mut Rng, extra: usize, stones: &mut Vec<Stone>) {
+        let (x0, x_end) = (self.x0, self.x_end);
+        let hw = landing_half_width(g);
+        let mut placed = 0;
+        for _ in 0..extra * 20 {
+            if placed == extra {
+                break;
+            }
+            let r = 0.5 * (self.size + jitter(rng, self.sj));
+            let c = [
+                unif(rng, x0 + r + 0.02, x_end - r - 0.02),
+                unif(rng, -hw + r, hw - r),
+            ];
+            if x_end - x0 < 2.0 * r + 0.05 {
+                break;
+            }
+            let (pts, _) = polygon(rng, r);
+            let z = self.z0 + unif(rng, 0.0, self.h);
+            let candidate = Stone {
+                outline: pts.iter().map(|v| [c[0] + v[0], c[1] + v[1]]).collect(),
+                z,
+            };
+            let b = candidate.bbox();
+            let clear = stones.iter().all(|o: &Stone| {
+                let a = o.bbox();
+                a[0] > b[1] + CLEARANCE
+                    || b[0] > a[1] + CLEARANCE
+                    || a[2] > b[3] + CLEARANCE
+                    || b[2] > a[3] + CLEARANCE
+            });
+            if clear {
+                stones.push(candidate);
+                placed += 1;
+            }
+        }
+    }
 }
