@@ -67,42 +67,8 @@ pub(crate) fn section(
         p.num("position_jitter"),
         p.num("height_jitter"),
     );
-    let hmax = 0.5 * (g.dz - HEIGHT_SLACK);
-    if hj > hmax + 1e-12 {
-        return Err(robot_limit(
-            "height_jitter",
-            format!("{hj} exceeds {hmax:.4} m, half robot {}'s step height limit {} less {HEIGHT_SLACK} (S12)", g.robot, g.dz),
-        ));
-    }
-    let min_side = 2.0 * (FOOT_MARGIN + pj) + 0.004;
-    if w - wj < min_side - 1e-12 {
-        return Err(robot_limit(
-            "size",
-            format!("size − size_jitter = {} is below {min_side:.3} m: a foot must stay {FOOT_MARGIN} m inside a stone moved by position_jitter {pj}", w - wj),
-        ));
-    }
-    // Spacing: the foot-line spacing over an integer m, so every foot line steps from stone to
-    // stone; the stones must keep CLEARANCE apart, and a hole is passable when the trunk can
-    // skip one stance within the stride (using the slack of the stones about the feet).
-    let base = foot_line_spacing(g);
-    let m0 = ((base / g.stride()).ceil() as usize).max(1);
-    let fits = |s: f64| w + wj + 2.0 * pj + CLEARANCE <= s + 1e-12;
-    let hole_ok = |s: f64| 2.0 * s - 2.0 * (0.5 * (w - wj) - FOOT_MARGIN - pj) <= g.stride();
-    let sp = p.num("spacing");
-    let m = if sp == 0.0 {
-        (m0..m0 + 4)
-            .find(|&m| fits(base / m as f64) && hole_ok(base / m as f64))
-            .unwrap_or(m0)
-    } else {
-        ((base / sp).round() as usize).max(m0)
-    };
-    let s = base / m as f64;
-    if !fits(s) {
-        return Err(robot_limit(
-            "size",
-            format!("size + size_jitter + 2 position_jitter + {CLEARANCE} = {:.4} m does not fit the stone spacing {s:.4} m of robot {} (foot-line spacing {base:.4} / {m})", w + wj + 2.0 * pj + CLEARANCE, g.robot),
-        ));
-    }
+    check_limits(g, w, wj, pj, hj)?;
+    let s = stone_spacing(p, g, w, wj, pj)?;
     let n = p.int("count").max(1) as usize;
     // Stances at t_k: stance −1 has its back feet 1.5 cm inside the near landing, stance n its
     // front feet 1.5 cm inside the far one (which starts at x_end); a few more stances on each
@@ -137,22 +103,7 @@ pub(crate) fn section(
         });
     }
     let mut stones = merge(stones);
-    let missing = p.num("missing");
-    let robot = &g.model;
-    let mut removed = 0;
-    let mut i = 0;
-    while i < stones.len() {
-        let u = unif(rng, 0.0, 1.0);
-        if u < missing {
-            let kept = stones.remove(i);
-            if passable(&stones, g, robot, x0, x_end, z0) {
-                removed += 1;
-                continue;
-            }
-            stones.insert(i, kept);
-        }
-        i += 1;
-    }
+    let removed = remove_missing(&mut stones, p.num("missing"), g, rng, [x0, x_end, z0]);
     let regions = stones
         .iter()
         .enumerate()
@@ -167,6 +118,86 @@ pub(crate) fn section(
             stones.len()
         ),
     })
+}
+
+/// Rejects a height jitter `hj` above half the robot's step limit and stones (`w ± wj`, moved by
+/// `pj`) too small for a foot.
+fn check_limits(g: &Geometry, w: f64, wj: f64, pj: f64, hj: f64) -> Result<(), PlannerError> {
+    let hmax = 0.5 * (g.dz - HEIGHT_SLACK);
+    if hj > hmax + 1e-12 {
+        return Err(robot_limit(
+            "height_jitter",
+            format!("{hj} exceeds {hmax:.4} m, half robot {}'s step height limit {} less {HEIGHT_SLACK} (S12)", g.robot, g.dz),
+        ));
+    }
+    let min_side = 2.0 * (FOOT_MARGIN + pj) + 0.004;
+    if w - wj < min_side - 1e-12 {
+        return Err(robot_limit(
+            "size",
+            format!("size − size_jitter = {} is below {min_side:.3} m: a foot must stay {FOOT_MARGIN} m inside a stone moved by position_jitter {pj}", w - wj),
+        ));
+    }
+    Ok(())
+}
+
+/// The stone spacing `s`: the foot-line spacing over an integer m, so every foot line steps from
+/// stone to stone; the stones must keep CLEARANCE apart, and a hole is passable when the trunk
+/// can skip one stance within the stride (using the slack of the stones about the feet).
+fn stone_spacing(
+    p: &Resolved,
+    g: &Geometry,
+    w: f64,
+    wj: f64,
+    pj: f64,
+) -> Result<f64, PlannerError> {
+    let base = foot_line_spacing(g);
+    let m0 = ((base / g.stride()).ceil() as usize).max(1);
+    let fits = |s: f64| w + wj + 2.0 * pj + CLEARANCE <= s + 1e-12;
+    let hole_ok = |s: f64| 2.0 * s - 2.0 * (0.5 * (w - wj) - FOOT_MARGIN - pj) <= g.stride();
+    let sp = p.num("spacing");
+    let m = if sp == 0.0 {
+        (m0..m0 + 4)
+            .find(|&m| fits(base / m as f64) && hole_ok(base / m as f64))
+            .unwrap_or(m0)
+    } else {
+        ((base / sp).round() as usize).max(m0)
+    };
+    let s = base / m as f64;
+    if !fits(s) {
+        return Err(robot_limit(
+            "size",
+            format!("size + size_jitter + 2 position_jitter + {CLEARANCE} = {:.4} m does not fit the stone spacing {s:.4} m of robot {} (foot-line spacing {base:.4} / {m})", w + wj + 2.0 * pj + CLEARANCE, g.robot),
+        ));
+    }
+    Ok(s)
+}
+
+/// Removes each stone with probability `missing` when the field stays passable (`span`: the
+/// landings' `[x0, x_end, z0]`); returns how many were removed.
+fn remove_missing(
+    stones: &mut Vec<Stone>,
+    missing: f64,
+    g: &Geometry,
+    rng: &mut Rng,
+    span: [f64; 3],
+) -> usize {
+    let [x0, x_end, z0] = span;
+    let robot = &g.model;
+    let mut removed = 0;
+    let mut i = 0;
+    while i < stones.len() {
+        let u = unif(rng, 0.0, 1.0);
+        if u < missing {
+            let kept = stones.remove(i);
+            if passable(stones, g, robot, x0, x_end, z0) {
+                removed += 1;
+                continue;
+            }
+            stones.insert(i, kept);
+        }
+        i += 1;
+    }
+    removed
 }
 
 /// Whether the witness walk crosses `stones` between landings ending at `x0` and starting at
