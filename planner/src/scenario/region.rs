@@ -92,114 +92,13 @@ impl Region {
     ) -> Result<Region, PlannerError> {
         let vpath = js::join(path, "vertices");
         if let Some(mu) = friction {
-            js::check_positive(mu, &js::join(path, "friction"))?;
-            if mu > super::MAX_FRICTION {
-                return Err(js::invalid(
-                    &js::join(path, "friction"),
-                    format!(
-                        "μ = {mu} is not a friction coefficient (0 < μ ≤ {})",
-                        super::MAX_FRICTION
-                    ),
-                ));
-            }
+            check_friction(path, mu)?;
         }
-        let n = vertices.len();
-        if n < 3 {
-            return Err(js::invalid(
-                &vpath,
-                format!("a polygon needs at least 3 vertices, found {n}"),
-            ));
-        }
-        // No two vertices coincide seen from above (this also rules out repeated points).
-        for j in 0..n {
-            for i in 0..j {
-                let dx = vertices[j][0] - vertices[i][0];
-                let dy = vertices[j][1] - vertices[i][1];
-                if dx.hypot(dy) <= COINCIDE_TOL {
-                    return Err(js::invalid(
-                        &js::index(&vpath, j),
-                        format!("polygon is degenerate: vertices {i} and {j} coincide (seen from above)"),
-                    ));
-                }
-            }
-        }
+        check_distinct(&vpath, &vertices)?;
         let pts: Vec<Vector3<f64>> = vertices.iter().map(|v| Vector3::from(*v)).collect();
-        let centroid = pts.iter().sum::<Vector3<f64>>() / n as f64;
-        let rel: Vec<Vector3<f64>> = pts.iter().map(|p| p - centroid).collect();
-        // Newell's method: the sum of edge cross products is twice the vector area.
-        let newell: Vector3<f64> = (0..n).map(|i| rel[i].cross(&rel[(i + 1) % n])).sum();
-        let area = newell.norm() / 2.0;
-        if area <= AREA_TOL || !area.is_finite() {
-            return Err(js::invalid(
-                &vpath,
-                format!("polygon is degenerate: its area is {area:e} m² (collinear vertices?)"),
-            ));
-        }
-        let normal = newell / newell.norm();
-        if normal.z < -TURN_TOL {
-            return Err(js::invalid(
-                &vpath,
-                "polygon is clockwise seen from above (its normal points down); \
-                 list the vertices counter-clockwise",
-            ));
-        }
-        if normal.z <= TURN_TOL {
-            return Err(js::invalid(
-                &vpath,
-                "polygon is vertical: its normal has no upward component (n_z must be > 0)",
-            ));
-        }
-        for (i, r) in rel.iter().enumerate() {
-            let d = normal.dot(r).abs();
-            if d > PLANARITY_TOL {
-                return Err(js::invalid(
-                    &vpath,
-                    format!(
-                        "polygon is not planar: vertex {i} is {d:.3e} m off the polygon's mean plane \
-                         (tolerance {PLANARITY_TOL:e} m)"
-                    ),
-                ));
-            }
-        }
-        // Convex and simple: every turn is a left turn (or straight, never a fold) about the
-        // upward normal, and the turns add up to one full revolution.
-        let mut winding = 0.0;
-        for i in 0..n {
-            let e0 = pts[i] - pts[(i + n - 1) % n];
-            let e1 = pts[(i + 1) % n] - pts[i];
-            let sin = normal.dot(&e0.cross(&e1));
-            let cos = e0.dot(&e1);
-            let scale = e0.norm() * e1.norm();
-            if sin < -TURN_TOL * scale || (sin.abs() <= TURN_TOL * scale && cos < 0.0) {
-                return Err(js::invalid(
-                    &vpath,
-                    format!("polygon is not convex: the turn at vertex {i} is reflex"),
-                ));
-            }
-            winding += sin.atan2(cos);
-        }
-        let turns = winding / std::f64::consts::TAU;
-        if (turns - 1.0).abs() > 1e-6 {
-            return Err(js::invalid(
-                &vpath,
-                format!(
-                    "polygon is not convex: its boundary winds {turns:.0} times (self-intersecting)"
-                ),
-            ));
-        }
-        let halfspaces = (0..n)
-            .map(|i| {
-                let p = vertices[i];
-                let q = vertices[(i + 1) % n];
-                let (ex, ey) = (q[0] - p[0], q[1] - p[1]);
-                let len = ex.hypot(ey);
-                let a = [ey / len, -ex / len];
-                Halfspace {
-                    a,
-                    b: a[0] * p[0] + a[1] * p[1],
-                }
-            })
-            .collect();
+        let (centroid, normal, area) = mean_plane(&vpath, &pts)?;
+        check_convex(&vpath, &pts, &normal)?;
+        let halfspaces = edge_halfspaces(&vertices);
         Ok(Region {
             name,
             vertices,
@@ -284,4 +183,146 @@ impl Region {
         let [nx, ny, nz] = self.normal;
         (self.plane_offset() - nx * x - ny * y) / nz
     }
+}
+
+/// Rejects a friction coefficient `mu` (at `path.friction`) that is not in `(0, MAX_FRICTION]`.
+fn check_friction(path: &str, mu: f64) -> Result<(), PlannerError> {
+    js::check_positive(mu, &js::join(path, "friction"))?;
+    if mu > super::MAX_FRICTION {
+        return Err(js::invalid(
+            &js::join(path, "friction"),
+            format!(
+                "μ = {mu} is not a friction coefficient (0 < μ ≤ {})",
+                super::MAX_FRICTION
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Rejects fewer than 3 vertices and two vertices that coincide seen from above (this also rules
+/// out repeated points).
+fn check_distinct(vpath: &str, vertices: &[[f64; 3]]) -> Result<(), PlannerError> {
+    let n = vertices.len();
+    if n < 3 {
+        return Err(js::invalid(
+            vpath,
+            format!("a polygon needs at least 3 vertices, found {n}"),
+        ));
+    }
+    for j in 0..n {
+        for i in 0..j {
+            let dx = vertices[j][0] - vertices[i][0];
+            let dy = vertices[j][1] - vertices[i][1];
+            if dx.hypot(dy) <= COINCIDE_TOL {
+                return Err(js::invalid(
+                    &js::index(vpath, j),
+                    format!(
+                        "polygon is degenerate: vertices {i} and {j} coincide (seen from above)"
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The centroid, the upward unit normal (Newell's method) and the area of the polygon `pts`;
+/// rejects a degenerate, clockwise, vertical or non-planar polygon.
+fn mean_plane(
+    vpath: &str,
+    pts: &[Vector3<f64>],
+) -> Result<(Vector3<f64>, Vector3<f64>, f64), PlannerError> {
+    let n = pts.len();
+    let centroid = pts.iter().sum::<Vector3<f64>>() / n as f64;
+    let rel: Vec<Vector3<f64>> = pts.iter().map(|p| p - centroid).collect();
+    // Newell's method: the sum of edge cross products is twice the vector area.
+    let newell: Vector3<f64> = (0..n).map(|i| rel[i].cross(&rel[(i + 1) % n])).sum();
+    let area = newell.norm() / 2.0;
+    if area <= AREA_TOL || !area.is_finite() {
+        return Err(js::invalid(
+            vpath,
+            format!("polygon is degenerate: its area is {area:e} m² (collinear vertices?)"),
+        ));
+    }
+    let normal = newell / newell.norm();
+    if normal.z < -TURN_TOL {
+        return Err(js::invalid(
+            vpath,
+            "polygon is clockwise seen from above (its normal points down); \
+             list the vertices counter-clockwise",
+        ));
+    }
+    if normal.z <= TURN_TOL {
+        return Err(js::invalid(
+            vpath,
+            "polygon is vertical: its normal has no upward component (n_z must be > 0)",
+        ));
+    }
+    for (i, r) in rel.iter().enumerate() {
+        let d = normal.dot(r).abs();
+        if d > PLANARITY_TOL {
+            return Err(js::invalid(
+                vpath,
+                format!(
+                    "polygon is not planar: vertex {i} is {d:.3e} m off the polygon's mean plane \
+                     (tolerance {PLANARITY_TOL:e} m)"
+                ),
+            ));
+        }
+    }
+    Ok((centroid, normal, area))
+}
+
+/// Convex and simple: every turn is a left turn (or straight, never a fold) about the upward
+/// `normal`, and the turns add up to one full revolution.
+fn check_convex(
+    vpath: &str,
+    pts: &[Vector3<f64>],
+    normal: &Vector3<f64>,
+) -> Result<(), PlannerError> {
+    let n = pts.len();
+    let mut winding = 0.0;
+    for i in 0..n {
+        let e0 = pts[i] - pts[(i + n - 1) % n];
+        let e1 = pts[(i + 1) % n] - pts[i];
+        let sin = normal.dot(&e0.cross(&e1));
+        let cos = e0.dot(&e1);
+        let scale = e0.norm() * e1.norm();
+        if sin < -TURN_TOL * scale || (sin.abs() <= TURN_TOL * scale && cos < 0.0) {
+            return Err(js::invalid(
+                vpath,
+                format!("polygon is not convex: the turn at vertex {i} is reflex"),
+            ));
+        }
+        winding += sin.atan2(cos);
+    }
+    let turns = winding / std::f64::consts::TAU;
+    if (turns - 1.0).abs() > 1e-6 {
+        return Err(js::invalid(
+            vpath,
+            format!(
+                "polygon is not convex: its boundary winds {turns:.0} times (self-intersecting)"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The half-plane `a·x ≤ b` (unit `a`, outward) of every edge of the CCW polygon `vertices`.
+fn edge_halfspaces(vertices: &[[f64; 3]]) -> Vec<Halfspace> {
+    let n = vertices.len();
+    (0..n)
+        .map(|i| {
+            let p = vertices[i];
+            let q = vertices[(i + 1) % n];
+            let (ex, ey) = (q[0] - p[0], q[1] - p[1]);
+            let len = ex.hypot(ey);
+            let a = [ey / len, -ex / len];
+            Halfspace {
+                a,
+                b: a[0] * p[0] + a[1] * p[1],
+            }
+        })
+        .collect()
 }
