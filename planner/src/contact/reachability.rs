@@ -380,51 +380,23 @@ fn analyse(input: &PlanInput, grid: &YawGrid) -> Result<Reachability, PlannerErr
     let robot = input.robot;
     let n = robot.legs.len();
     let blocks = input.steps / n;
-    let polys: Vec<Poly> = input.regions.iter().map(Poly::new).collect();
-    let reach = Interval {
-        lo: -robot.reach_half_side,
-        hi: robot.reach_half_side,
+    let sym = |h: f64| Interval { lo: -h, hi: h };
+    let a = Analysis {
+        input,
+        grid,
+        polys: input.regions.iter().map(Poly::new).collect(),
+        reach: sym(robot.reach_half_side),
+        shape: sym(robot.shape_half_side),
+        dzmax: sym(robot.max_step_height_change),
     };
-    let shape = Interval {
-        lo: -robot.shape_half_side,
-        hi: robot.shape_half_side,
-    };
-    let dzmax = Interval {
-        lo: -robot.max_step_height_change,
-        hi: robot.max_step_height_change,
-    };
-    let theta = |b: usize| -> Option<Interval> {
-        if b == 0 {
-            return None;
-        }
-        let d = robot.max_yaw_change * b as f64;
-        Some(Interval {
-            lo: (input.start_yaw - d).max(grid.lo),
-            hi: (input.start_yaw + d).min(grid.hi),
-        })
-    };
-    let offsets = |b: usize| -> Vec<[Interval; 2]> {
-        robot
-            .legs
-            .iter()
-            .map(|l| offset_box(l.hip_radius, l.hip_angle, grid, theta(b), input.start_yaw))
-            .collect()
-    };
-    let mean = |v: &[Interval]| -> Interval {
-        let k = v.len().max(1) as f64;
-        Interval {
-            lo: v.iter().map(|i| i.lo).sum::<f64>() / k,
-            hi: v.iter().map(|i| i.hi).sum::<f64>() / k,
-        }
-    };
-    let mut px = mean(
+    let mut px = mean_interval(
         &input
             .start
             .iter()
             .map(|p| Interval::point(p[0]))
             .collect::<Vec<_>>(),
     );
-    let mut py = mean(
+    let mut py = mean_interval(
         &input
             .start
             .iter()
@@ -432,68 +404,179 @@ fn analyse(input: &PlanInput, grid: &YawGrid) -> Result<Reachability, PlannerErr
             .collect::<Vec<_>>(),
     );
     let mut zprev: Vec<Interval> = input.start.iter().map(|p| Interval::point(p[2])).collect();
-    let mut v_prev = offsets(0);
+    let mut v_prev = a.offsets(0);
     let mut steps: Vec<StepReach> = Vec::with_capacity(input.steps);
     for b in 1..=blocks {
-        let v_own = offsets(b);
+        let v_own = a.offsets(b);
+        let out = a.block(b, (&mut px, &mut py), &zprev, &v_prev, &v_own)?;
+        zprev = out.iter().map(|s| s.z).collect();
+        steps.extend(out);
+        v_prev = v_own;
+    }
+    Ok(Reachability { steps })
+}
+
+/// The mean of intervals (bounds averaged).
+fn mean_interval(v: &[Interval]) -> Interval {
+    let k = v.len().max(1) as f64;
+    Interval {
+        lo: v.iter().map(|i| i.lo).sum::<f64>() / k,
+        hi: v.iter().map(|i| i.hi).sum::<f64>() / k,
+    }
+}
+
+/// What the interval propagation of [`analyse`] works with.
+struct Analysis<'a> {
+    input: &'a PlanInput<'a>,
+    grid: &'a YawGrid,
+    polys: Vec<Poly>,
+    /// S10's reach box `[−l_bnd, l_bnd]`.
+    reach: Interval,
+    /// S9's shape box.
+    shape: Interval,
+    /// S12's step height change.
+    dzmax: Interval,
+}
+
+impl Analysis<'_> {
+    /// The yaw range of block `b` (S11; `None` for the start block).
+    fn theta(&self, b: usize) -> Option<Interval> {
+        if b == 0 {
+            return None;
+        }
+        let d = self.input.robot.max_yaw_change * b as f64;
+        Some(Interval {
+            lo: (self.input.start_yaw - d).max(self.grid.lo),
+            hi: (self.input.start_yaw + d).min(self.grid.hi),
+        })
+    }
+
+    /// Every leg's nominal-offset box over block `b`'s yaw range.
+    fn offsets(&self, b: usize) -> Vec<[Interval; 2]> {
+        self.input
+            .robot
+            .legs
+            .iter()
+            .map(|l| {
+                offset_box(
+                    l.hip_radius,
+                    l.hip_angle,
+                    self.grid,
+                    self.theta(b),
+                    self.input.start_yaw,
+                )
+            })
+            .collect()
+    }
+
+    /// The steps of block `b` from the previous centroid box `(px, py)` (updated), the previous
+    /// feet heights `zprev` and offsets `v_prev`, with this block's offsets `v_own`.
+    fn block(
+        &self,
+        b: usize,
+        (px, py): (&mut Interval, &mut Interval),
+        zprev: &[Interval],
+        v_prev: &[[Interval; 2]],
+        v_own: &[[Interval; 2]],
+    ) -> Result<Vec<StepReach>, PlannerError> {
+        let n = self.input.robot.legs.len();
         // S10 and S12: the raw boxes from the previous block.
-        let mut fx: Vec<Interval> = (0..n).map(|l| px.add(v_prev[l][0]).add(reach)).collect();
-        let mut fy: Vec<Interval> = (0..n).map(|l| py.add(v_prev[l][1]).add(reach)).collect();
-        let fz: Vec<Interval> = (0..n).map(|l| zprev[l].add(dzmax)).collect();
+        let mut fx: Vec<Interval> = (0..n)
+            .map(|l| px.add(v_prev[l][0]).add(self.reach))
+            .collect();
+        let mut fy: Vec<Interval> = (0..n)
+            .map(|l| py.add(v_prev[l][1]).add(self.reach))
+            .collect();
+        let fz: Vec<Interval> = (0..n).map(|l| zprev[l].add(self.dzmax)).collect();
         let mut out: Vec<StepReach> = Vec::new();
         for _ in 0..ROUNDS {
-            out.clear();
-            for l in 0..n {
-                let i = (b - 1) * n + l;
-                let Some(st) = filter(&polys, fx[l], fy[l], fz[l]) else {
-                    return Err(unreachable(input, &polys, i, fx[l], fy[l], fz[l]));
-                };
-                out.push(st);
-            }
-            // S7 and S9: the centroid box, then the feet tightened by the shape box.
-            let mut cx = mean(&out.iter().map(|s| s.x).collect::<Vec<_>>());
-            let mut cy = mean(&out.iter().map(|s| s.y).collect::<Vec<_>>());
-            for (l, s) in out.iter().enumerate() {
-                let ox = s.x.sub(v_own[l][0]).sub(shape);
-                let oy = s.y.sub(v_own[l][1]).sub(shape);
-                let (Some(nx), Some(ny)) = (cx.meet(ox), cy.meet(oy)) else {
-                    let i = (b - 1) * n + l;
-                    return Err(unreachable(input, &polys, i, s.x, s.y, s.z));
-                };
-                cx = nx;
-                cy = ny;
-            }
-            px = cx;
-            py = cy;
-            let mut shrunk = false;
-            for (l, s) in out.iter().enumerate() {
-                let tx = cx.add(v_own[l][0]).add(shape);
-                let ty = cy.add(v_own[l][1]).add(shape);
-                let nx = s.x.meet(tx).unwrap_or(s.x);
-                let ny = s.y.meet(ty).unwrap_or(s.y);
-                if nx.width() < s.x.width() - 1e-9 || ny.width() < s.y.width() - 1e-9 {
-                    shrunk = true;
-                }
-                fx[l] = nx;
-                fy[l] = ny;
-            }
-            if !shrunk {
+            out = self.filtered(b, &fx, &fy, &fz)?;
+            let (cx, cy) = self.centroid_box(b, &out, v_own)?;
+            *px = cx;
+            *py = cy;
+            if !self.tighten(&out, v_own, (cx, cy), &mut fx, &mut fy) {
                 break;
             }
         }
         // The last round's tightened boxes, with the regions filtered once more against them.
         for (l, s) in out.iter_mut().enumerate() {
             let i = (b - 1) * n + l;
-            let Some(st) = filter(&polys, fx[l], fy[l], fz[l]) else {
-                return Err(unreachable(input, &polys, i, fx[l], fy[l], fz[l]));
+            let Some(st) = filter(&self.polys, fx[l], fy[l], fz[l]) else {
+                return Err(unreachable(self.input, &self.polys, i, fx[l], fy[l], fz[l]));
             };
             *s = st;
         }
-        zprev = out.iter().map(|s| s.z).collect();
-        steps.extend(out);
-        v_prev = v_own;
+        Ok(out)
     }
-    Ok(Reachability { steps })
+
+    /// The regions filtered against every leg's boxes of block `b`.
+    fn filtered(
+        &self,
+        b: usize,
+        fx: &[Interval],
+        fy: &[Interval],
+        fz: &[Interval],
+    ) -> Result<Vec<StepReach>, PlannerError> {
+        let n = self.input.robot.legs.len();
+        let mut out = Vec::new();
+        for l in 0..n {
+            let i = (b - 1) * n + l;
+            let Some(st) = filter(&self.polys, fx[l], fy[l], fz[l]) else {
+                return Err(unreachable(self.input, &self.polys, i, fx[l], fy[l], fz[l]));
+            };
+            out.push(st);
+        }
+        Ok(out)
+    }
+
+    /// S7 and S9: the centroid box of block `b`'s steps `out`, met with every foot's box less its
+    /// offset and the shape box.
+    fn centroid_box(
+        &self,
+        b: usize,
+        out: &[StepReach],
+        v_own: &[[Interval; 2]],
+    ) -> Result<(Interval, Interval), PlannerError> {
+        let n = self.input.robot.legs.len();
+        let mut cx = mean_interval(&out.iter().map(|s| s.x).collect::<Vec<_>>());
+        let mut cy = mean_interval(&out.iter().map(|s| s.y).collect::<Vec<_>>());
+        for (l, s) in out.iter().enumerate() {
+            let ox = s.x.sub(v_own[l][0]).sub(self.shape);
+            let oy = s.y.sub(v_own[l][1]).sub(self.shape);
+            let (Some(nx), Some(ny)) = (cx.meet(ox), cy.meet(oy)) else {
+                let i = (b - 1) * n + l;
+                return Err(unreachable(self.input, &self.polys, i, s.x, s.y, s.z));
+            };
+            cx = nx;
+            cy = ny;
+        }
+        Ok((cx, cy))
+    }
+
+    /// The feet boxes `fx`, `fy` tightened by the centroid box and the shape box; whether any
+    /// shrank.
+    fn tighten(
+        &self,
+        out: &[StepReach],
+        v_own: &[[Interval; 2]],
+        (cx, cy): (Interval, Interval),
+        fx: &mut [Interval],
+        fy: &mut [Interval],
+    ) -> bool {
+        let mut shrunk = false;
+        for (l, s) in out.iter().enumerate() {
+            let tx = cx.add(v_own[l][0]).add(self.shape);
+            let ty = cy.add(v_own[l][1]).add(self.shape);
+            let nx = s.x.meet(tx).unwrap_or(s.x);
+            let ny = s.y.meet(ty).unwrap_or(s.y);
+            if nx.width() < s.x.width() - 1e-9 || ny.width() < s.y.width() - 1e-9 {
+                shrunk = true;
+            }
+            fx[l] = nx;
+            fy[l] = ny;
+        }
+        shrunk
+    }
 }
 
 #[cfg(test)]
