@@ -215,91 +215,23 @@ impl<'s> ContactPlanner<'s> {
         keep_going: &mut dyn FnMut(usize, &[[f64; 3]]) -> bool,
     ) -> Result<ContactPlan, PlannerError> {
         let robot = scenario.robot();
-        let n = robot.legs.len();
         let legs: Vec<String> = robot.legs.iter().map(|l| l.name.clone()).collect();
-        let regions = scenario.regions();
-        let mut footsteps: Vec<Footstep> = scenario
-            .start_stance()
-            .iter()
-            .enumerate()
-            .map(|(l, p)| Footstep {
-                index: l,
-                leg: legs[l].clone(),
-                leg_index: l,
-                position: *p,
-                yaw: scenario.start().pose.yaw,
-                region: scenario
-                    .start_regions()
-                    .get(l)
-                    .map(|&r| regions[r].name().to_string())
-                    .unwrap_or_default(),
-                phase: 0,
-                plan: 0,
-            })
-            .collect();
+        let mut footsteps = start_footsteps(scenario, &legs);
         let mut phases: Vec<Phase> = Vec::new();
         let mut solves = Vec::new();
         let mut input = self.first_input(scenario);
         for plan in 0..scenario.horizon().plans {
             let (cm, sol) = self.solve_one(&input, plan)?;
-            // Local phase of every movable step, then compress empty phases (§2.6).
-            let local: Vec<usize> = cm
-                .phase
-                .iter()
-                .map(|e| e.eval(&sol.values).round().max(0.0) as usize)
-                .collect();
-            let mut used: Vec<usize> = local.clone();
-            used.sort_unstable();
-            used.dedup();
-            let offset = phases.len();
-            for &p in &used {
-                let swing: Vec<String> = (0..cm.steps)
-                    .filter(|&i| local[i] == p)
-                    .map(|i| legs[i % n].clone())
-                    .collect();
-                let mut swing_sorted: Vec<(usize, String)> = swing
-                    .into_iter()
-                    .map(|s| (legs.iter().position(|l| *l == s).unwrap_or(0), s))
-                    .collect();
-                swing_sorted.sort();
-                phases.push(Phase {
-                    index: phases.len() + 1,
-                    swing: swing_sorted.into_iter().map(|(_, s)| s).collect(),
-                });
-            }
-            for i in 0..cm.steps {
-                let [x, y, z] = cm.feet[i];
-                let r = cm.region_of(i, &sol);
-                let global = offset + used.iter().position(|&p| p == local[i]).unwrap_or(0) + 1;
-                footsteps.push(Footstep {
-                    index: footsteps.len(),
-                    leg: legs[i % n].clone(),
-                    leg_index: i % n,
-                    position: [sol.value(x), sol.value(y), sol.value(z)],
-                    yaw: sol.value(cm.yaw[i / n]),
-                    region: regions[r].name().to_string(),
-                    phase: global,
-                    plan,
-                });
-            }
-            let integers = cm
-                .model
-                .vars()
-                .filter(|&v| cm.model.var_data(v).is_some_and(|d| d.kind.is_integral()))
-                .count();
-            solves.push(ContactSolve {
+            append_plan(
+                &cm,
+                &sol,
                 plan,
-                backend: sol.backend.clone(),
-                status: sol.status.to_string(),
-                objective: sol.objective,
-                best_bound: sol.best_bound,
-                gap: sol.gap(),
-                seconds: sol.stats.seconds,
-                nodes: sol.stats.nodes,
-                variables: cm.model.num_vars(),
-                integers,
-                constraints: cm.model.num_constraints(),
-            });
+                scenario,
+                &legs,
+                &mut phases,
+                &mut footsteps,
+            );
+            solves.push(solve_record(plan, &cm, &sol));
             if let (Some(cb), Some(last)) = (self.progress, solves.last()) {
                 cb(last, scenario.horizon().plans);
             }
@@ -318,6 +250,107 @@ impl<'s> ContactPlanner<'s> {
             phases,
             solves,
         })
+    }
+}
+
+/// The start stance of `scenario` as footsteps (phase 0, plan 0).
+fn start_footsteps(scenario: &Scenario, legs: &[String]) -> Vec<Footstep> {
+    let regions = scenario.regions();
+    scenario
+        .start_stance()
+        .iter()
+        .enumerate()
+        .map(|(l, p)| Footstep {
+            index: l,
+            leg: legs[l].clone(),
+            leg_index: l,
+            position: *p,
+            yaw: scenario.start().pose.yaw,
+            region: scenario
+                .start_regions()
+                .get(l)
+                .map(|&r| regions[r].name().to_string())
+                .unwrap_or_default(),
+            phase: 0,
+            plan: 0,
+        })
+        .collect()
+}
+
+/// Appends the phases (empty local phases compressed, §2.6) and the footsteps of the solved
+/// receding plan `plan` to the merged plan.
+fn append_plan(
+    cm: &ContactModel,
+    sol: &Solution,
+    plan: usize,
+    scenario: &Scenario,
+    legs: &[String],
+    phases: &mut Vec<Phase>,
+    footsteps: &mut Vec<Footstep>,
+) {
+    let n = legs.len();
+    let regions = scenario.regions();
+    // Local phase of every movable step, then compress empty phases (§2.6).
+    let local: Vec<usize> = cm
+        .phase
+        .iter()
+        .map(|e| e.eval(&sol.values).round().max(0.0) as usize)
+        .collect();
+    let mut used: Vec<usize> = local.clone();
+    used.sort_unstable();
+    used.dedup();
+    let offset = phases.len();
+    for &p in &used {
+        let swing: Vec<String> = (0..cm.steps)
+            .filter(|&i| local[i] == p)
+            .map(|i| legs[i % n].clone())
+            .collect();
+        let mut swing_sorted: Vec<(usize, String)> = swing
+            .into_iter()
+            .map(|s| (legs.iter().position(|l| *l == s).unwrap_or(0), s))
+            .collect();
+        swing_sorted.sort();
+        phases.push(Phase {
+            index: phases.len() + 1,
+            swing: swing_sorted.into_iter().map(|(_, s)| s).collect(),
+        });
+    }
+    for i in 0..cm.steps {
+        let [x, y, z] = cm.feet[i];
+        let r = cm.region_of(i, sol);
+        let global = offset + used.iter().position(|&p| p == local[i]).unwrap_or(0) + 1;
+        footsteps.push(Footstep {
+            index: footsteps.len(),
+            leg: legs[i % n].clone(),
+            leg_index: i % n,
+            position: [sol.value(x), sol.value(y), sol.value(z)],
+            yaw: sol.value(cm.yaw[i / n]),
+            region: regions[r].name().to_string(),
+            phase: global,
+            plan,
+        });
+    }
+}
+
+/// The solve statistics of receding plan `plan`.
+fn solve_record(plan: usize, cm: &ContactModel, sol: &Solution) -> ContactSolve {
+    let integers = cm
+        .model
+        .vars()
+        .filter(|&v| cm.model.var_data(v).is_some_and(|d| d.kind.is_integral()))
+        .count();
+    ContactSolve {
+        plan,
+        backend: sol.backend.clone(),
+        status: sol.status.to_string(),
+        objective: sol.objective,
+        best_bound: sol.best_bound,
+        gap: sol.gap(),
+        seconds: sol.stats.seconds,
+        nodes: sol.stats.nodes,
+        variables: cm.model.num_vars(),
+        integers,
+        constraints: cm.model.num_constraints(),
     }
 }
 
