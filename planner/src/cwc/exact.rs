@@ -148,8 +148,18 @@ pub(crate) fn exact_cone_facets(
                 .collect()
         })
         .collect();
+    let mut rays = starting_simplex(&ints, basis)?;
+    for j in 0..n {
+        if !basis.contains(&j) {
+            rays = add_generator(rays, &ints[j], j, d);
+        }
+    }
+    Ok(rays.iter().map(|r| to_unit_f64(&r.normal)).collect())
+}
 
-    // Starting simplex: ray k is orthogonal to every basis generator but b_k, negative on b_k.
+/// The starting simplex: ray k is orthogonal to every basis generator but b_k, negative on b_k.
+fn starting_simplex(ints: &[Vec<BigInt>], basis: &[usize]) -> Result<Vec<ExactRay>, PlannerError> {
+    let (n, d) = (ints.len(), basis.len());
     let mut rays: Vec<ExactRay> = Vec::with_capacity(d);
     for k in 0..d {
         let others: Vec<&Vec<BigInt>> = basis
@@ -177,60 +187,59 @@ pub(crate) fn exact_cone_facets(
         }
         rays.push(ExactRay { normal: a, zeros });
     }
+    Ok(rays)
+}
 
+/// One double-description step: the rays of the cone after adding generator `y` (index `j`) in
+/// dimension `d`: the rays negative or zero on `y` are kept, and every adjacent pair of a
+/// positive and a negative ray gives a new ray on `y`'s hyperplane.
+fn add_generator(rays: Vec<ExactRay>, y: &[BigInt], j: usize, d: usize) -> Vec<ExactRay> {
     let need = d.saturating_sub(2);
-    for j in 0..n {
-        if basis.contains(&j) {
-            continue;
-        }
-        let y = &ints[j];
-        let values: Vec<BigInt> = rays.iter().map(|r| dot(&r.normal, y)).collect();
-        let mut created: Vec<ExactRay> = Vec::new();
-        for p in (0..rays.len()).filter(|&i| values[i].is_positive()) {
-            for q in (0..rays.len()).filter(|&i| values[i].is_negative()) {
-                let common: Vec<bool> = rays[p]
-                    .zeros
-                    .iter()
-                    .zip(&rays[q].zeros)
-                    .map(|(a, b)| *a && *b)
-                    .collect();
-                if common.iter().filter(|&&z| z).count() < need {
-                    continue;
-                }
-                let blocked = rays.iter().enumerate().any(|(k, r)| {
-                    k != p && k != q && common.iter().zip(&r.zeros).all(|(c, z)| !*c || *z)
-                });
-                if blocked {
-                    continue;
-                }
-                let combo: Vec<BigInt> = rays[q]
-                    .normal
-                    .iter()
-                    .zip(&rays[p].normal)
-                    .map(|(aq, ap)| aq * &values[p] - ap * &values[q])
-                    .collect();
-                let mut zeros = common;
-                zeros[j] = true;
-                created.push(ExactRay {
-                    normal: primitive(combo),
-                    zeros,
-                });
-            }
-        }
-        let mut next: Vec<ExactRay> = Vec::with_capacity(rays.len() + created.len());
-        for (i, mut r) in rays.into_iter().enumerate() {
-            if values[i].is_positive() {
+    let values: Vec<BigInt> = rays.iter().map(|r| dot(&r.normal, y)).collect();
+    let mut created: Vec<ExactRay> = Vec::new();
+    for p in (0..rays.len()).filter(|&i| values[i].is_positive()) {
+        for q in (0..rays.len()).filter(|&i| values[i].is_negative()) {
+            let common: Vec<bool> = rays[p]
+                .zeros
+                .iter()
+                .zip(&rays[q].zeros)
+                .map(|(a, b)| *a && *b)
+                .collect();
+            if common.iter().filter(|&&z| z).count() < need {
                 continue;
             }
-            if values[i].is_zero() {
-                r.zeros[j] = true;
+            let blocked = rays.iter().enumerate().any(|(k, r)| {
+                k != p && k != q && common.iter().zip(&r.zeros).all(|(c, z)| !*c || *z)
+            });
+            if blocked {
+                continue;
             }
-            next.push(r);
+            let combo: Vec<BigInt> = rays[q]
+                .normal
+                .iter()
+                .zip(&rays[p].normal)
+                .map(|(aq, ap)| aq * &values[p] - ap * &values[q])
+                .collect();
+            let mut zeros = common;
+            zeros[j] = true;
+            created.push(ExactRay {
+                normal: primitive(combo),
+                zeros,
+            });
         }
-        next.extend(created);
-        rays = next;
     }
-    Ok(rays.iter().map(|r| to_unit_f64(&r.normal)).collect())
+    let mut next: Vec<ExactRay> = Vec::with_capacity(rays.len() + created.len());
+    for (i, mut r) in rays.into_iter().enumerate() {
+        if values[i].is_positive() {
+            continue;
+        }
+        if values[i].is_zero() {
+            r.zeros[j] = true;
+        }
+        next.push(r);
+    }
+    next.extend(created);
+    next
 }
 
 #[cfg(test)]
