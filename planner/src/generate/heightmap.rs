@@ -56,23 +56,7 @@ impl Heightmap {
                 message: "no regions to rasterise".into(),
             });
         }
-        let mut b = [
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-        ];
-        let (mut z_lo, mut z_hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for r in regions {
-            for v in r.vertices() {
-                b[0] = b[0].min(v[0]);
-                b[1] = b[1].max(v[0]);
-                b[2] = b[2].min(v[1]);
-                b[3] = b[3].max(v[1]);
-                z_lo = z_lo.min(v[2]);
-                z_hi = z_hi.max(v[2]);
-            }
-        }
+        let (b, z_lo, z_hi) = bounds(regions);
         let round = |x: f64| (x * 1e7).round() / 1e7;
         let origin = [
             round(b[0] - 2.0 * resolution),
@@ -93,39 +77,7 @@ impl Heightmap {
         };
         let height_range = [z_lo - span / 65534.0, z_lo + span];
         let (w, h) = (w as usize, h as usize);
-        let mut best = vec![f64::NEG_INFINITY; w * h];
-        for r in regions {
-            let (mut x0, mut x1, mut y0, mut y1) = (
-                f64::INFINITY,
-                f64::NEG_INFINITY,
-                f64::INFINITY,
-                f64::NEG_INFINITY,
-            );
-            for v in r.vertices() {
-                x0 = x0.min(v[0]);
-                x1 = x1.max(v[0]);
-                y0 = y0.min(v[1]);
-                y1 = y1.max(v[1]);
-            }
-            let c0 = (((x0 - origin[0]) / resolution).floor().max(0.0)) as usize;
-            let c1 = ((((x1 - origin[0]) / resolution).ceil()) as usize).min(w);
-            // Rows from the bottom: j = h − 1 − row.
-            let j0 = (((y0 - origin[1]) / resolution).floor().max(0.0)) as usize;
-            let j1 = ((((y1 - origin[1]) / resolution).ceil()) as usize).min(h);
-            for j in j0..j1 {
-                let y = origin[1] + (j as f64 + 0.5) * resolution;
-                for c in c0..c1 {
-                    let x = origin[0] + (c as f64 + 0.5) * resolution;
-                    if r.contains_xy(x, y) {
-                        let z = r.height_at(x, y);
-                        let k = (h - 1 - j) * w + c;
-                        if z > best[k] {
-                            best[k] = z;
-                        }
-                    }
-                }
-            }
-        }
+        let best = top_heights(regions, origin, resolution, w, h);
         let pixels = best
             .iter()
             .map(|&z| {
@@ -198,4 +150,72 @@ impl Heightmap {
             "nodata": 0,
         })
     }
+}
+
+/// The bounding box `[x_lo, x_hi, y_lo, y_hi]` of the regions' vertices and their lowest and
+/// highest `z`.
+fn bounds(regions: &[Region]) -> ([f64; 4], f64, f64) {
+    let mut b = [
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    ];
+    let (mut z_lo, mut z_hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for r in regions {
+        for v in r.vertices() {
+            b[0] = b[0].min(v[0]);
+            b[1] = b[1].max(v[0]);
+            b[2] = b[2].min(v[1]);
+            b[3] = b[3].max(v[1]);
+            z_lo = z_lo.min(v[2]);
+            z_hi = z_hi.max(v[2]);
+        }
+    }
+    (b, z_lo, z_hi)
+}
+
+/// The highest region surface at the centre of every pixel of the `w × h` image (row 0 at the
+/// top; `−∞` where no region covers the centre).
+fn top_heights(
+    regions: &[Region],
+    origin: [f64; 2],
+    resolution: f64,
+    w: usize,
+    h: usize,
+) -> Vec<f64> {
+    let mut best = vec![f64::NEG_INFINITY; w * h];
+    for r in regions {
+        let (mut x0, mut x1, mut y0, mut y1) = (
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        );
+        for v in r.vertices() {
+            x0 = x0.min(v[0]);
+            x1 = x1.max(v[0]);
+            y0 = y0.min(v[1]);
+            y1 = y1.max(v[1]);
+        }
+        let c0 = (((x0 - origin[0]) / resolution).floor().max(0.0)) as usize;
+        let c1 = ((((x1 - origin[0]) / resolution).ceil()) as usize).min(w);
+        // Rows from the bottom: j = h − 1 − row.
+        let j0 = (((y0 - origin[1]) / resolution).floor().max(0.0)) as usize;
+        let j1 = ((((y1 - origin[1]) / resolution).ceil()) as usize).min(h);
+        for j in j0..j1 {
+            let y = origin[1] + (j as f64 + 0.5) * resolution;
+            for c in c0..c1 {
+                let x = origin[0] + (c as f64 + 0.5) * resolution;
+                if r.contains_xy(x, y) {
+                    let z = r.height_at(x, y);
+                    let k = (h - 1 - j) * w + c;
+                    if z > best[k] {
+                        best[k] = z;
+                    }
+                }
+            }
+        }
+    }
+    best
 }
