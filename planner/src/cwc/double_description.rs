@@ -161,59 +161,10 @@ pub(crate) fn cone_facets(
         })
         .collect();
 
-    let need = d.saturating_sub(2);
     for (j, y) in gens.iter().enumerate() {
-        if basis.contains(&j) {
-            continue;
+        if !basis.contains(&j) {
+            rays = insert_generator(rays, y, j, d, zero_tol)?;
         }
-        let values: Vec<f64> = rays.iter().map(|r| r.normal.dot(y)).collect();
-        let neg: Vec<usize> = (0..rays.len()).filter(|&i| values[i] < -zero_tol).collect();
-        let pos: Vec<usize> = (0..rays.len()).filter(|&i| values[i] > zero_tol).collect();
-
-        let mut created: Vec<PolarRay> = Vec::new();
-        for &p in &pos {
-            for &q in &neg {
-                let common = rays[p].zeros.intersection(&rays[q].zeros);
-                if common.len() < need {
-                    continue;
-                }
-                let blocked = rays
-                    .iter()
-                    .enumerate()
-                    .any(|(k, r)| k != p && k != q && common.is_subset_of(&r.zeros));
-                if blocked {
-                    continue;
-                }
-                let combo = &rays[q].normal * values[p] - &rays[p].normal * values[q];
-                let norm = combo.norm();
-                if !(norm.is_finite() && norm > 0.0) {
-                    return Err(PlannerError::CwcNumerical {
-                        message: format!(
-                            "double description: degenerate combination while inserting generator {j}"
-                        ),
-                    });
-                }
-                let mut zeros = common;
-                zeros.insert(j);
-                created.push(PolarRay {
-                    normal: combo / norm,
-                    zeros,
-                });
-            }
-        }
-
-        let mut next: Vec<PolarRay> = Vec::with_capacity(rays.len() + created.len());
-        for (i, mut r) in rays.into_iter().enumerate() {
-            if values[i] > zero_tol {
-                continue;
-            }
-            if values[i] >= -zero_tol {
-                r.zeros.insert(j);
-            }
-            next.push(r);
-        }
-        next.extend(created);
-        rays = next;
     }
 
     // Remove numerical duplicates (unit normals closer than 1e-12).
@@ -224,6 +175,67 @@ pub(crate) fn cone_facets(
         }
     }
     Ok(out)
+}
+
+/// One double-description step: the rays after inserting generator `y` (index `j`) in dimension
+/// `d`: the rays not positive on `y` (beyond `zero_tol`) are kept, and every adjacent pair of a
+/// positive and a negative ray gives a new unit ray on `y`'s hyperplane.
+fn insert_generator(
+    rays: Vec<PolarRay>,
+    y: &DVector<f64>,
+    j: usize,
+    d: usize,
+    zero_tol: f64,
+) -> Result<Vec<PolarRay>, PlannerError> {
+    let need = d.saturating_sub(2);
+    let values: Vec<f64> = rays.iter().map(|r| r.normal.dot(y)).collect();
+    let neg: Vec<usize> = (0..rays.len()).filter(|&i| values[i] < -zero_tol).collect();
+    let pos: Vec<usize> = (0..rays.len()).filter(|&i| values[i] > zero_tol).collect();
+
+    let mut created: Vec<PolarRay> = Vec::new();
+    for &p in &pos {
+        for &q in &neg {
+            let common = rays[p].zeros.intersection(&rays[q].zeros);
+            if common.len() < need {
+                continue;
+            }
+            let blocked = rays
+                .iter()
+                .enumerate()
+                .any(|(k, r)| k != p && k != q && common.is_subset_of(&r.zeros));
+            if blocked {
+                continue;
+            }
+            let combo = &rays[q].normal * values[p] - &rays[p].normal * values[q];
+            let norm = combo.norm();
+            if !(norm.is_finite() && norm > 0.0) {
+                return Err(PlannerError::CwcNumerical {
+                    message: format!(
+                        "double description: degenerate combination while inserting generator {j}"
+                    ),
+                });
+            }
+            let mut zeros = common;
+            zeros.insert(j);
+            created.push(PolarRay {
+                normal: combo / norm,
+                zeros,
+            });
+        }
+    }
+
+    let mut next: Vec<PolarRay> = Vec::with_capacity(rays.len() + created.len());
+    for (i, mut r) in rays.into_iter().enumerate() {
+        if values[i] > zero_tol {
+            continue;
+        }
+        if values[i] >= -zero_tol {
+            r.zeros.insert(j);
+        }
+        next.push(r);
+    }
+    next.extend(created);
+    Ok(next)
 }
 
 #[cfg(test)]
