@@ -49,35 +49,10 @@ pub(crate) fn section(
     }
     let rails = p.choice("mode") == "rails";
     // Lateral bands (centre, half-width) carrying the feet.
-    let mut bridge_width = 0.0;
-    let bands: Vec<(f64, f64)> = if rails {
-        let rw = p.num("rail_width");
-        let need = 2.0 * (FOOT_MARGIN + lj) + 0.004;
-        if rw < need - 1e-12 {
-            return Err(robot_limit("rail_width", format!("{rw} is below {need:.3} m: a foot must stay {FOOT_MARGIN} m inside a rail shifted by lateral_jitter {lj}")));
-        }
-        let lanes = g.lanes();
-        let left: Vec<f64> = lanes.iter().copied().filter(|y| *y > 0.0).collect();
-        let right: Vec<f64> = lanes.iter().copied().filter(|y| *y < 0.0).collect();
-        let band = |ys: &[f64]| {
-            let lo = ys.iter().copied().fold(f64::INFINITY, f64::min);
-            let hi = ys.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-            (0.5 * (lo + hi), 0.5 * (hi - lo + rw))
-        };
-        let (l, r) = (band(&left), band(&right));
-        if l.0 - l.1 - (r.0 + r.1) < 0.02 + 2.0 * lj {
-            return Err(robot_limit("rail_width", format!("{rw} m rails of robot {} would touch (the rails must stay 2 cm + 2 lateral_jitter apart)", g.robot)));
-        }
-        vec![r, l]
+    let (bands, bridge_width) = if rails {
+        (rail_bands(p, g, lj)?, 0.0)
     } else {
-        let need = 2.0 * (g.hy + FOOT_MARGIN + lj) + 0.004;
-        let w = p.num("width");
-        let w = if w == 0.0 { need + 0.026 } else { w };
-        if w < need - 1e-12 {
-            return Err(robot_limit("width", format!("{w} is below {need:.3} m: robot {}'s feet (half-width {:.4}) must stay {FOOT_MARGIN} m inside a bridge shifted by lateral_jitter {lj}", g.robot, g.hy)));
-        }
-        bridge_width = w;
-        vec![(0.0, 0.5 * w)]
+        bridge_band(p, g, lj)?
     };
     let n = p.int("planks").max(1) as usize;
     let gap = 0.01;
@@ -123,4 +98,42 @@ pub(crate) fn section(
             format!("A bridge {bridge_width:.3} m wide over {len:.2} m in {n} planks.")
         },
     })
+}
+
+/// The two rails' lateral bands (centre, half-width), right then left, each covering its side's
+/// foot lines.
+fn rail_bands(p: &Resolved, g: &Geometry, lj: f64) -> Result<Vec<(f64, f64)>, PlannerError> {
+    let rw = p.num("rail_width");
+    let need = 2.0 * (FOOT_MARGIN + lj) + 0.004;
+    if rw < need - 1e-12 {
+        return Err(robot_limit("rail_width", format!("{rw} is below {need:.3} m: a foot must stay {FOOT_MARGIN} m inside a rail shifted by lateral_jitter {lj}")));
+    }
+    let lanes = g.lanes();
+    let left: Vec<f64> = lanes.iter().copied().filter(|y| *y > 0.0).collect();
+    let right: Vec<f64> = lanes.iter().copied().filter(|y| *y < 0.0).collect();
+    let band = |ys: &[f64]| {
+        let lo = ys.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = ys.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        (0.5 * (lo + hi), 0.5 * (hi - lo + rw))
+    };
+    let (l, r) = (band(&left), band(&right));
+    if l.0 - l.1 - (r.0 + r.1) < 0.02 + 2.0 * lj {
+        return Err(robot_limit("rail_width", format!("{rw} m rails of robot {} would touch (the rails must stay 2 cm + 2 lateral_jitter apart)", g.robot)));
+    }
+    Ok(vec![r, l])
+}
+
+/// The bridge's lateral band (centre 0, half-width) and its width.
+fn bridge_band(
+    p: &Resolved,
+    g: &Geometry,
+    lj: f64,
+) -> Result<(Vec<(f64, f64)>, f64), PlannerError> {
+    let need = 2.0 * (g.hy + FOOT_MARGIN + lj) + 0.004;
+    let w = p.num("width");
+    let w = if w == 0.0 { need + 0.026 } else { w };
+    if w < need - 1e-12 {
+        return Err(robot_limit("width", format!("{w} is below {need:.3} m: robot {}'s feet (half-width {:.4}) must stay {FOOT_MARGIN} m inside a bridge shifted by lateral_jitter {lj}", g.robot, g.hy)));
+    }
+    Ok((vec![(0.0, 0.5 * w)], w))
 }
