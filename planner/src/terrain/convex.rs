@@ -30,6 +30,35 @@ pub(crate) fn convex_pieces(
     margin: f64,
     min_area: f64,
 ) -> Vec<Convex> {
+    let res = map.resolution();
+    let polygons = segment_polygons(map, labels, label);
+    let inset = margin - 0.5 * res;
+    let mut pieces: Vec<(f64, Convex)> = Vec::new();
+    for p in polygons {
+        let shrunk: MultiPolygon<f64> = if inset.abs() < 1e-12 {
+            MultiPolygon::new(vec![p])
+        } else {
+            p.buffer(-inset)
+        };
+        for q in shrunk.simplify(0.25 * res).orient(Direction::Default) {
+            if q.unsigned_area() < min_area {
+                continue;
+            }
+            for piece in hertel_mehlhorn(&q) {
+                let a = area(&piece);
+                if a >= min_area {
+                    pieces.push((a, simplify_convex(piece)));
+                }
+            }
+        }
+    }
+    pieces.sort_by(|a, b| b.0.total_cmp(&a.0));
+    pieces.into_iter().map(|(_, p)| p).collect()
+}
+
+/// The outlines (with holes, simplified, counter-clockwise) of the cells labelled `label`, in
+/// world coordinates; none when no cell has the label.
+fn segment_polygons(map: &HeightMap, labels: &[u32], label: u32) -> Vec<Polygon<f64>> {
     let (w, h) = (map.width(), map.height());
     // Bounding box of the segment, one cell of background around it.
     let (mut i0, mut j0, mut i1, mut j1) = (usize::MAX, usize::MAX, 0, 0);
@@ -85,28 +114,7 @@ pub(crate) fn convex_pieces(
                 .orient(Direction::Default),
         );
     }
-    let inset = margin - 0.5 * res;
-    let mut pieces: Vec<(f64, Convex)> = Vec::new();
-    for p in polygons {
-        let shrunk: MultiPolygon<f64> = if inset.abs() < 1e-12 {
-            MultiPolygon::new(vec![p])
-        } else {
-            p.buffer(-inset)
-        };
-        for q in shrunk.simplify(0.25 * res).orient(Direction::Default) {
-            if q.unsigned_area() < min_area {
-                continue;
-            }
-            for piece in hertel_mehlhorn(&q) {
-                let a = area(&piece);
-                if a >= min_area {
-                    pieces.push((a, simplify_convex(piece)));
-                }
-            }
-        }
-    }
-    pieces.sort_by(|a, b| b.0.total_cmp(&a.0));
-    pieces.into_iter().map(|(_, p)| p).collect()
+    polygons
 }
 
 /// Twice the signed area (positive counter-clockwise).
