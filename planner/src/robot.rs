@@ -204,16 +204,7 @@ impl Robot {
         let name = js::name(obj.req("name")?, &obj.path_of("name"))?;
         let legs_path = obj.path_of("legs");
         let legs_json = js::array(obj.req("legs")?, &legs_path)?;
-        let mut legs = Vec::with_capacity(legs_json.len());
-        for (i, leg_json) in legs_json.iter().enumerate() {
-            let leg_path = js::index(&legs_path, i);
-            let leg = Obj::new(leg_json, &leg_path, &["name", "hip_radius", "hip_angle"])?;
-            legs.push(Leg {
-                name: js::name(leg.req("name")?, &leg.path_of("name"))?,
-                hip_radius: js::positive(leg.req("hip_radius")?, &leg.path_of("hip_radius"))?,
-                hip_angle: js::number(leg.req("hip_angle")?, &leg.path_of("hip_angle"))?,
-            });
-        }
+        let legs = parse_legs(legs_json, &legs_path)?;
         let pos = |key: &str| -> Result<f64, PlannerError> {
             js::positive(obj.req(key)?, &obj.path_of(key))
         };
@@ -229,30 +220,7 @@ impl Robot {
         check_legs(&legs, &legs_path)?;
         let sets_path = obj.path_of("swing_sets");
         let sets_json = js::array(obj.req("swing_sets")?, &sets_path)?;
-        let mut swing_sets = Vec::with_capacity(sets_json.len());
-        for (s, set_json) in sets_json.iter().enumerate() {
-            let set_path = js::index(&sets_path, s);
-            let members = js::array(set_json, &set_path)?;
-            let mut set = Vec::with_capacity(members.len());
-            for (k, member) in members.iter().enumerate() {
-                let member_path = js::index(&set_path, k);
-                let leg_name = js::string(member, &member_path)?;
-                let leg = legs
-                    .iter()
-                    .position(|l| l.name == leg_name)
-                    .ok_or_else(|| {
-                        js::invalid(
-                            &member_path,
-                            format!(
-                                "unknown leg name {leg_name:?} (legs: {})",
-                                leg_names(&legs).join(", ")
-                            ),
-                        )
-                    })?;
-                set.push(leg);
-            }
-            swing_sets.push(set);
-        }
+        let swing_sets = parse_swing_sets(sets_json, &sets_path, &legs)?;
         let robot = Robot {
             name,
             legs,
@@ -480,6 +448,55 @@ impl Robot {
         }
         out
     }
+}
+
+/// The legs of a robot file's `legs` array (at `legs_path`).
+fn parse_legs(legs_json: &[Value], legs_path: &str) -> Result<Vec<Leg>, PlannerError> {
+    let mut legs = Vec::with_capacity(legs_json.len());
+    for (i, leg_json) in legs_json.iter().enumerate() {
+        let leg_path = js::index(legs_path, i);
+        let leg = Obj::new(leg_json, &leg_path, &["name", "hip_radius", "hip_angle"])?;
+        legs.push(Leg {
+            name: js::name(leg.req("name")?, &leg.path_of("name"))?,
+            hip_radius: js::positive(leg.req("hip_radius")?, &leg.path_of("hip_radius"))?,
+            hip_angle: js::number(leg.req("hip_angle")?, &leg.path_of("hip_angle"))?,
+        });
+    }
+    Ok(legs)
+}
+
+/// The swing sets (leg indices) of a robot file's `swing_sets` array (at `sets_path`), naming
+/// `legs`.
+fn parse_swing_sets(
+    sets_json: &[Value],
+    sets_path: &str,
+    legs: &[Leg],
+) -> Result<Vec<Vec<usize>>, PlannerError> {
+    let mut swing_sets = Vec::with_capacity(sets_json.len());
+    for (s, set_json) in sets_json.iter().enumerate() {
+        let set_path = js::index(sets_path, s);
+        let members = js::array(set_json, &set_path)?;
+        let mut set = Vec::with_capacity(members.len());
+        for (k, member) in members.iter().enumerate() {
+            let member_path = js::index(&set_path, k);
+            let leg_name = js::string(member, &member_path)?;
+            let leg = legs
+                .iter()
+                .position(|l| l.name == leg_name)
+                .ok_or_else(|| {
+                    js::invalid(
+                        &member_path,
+                        format!(
+                            "unknown leg name {leg_name:?} (legs: {})",
+                            leg_names(legs).join(", ")
+                        ),
+                    )
+                })?;
+            set.push(leg);
+        }
+        swing_sets.push(set);
+    }
+    Ok(swing_sets)
 }
 
 /// At least 3 legs with unique non-empty names.
