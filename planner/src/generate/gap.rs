@@ -71,33 +71,7 @@ pub(crate) fn section(
         p.num("width_jitter"),
         p.num("height_jitter"),
     );
-    let skew_max = (p.num("skew").abs() + p.num("skew_jitter")).to_radians();
-    // Trunk positions blocked by one foot line: the gap seen along x, over the stance's width.
-    let blocked = (w + wj + 2.0 * FOOT_MARGIN) / skew_max.cos() + 2.0 * g.hy * skew_max.tan();
-    let mut xs: Vec<f64> = g.offsets.iter().map(|o| o[0]).collect();
-    xs.sort_by(f64::total_cmp);
-    xs.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
-    let spacing = xs
-        .windows(2)
-        .map(|p| p[1] - p[0])
-        .fold(f64::INFINITY, f64::min);
-    let bmax = (g.stride() - 0.005).min(spacing - 0.01);
-    if blocked > bmax + 1e-12 {
-        return Err(robot_limit(
-            "width",
-            format!("width {w} + width_jitter {wj} at |skew| + skew_jitter = {:.1} degrees blocks {blocked:.3} m of trunk positions per foot line for robot {}; at most {bmax:.3} m ((width + width_jitter + 0.02)/cos(skew) + stance width × tan(skew) ≤ min(reach − 0.01, foot-line spacing − 0.01))", skew_max.to_degrees(), g.robot),
-        ));
-    }
-    let hlim = g.dz - HEIGHT_SLACK;
-    if hj > hlim + 1e-12 {
-        return Err(robot_limit(
-            "height_jitter",
-            format!(
-                "{hj} exceeds {hlim:.3} m, robot {}'s step height limit {} less {HEIGHT_SLACK}",
-                g.robot, g.dz
-            ),
-        ));
-    }
+    check_limits(p, g, w, wj, hj)?;
     let hw = landing_half_width(g);
     let width = w + jitter(rng, wj);
     let skew = (p.num("skew") + jitter(rng, p.num("skew_jitter"))).to_radians();
@@ -138,4 +112,37 @@ pub(crate) fn section(
             skew.to_degrees()
         ),
     })
+}
+
+/// Rejects a gap that blocks more trunk positions per foot line than the stride allows, and a
+/// height jitter `hj` above the robot's step limit.
+fn check_limits(p: &Resolved, g: &Geometry, w: f64, wj: f64, hj: f64) -> Result<(), PlannerError> {
+    let skew_max = (p.num("skew").abs() + p.num("skew_jitter")).to_radians();
+    // Trunk positions blocked by one foot line: the gap seen along x, over the stance's width.
+    let blocked = (w + wj + 2.0 * FOOT_MARGIN) / skew_max.cos() + 2.0 * g.hy * skew_max.tan();
+    let mut xs: Vec<f64> = g.offsets.iter().map(|o| o[0]).collect();
+    xs.sort_by(f64::total_cmp);
+    xs.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+    let spacing = xs
+        .windows(2)
+        .map(|p| p[1] - p[0])
+        .fold(f64::INFINITY, f64::min);
+    let bmax = (g.stride() - 0.005).min(spacing - 0.01);
+    if blocked > bmax + 1e-12 {
+        return Err(robot_limit(
+            "width",
+            format!("width {w} + width_jitter {wj} at |skew| + skew_jitter = {:.1} degrees blocks {blocked:.3} m of trunk positions per foot line for robot {}; at most {bmax:.3} m ((width + width_jitter + 0.02)/cos(skew) + stance width × tan(skew) ≤ min(reach − 0.01, foot-line spacing − 0.01))", skew_max.to_degrees(), g.robot),
+        ));
+    }
+    let hlim = g.dz - HEIGHT_SLACK;
+    if hj > hlim + 1e-12 {
+        return Err(robot_limit(
+            "height_jitter",
+            format!(
+                "{hj} exceeds {hlim:.3} m, robot {}'s step height limit {} less {HEIGHT_SLACK}",
+                g.robot, g.dz
+            ),
+        ));
+    }
+    Ok(())
 }
