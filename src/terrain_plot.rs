@@ -16,28 +16,6 @@ pub const MAX_BLOCKS: usize = 160;
 const FONT: &str = "sans-serif";
 const UNKNOWN: RGBColor = RGBColor(225, 225, 225);
 
-/// A sequential colour map (viridis anchors), `t ∈ [0, 1]`.
-fn viridis(t: f64) -> RGBColor {
-    const STOPS: [(f64, f64, f64); 5] = [
-        (68.0, 1.0, 84.0),
-        (59.0, 82.0, 139.0),
-        (33.0, 145.0, 140.0),
-        (94.0, 201.0, 98.0),
-        (253.0, 231.0, 37.0),
-    ];
-    let t = if t.is_finite() {
-        t.clamp(0.0, 1.0)
-    } else {
-        0.5
-    };
-    let x = t * (STOPS.len() - 1) as f64;
-    let k = (x.floor() as usize).min(STOPS.len() - 2);
-    let f = x - k as f64;
-    let (a, b) = (STOPS[k], STOPS[k + 1]);
-    let mix = |p: f64, q: f64| (p + f * (q - p)).round().clamp(0.0, 255.0) as u8;
-    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
-}
-
 /// Writes the height map with `regions` drawn on it to `path`. An error names what failed.
 pub fn write_terrain_svg(
     map: &HeightMap,
@@ -105,7 +83,7 @@ fn draw(
             let color = if n == 0 {
                 UNKNOWN
             } else {
-                viridis((sum / n as f64 - zlo) / zspan)
+                crate::plots::height_color((sum / n as f64 - zlo) / zspan)
             };
             let (ax, ay) = (x0 + bi as f64 * res, y0 + bj as f64 * res);
             let (bx, by) = (
@@ -155,7 +133,7 @@ fn draw(
         let yb = bottom - ((bottom - top) as f64 * t0) as i32;
         bar.draw(&Rectangle::new(
             [(20, ya), (45, yb)],
-            viridis(t0 + 0.5 / steps as f64).filled(),
+            crate::plots::height_color(t0 + 0.5 / steps as f64).filled(),
         ))?;
     }
     let style = (FONT, 13).into_font().color(&BLACK);

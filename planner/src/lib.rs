@@ -30,6 +30,7 @@ pub mod error;
 pub mod generate;
 pub mod limits;
 pub mod motion;
+mod part_list;
 pub mod pipeline;
 pub mod plan;
 pub mod robot;

@@ -30,6 +30,8 @@ mod phases;
 mod series;
 mod style;
 
+pub(crate) use style::height_color;
+
 use planner::Plan;
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;

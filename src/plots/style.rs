@@ -70,7 +70,7 @@ pub(super) fn font(size: f64) -> TextStyle<'static> {
 }
 
 /// A sequential colour map (viridis anchors), `t ∈ [0, 1]`.
-pub(super) fn height_color(t: f64) -> RGBColor {
+pub(crate) fn height_color(t: f64) -> RGBColor {
     const STOPS: [(f64, f64, f64); 5] = [
         (68.0, 1.0, 84.0),
         (59.0, 82.0, 139.0),

@@ -23,6 +23,7 @@ use super::dynamics::{self, vec3, ComVars};
 use super::robust::{cone_at, dot6, params, wrench_exprs, RobustModel, SIGNS};
 use crate::cwc::ConeCache;
 use crate::error::PlannerError;
+use crate::part_list::PartList;
 use crate::scenario::Scenario;
 use crate::schedule::Schedule;
 use modeling::{sum, LinExpr, Model, QuadExpr, Var};
@@ -150,7 +151,7 @@ impl<'a> MotionContext<'a> {
 /// An ordered list of named stage-2 parts.
 #[derive(Clone)]
 pub struct MotionParts {
-    parts: Vec<Arc<dyn MotionPart>>,
+    parts: PartList<dyn MotionPart>,
 }
 
 impl std::fmt::Debug for MotionParts {
@@ -162,30 +163,22 @@ impl std::fmt::Debug for MotionParts {
 impl MotionParts {
     /// The robust SOCP of §4.4 (module docs).
     pub fn robust() -> Self {
+        let parts: Vec<Arc<dyn MotionPart>> = vec![
+            Arc::new(ComPart),
+            Arc::new(BoundaryPart),
+            Arc::new(EllipsoidPart),
+            Arc::new(MomentumPart),
+            Arc::new(MarginPart),
+            Arc::new(MomentumBoundPart),
+            Arc::new(AccelerationPart),
+        ];
         MotionParts {
-            parts: vec![
-                Arc::new(ComPart),
-                Arc::new(BoundaryPart),
-                Arc::new(EllipsoidPart),
-                Arc::new(MomentumPart),
-                Arc::new(MarginPart),
-                Arc::new(MomentumBoundPart),
-                Arc::new(AccelerationPart),
-            ],
+            parts: PartList::new(parts, |p| p.name(), "motion formulation"),
         }
     }
     /// The names, in order.
     pub fn names(&self) -> Vec<&str> {
-        self.parts.iter().map(|p| p.name()).collect()
-    }
-    fn position(&self, name: &str) -> Result<usize, PlannerError> {
-        self.parts
-            .iter()
-            .position(|p| p.name() == name)
-            .ok_or_else(|| PlannerError::InvalidField {
-                field: "motion formulation".into(),
-                message: format!("no part named `{name}` (parts: {:?})", self.names()),
-            })
+        self.parts.names()
     }
     /// Replaces the part named `name` by `part`.
     pub fn replace(
@@ -193,14 +186,12 @@ impl MotionParts {
         name: &str,
         part: impl MotionPart + 'static,
     ) -> Result<Self, PlannerError> {
-        let k = self.position(name)?;
-        self.parts[k] = Arc::new(part);
+        self.parts.replace(name, Arc::new(part))?;
         Ok(self)
     }
     /// Removes the part named `name`.
     pub fn remove(mut self, name: &str) -> Result<Self, PlannerError> {
-        let k = self.position(name)?;
-        self.parts.remove(k);
+        self.parts.remove(name)?;
         Ok(self)
     }
     /// Inserts `part` right after the part named `name`.
@@ -209,8 +200,7 @@ impl MotionParts {
         name: &str,
         part: impl MotionPart + 'static,
     ) -> Result<Self, PlannerError> {
-        let k = self.position(name)?;
-        self.parts.insert(k + 1, Arc::new(part));
+        self.parts.insert(name, Arc::new(part), true)?;
         Ok(self)
     }
     /// Appends `part`.
@@ -244,7 +234,7 @@ impl MotionParts {
         };
         let n = schedule.samples.len();
         let each = |cx: &mut MotionContext, f: &dyn Fn(&dyn MotionPart, &mut MotionContext) -> Result<(), PlannerError>| {
-            for p in &self.parts {
+            for p in self.parts.iter() {
                 cx.part = p.name().to_string();
                 f(p.as_ref(), cx)?;
             }

@@ -45,6 +45,7 @@ use super::model::{ContactFormulation, ContactModel, PlanInput};
 use super::reachability::{Interval, Reachability};
 use super::yaw::YawGrid;
 use crate::error::PlannerError;
+use crate::part_list::PartList;
 use modeling::{sum, LinExpr, Model, QuadExpr, Var};
 use std::sync::Arc;
 
@@ -345,7 +346,7 @@ impl<'i, 'a> ContactContext<'i, 'a> {
 /// An ordered list of named parts that builds the stage-1 model.
 #[derive(Clone)]
 pub struct ContactParts {
-    parts: Vec<Arc<dyn ContactPart>>,
+    parts: PartList<dyn ContactPart>,
 }
 
 impl std::fmt::Debug for ContactParts {
@@ -357,38 +358,30 @@ impl std::fmt::Debug for ContactParts {
 impl ContactParts {
     /// The standard parts (module docs) with the settings of `fm`.
     pub fn from_formulation(fm: &ContactFormulation) -> Self {
+        let parts: Vec<Arc<dyn ContactPart>> = vec![
+            Arc::new(YawPart::new(fm.segments)),
+            Arc::new(ReachabilityPart {
+                enabled: fm.region_pruning,
+            }),
+            Arc::new(FootholdPart),
+            Arc::new(ReachShapePart),
+            Arc::new(RegionPart {
+                box_rows: fm.region_box_rows,
+            }),
+            Arc::new(TerrainPart),
+            Arc::new(HeightLinkPart {
+                enabled: fm.height_links,
+            }),
+            Arc::new(GaitPart::from_formulation(fm)),
+            Arc::new(ObjectivePart),
+        ];
         ContactParts {
-            parts: vec![
-                Arc::new(YawPart::new(fm.segments)),
-                Arc::new(ReachabilityPart {
-                    enabled: fm.region_pruning,
-                }),
-                Arc::new(FootholdPart),
-                Arc::new(ReachShapePart),
-                Arc::new(RegionPart {
-                    box_rows: fm.region_box_rows,
-                }),
-                Arc::new(TerrainPart),
-                Arc::new(HeightLinkPart {
-                    enabled: fm.height_links,
-                }),
-                Arc::new(GaitPart::from_formulation(fm)),
-                Arc::new(ObjectivePart),
-            ],
+            parts: PartList::new(parts, |p| p.name(), "formulation"),
         }
     }
     /// The names, in declaration order.
     pub fn names(&self) -> Vec<&str> {
-        self.parts.iter().map(|p| p.name()).collect()
-    }
-    fn position(&self, name: &str) -> Result<usize, PlannerError> {
-        self.parts
-            .iter()
-            .position(|p| p.name() == name)
-            .ok_or_else(|| PlannerError::InvalidField {
-                field: "formulation".into(),
-                message: format!("no part named `{name}` (parts: {:?})", self.names()),
-            })
+        self.parts.names()
     }
     /// Replaces the part named `name` by `part` (at the same place).
     pub fn replace(
@@ -396,14 +389,12 @@ impl ContactParts {
         name: &str,
         part: impl ContactPart + 'static,
     ) -> Result<Self, PlannerError> {
-        let k = self.position(name)?;
-        self.parts[k] = Arc::new(part);
+        self.parts.replace(name, Arc::new(part))?;
         Ok(self)
     }
     /// Removes the part named `name`.
     pub fn remove(mut self, name: &str) -> Result<Self, PlannerError> {
-        let k = self.position(name)?;
-        self.parts.remove(k);
+        self.parts.remove(name)?;
         Ok(self)
     }
     /// Inserts `part` right after the part named `name`.
@@ -412,8 +403,7 @@ impl ContactParts {
         name: &str,
         part: impl ContactPart + 'static,
     ) -> Result<Self, PlannerError> {
-        let k = self.position(name)?;
-        self.parts.insert(k + 1, Arc::new(part));
+        self.parts.insert(name, Arc::new(part), true)?;
         Ok(self)
     }
     /// Inserts `part` right before the part named `name`.
@@ -422,8 +412,7 @@ impl ContactParts {
         name: &str,
         part: impl ContactPart + 'static,
     ) -> Result<Self, PlannerError> {
-        let k = self.position(name)?;
-        self.parts.insert(k, Arc::new(part));
+        self.parts.insert(name, Arc::new(part), false)?;
         Ok(self)
     }
     /// Appends `part` at the end (its objective terms are minimised with the others).
@@ -437,7 +426,7 @@ impl ContactParts {
     pub fn build(&self, input: &PlanInput) -> Result<ContactModel, PlannerError> {
         check_input(input)?;
         let mut cx = ContactContext::new(input);
-        for p in &self.parts {
+        for p in self.parts.iter() {
             cx.part = p.name().to_string();
             p.declare(&mut cx)?;
         }
