@@ -23,7 +23,7 @@ use modeling::{LinExpr, SegmentFormulation, Solution};
 use planner::contact::parts::YawPart;
 use planner::contact::{
     ContactContext, ContactFormulation, ContactModel, ContactPart, ContactParts, ContactPlan,
-    ContactPlanner, GaitVars,
+    ContactPlanner,
 };
 use planner::scenario::{Horizon, Scenario};
 use planner::PlannerError;
@@ -74,26 +74,20 @@ impl ContactPart for SlopeAwareGait {
                 }
                 for (r, on) in &steep {
                     let j = n + i;
-                    match cx.gait()? {
-                        GaitVars::Patterns { .. } => {
-                            let together = cx.gait()?.together(n, i, i2).unwrap_or_default();
-                            rows.push((
-                                format!("slope_gait[{j},{},{r}]", n + i2),
-                                together + on.clone(),
-                                1.0,
-                            ));
-                        }
-                        GaitVars::Matrix { .. } => {
-                            for (k, (a, b)) in
-                                cx.gait()?.same_phase_rows(i, i2).into_iter().enumerate()
-                            {
-                                rows.push((
-                                    format!("slope_gait[{j},{},{r},{k}]", n + i2),
-                                    a + b + on.clone(),
-                                    2.0,
-                                ));
-                            }
-                        }
+                    let gait = cx.gait()?;
+                    if let Some(together) = gait.together(n, i, i2) {
+                        rows.push((
+                            format!("slope_gait[{j},{},{r}]", n + i2),
+                            together + on.clone(),
+                            1.0,
+                        ));
+                    }
+                    for (k, (a, b)) in gait.same_phase_rows(i, i2).into_iter().enumerate() {
+                        rows.push((
+                            format!("slope_gait[{j},{},{r},{k}]", n + i2),
+                            a + b + on.clone(),
+                            2.0,
+                        ));
                     }
                 }
             }

@@ -154,14 +154,7 @@ fn clip(a: Vector3<f64>, b: Vector3<f64>, region: &Region, grow: f64) -> Option<
 
 /// Whether the xy bounding boxes of the segment `a → b` and `region` (grown by `pad`) overlap.
 fn boxes_overlap(a: Vector3<f64>, b: Vector3<f64>, region: &Region, pad: f64) -> bool {
-    let vs = region.vertices();
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-    for v in vs {
-        x0 = x0.min(v[0]);
-        x1 = x1.max(v[0]);
-        y0 = y0.min(v[1]);
-        y1 = y1.max(v[1]);
-    }
+    let [x0, x1, y0, y1] = region.xy_bounds();
     a.x.max(b.x) >= x0 - pad
         && a.x.min(b.x) <= x1 + pad
         && a.y.max(b.y) >= y0 - pad

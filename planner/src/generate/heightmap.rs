@@ -186,18 +186,7 @@ fn top_heights(
 ) -> Vec<f64> {
     let mut best = vec![f64::NEG_INFINITY; w * h];
     for r in regions {
-        let (mut x0, mut x1, mut y0, mut y1) = (
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-        );
-        for v in r.vertices() {
-            x0 = x0.min(v[0]);
-            x1 = x1.max(v[0]);
-            y0 = y0.min(v[1]);
-            y1 = y1.max(v[1]);
-        }
+        let [x0, x1, y0, y1] = r.xy_bounds();
         let c0 = (((x0 - origin[0]) / resolution).floor().max(0.0)) as usize;
         let c1 = ((((x1 - origin[0]) / resolution).ceil()) as usize).min(w);
         // Rows from the bottom: j = h − 1 − row.

@@ -59,24 +59,22 @@ fn exact_stance(robot: &Robot, pose: [f64; 3]) -> Vec<[f64; 2]> {
     robot.nominal_stance([pose[0], pose[1]], pose[2])
 }
 
-/// Regions with bounding boxes, for fast foothold queries.
+/// Validated regions, for foothold queries (each region's box rejects most of them fast).
 pub(crate) struct Ground {
     regions: Vec<Region>,
-    boxes: Vec<[f64; 4]>,
 }
 
 impl Ground {
     pub(crate) fn new(regions: &[(String, Vec<[f64; 3]>)]) -> Result<Ground, PlannerError> {
         let regions = super::check_regions(regions)?;
-        let boxes = regions.iter().map(bbox).collect();
-        Ok(Ground { regions, boxes })
+        Ok(Ground { regions })
     }
 
     /// The highest region holding `(x, y)` at least `margin` inside every edge, and its height.
     pub(crate) fn support(&self, x: f64, y: f64, margin: f64) -> Option<(usize, f64)> {
         let mut best: Option<(usize, f64)> = None;
         for (i, r) in self.regions.iter().enumerate() {
-            let b = self.boxes[i];
+            let b = r.xy_bounds();
             if x < b[0] || x > b[1] || y < b[2] || y > b[3] {
                 continue;
             }
@@ -89,22 +87,6 @@ impl Ground {
         }
         best
     }
-}
-
-fn bbox(r: &Region) -> [f64; 4] {
-    let mut b = [
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    ];
-    for v in r.vertices() {
-        b[0] = b[0].min(v[0]);
-        b[1] = b[1].max(v[0]);
-        b[2] = b[2].min(v[1]);
-        b[3] = b[3].max(v[1]);
-    }
-    b
 }
 
 fn within_reach(feet: &[[f64; 2]], prev_nominal: &[[f64; 2]], reach: f64) -> bool {

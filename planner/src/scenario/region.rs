@@ -54,6 +54,7 @@ pub struct Region {
     normal: [f64; 3],
     origin: [f64; 3],
     area: f64,
+    xy_bounds: [f64; 4],
 }
 
 impl Region {
@@ -99,8 +100,25 @@ impl Region {
         let (centroid, normal, area) = mean_plane(&vpath, &pts)?;
         check_convex(&vpath, &pts, &normal)?;
         let halfspaces = edge_halfspaces(&vertices);
+        let xy_bounds = vertices.iter().fold(
+            [
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+            ],
+            |b, v| {
+                [
+                    b[0].min(v[0]),
+                    b[1].max(v[0]),
+                    b[2].min(v[1]),
+                    b[3].max(v[1]),
+                ]
+            },
+        );
         Ok(Region {
             name,
+            xy_bounds,
             vertices,
             friction,
             halfspaces,
@@ -163,6 +181,11 @@ impl Region {
     /// Signed distance of `p` from the plane along the normal (positive above).
     pub fn plane_distance(&self, p: [f64; 3]) -> f64 {
         self.normal_vector().dot(&Vector3::from(p)) - self.plane_offset()
+    }
+
+    /// The polygon's bounding box in the plane, `[x_lo, x_hi, y_lo, y_hi]` (m).
+    pub fn xy_bounds(&self) -> [f64; 4] {
+        self.xy_bounds
     }
 
     /// The polygon's area (m²).
