@@ -256,3 +256,32 @@ fn formulation_parts_replace_the_yaw_and_extend_the_gait() {
         );
     }
 }
+
+#[allow(dead_code)]
+#[path = "../examples/replan_latency.rs"]
+mod replan_latency;
+
+/// The replanning benchmark's loop on both backends: the same goals and stances give the same
+/// optima (to the 1e-4 gap), every latency is measured, the backend's solve is part of it.
+#[test]
+fn replan_latency_loops_agree_across_backends() {
+    let bnb = solvers::BranchAndBound::new();
+    let oa = solvers::OuterApproximation::new();
+    let a = replan_latency::run(&bnb, 12, 4).expect("branch-and-bound loop");
+    let b = replan_latency::run(&oa, 12, 4).expect("outer-approximation loop");
+    assert_eq!(a.objective.len(), 12);
+    for (k, (x, y)) in a.objective.iter().zip(&b.objective).enumerate() {
+        assert!(
+            (x - y).abs() <= 2e-4 * x.abs().max(1.0),
+            "replan {k}: {x} vs {y}"
+        );
+    }
+    for l in [&a, &b] {
+        assert!(l
+            .total
+            .iter()
+            .zip(&l.solve)
+            .all(|(t, s)| *t >= *s && *s > 0.0));
+    }
+    assert!(replan_latency::quantile(&a.total, 0.5) <= replan_latency::quantile(&a.total, 0.99));
+}

@@ -9,6 +9,7 @@ mod model;
 pub mod parts;
 mod plan;
 mod reachability;
+mod replan;
 mod symmetry;
 mod yaw;
 
@@ -18,6 +19,7 @@ pub use parts::{
 };
 pub use plan::{ContactPlan, ContactSolve, Footstep, Phase};
 pub use reachability::{Interval, Reachability, StepReach, REACH_TOL};
+pub use replan::{Replan, Replanner};
 pub use symmetry::{mirror_legs, mirror_symmetry, FirstPhaseRule, FirstSwing};
 pub use yaw::YawGrid;
 

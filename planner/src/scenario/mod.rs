@@ -631,6 +631,47 @@ impl Scenario {
         &self.goal_regions
     }
 
+    /// The same terrain, robot and settings with a new start (trunk pose and, optionally,
+    /// explicit feet) and goal, validated as the loader validates `start` and `goal`: finite
+    /// coordinates within [`MAX_COORDINATE`](crate::limits::MAX_COORDINATE), `|yaw| ≤ 4π`, one
+    /// foot per leg, every start foot inside a region at its height. Errors name the field
+    /// (`start.feet.FL[2]`, `goal.yaw`, ...). This is what [`crate::contact::Replanner`] calls
+    /// before every replan.
+    pub fn retarget(&self, start: &Start, goal: &TrunkPose) -> Result<Scenario, PlannerError> {
+        if let Some(feet) = &start.feet {
+            if feet.len() != self.robot.num_legs() {
+                return Err(json::invalid(
+                    "start.feet",
+                    format!(
+                        "expected one foot per leg ({}), found {}",
+                        self.robot.num_legs(),
+                        feet.len()
+                    ),
+                ));
+            }
+            for (l, f) in self.robot.legs.iter().zip(feet) {
+                let path = json::join("start.feet", &l.name);
+                for (i, &x) in f.iter().enumerate() {
+                    json::check_coordinate(x, &json::index(&path, i))?;
+                }
+            }
+        }
+        check_pose(&start.pose, "start")?;
+        check_pose(goal, "goal")?;
+        let (start_stance, start_regions) = resolve_start(&self.robot, &self.regions, start)?;
+        let (goal_stance, goal_regions) =
+            resolve_goal(&self.robot, &self.regions, goal, &start_stance);
+        Ok(Scenario {
+            start: start.clone(),
+            goal: *goal,
+            start_stance,
+            start_regions,
+            goal_stance,
+            goal_regions,
+            ..self.clone()
+        })
+    }
+
     /// Replaces the stage-1 settings after validating them (errors at `contact.*`).
     pub fn set_contact(&mut self, contact: ContactSettings) -> Result<(), PlannerError> {
         contact.validate("contact")?;
@@ -716,6 +757,24 @@ fn pose(obj: &Obj<'_>) -> Result<TrunkPose, PlannerError> {
         position: json::point::<2>(obj.req("position")?, &obj.path_of("position"))?,
         yaw,
     })
+}
+
+/// A pose given in code (not read from JSON): finite coordinates within range, `|yaw| ≤ 4π`;
+/// errors name `{what}.position[i]` / `{what}.yaw`.
+fn check_pose(p: &TrunkPose, what: &str) -> Result<(), PlannerError> {
+    let path = format!("{what}.position");
+    for (i, &x) in p.position.iter().enumerate() {
+        json::check_coordinate(x, &json::index(&path, i))?;
+    }
+    let path = format!("{what}.yaw");
+    json::check_finite(p.yaw, &path)?;
+    if p.yaw.abs() > MAX_ABS_YAW {
+        return Err(json::invalid(
+            &path,
+            format!("yaw {} rad is more than two turns (|yaw| ≤ 4π)", p.yaw),
+        ));
+    }
+    Ok(())
 }
 
 /// `start.feet`: an object with one `[x, y, z]` per leg name, every leg present.

@@ -1,0 +1,159 @@
+//! Replanning from a given stance (planner::contact::Replanner): a replan from the scenario's own
+//! start is the scenario's first plan; a replan from a moved stance equals a fresh plan of a
+//! scenario written with that start; a loop with a moving goal keeps planning from the stances
+//! it is given; bad stances and goals are errors naming the field, never a panic.
+
+use planner::contact::ContactPlanner;
+use planner::scenario::{Horizon, Scenario, Start, TrunkPose};
+use planner::PlannerError;
+
+fn flat(steps: usize) -> Scenario {
+    let mut s = Scenario::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../scenarios/flat.json"
+    ))
+    .unwrap();
+    s.set_horizon(Horizon { steps, plans: 1 }).unwrap();
+    s
+}
+
+fn bnb() -> solvers::BranchAndBound {
+    solvers::BranchAndBound::new()
+}
+
+#[test]
+fn a_replan_from_the_start_is_the_first_plan() {
+    let s = flat(8);
+    let solver = bnb();
+    let fresh = ContactPlanner::new(&solver).plan(&s).unwrap();
+    let mut r = ContactPlanner::new(&solver).replanner(&s).unwrap();
+    let got = r
+        .replan(&s.start_stance(), s.start().pose.yaw, *s.goal())
+        .unwrap();
+    assert_eq!(got.plan.solves.len(), 1);
+    let (a, b) = (fresh.solves[0].objective, got.plan.solves[0].objective);
+    assert!((a - b).abs() <= 1e-6 * a.abs().max(1.0), "{a} vs {b}");
+    // The start stance comes back as phase 0, then 8 planned footsteps.
+    assert_eq!(got.plan.footsteps.len(), 4 + 8);
+    for (f, p) in got.plan.footsteps.iter().zip(s.start_stance()) {
+        assert_eq!(f.position, p);
+        assert_eq!(f.phase, 0);
+    }
+    assert!(got.seconds >= got.solve_seconds && got.solve_seconds > 0.0);
+    assert_eq!(r.replans(), 1);
+}
+
+#[test]
+fn a_replan_from_a_moved_stance_equals_a_scenario_written_with_it() {
+    let s = flat(8);
+    let solver = bnb();
+    // Feet moved 4 cm ahead, one of them 1 cm sideways; goal 1 m further and turned.
+    let stance: Vec<[f64; 3]> = s
+        .start_stance()
+        .iter()
+        .enumerate()
+        .map(|(l, p)| [p[0] + 0.04, p[1] + if l == 0 { 0.01 } else { 0.0 }, p[2]])
+        .collect();
+    let goal = TrunkPose {
+        position: [2.0, 0.2],
+        yaw: 0.1,
+    };
+    let mut r = ContactPlanner::new(&solver).replanner(&s).unwrap();
+    let got = r.replan(&stance, 0.0, goal).unwrap();
+    let start = Start {
+        pose: TrunkPose {
+            position: planner::pipeline::trunk_of(&stance),
+            yaw: 0.0,
+        },
+        feet: Some(stance.clone()),
+    };
+    let written = s.retarget(&start, &goal).unwrap();
+    assert_eq!(written.start_stance(), stance);
+    let fresh = ContactPlanner::new(&solver).plan(&written).unwrap();
+    let (a, b) = (fresh.solves[0].objective, got.plan.solves[0].objective);
+    assert!((a - b).abs() <= 1e-6 * a.abs().max(1.0), "{a} vs {b}");
+    for (f, g) in got.plan.footsteps.iter().zip(&fresh.footsteps) {
+        for k in 0..3 {
+            assert!((f.position[k] - g.position[k]).abs() < 1e-5);
+        }
+    }
+}
+
+#[test]
+fn a_moving_goal_loop_plans_from_the_stances_it_is_given() {
+    let s = flat(8);
+    let solver = bnb();
+    let mut r = ContactPlanner::new(&solver).replanner(&s).unwrap();
+    let mut stance = s.start_stance();
+    let mut yaw = 0.0;
+    let mut x0 = planner::pipeline::trunk_of(&stance)[0];
+    for k in 0..6 {
+        let goal = TrunkPose {
+            position: [x0 + 3.0, 0.02 * k as f64],
+            yaw: 0.0,
+        };
+        let got = r.replan(&stance, yaw, goal).unwrap();
+        assert_eq!(got.plan.solves[0].status, "optimal");
+        // Every plan starts where it was told to.
+        for (f, p) in got.plan.footsteps.iter().zip(&stance) {
+            assert_eq!(&f.position, p);
+        }
+        // Execute the first cycle of the plan.
+        for f in &got.plan.footsteps[4..8] {
+            stance[f.leg_index] = f.position;
+            yaw = f.yaw;
+        }
+        let x1 = planner::pipeline::trunk_of(&stance)[0];
+        assert!(
+            x1 > x0,
+            "replan {k}: the trunk did not move towards the goal"
+        );
+        x0 = x1;
+    }
+    assert_eq!(r.replans(), 6);
+}
+
+fn field_of(e: PlannerError) -> String {
+    match e {
+        PlannerError::InvalidField { field, .. } => field,
+        other => panic!("expected an invalid field, got {other}"),
+    }
+}
+
+#[test]
+fn bad_stances_and_goals_are_errors_naming_the_field() {
+    let s = flat(8);
+    let solver = bnb();
+    let mut r = ContactPlanner::new(&solver).replanner(&s).unwrap();
+    let good = s.start_stance();
+    let goal = *s.goal();
+    // Three feet for a four-legged robot.
+    let e = r.replan(&good[..3], 0.0, goal).unwrap_err();
+    assert_eq!(field_of(e), "start.feet");
+    // A NaN coordinate.
+    let mut nan = good.clone();
+    nan[1][0] = f64::NAN;
+    let e = r.replan(&nan, 0.0, goal).unwrap_err();
+    assert!(field_of(e).starts_with("start.feet."), "NaN foot");
+    // A foot outside every region.
+    let mut off = good.clone();
+    off[2] = [50.0, 50.0, 0.0];
+    let e = r.replan(&off, 0.0, goal).unwrap_err();
+    assert!(field_of(e).starts_with("start.feet."));
+    // A goal far beyond the coordinate range, and a NaN yaw.
+    let far = TrunkPose {
+        position: [1e9, 0.0],
+        yaw: 0.0,
+    };
+    assert_eq!(
+        field_of(r.replan(&good, 0.0, far).unwrap_err()),
+        "goal.position[0]"
+    );
+    assert_eq!(
+        field_of(r.replan(&good, f64::NAN, goal).unwrap_err()),
+        "start.yaw"
+    );
+    assert_eq!(r.replans(), 0);
+    // The replanner still works after the errors.
+    assert!(r.replan(&good, 0.0, goal).is_ok());
+}
