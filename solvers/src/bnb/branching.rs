@@ -10,7 +10,11 @@
 //!   both directions have `≥ η` observations. Until some candidate is reliable, most-fractional is
 //!   used (initialisation); afterwards unreliable directions take the average over all columns.
 //!   With strong branching enabled, up to `k` unreliable candidates are evaluated by solving both
-//!   children (their gains are recorded too): reliability branching.
+//!   children (their gains are recorded too): reliability branching. The search keeps what the
+//!   probes of the chosen candidate found (`search.rs`, `branch`): a side proved infeasible or
+//!   above the cutoff is never created (the node is tightened to the other side), and a solved
+//!   side starts with its probe — its dual bound as the child's bound, its point as the child's
+//!   relaxation when it lies in the child's propagated box, its gain recorded once.
 //!
 //! Ties always go to the lowest column index, so the choice is deterministic.
 

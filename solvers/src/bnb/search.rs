@@ -11,7 +11,9 @@
 //!       integral: round, Model::check in the original model (repair by re-solving with the
 //!                 integers fixed), accept or drop
 //!       heuristics (root and every k nodes): rounding + repair, fractional diving
-//!       branch (most fractional / pseudocost / reliability) ─► two children
+//!       branch (most fractional / pseudocost / reliability) ─► two children, or one when
+//!              strong branching proved the other side infeasible; a probed child keeps its
+//!              probe solve (bound, point), reused when the point lies in its propagated box
 //! ```
 //!
 //! Pruning uses the workspace's one gap definition, `z_inc − z ≤ max(abs_gap,
@@ -410,6 +412,7 @@ impl Search<'_> {
             bound: f64::NEG_INFINITY,
             link: None,
             branch: None,
+            probe: None,
         };
         self.open.push(root);
         let (mut lo, mut hi) = (Vec::new(), Vec::new());
@@ -512,10 +515,18 @@ impl Search<'_> {
     }
 
     /// Processes one node; `Some` ends the search.
-    fn process(&mut self, node: Node, lo: &mut Vec<f64>, hi: &mut Vec<f64>) -> Option<Outcome> {
+    fn process(&mut self, mut node: Node, lo: &mut Vec<f64>, hi: &mut Vec<f64>) -> Option<Outcome> {
         tree::apply(&node.link, &self.root_lo, &self.root_hi, lo, hi);
         let link = self.propagate_branch(&node, lo, hi)?;
-        let mut r = self.solve_relaxation(lo, hi);
+        // Strong branching's solve of this child is its relaxation whenever its point lies in
+        // the propagated box (optimal for the looser box, feasible for this one).
+        let mut r = match node.probe.take() {
+            Some(p) if within(&p.x, lo, hi) => {
+                self.counters.probes_reused += 1;
+                *p
+            }
+            _ => self.solve_relaxation(lo, hi),
+        };
         let is_root = node.depth == 0;
         if r.status != RelaxStatus::Optimal {
             return self.not_optimal(node, link, lo, hi, &r.status);
@@ -539,7 +550,7 @@ impl Search<'_> {
             self.root_objective = Some(r.objective);
             self.root_almost = r.almost;
         }
-        if let Some(b) = node.branch {
+        if let Some(b) = node.branch.filter(|b| !b.probed) {
             let gain = (r.objective - b.parent_objective).max(0.0);
             self.pc.record(b.col, b.up, gain / b.delta.max(1e-6));
         }
@@ -577,12 +588,13 @@ impl Search<'_> {
             }
         }
         // Branch (no candidate: strong branching proved the node infeasible; prune).
-        let cand = self.choose(&cands, r.objective, bound, lo, hi)?;
-        self.branch(&node, link, bound, r.objective, cand);
+        let (cand, probes) = self.choose(&cands, r.objective, bound, lo, hi)?;
+        self.branch(&node, link, bound, r.objective, cand, probes);
         None
     }
 
-    /// Selects the branching candidate (`None`: strong branching proved the node infeasible).
+    /// Selects the branching candidate (`None`: strong branching proved the node infeasible),
+    /// with what strong branching learnt about its down and up children.
     fn choose(
         &mut self,
         cands: &[Candidate],
@@ -590,7 +602,7 @@ impl Search<'_> {
         bound: f64,
         lo: &mut [f64],
         hi: &mut [f64],
-    ) -> Option<Candidate> {
+    ) -> Option<(Candidate, [ChildProbe; 2])> {
         let cutoff = self.cutoff();
         let mut solves = 0u64;
         let mut iters = 0u64;
@@ -598,6 +610,7 @@ impl Search<'_> {
         let mut almost = false;
         let deadline = self.deadline;
         let relax = self.relax.as_mut();
+        let mut seen: Vec<(usize, bool, ChildProbe)> = Vec::new();
         let mut probe = |c: &Candidate, up: bool| {
             if deadline.is_some_and(|d| Instant::now() >= d) {
                 // No probe after the deadline: the rule falls back on what it knows.
@@ -619,18 +632,20 @@ impl Search<'_> {
             } else {
                 r.bound.max(bound)
             };
-            match r.status {
+            let (answer, learnt) = match r.status {
                 RelaxStatus::Optimal if child >= cutoff => {
                     almost |= r.almost;
-                    Probe::Infeasible
+                    (Probe::Infeasible, ChildProbe::Pruned)
                 }
-                RelaxStatus::Optimal => Probe::Objective(child),
-                RelaxStatus::Infeasible => Probe::Infeasible,
+                RelaxStatus::Optimal => (Probe::Objective(child), ChildProbe::Solved(Box::new(r))),
+                RelaxStatus::Infeasible => (Probe::Infeasible, ChildProbe::Pruned),
                 _ => {
                     failed += 1;
-                    Probe::Failed
+                    (Probe::Failed, ChildProbe::Unknown)
                 }
-            }
+            };
+            seen.push((c.col, up, learnt));
+            answer
         };
         let choice = branching::select(
             self.settings.branching,
@@ -643,13 +658,23 @@ impl Search<'_> {
         self.counters.iterations += iters;
         self.counters.failed += failed;
         self.uncertain |= almost;
-        match choice {
-            Choice::Branch(i) => cands.get(i).copied(),
-            Choice::NodeInfeasible => None,
+        let cand = match choice {
+            Choice::Branch(i) => cands.get(i).copied()?,
+            Choice::NodeInfeasible => return None,
+        };
+        let mut probes = [ChildProbe::Unknown, ChildProbe::Unknown];
+        for (col, up, learnt) in seen {
+            if col == cand.col {
+                probes[usize::from(up)] = learnt;
+            }
         }
+        Some((cand, probes))
     }
 
-    /// Creates the two children of `node` on `cand`.
+    /// Creates the children of `node` on `cand`: a child strong branching proved infeasible
+    /// (or above the cutoff) is not created, so the node is tightened to the other side; a
+    /// child strong branching solved starts with that solve (its bound, its point, its gain
+    /// already recorded).
     fn branch(
         &mut self,
         node: &Node,
@@ -657,16 +682,24 @@ impl Search<'_> {
         bound: f64,
         objective: f64,
         cand: Candidate,
+        probes: [ChildProbe; 2],
     ) {
         let up_first = match self.settings.child_order {
             ChildOrder::Rounding => cand.frac >= 0.5,
             ChildOrder::Up => true,
             ChildOrder::Down => false,
         };
-        let make = |up: bool, id: u64| Node {
+        let [down_probe, up_probe] = probes;
+        let make = |up: bool, id: u64, probe: Option<Box<RelaxResult>>| Node {
             id,
             depth: node.depth + 1,
-            bound,
+            bound: probe.as_ref().map_or(bound, |p| {
+                if p.bound.is_nan() {
+                    bound
+                } else {
+                    p.bound.max(bound)
+                }
+            }),
             link: tree::extend(
                 &link,
                 vec![if up {
@@ -688,15 +721,29 @@ impl Search<'_> {
                 up,
                 parent_objective: objective,
                 delta: if up { 1.0 - cand.frac } else { cand.frac },
+                probed: probe.is_some(),
             }),
+            probe,
+        };
+        let (mut first, mut second) = if up_first {
+            (up_probe, down_probe)
+        } else {
+            (down_probe, up_probe)
         };
         let first_id = self.new_id();
         let second_id = self.new_id();
-        let preferred = make(up_first, first_id);
-        let other = make(!up_first, second_id);
+        let preferred = first.take_child().map(|p| make(up_first, first_id, p));
+        let other = second.take_child().map(|p| make(!up_first, second_id, p));
+        if preferred.is_none() || other.is_none() {
+            self.counters.probe_pruned += 1;
+        }
         // The stack pops the last push first; the heap prefers the older id on ties.
-        self.open.push(other);
-        self.open.push(preferred);
+        if let Some(n) = other {
+            self.open.push(n);
+        }
+        if let Some(n) = preferred {
+            self.open.push(n);
+        }
     }
 
     /// A node whose relaxation failed (or was infeasible to reduced accuracy only, `almost`):
@@ -744,6 +791,7 @@ impl Search<'_> {
                 bound: node.bound,
                 link: tree::extend(&link, vec![change]),
                 branch: None,
+                probe: None,
             });
         }
     }
@@ -817,6 +865,7 @@ impl Search<'_> {
         let c = &self.counters;
         let msg = format!(
             "{}: {} nodes, {} relaxations, {} incumbents, {} dives, {} pruned by propagation, \
+             {} strong-branching solves reused, {} children pruned by strong branching, \
              {} failed, {} almost, {} rejected, {:.3}s",
             status,
             c.nodes,
@@ -824,6 +873,8 @@ impl Search<'_> {
             c.incumbents,
             c.dives,
             c.propagation_pruned,
+            c.probes_reused,
+            c.probe_pruned,
             c.failed,
             c.almost,
             c.rejected,
@@ -832,4 +883,34 @@ impl Search<'_> {
         self.progress.message(&msg);
         sol
     }
+}
+
+/// What strong branching learnt about one child of the chosen candidate.
+#[derive(Debug)]
+enum ChildProbe {
+    /// Not probed, or the probe failed.
+    Unknown,
+    /// Infeasible, or its bound reaches the cutoff: the child is not created.
+    Pruned,
+    /// Its relaxation, solved on the parent's box with the branching bound.
+    Solved(Box<RelaxResult>),
+}
+
+impl ChildProbe {
+    /// `None` when the child is pruned; else the solve to start it with, if any.
+    fn take_child(&mut self) -> Option<Option<Box<RelaxResult>>> {
+        match std::mem::replace(self, ChildProbe::Unknown) {
+            ChildProbe::Pruned => None,
+            ChildProbe::Unknown => Some(None),
+            ChildProbe::Solved(r) => Some(Some(r)),
+        }
+    }
+}
+
+/// `x` lies in the box `lo ≤ x ≤ hi` (to 1e-9, scaled by the bound's magnitude).
+pub(crate) fn within(x: &[f64], lo: &[f64], hi: &[f64]) -> bool {
+    x.len() == lo.len()
+        && x.iter().zip(lo).zip(hi).all(|((&v, &l), &h)| {
+            v >= l - 1e-9 * l.abs().max(1.0) && v <= h + 1e-9 * h.abs().max(1.0)
+        })
 }

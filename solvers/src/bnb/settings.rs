@@ -47,7 +47,10 @@ impl Default for BranchingRule {
     /// [`BranchingRule::reliability`]: pseudocosts, with strong branching on 4 candidates until a
     /// variable has one observation. Measured on the planner's steps.json (pattern encoding): 8.9 s
     /// and 1 641 nodes for the four plans, against 9.9 s / 2 886 nodes without strong branching;
-    /// on a footstep-like MISOCP 347 nodes against 9 723.
+    /// on a footstep-like MISOCP 347 nodes against 9 723. Since the search keeps the probes'
+    /// findings (children not created, probe solves reused, gains recorded once), the four
+    /// steps.json plans (each solved alone from the same start) take 249 nodes and 739
+    /// relaxations instead of 341 and 924 (flat `N_f = 16`: 11 / 39 instead of 12 / 45).
     fn default() -> Self {
         BranchingRule::Pseudocost {
             reliability: 1,

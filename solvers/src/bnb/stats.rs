@@ -28,6 +28,11 @@ pub(crate) struct Counters {
     pub incumbents: u64,
     /// Dives run.
     pub dives: u64,
+    /// Children whose strong-branching solve was their relaxation (no second solve).
+    pub probes_reused: u64,
+    /// Branchings that created one child only: strong branching proved the other infeasible
+    /// or above the cutoff.
+    pub probe_pruned: u64,
 }
 
 /// The progress printer.

@@ -730,3 +730,47 @@ fn measure_in_place_vs_rebuild() -> TestResult {
     }
     Ok(())
 }
+
+/// Strong branching's findings are used: a probe side proved infeasible is not created as a
+/// child (the node is tightened to the other side), and the other side's probe solve is that
+/// child's relaxation (no second solve). `min x + y` with `x` binary, `x ≥ 0.6`, `y ≥ 0.3`
+/// continuous: the root relaxation is `x = 0.6`; probing `x ≤ 0` is infeasible, probing
+/// `x ≥ 1` gives the optimum 1.3. Without heuristics, presolve and propagation the search
+/// processes the root and the up child (2 nodes) with 3 relaxations: root, down probe, up
+/// probe (before this change: 3 nodes, the infeasible child created and solved again).
+#[test]
+fn strong_branching_prunes_and_reuses_its_probes() -> TestResult {
+    let mut m = Model::new("probe");
+    let x = m.binary("x")?;
+    let y = m.continuous("y", 0.0, 10.0)?;
+    m.add_constraint("x_min", LinExpr::from(x).geq(0.6))?;
+    m.add_constraint("y_min", LinExpr::from(y).geq(0.3))?;
+    m.minimize(LinExpr::from(x) + y)?;
+    let settings = BnbSettings::default()
+        .presolve(false)
+        .node_propagation(false)
+        .root_bound_before_presolve(false)
+        .rounding(false)
+        .repair(false)
+        .diving(0, 0);
+    let s = BranchAndBound::new()
+        .with_settings(settings)
+        .solve(&m, &Options::default())?;
+    assert_eq!(s.status, Status::Optimal);
+    assert!((s.objective - 1.3).abs() < 1e-6, "{}", s.objective);
+    assert!((s.value(x) - 1.0).abs() < 1e-9);
+    assert_eq!(s.stats.nodes, 2, "root and the up child only");
+    assert_eq!(s.stats.relaxations, 3, "root, down probe, up probe");
+    assert!(m.check(&s, 1e-6).is_empty());
+    Ok(())
+}
+
+/// `within`: the reuse test of a probe point against a propagated box.
+#[test]
+fn a_probe_point_is_reused_only_inside_the_box() {
+    use super::search::within;
+    assert!(within(&[0.0, 1.0], &[0.0, 0.0], &[1.0, 1.0]));
+    assert!(within(&[1.0 + 1e-12], &[0.0], &[1.0]));
+    assert!(!within(&[0.5], &[0.6], &[1.0]));
+    assert!(!within(&[0.5, 0.5], &[0.0], &[1.0]));
+}

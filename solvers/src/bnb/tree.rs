@@ -11,6 +11,7 @@
 //! ties to the deeper node, then to the older node — a total order, so the search is
 //! deterministic). Switching moves the stack into the heap.
 
+use crate::relaxation::RelaxResult;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::rc::Rc;
@@ -81,6 +82,9 @@ pub(crate) struct Branch {
     pub parent_objective: f64,
     /// Distance from the parent's value to the new bound (`f` down, `1 − f` up).
     pub delta: f64,
+    /// Strong branching already recorded this child's gain in the pseudocosts (so solving the
+    /// child does not record it a second time).
+    pub probed: bool,
 }
 
 /// An open node.
@@ -96,6 +100,10 @@ pub(crate) struct Node {
     pub link: Option<Rc<Link>>,
     /// The branching that created it.
     pub branch: Option<Branch>,
+    /// The child's relaxation as strong branching solved it (its box before node
+    /// propagation): reused when its point lies in the node's propagated box, where it is
+    /// optimal too.
+    pub probe: Option<Box<RelaxResult>>,
 }
 
 struct HeapNode(Node);
@@ -183,6 +191,7 @@ mod tests {
             bound,
             link: None,
             branch: None,
+            probe: None,
         }
     }
 
