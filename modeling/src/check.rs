@@ -2,7 +2,7 @@
 //! (bounds, integrality, linear rows, cones, and the declared meaning of implications, segment
 //! selections and products — not their big-M rows), so no backend is trusted blindly.
 
-use crate::model::{ConstraintKind, Model};
+use crate::model::{ConstraintView, Model};
 use crate::solver::Solution;
 
 /// One violated condition.
@@ -44,7 +44,7 @@ impl Model {
             });
             return out;
         }
-        for (d, &v) in self.vars.iter().zip(x) {
+        for (d, &v) in self.var_store().data().iter().zip(x) {
             if !v.is_finite() {
                 out.push(Violation {
                     name: d.name.clone(),
@@ -69,18 +69,15 @@ impl Model {
                 });
             }
         }
-        for c in &self.constraints {
-            let (amount, scale) = match &c.kind {
-                ConstraintKind::Linear(l) => {
+        for c in self.constraints() {
+            let (amount, scale) = match c.kind.view() {
+                ConstraintView::Linear(l) => {
                     let side = if l.hi.is_finite() { l.hi.abs() } else { 0.0 }
                         .max(if l.lo.is_finite() { l.lo.abs() } else { 0.0 });
                     (l.violation(x), 1.0 + side)
                 }
-                ConstraintKind::Cone(k) => (k.violation(x), 1.0),
-                ConstraintKind::Implication(i) => (i.violation(x), 1.0),
-                ConstraintKind::Segment(s) => (s.violation(x), 1.0),
-                ConstraintKind::Product(p) => (p.violation(x), 1.0),
-                ConstraintKind::IntegerSquare(s) => (s.violation(x), 1.0),
+                ConstraintView::Cone(k) => (k.violation(x), 1.0),
+                ConstraintView::Reformulation(r) => (r.violation(x), 1.0),
             };
             if amount > tol * scale {
                 out.push(Violation {
@@ -95,6 +92,6 @@ impl Model {
 
     /// The objective value at a point, in the model's sense.
     pub fn objective_value(&self, x: &[f64]) -> f64 {
-        self.objective.expr.eval(x)
+        self.objective().expr.eval(x)
     }
 }

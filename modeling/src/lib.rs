@@ -20,16 +20,34 @@
 //! # Ok(()) }
 //! ```
 //!
+//! ## Layers
+//! The crate is built in layers; each file imports only from its own layer or the ones below
+//! (`tests/layers.rs` checks this, and that no two files import each other in a circle):
+//!
+//! | layer | modules | what |
+//! |---|---|---|
+//! | 1 | `algebra/`, `text/`, `error.rs` | values and expressions: [`Var`], [`LinExpr`], [`QuadExpr`], the sets ([`LinearConstraint`], [`Cone`]); the number formats ([`dump::num`], [`dump::exact_num`]), expression text and the one name uniquifier [`UniqueNames`]; [`ModelError`] |
+//! | 2 | `store.rs` | the variable store [`VarStore`]: names, kinds, bounds, `Copy` handles |
+//! | 3 | `ir/` | the lowered IR: [`Row`], [`Provenance`], [`Pass`], [`CscMatrix`], [`Lowered`], [`RowBuilder`], [`restore_sense`] |
+//! | 4 | `reform/` | the reformulations, one file each behind the [`Reformulation`] trait: [`Implication`], [`SegmentSelection`], [`Product`], [`IntegerSquare`] |
+//! | 5 | `model/` | [`Model`] (private fields, accessors), [`ConstraintKind`] — the one registration point of reformulations — [`ProblemClass`], the convexity check |
+//! | 6 | `lower/` | the pass chain [`lower`], [`MilpForm`] (HiGHS shape), [`ConicForm`] (Clarabel shape) |
+//! | 7 | `dump/`, `check.rs`, `format/`, `solver.rs` | the consumers: canonical dumps, [`Model::check`], LP/MPS/CBF, the backend contract |
+//!
 //! ## What is in it
-//! - [`Model`]: `Copy` variable handles ([`Var`]) into one flat, insertion-ordered store;
-//!   continuous, integer and binary variables with finite or infinite bounds; unique structured names.
+//! - [`Model`]: `Copy` variable handles ([`Var`]) into one flat, insertion-ordered
+//!   [`VarStore`]; continuous, integer and binary variables with finite or infinite bounds;
+//!   unique structured names.
 //! - Expressions [`LinExpr`], [`QuadExpr`] with operator overloading, [`sum`], [`square`].
 //! - Constraints as a function in a set: [`LinearConstraint`] (`≤ ≥ =` and ranges), [`Cone`]
 //!   (second-order, rotated second-order); named, grouped by name prefix.
-//! - Reformulations, each one file in `reform/` (a "bridge"):
+//! - Reformulations, each one file in `reform/` (a "bridge" with a stated source and target)
+//!   implementing [`Reformulation`] (name, pass, lower, violation, describe):
 //!   [`Implication`] (big-M derived one-sidedly from bounds), [`SegmentSelection`] (big-M or
 //!   convex-combination formulation), [`Product`] (exact `binary × binary`, `binary × bounded`),
-//!   [`IntegerSquare`] (exact `e²` of an integer-valued `e` by secant rows).
+//!   [`IntegerSquare`] (exact `e²` of an integer-valued `e` by secant rows). A new one is one
+//!   file there and one registration: a [`ConstraintKind`] variant and its arm in
+//!   [`ConstraintKind::view`].
 //! - Lowering (`lower/`): [`Lowered`] rows/cones with [`Provenance`], then [`MilpForm`] (HiGHS
 //!   shape) or [`ConicForm`] (Clarabel shape).
 //! - Canonical text dumps ([`Model::dump`], [`MilpForm::dump`], [`ConicForm::dump`]) for snapshot
@@ -44,34 +62,45 @@
 // more plainly than zipped iterators.
 #![allow(clippy::needless_range_loop)]
 
-mod check;
-mod constraint;
-mod convexity;
-pub mod dump;
+// Layer 1: values and expressions, text, errors.
+mod algebra;
 mod error;
-mod expr;
-pub mod format;
-pub mod lower;
-mod model;
+mod text;
+// Layer 2: the variable store.
+mod store;
+// Layer 3: the lowered IR.
+mod ir;
+// Layer 4: reformulations.
 pub mod reform;
+// Layer 5: the model.
+mod model;
+// Layer 6: lowering.
+pub mod lower;
+// Layer 7: the consumers.
+mod check;
+pub mod dump;
+pub mod format;
 mod solver;
-mod variable;
 
+pub use algebra::{
+    square, sum, Cone, LinExpr, LinearConstraint, QuadExpr, Sense, Var, VarData, VarKind,
+};
 pub use check::Violation;
-pub use constraint::{Cone, LinearConstraint, Sense};
 pub use error::{ModelError, Result};
-pub use expr::{square, sum, LinExpr, QuadExpr};
-pub use lower::{lower, ConeSpec, ConicForm, CscMatrix, Lowered, MilpForm, Pass, Provenance, Row};
+pub use ir::{restore_sense, CscMatrix, Pass, Provenance, Row, RowBuilder};
+pub use lower::{lower, ConeSpec, ConicForm, Lowered, MilpForm};
 pub use model::{
-    default_group, ConstraintEntry, ConstraintId, ConstraintKind, Model, Objective, ObjectiveSense,
-    ProblemClass,
+    default_group, ConstraintEntry, ConstraintId, ConstraintKind, ConstraintView, Model, Objective,
+    ObjectiveSense, ProblemClass,
 };
 pub use reform::implication::{Activation, BigM, Implication};
 pub use reform::integer_square::IntegerSquare;
 pub use reform::product::Product;
 pub use reform::segment::{Segment, SegmentFormulation, SegmentSelection};
+pub use reform::Reformulation;
 pub use solver::{
-    gap_closed, gap_tolerance, relative_gap, restore_sense, Capabilities, Options, Solution,
-    SolveError, Solver, Stats, Status,
+    gap_closed, gap_tolerance, relative_gap, Capabilities, Options, Solution, SolveError, Solver,
+    Stats, Status,
 };
-pub use variable::{Var, VarData, VarKind};
+pub use store::VarStore;
+pub use text::unique::UniqueNames;

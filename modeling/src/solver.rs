@@ -3,8 +3,9 @@
 //! A backend is anything that turns a [`Model`] into a [`Solution`]; swapping one for another is
 //! one line because callers hold a `&dyn Solver`. Capabilities are answered per problem class.
 
+use crate::algebra::variable::Var;
+use crate::error::ModelError;
 use crate::model::{Model, ProblemClass};
-use crate::variable::Var;
 use std::time::Duration;
 use thiserror::Error;
 
@@ -260,18 +261,6 @@ impl Solution {
     }
 }
 
-/// The model's sense of a value `v` of a lowered **minimisation** objective: `−v` when the model
-/// maximises (`negated`: the lowered objective is the negation of the model's), else `v`. The
-/// one place every backend and engine restores the sign of a maximised objective (values,
-/// bounds, root bounds, log lines).
-pub fn restore_sense(v: f64, negated: bool) -> f64 {
-    if negated {
-        -v
-    } else {
-        v
-    }
-}
-
 /// **The** relative optimality gap of the workspace: `|ub − lb| / max(1, |ub|)` for an
 /// incumbent value `ub` and a proven bound `lb` (both in the same sense). NaN if either is NaN;
 /// `+∞` if exactly one is infinite. Every engine (branch-and-bound, outer approximation, the
@@ -395,7 +384,7 @@ pub enum SolveError {
     },
     /// The model could not be lowered.
     #[error(transparent)]
-    Model(#[from] crate::error::ModelError),
+    Model(#[from] ModelError),
     /// The backend failed.
     #[error("{backend}: {message}")]
     Backend {

@@ -39,14 +39,15 @@
 //!
 //! Hand-written (see [`crate::format`]); the format follows the CBF specification of CBLIB.
 
-use super::parse_error;
-use crate::constraint::Cone;
-use crate::dump::exact_num as num;
+use super::parse_error::parse_error;
+use crate::algebra::constraint::Cone;
+use crate::algebra::expr::{LinExpr, QuadExpr};
+use crate::algebra::variable::{Var, VarKind};
 use crate::error::{ModelError, Result};
-use crate::expr::{LinExpr, QuadExpr};
-use crate::lower::{canonical, lower};
+use crate::ir::row::canonical;
+use crate::lower::lower;
 use crate::model::{ConstraintKind, Model, ObjectiveSense};
-use crate::variable::{Var, VarKind};
+use crate::text::number::exact_num as num;
 use indexmap::IndexMap;
 use std::fmt::Write;
 

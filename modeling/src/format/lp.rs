@@ -5,20 +5,21 @@
 //! inequalities); bounds explicitly unless `[0, +∞)`; integer columns
 //! under `General`, binaries under `Binary`.
 
-use crate::dump::exact_num as num;
+use super::parse_error::parse_error;
+use crate::algebra::constraint::LinearConstraint;
+use crate::algebra::expr::{LinExpr, QuadExpr};
+use crate::algebra::variable::VarKind;
+use crate::error::{ModelError, Result};
+use crate::ir::row::canonical;
 use crate::lower::MilpForm;
 use crate::model::{Model, ObjectiveSense};
-use crate::variable::VarKind;
+use crate::text::number::{exact_num as num, exact_num_or_infinite};
+use crate::text::unique::UniqueNames;
 use std::fmt::Write;
 
+/// A number in an LP file: exact, with `+inf` / `-inf`.
 fn lp_num(v: f64) -> String {
-    if v == f64::INFINITY {
-        "+inf".into()
-    } else if v == f64::NEG_INFINITY {
-        "-inf".into()
-    } else {
-        num(v)
-    }
+    exact_num_or_infinite(v, "+inf", "-inf")
 }
 
 fn linear(names: &[String], coeffs: &[(usize, f64)]) -> String {
@@ -41,9 +42,10 @@ fn linear(names: &[String], coeffs: &[(usize, f64)]) -> String {
 const LP_NAME_CHARS: &str = "_.!\"#$%&()/,;?@'{}|~";
 
 /// LP-safe, unique versions of `names`: every other character becomes `_`, a name that starts
-/// with a digit, `.`, or looks like a number gets a `_` prefix, clashes get `_2`, `_3`, ….
+/// with a digit, `.`, or looks like a number gets a `_` prefix, clashes get `_2`, `_3`, …
+/// ([`UniqueNames`] with `_`).
 pub fn lp_names(names: &[String]) -> Vec<String> {
-    let mut given = indexmap::IndexSet::new();
+    let mut given = UniqueNames::new("_");
     names
         .iter()
         .map(|n| {
@@ -68,14 +70,7 @@ pub fn lp_names(names: &[String]) -> Vec<String> {
             if starts_bad || looks_numeric || reserved {
                 base.insert(0, '_');
             }
-            let mut name = base.clone();
-            let mut k = 1;
-            while given.contains(&name) {
-                k += 1;
-                name = format!("{base}_{k}");
-            }
-            given.insert(name.clone());
-            name
+            given.claim(&base)
         })
         .collect()
 }
@@ -86,7 +81,7 @@ pub fn write_lp(form: &MilpForm) -> String {
     let names = &lp_names(&form.col_names);
     // LP readers disagree on `lo <= a·x <= hi` (HiGHS rejects it): a range becomes two rows,
     // `name#lo` and `name#hi`.
-    let rows = crate::dump::row_coeffs(&form.a);
+    let rows = form.a.rows();
     let mut orig_rows: Vec<String> = Vec::new();
     let mut bodies: Vec<String> = Vec::new();
     for i in 0..form.num_rows() {
@@ -225,7 +220,7 @@ pub fn write_lp(form: &MilpForm) -> String {
 
 impl Model {
     /// The model as CPLEX LP text (fails for models with cones).
-    pub fn to_lp(&self) -> crate::Result<String> {
+    pub fn to_lp(&self) -> Result<String> {
         Ok(write_lp(&MilpForm::from_model(self)?))
     }
 }
@@ -248,8 +243,8 @@ struct Token {
     line: usize,
 }
 
-fn lp_err(line: usize, message: impl Into<String>) -> crate::ModelError {
-    super::parse_error("LP", line, message)
+fn lp_err(line: usize, message: impl Into<String>) -> ModelError {
+    parse_error("LP", line, message)
 }
 
 fn is_name_start(c: char) -> bool {
@@ -261,7 +256,7 @@ fn is_name_char(c: char) -> bool {
 }
 
 /// Tokens and the comment lines (`\ ...`, text after the backslash) with their line numbers.
-fn tokenize(text: &str) -> crate::Result<(Vec<Token>, Vec<String>)> {
+fn tokenize(text: &str) -> Result<(Vec<Token>, Vec<String>)> {
     let mut toks = Vec::new();
     let mut comments = Vec::new();
     for (ln0, line) in text.lines().enumerate() {
@@ -491,7 +486,7 @@ impl Parser {
         self.section().is_some() || self.unsupported_section().is_some()
     }
     /// A signed number or ±inf.
-    fn number(&mut self, what: &str) -> crate::Result<f64> {
+    fn number(&mut self, what: &str) -> Result<f64> {
         let line = self.line();
         let mut sign = 1.0;
         while self.is_op("+") || self.is_op("-") {
@@ -517,7 +512,7 @@ impl Parser {
         data: &mut LpData,
         what: &str,
         quad: Option<&mut Vec<(usize, usize, f64)>>,
-    ) -> crate::Result<(Vec<(usize, f64)>, f64)> {
+    ) -> Result<(Vec<(usize, f64)>, f64)> {
         let mut terms = Vec::new();
         let mut constant = 0.0;
         let mut quad = quad;
@@ -637,11 +632,7 @@ impl Parser {
         Ok((terms, constant))
     }
     /// The inside of `[ … ]` up to and including `]`: `c x ^ 2` and `c x * y` terms.
-    fn quadratic(
-        &mut self,
-        data: &mut LpData,
-        out: &mut Vec<(usize, usize, f64)>,
-    ) -> crate::Result<()> {
+    fn quadratic(&mut self, data: &mut LpData, out: &mut Vec<(usize, usize, f64)>) -> Result<()> {
         loop {
             let line = self.line();
             if self.is_op("]") {
@@ -705,7 +696,7 @@ impl Parser {
             }
         }
     }
-    fn comparison(&mut self, what: &str) -> crate::Result<&'static str> {
+    fn comparison(&mut self, what: &str) -> Result<&'static str> {
         let line = self.line();
         match self.bump().map(|t| t.tok) {
             Some(Tok::Op(o)) if o == "<=" || o == ">=" || o == "=" => Ok(o),
@@ -735,7 +726,7 @@ fn sides(op: &str, rhs: f64) -> (f64, f64) {
     }
 }
 
-fn parse_constraints(p: &mut Parser, data: &mut LpData) -> crate::Result<()> {
+fn parse_constraints(p: &mut Parser, data: &mut LpData) -> Result<()> {
     while p.peek().is_some() && !p.at_section() {
         let line = p.line();
         let mut name = None;
@@ -816,7 +807,7 @@ fn parse_constraints(p: &mut Parser, data: &mut LpData) -> crate::Result<()> {
     Ok(())
 }
 
-fn parse_bounds(p: &mut Parser, data: &mut LpData) -> crate::Result<()> {
+fn parse_bounds(p: &mut Parser, data: &mut LpData) -> Result<()> {
     while p.peek().is_some() && !p.at_section() {
         let line = p.line();
         let value_first = {
@@ -916,7 +907,7 @@ fn parse_bounds(p: &mut Parser, data: &mut LpData) -> crate::Result<()> {
     Ok(())
 }
 
-fn parse_names(p: &mut Parser, data: &mut LpData, kind: VarKind) -> crate::Result<()> {
+fn parse_names(p: &mut Parser, data: &mut LpData, kind: VarKind) -> Result<()> {
     while p.peek().is_some() && !p.at_section() {
         let line = p.line();
         match p.bump().map(|t| t.tok) {
@@ -954,7 +945,7 @@ fn parse_names(p: &mut Parser, data: &mut LpData, kind: VarKind) -> crate::Resul
 /// and `sos` sections are skipped. Rejected with an error naming the line: semi-continuous
 /// variables, SOS, indicator and lazy constraints, user cuts, quadratic constraints, an upper bound below the lower bound (e.g.
 /// `x <= -1` with the default lower bound 0), an undeclared section and malformed terms.
-pub fn read_lp(text: &str) -> crate::Result<Model> {
+pub fn read_lp(text: &str) -> Result<Model> {
     let (toks, comments) = tokenize(text)?;
     let last_line = text.lines().count().max(1);
     let mut p = Parser {
@@ -1040,7 +1031,7 @@ pub fn read_lp(text: &str) -> crate::Result<Model> {
     build_lp_model(data, &comments)
 }
 
-fn build_lp_model(mut data: LpData, comments: &[String]) -> crate::Result<Model> {
+fn build_lp_model(mut data: LpData, comments: &[String]) -> Result<Model> {
     // strider's own comments: original names and the maximisation.
     let mut rename: indexmap::IndexMap<String, String> = indexmap::IndexMap::new();
     let mut model_name = String::from("lp");
@@ -1093,16 +1084,15 @@ fn build_lp_model(mut data: LpData, comments: &[String]) -> crate::Result<Model>
         let wanted = rename.get(name).cloned().unwrap_or_else(|| name.clone());
         let var = match model.add_var(wanted, v.kind, v.lo, v.hi) {
             Ok(x) => x,
-            Err(crate::ModelError::DuplicateName { .. }) => {
+            Err(ModelError::DuplicateName { .. }) => {
                 model.add_var(name.clone(), v.kind, v.lo, v.hi)?
             }
             Err(e) => return Err(e),
         };
         vars.push(var);
     }
-    let expr = |terms: &[(usize, f64)]| {
-        crate::LinExpr::from_terms(terms.iter().map(|&(j, a)| (vars[j], a)))
-    };
+    let expr =
+        |terms: &[(usize, f64)]| LinExpr::from_terms(terms.iter().map(|&(j, a)| (vars[j], a)));
     let mut k = 0;
     while k < data.rows.len() {
         let r = &data.rows[k];
@@ -1127,10 +1117,10 @@ fn build_lp_model(mut data: LpData, comments: &[String]) -> crate::Result<Model>
                 k += 1;
             }
         }
-        let c = crate::LinearConstraint::range(expr(&r.terms), lo, hi);
+        let c = LinearConstraint::range(expr(&r.terms), lo, hi);
         match model.add_constraint(name.clone(), c.clone()) {
             Ok(_) => {}
-            Err(crate::ModelError::DuplicateName { .. }) if name != r.name => {
+            Err(ModelError::DuplicateName { .. }) if name != r.name => {
                 model.add_constraint(r.name.clone(), c)?;
             }
             Err(e) => return Err(e),
@@ -1138,12 +1128,12 @@ fn build_lp_model(mut data: LpData, comments: &[String]) -> crate::Result<Model>
         k += 1;
     }
     let sign = if negated { -1.0 } else { 1.0 };
-    let mut obj = crate::QuadExpr::from(crate::LinExpr::constant(sign * data.obj_const));
-    let mut lin = crate::LinExpr::new();
+    let mut obj = QuadExpr::from(LinExpr::constant(sign * data.obj_const));
+    let mut lin = LinExpr::new();
     for &(j, a) in &data.obj_lin {
         lin.add_term(vars[j], sign * a);
     }
-    obj += crate::QuadExpr::from(lin);
+    obj += QuadExpr::from(lin);
     for &(i, j, a) in &data.obj_quad {
         obj.add_quad_term(vars[i], vars[j], sign * a);
     }
@@ -1156,5 +1146,5 @@ fn build_lp_model(mut data: LpData, comments: &[String]) -> crate::Result<Model>
 }
 
 fn canonical_terms(t: &[(usize, f64)]) -> Vec<(usize, f64)> {
-    crate::lower::canonical(t.to_vec())
+    canonical(t.to_vec())
 }

@@ -21,14 +21,14 @@
 
 pub mod cbf;
 pub mod lp;
+mod milp_model;
 pub mod mps;
+mod parse_error;
 
-use crate::constraint::LinearConstraint;
-use crate::error::{ModelError, Result};
-use crate::expr::{LinExpr, QuadExpr};
-use crate::lower::MilpForm;
-use crate::model::{Model, ObjectiveSense};
-use crate::variable::VarKind;
+pub use milp_model::milp_to_model;
+
+use crate::error::Result;
+use crate::model::Model;
 use std::path::Path;
 
 /// A model file format that can be read.
@@ -70,66 +70,5 @@ pub fn read_model(text: &str, format: FileFormat) -> Result<Model> {
         FileFormat::Lp => lp::read_lp(text),
         FileFormat::Mps => mps::read_mps_model(text),
         FileFormat::Cbf => cbf::read_cbf(text),
-    }
-}
-
-/// Rebuilds a [`Model`] from a [`MilpForm`]: one variable per column (integer columns with
-/// bounds `[0, 1]` become binaries), one linear constraint per row (named by the row), and the
-/// objective `cᵀx + ½xᵀQx + offset` — maximised with the signs restored when `form.negated`.
-/// Fails with the model's own errors (invalid bounds or ranges, a non-convex objective, …).
-pub fn milp_to_model(form: &MilpForm) -> Result<Model> {
-    let mut m = Model::new(form.name.clone());
-    let mut vars = Vec::with_capacity(form.num_cols());
-    for j in 0..form.num_cols() {
-        let (lo, hi) = (form.col_lo[j], form.col_hi[j]);
-        let kind = if !form.integrality[j] {
-            VarKind::Continuous
-        } else if lo == 0.0 && hi == 1.0 {
-            VarKind::Binary
-        } else {
-            VarKind::Integer
-        };
-        vars.push(m.add_var(form.col_names[j].clone(), kind, lo, hi)?);
-    }
-    let rows = crate::dump::row_coeffs(&form.a);
-    for (i, coeffs) in rows.iter().enumerate() {
-        let e = LinExpr::from_terms(coeffs.iter().map(|&(j, a)| (vars[j], a)));
-        m.add_constraint(
-            form.row_names[i].clone(),
-            LinearConstraint::range(e, form.row_lo[i], form.row_hi[i]),
-        )?;
-    }
-    let sign = if form.negated { -1.0 } else { 1.0 };
-    let mut obj = QuadExpr::from(LinExpr::constant(sign * form.offset));
-    let mut lin = LinExpr::new();
-    for (j, &c) in form.c.iter().enumerate() {
-        if c != 0.0 {
-            lin.add_term(vars[j], sign * c);
-        }
-    }
-    obj += QuadExpr::from(lin);
-    for &(i, j, v) in &form.q {
-        let coef = if i == j { 0.5 * v } else { v };
-        obj.add_quad_term(vars[i], vars[j], sign * coef);
-    }
-    let sense = if form.negated {
-        ObjectiveSense::Maximize
-    } else {
-        ObjectiveSense::Minimize
-    };
-    m.set_objective(sense, obj)?;
-    Ok(m)
-}
-
-/// A parse error of `format` at 1-based `line`.
-pub(crate) fn parse_error(
-    format: &'static str,
-    line: usize,
-    message: impl Into<String>,
-) -> ModelError {
-    ModelError::Parse {
-        format,
-        line,
-        message: message.into(),
     }
 }

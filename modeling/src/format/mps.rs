@@ -8,23 +8,21 @@
 //! in bounds and right-hand sides, and rejects NaN anywhere, infinite matrix and objective
 //! coefficients, and a range that leaves a row without an interval (`-1e30` ± `1e30`).
 
-use crate::dump::exact_num as num;
+use super::milp_model::milp_to_model;
 use crate::error::{ModelError, Result};
-use crate::lower::{CscMatrix, MilpForm, Pass, Provenance};
+use crate::ir::provenance::{Pass, Provenance};
+use crate::ir::sparse::CscMatrix;
+use crate::lower::MilpForm;
 use crate::model::Model;
+use crate::text::number::{exact_num as num, exact_num_or_infinite};
 use indexmap::IndexMap;
 use std::fmt::Write;
 
 const INF: f64 = 1e30;
 
+/// A number in an MPS file: exact, with `±1e30` for `±∞`.
 fn mnum(v: f64) -> String {
-    if v == f64::INFINITY {
-        "1e30".into()
-    } else if v == f64::NEG_INFINITY {
-        "-1e30".into()
-    } else {
-        num(v)
-    }
+    exact_num_or_infinite(v, "1e30", "-1e30")
 }
 
 /// Writes `form` as free MPS text.
@@ -529,5 +527,5 @@ pub fn read_mps(text: &str) -> Result<MilpForm> {
 
 /// Reads free MPS text into a [`Model`] ([`read_mps`], then [`super::milp_to_model`]).
 pub fn read_mps_model(text: &str) -> Result<Model> {
-    super::milp_to_model(&read_mps(text)?)
+    milp_to_model(&read_mps(text)?)
 }

@@ -12,8 +12,13 @@
 //! affine function `f(x) = g·x + c` is `−g·x + s = c`. Integrality is kept for branch-and-bound,
 //! which branches by changing the `b` entries of the bound rows listed in `bound_rows`.
 
-use super::{lower, CscMatrix, Lowered, Pass, Provenance};
+use super::chain::lower;
 use crate::error::Result;
+use crate::ir::lowered::{Column, Lowered, LoweredCone};
+use crate::ir::objective::quadratic_objective;
+use crate::ir::provenance::{Pass, Provenance};
+use crate::ir::row::Row;
+use crate::ir::sparse::CscMatrix;
 use crate::model::Model;
 
 /// One cone of `K`, in row order.
@@ -79,69 +84,8 @@ impl ConicForm {
     /// Builds the form from an already lowered model.
     pub fn from_lowered(l: &Lowered) -> Self {
         let n = l.columns.len();
-        // (coeffs, b, provenance) per row, in three classes.
-        type R = (Vec<(usize, f64)>, f64, Provenance);
-        let mut eq: Vec<R> = Vec::new();
-        let mut ineq: Vec<R> = Vec::new();
-        let neg = |c: &[(usize, f64)]| c.iter().map(|&(j, a)| (j, -a)).collect::<Vec<_>>();
-        for r in &l.rows {
-            if r.lo == r.hi {
-                eq.push((r.coeffs.clone(), r.hi, r.origin.clone()));
-                continue;
-            }
-            if r.hi.is_finite() {
-                let mut o = r.origin.clone();
-                if r.lo.is_finite() {
-                    o.role = format!("{}:upper", o.role);
-                }
-                ineq.push((r.coeffs.clone(), r.hi, o));
-            }
-            if r.lo.is_finite() {
-                let mut o = r.origin.clone();
-                if r.hi.is_finite() {
-                    o.role = format!("{}:lower", o.role);
-                }
-                ineq.push((neg(&r.coeffs), -r.lo, o));
-            }
-        }
-        // Bounds: record which class-local index each bound row gets; resolve to global rows below.
-        enum Slot {
-            Eq(usize),
-            Ineq(usize),
-        }
-        let mut slots: Vec<(Option<Slot>, Option<Slot>)> = Vec::with_capacity(n);
-        for (j, c) in l.columns.iter().enumerate() {
-            if c.lo == c.hi {
-                eq.push((
-                    vec![(j, 1.0)],
-                    c.hi,
-                    Provenance::new(&c.name, Pass::Bound, "fixed"),
-                ));
-                slots.push((Some(Slot::Eq(eq.len() - 1)), Some(Slot::Eq(eq.len() - 1))));
-                continue;
-            }
-            let lo = if c.lo.is_finite() {
-                ineq.push((
-                    vec![(j, -1.0)],
-                    -c.lo,
-                    Provenance::new(&c.name, Pass::Bound, "lower"),
-                ));
-                Some(Slot::Ineq(ineq.len() - 1))
-            } else {
-                None
-            };
-            let hi = if c.hi.is_finite() {
-                ineq.push((
-                    vec![(j, 1.0)],
-                    c.hi,
-                    Provenance::new(&c.name, Pass::Bound, "upper"),
-                ));
-                Some(Slot::Ineq(ineq.len() - 1))
-            } else {
-                None
-            };
-            slots.push((lo, hi));
-        }
+        let (mut eq, mut ineq) = split_rows(&l.rows);
+        let slots = bound_rows(&l.columns, &mut eq, &mut ineq);
         let n_eq = eq.len();
         let resolve = |s: &Option<Slot>| match s {
             Some(Slot::Eq(k)) => Some(*k),
@@ -152,53 +96,23 @@ impl ConicForm {
             .iter()
             .map(|(a, b)| (resolve(a), resolve(b)))
             .collect();
-
-        let mut trip = Vec::new();
-        let mut b = Vec::new();
-        let mut row_origin = Vec::new();
-        let mut cones = Vec::new();
-        let mut push = |coeffs: &[(usize, f64)],
-                        rhs: f64,
-                        o: Provenance,
-                        trip: &mut Vec<(usize, usize, f64)>| {
-            let i = b.len();
-            for &(j, a) in coeffs {
-                trip.push((i, j, a));
-            }
-            b.push(rhs);
-            row_origin.push(o);
-        };
-        if !eq.is_empty() {
-            cones.push(ConeSpec::Zero(eq.len()));
-        }
-        for (c, rhs, o) in eq {
-            push(&c, rhs, o, &mut trip);
-        }
-        if !ineq.is_empty() {
-            cones.push(ConeSpec::Nonnegative(ineq.len()));
-        }
-        for (c, rhs, o) in ineq {
-            push(&c, rhs, o, &mut trip);
-        }
+        let mut rows = Assembly::default();
+        rows.block(eq, ConeSpec::Zero);
+        rows.block(ineq, ConeSpec::Nonnegative);
         for cone in &l.cones {
-            cones.push(ConeSpec::SecondOrder(cone.rows.len()));
-            for (k, f) in cone.rows.iter().enumerate() {
-                let mut o = cone.origin.clone();
-                o.role = format!("{}[{k}]", o.role);
-                push(&neg(&f.coeffs), f.constant, o, &mut trip);
-            }
+            rows.cone(cone);
         }
-        let m = b.len();
+        let m = rows.b.len();
         ConicForm {
             name: l.name.clone(),
             p: CscMatrix::from_triplets(n, n, &l.objective.q, false),
             q: l.objective.c.clone(),
             offset: l.objective.offset,
             negated: l.objective.negated,
-            a: CscMatrix::from_triplets(m, n, &trip, false),
-            b,
-            cones,
-            row_origin,
+            a: CscMatrix::from_triplets(m, n, &rows.triplets, false),
+            b: rows.b,
+            cones: rows.cones,
+            row_origin: rows.row_origin,
             integrality: l.columns.iter().map(|c| c.kind.is_integral()).collect(),
             col_names: l.columns.iter().map(|c| c.name.clone()).collect(),
             col_lo: l.columns.iter().map(|c| c.lo).collect(),
@@ -217,6 +131,120 @@ impl ConicForm {
     }
     /// The stored (minimisation) objective at `x`.
     pub fn min_objective(&self, x: &[f64]) -> f64 {
-        super::quadratic_objective(&self.q, &self.p.triplets(), self.offset, x)
+        quadratic_objective(&self.q, &self.p.triplets(), self.offset, x)
+    }
+}
+
+/// One row of `A x + s = b` before assembly: coefficients, `b`, provenance.
+type ConicRow = (Vec<(usize, f64)>, f64, Provenance);
+
+/// `−coeffs`.
+fn negated(c: &[(usize, f64)]) -> Vec<(usize, f64)> {
+    c.iter().map(|&(j, a)| (j, -a)).collect()
+}
+
+/// The linear rows as equalities (`lo = hi`: `a·x + s = hi`, `s = 0`) and inequalities (a finite
+/// `hi`: `a·x + s = hi`; a finite `lo`: `−a·x + s = −lo`; `s ≥ 0`). A two-sided row gets the
+/// roles `ROLE:upper` and `ROLE:lower`.
+fn split_rows(rows: &[Row]) -> (Vec<ConicRow>, Vec<ConicRow>) {
+    let mut eq: Vec<ConicRow> = Vec::new();
+    let mut ineq: Vec<ConicRow> = Vec::new();
+    for r in rows {
+        if r.lo == r.hi {
+            eq.push((r.coeffs.clone(), r.hi, r.origin.clone()));
+            continue;
+        }
+        if r.hi.is_finite() {
+            let mut o = r.origin.clone();
+            if r.lo.is_finite() {
+                o.role = format!("{}:upper", o.role);
+            }
+            ineq.push((r.coeffs.clone(), r.hi, o));
+        }
+        if r.lo.is_finite() {
+            let mut o = r.origin.clone();
+            if r.hi.is_finite() {
+                o.role = format!("{}:lower", o.role);
+            }
+            ineq.push((negated(&r.coeffs), -r.lo, o));
+        }
+    }
+    (eq, ineq)
+}
+
+/// Where a bound row went: its index among the equalities or among the inequalities.
+enum Slot {
+    Eq(usize),
+    Ineq(usize),
+}
+
+/// Appends one row per finite column bound (a fixed column: one equality) and returns, per
+/// column, the slots of its lower and upper bound rows.
+fn bound_rows(
+    columns: &[Column],
+    eq: &mut Vec<ConicRow>,
+    ineq: &mut Vec<ConicRow>,
+) -> Vec<(Option<Slot>, Option<Slot>)> {
+    let mut slots = Vec::with_capacity(columns.len());
+    for (j, c) in columns.iter().enumerate() {
+        if c.lo == c.hi {
+            eq.push((
+                vec![(j, 1.0)],
+                c.hi,
+                Provenance::new(&c.name, Pass::Bound, "fixed"),
+            ));
+            slots.push((Some(Slot::Eq(eq.len() - 1)), Some(Slot::Eq(eq.len() - 1))));
+            continue;
+        }
+        let mut bound = |coef: f64, rhs: f64, role: &str| {
+            ineq.push((
+                vec![(j, coef)],
+                rhs,
+                Provenance::new(&c.name, Pass::Bound, role),
+            ));
+            Slot::Ineq(ineq.len() - 1)
+        };
+        let lo = c.lo.is_finite().then(|| bound(-1.0, -c.lo, "lower"));
+        let hi = c.hi.is_finite().then(|| bound(1.0, c.hi, "upper"));
+        slots.push((lo, hi));
+    }
+    slots
+}
+
+/// The rows of `A x + s = b` in cone order, as they are appended.
+#[derive(Default)]
+struct Assembly {
+    triplets: Vec<(usize, usize, f64)>,
+    b: Vec<f64>,
+    row_origin: Vec<Provenance>,
+    cones: Vec<ConeSpec>,
+}
+
+impl Assembly {
+    fn push(&mut self, coeffs: &[(usize, f64)], rhs: f64, o: Provenance) {
+        let i = self.b.len();
+        for &(j, a) in coeffs {
+            self.triplets.push((i, j, a));
+        }
+        self.b.push(rhs);
+        self.row_origin.push(o);
+    }
+    /// A zero or non-negative block of `rows` (nothing when empty).
+    fn block(&mut self, rows: Vec<ConicRow>, cone: fn(usize) -> ConeSpec) {
+        if !rows.is_empty() {
+            self.cones.push(cone(rows.len()));
+        }
+        for (c, rhs, o) in rows {
+            self.push(&c, rhs, o);
+        }
+    }
+    /// One second-order block: the row for `f(x) = g·x + c` is `−g·x + s = c`, role `ROLE[k]`.
+    fn cone(&mut self, cone: &LoweredCone) {
+        self.cones.push(ConeSpec::SecondOrder(cone.rows.len()));
+        for (k, f) in cone.rows.iter().enumerate() {
+            let mut o = cone.origin.clone();
+            o.role = format!("{}[{k}]", o.role);
+            self.push(&negated(&f.coeffs), f.constant, o);
+        }
     }
 }

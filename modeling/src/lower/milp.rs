@@ -9,10 +9,15 @@
 //! `Q_ii = 2`). A maximised model is stored negated (`negated = true`). Row and column names are
 //! unique and free of whitespace, so LP/MPS files carry them verbatim.
 
-use super::{lower, CscMatrix, Lowered, Provenance};
+use super::chain::lower;
 use crate::error::{ModelError, Result};
+use crate::ir::lowered::Lowered;
+use crate::ir::objective::{quadratic_objective, restore_sense};
+use crate::ir::provenance::Provenance;
+use crate::ir::sparse::CscMatrix;
 use crate::model::Model;
-use indexmap::{IndexMap, IndexSet};
+use crate::text::unique::UniqueNames;
+use indexmap::IndexMap;
 
 /// A model lowered to `min cᵀx + ½xᵀQx` over linear rows, bounds and integrality.
 #[derive(Clone, Debug, PartialEq)]
@@ -48,29 +53,21 @@ pub struct MilpForm {
 }
 
 /// Unique, whitespace-free row names: the source name when it produced one row, else
-/// `source#role`, with `#k` appended on any remaining clash.
+/// `source#role`, with `#k` appended on any remaining clash ([`UniqueNames`] with `#`).
 pub(crate) fn row_names(origins: &[&Provenance]) -> Vec<String> {
     let mut per_source: IndexMap<&str, usize> = IndexMap::new();
     for o in origins {
         *per_source.entry(o.source.as_str()).or_insert(0) += 1;
     }
-    let mut given: IndexSet<String> = IndexSet::new();
+    let mut names = UniqueNames::new("#");
     origins
         .iter()
         .map(|o| {
-            let base = if per_source[o.source.as_str()] == 1 {
-                o.source.clone()
+            if per_source[o.source.as_str()] == 1 {
+                names.claim(&o.source)
             } else {
-                format!("{}#{}", o.source, o.role)
-            };
-            let mut name = base.clone();
-            let mut k = 1;
-            while given.contains(&name) {
-                k += 1;
-                name = format!("{base}#{k}");
+                names.claim(&format!("{}#{}", o.source, o.role))
             }
-            given.insert(name.clone());
-            name
         })
         .collect()
 }
@@ -141,15 +138,10 @@ impl MilpForm {
     }
     /// The stored (minimisation) objective at `x`.
     pub fn min_objective(&self, x: &[f64]) -> f64 {
-        super::quadratic_objective(&self.c, &self.q, self.offset, x)
+        quadratic_objective(&self.c, &self.q, self.offset, x)
     }
     /// The model's objective at `x` (sign restored for maximisation).
     pub fn model_objective(&self, x: &[f64]) -> f64 {
-        let v = self.min_objective(x);
-        if self.negated {
-            -v
-        } else {
-            v
-        }
+        restore_sense(self.min_objective(x), self.negated)
     }
 }

@@ -1,5 +1,10 @@
 //! Implication → big-M rows.
 //!
+//! - **Source**: `z = 1 ⇒ lo ≤ a·x ≤ hi` (or active on `z = 0`), `z` binary
+//!   ([`Model::add_implication`](crate::Model::add_implication)).
+//! - **Target**: one or two linear rows in `(x, z)` (roles `bigM-upper`, `bigM-lower`), each
+//!   recording its M.
+//!
 //! `z = 1 ⇒ lo ≤ a·x ≤ hi` (or active on `z = 0`) becomes, with `ζ = 1 − z` (or `ζ = z`):
 //!
 //! ```text
@@ -13,12 +18,17 @@
 //! recorded in the lowered rows and shown in dumps. This is the formulation of FORMULATION.md S3,
 //! S13 and S17, with M taken from honest variable bounds instead of hard-coded constants.
 
-use crate::constraint::LinearConstraint;
+use super::interval::expr_interval;
+use super::reformulation::Reformulation;
+use crate::algebra::constraint::LinearConstraint;
+use crate::algebra::variable::{Var, VarKind};
 use crate::error::{ModelError, Result};
-use crate::lower::{Pass, Provenance, Row};
-use crate::model::Model;
-use crate::reform::{expr_interval, model_bounds};
-use crate::variable::{Var, VarKind};
+use crate::ir::builder::RowBuilder;
+use crate::ir::provenance::Pass;
+use crate::ir::row::Row;
+use crate::store::VarStore;
+use crate::text::number::num;
+use crate::text::terms::range;
 
 /// When the implied constraint must hold.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
@@ -63,19 +73,21 @@ pub struct BigM {
 }
 
 impl Implication {
+    /// Validates a declaration over the variables of `vars` (the indicator must be binary, an
+    /// explicit M finite and non-negative, and every needed M derivable).
     pub(crate) fn new(
-        model: &Model,
+        vars: &VarStore,
         name: &str,
         indicator: Var,
         activation: Activation,
         constraint: LinearConstraint,
         explicit_m: Option<f64>,
     ) -> Result<Self> {
-        model.own(indicator, name)?;
-        if model.var_data(indicator).map(|d| d.kind) != Some(VarKind::Binary) {
+        vars.own(indicator, name)?;
+        if vars.kind(indicator) != Some(VarKind::Binary) {
             return Err(ModelError::NotBinary {
                 context: name.to_string(),
-                var: model.var_name(indicator).to_string(),
+                var: vars.name(indicator).to_string(),
             });
         }
         if let Some(m) = explicit_m {
@@ -92,19 +104,22 @@ impl Implication {
             constraint,
             explicit_m,
         };
-        imp.big_m(model, name)?;
+        imp.big_m(vars, name)?;
         Ok(imp)
     }
 
-    /// The M values for the model's current bounds (the explicit M if one was given).
-    pub fn big_m(&self, model: &Model, name: &str) -> Result<BigM> {
-        self.big_m_over(model, name, model_bounds(model))
+    /// The M values for the current bounds of `vars` (a [`Model`](crate::Model) or its
+    /// [`VarStore`]), or the explicit M if one was given. `name` is the implication's name, for
+    /// the error when a needed side is unbounded.
+    pub fn big_m(&self, vars: &(impl AsRef<VarStore> + ?Sized), name: &str) -> Result<BigM> {
+        let vars = vars.as_ref();
+        self.big_m_over(vars, name, |v| vars.bounds(v))
     }
 
     /// The M values over custom per-variable bounds (used by passes that know a tighter domain).
     pub(crate) fn big_m_over(
         &self,
-        model: &Model,
+        vars: &VarStore,
         name: &str,
         bounds: impl Fn(Var) -> (f64, f64),
     ) -> Result<BigM> {
@@ -118,7 +133,7 @@ impl Implication {
         let iv = expr_interval(&c.expr, bounds);
         let unbounded = |v: Option<Var>, side| ModelError::UnboundedImplication {
             constraint: name.to_string(),
-            var: v.map(|v| model.var_name(v).to_string()).unwrap_or_default(),
+            var: v.map(|v| vars.name(v).to_string()).unwrap_or_default(),
             side,
         };
         let upper = if c.hi.is_finite() {
@@ -154,45 +169,58 @@ impl Implication {
         Ok(BigM { upper, lower })
     }
 
-    /// The big-M rows for given M values.
-    pub(crate) fn rows(&self, m: BigM, source: &str, pass: Pass) -> Vec<Row> {
+    /// Emits the big-M rows for the M values `m` into `out`, as rows of `source` with roles
+    /// `{role_prefix}bigM-upper` and `{role_prefix}bigM-lower` (segment selection lowers its
+    /// per-segment implications through this too).
+    pub(crate) fn emit(&self, m: BigM, out: &mut RowBuilder<'_>, source: &str, role_prefix: &str) {
         let c = &self.constraint;
         let z = self.indicator.index();
-        let mut rows = Vec::new();
         // ζ = 1 − z (active on 1) or ζ = z (active on 0).
         let on_one = self.activation == Activation::OnOne;
-        if let Some(mu) = m.upper {
-            // a·x − hi ≤ M ζ
-            let (zcoef, rhs) = if on_one { (mu, c.hi + mu) } else { (-mu, c.hi) };
+        let with_z = |zcoef: f64| {
             let mut coeffs: Vec<(usize, f64)> =
                 c.expr.terms().map(|(v, a)| (v.index(), a)).collect();
             coeffs.push((z, zcoef));
-            rows.push(Row::new(
-                coeffs,
-                f64::NEG_INFINITY,
-                rhs,
-                Provenance::new(source, pass, "bigM-upper").with_m(mu),
-            ));
+            coeffs
+        };
+        if let Some(mu) = m.upper {
+            // a·x − hi ≤ M ζ
+            let (zcoef, rhs) = if on_one { (mu, c.hi + mu) } else { (-mu, c.hi) };
+            let origin = out
+                .provenance(source, &format!("{role_prefix}bigM-upper"))
+                .with_m(mu);
+            out.push(Row::new(with_z(zcoef), f64::NEG_INFINITY, rhs, origin));
         }
         if let Some(ml) = m.lower {
             // a·x − lo ≥ −M ζ
             let (zcoef, rhs) = if on_one { (-ml, c.lo - ml) } else { (ml, c.lo) };
-            let mut coeffs: Vec<(usize, f64)> =
-                c.expr.terms().map(|(v, a)| (v.index(), a)).collect();
-            coeffs.push((z, zcoef));
-            rows.push(Row::new(
-                coeffs,
-                rhs,
-                f64::INFINITY,
-                Provenance::new(source, pass, "bigM-lower").with_m(ml),
-            ));
+            let origin = out
+                .provenance(source, &format!("{role_prefix}bigM-lower"))
+                .with_m(ml);
+            out.push(Row::new(with_z(zcoef), rhs, f64::INFINITY, origin));
         }
-        rows
     }
 
-    /// Lowers to big-M rows with the model's bounds.
-    pub(crate) fn lower(&self, model: &Model, name: &str) -> Result<Vec<Row>> {
-        Ok(self.rows(self.big_m(model, name)?, name, Pass::Implication))
+    /// The dump's note on the M values: `  [derived M+=… M-=…]`, `  [explicit …]`, or the error.
+    fn describe_m(&self, vars: &VarStore, name: &str) -> String {
+        match self.big_m(vars, name) {
+            Ok(m) => {
+                let mut parts = Vec::new();
+                if let Some(u) = m.upper {
+                    parts.push(format!("M+={}", num(u)));
+                }
+                if let Some(l) = m.lower {
+                    parts.push(format!("M-={}", num(l)));
+                }
+                let how = if self.explicit_m.is_some() {
+                    "explicit"
+                } else {
+                    "derived"
+                };
+                format!("  [{how} {}]", parts.join(" "))
+            }
+            Err(e) => format!("  [{e}]"),
+        }
     }
 
     /// Violation of the original meaning at `values`: 0 if the indicator is inactive (rounded),
@@ -211,5 +239,36 @@ impl Implication {
         } else {
             0.0
         }
+    }
+}
+
+impl Reformulation for Implication {
+    fn name(&self) -> &'static str {
+        "implication"
+    }
+    fn pass(&self) -> Pass {
+        Pass::Implication
+    }
+    fn lower(&self, vars: &VarStore, out: &mut RowBuilder<'_>) -> Result<()> {
+        let m = self.big_m(vars, out.source())?;
+        self.emit(m, out, out.source(), "");
+        Ok(())
+    }
+    fn violation(&self, x: &[f64]) -> f64 {
+        Implication::violation(self, x)
+    }
+    fn describe(&self, vars: &VarStore, name: &str) -> String {
+        let act = if self.activation == Activation::OnOne {
+            1
+        } else {
+            0
+        };
+        let c = &self.constraint;
+        format!(
+            "{} = {act} => {}{}",
+            vars.name(self.indicator),
+            range(c.lo, c.hi, &vars.lin_text(&c.expr)),
+            self.describe_m(vars, name)
+        )
     }
 }

@@ -1,6 +1,10 @@
 //! Exact square of an integer-valued expression (FORMULATION.md Decision 8: the terrain term
 //! `q_d·σ_k²` with `σ_k ∈ {0, 1, 2}`).
 //!
+//! - **Source**: `τ = e²` for an affine `e` that is integer-valued in `[L, U]`
+//!   ([`Model::add_integer_square`](crate::Model::add_integer_square)); `τ` is a new variable.
+//! - **Target**: `U − L` secant rows, exact at every integer point when `τ` is minimised.
+//!
 //! For an affine `e` that takes integer values in `[L, U]` at every feasible point, a new variable
 //! `τ` with the secant rows
 //!
@@ -17,11 +21,13 @@
 //!
 //! [`Model::check`]: crate::Model::check
 
+use super::reformulation::Reformulation;
+use crate::algebra::expr::LinExpr;
+use crate::algebra::variable::{Var, VarKind};
 use crate::error::{ModelError, Result};
-use crate::expr::LinExpr;
-use crate::lower::{Pass, Provenance, Row};
-use crate::model::Model;
-use crate::variable::{Var, VarKind};
+use crate::ir::builder::RowBuilder;
+use crate::ir::provenance::Pass;
+use crate::store::VarStore;
 
 /// A declared `τ = e²` for an integer-valued `e ∈ [lo, hi]`.
 #[derive(Clone, Debug, PartialEq)]
@@ -40,14 +46,16 @@ pub struct IntegerSquare {
 const MAX_SPAN: i64 = 1000;
 
 impl IntegerSquare {
+    /// Validates the declaration (a finite integer range of at most 1000 steps) and creates `τ`
+    /// in `vars`, named `name`, with bounds `[min e², max e²]` over the range.
     pub(crate) fn new(
-        model: &mut Model,
+        vars: &mut VarStore,
         name: &str,
         expr: LinExpr,
         lo: f64,
         hi: f64,
     ) -> Result<Self> {
-        model.validate_lin(name, &expr)?;
+        vars.validate_lin(name, &expr)?;
         let bad = |m: String| ModelError::InvalidIntegerSquare {
             context: name.to_string(),
             message: m,
@@ -71,7 +79,7 @@ impl IntegerSquare {
             (l * l).min(h * h) as f64
         };
         let tau_hi = (l * l).max(h * h) as f64;
-        let tau = model.add_var_with_origin(
+        let tau = vars.add(
             name.to_string(),
             VarKind::Continuous,
             tau_lo,
@@ -86,27 +94,20 @@ impl IntegerSquare {
         })
     }
 
-    /// The secant rows.
-    pub(crate) fn lower(&self, name: &str) -> Vec<Row> {
-        (self.lo..self.hi)
-            .map(|k| {
-                // τ − (2k+1)·(a·x + c) ≥ −k(k+1)  ⇔  τ − (2k+1)·a·x ≥ (2k+1)·c − k(k+1)
-                let s = (2 * k + 1) as f64;
-                let mut coeffs: Vec<(usize, f64)> = self
-                    .expr
-                    .terms()
-                    .map(|(v, a)| (v.index(), -s * a))
-                    .collect();
-                coeffs.push((self.tau.index(), 1.0));
-                let rhs = s * self.expr.constant_term() - (k * (k + 1)) as f64;
-                Row::new(
-                    coeffs,
-                    rhs,
-                    f64::INFINITY,
-                    Provenance::new(name, Pass::IntegerSquare, &format!("secant[{k}]")),
-                )
-            })
-            .collect()
+    /// The secant rows `τ − (2k+1)·(a·x + c) ≥ −k(k+1)`, `k = L … U − 1`.
+    fn emit(&self, out: &mut RowBuilder<'_>) {
+        for k in self.lo..self.hi {
+            // τ − (2k+1)·(a·x + c) ≥ −k(k+1)  ⇔  τ − (2k+1)·a·x ≥ (2k+1)·c − k(k+1)
+            let s = (2 * k + 1) as f64;
+            let mut coeffs: Vec<(usize, f64)> = self
+                .expr
+                .terms()
+                .map(|(v, a)| (v.index(), -s * a))
+                .collect();
+            coeffs.push((self.tau.index(), 1.0));
+            let rhs = s * self.expr.constant_term() - (k * (k + 1)) as f64;
+            out.row(coeffs, rhs, f64::INFINITY, &format!("secant[{k}]"));
+        }
     }
 
     /// Violation of the declared meaning: `e` integral in range, and `τ ≥ e²`.
@@ -119,5 +120,30 @@ impl IntegerSquare {
         let frac = (e - e.round()).abs();
         let range = (self.lo as f64 - e).max(e - self.hi as f64).max(0.0);
         frac.max(range).max(e * e - t)
+    }
+}
+
+impl Reformulation for IntegerSquare {
+    fn name(&self) -> &'static str {
+        "integer-square"
+    }
+    fn pass(&self) -> Pass {
+        Pass::IntegerSquare
+    }
+    fn lower(&self, _vars: &VarStore, out: &mut RowBuilder<'_>) -> Result<()> {
+        self.emit(out);
+        Ok(())
+    }
+    fn violation(&self, x: &[f64]) -> f64 {
+        IntegerSquare::violation(self, x)
+    }
+    fn describe(&self, vars: &VarStore, _name: &str) -> String {
+        format!(
+            "{} = ({})^2 for integer values in [{}, {}]",
+            vars.name(self.tau),
+            vars.lin_text(&self.expr),
+            self.lo,
+            self.hi
+        )
     }
 }

@@ -1,54 +1,28 @@
-//! Reformulations ("bridges" in MathOptInterface's terms): each file is one small unit that
-//! validates its declaration, lowers itself to linear rows with provenance, and checks a point
-//! against its original (unreformulated) meaning. Auxiliary variables are created at declaration
-//! time as ordinary model variables, so a solution needs no mapping back: the inverse of every
-//! pass is the identity on the model's variables.
+//! Layer 4, reformulations ("bridges" in MathOptInterface's terms). Each file is one bridge with
+//! a stated source set and target, implementing [`Reformulation`] once: its name, its [`Pass`],
+//! how it lowers to rows, how a point violates its original (unreformulated) meaning, and how it
+//! reads in a dump. Auxiliary variables are created at declaration time as ordinary model
+//! variables, so a solution needs no mapping back: the inverse of every pass is the identity on
+//! the model's variables.
+//!
+//! | file | source | target |
+//! |---|---|---|
+//! | [`implication`] | `z = a ⇒ lo ≤ a·x ≤ hi`, `z` binary | big-M rows |
+//! | [`segment`] | `y = f(x)`, `f` piecewise linear | binaries + big-M rows, or SOS2 weights |
+//! | [`product`] | `w = a·b`, `a` binary, `b` binary or bounded | AND rows / McCormick rows |
+//! | [`integer_square`] | `τ = e²`, `e` integer-valued in `[L, U]` | secant rows |
+//!
+//! A new reformulation is one more file here and one registration: a variant of
+//! [`ConstraintKind`](crate::ConstraintKind) and its arm in `ConstraintKind::view` (and a
+//! [`Pass`] variant naming it in provenance).
+//!
+//! [`Pass`]: crate::Pass
 
 pub mod implication;
 pub mod integer_square;
+mod interval;
 pub mod product;
+mod reformulation;
 pub mod segment;
 
-use crate::expr::LinExpr;
-use crate::model::Model;
-use crate::variable::Var;
-
-/// Interval of an affine expression over per-variable bounds given by `bounds`, with the variable
-/// responsible for an infinite end (the first one met in canonical order).
-pub(crate) struct ExprInterval {
-    pub lo: f64,
-    pub hi: f64,
-    pub lo_culprit: Option<Var>,
-    pub hi_culprit: Option<Var>,
-}
-
-pub(crate) fn expr_interval(e: &LinExpr, bounds: impl Fn(Var) -> (f64, f64)) -> ExprInterval {
-    let mut r = ExprInterval {
-        lo: e.constant,
-        hi: e.constant,
-        lo_culprit: None,
-        hi_culprit: None,
-    };
-    for (v, a) in e.sorted_terms() {
-        let (l, h) = bounds(v);
-        let (min, max) = if a > 0.0 {
-            (a * l, a * h)
-        } else {
-            (a * h, a * l)
-        };
-        if min == f64::NEG_INFINITY && r.lo_culprit.is_none() {
-            r.lo_culprit = Some(v);
-        }
-        if max == f64::INFINITY && r.hi_culprit.is_none() {
-            r.hi_culprit = Some(v);
-        }
-        r.lo += min;
-        r.hi += max;
-    }
-    r
-}
-
-/// Bounds of a variable in the model (used by every pass).
-pub(crate) fn model_bounds(model: &Model) -> impl Fn(Var) -> (f64, f64) + '_ {
-    move |v| model.bounds(v)
-}
+pub use reformulation::Reformulation;

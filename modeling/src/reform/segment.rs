@@ -1,6 +1,11 @@
 //! Segment selection: a piecewise-linear function `y = f(x)` of one variable with one binary per
 //! segment (FORMULATION.md S3, the piecewise-linear sin/cos of the yaw).
 //!
+//! - **Source**: `y = f(x)` for a piecewise-linear `f` of one variable
+//!   ([`Model::add_segment_selection`](crate::Model::add_segment_selection)).
+//! - **Target**: one binary `s_k` per segment (`Σ s_k = 1`) and linear rows, plus breakpoint
+//!   weights for the convex-combination formulation.
+//!
 //! Segments `k = 0..K−1` cover `[λ_k⁻, λ_k⁺]` with `y = m_k x + n_k`; binaries `s_k`, `Σ s_k = 1`.
 //!
 //! - [`SegmentFormulation::BigM`]: `s_k ⇒ λ_k⁻ ≤ x ≤ λ_k⁺` and `s_k ⇒ y − m_k x = n_k`, lowered by
@@ -14,12 +19,18 @@
 //!
 //! Both give the same feasible `(x, y)` set, hence the same optimum.
 
+use super::implication::{Activation, BigM, Implication};
+use super::reformulation::Reformulation;
+use crate::algebra::expr::LinExpr;
+use crate::algebra::variable::{Var, VarKind};
 use crate::error::{ModelError, Result};
-use crate::expr::LinExpr;
-use crate::lower::{Pass, Provenance, Row};
-use crate::model::Model;
-use crate::reform::implication::{Activation, Implication};
-use crate::variable::{Var, VarKind};
+use crate::ir::builder::RowBuilder;
+use crate::ir::provenance::Pass;
+use crate::ir::row::Row;
+use crate::store::VarStore;
+use crate::text::number::num;
+use crate::text::terms::terms;
+use std::fmt::Write;
 
 /// One linear piece `y = slope·x + intercept` on `[lo, hi]`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -87,85 +98,105 @@ pub struct SegmentSelection {
     pub formulation: SegmentFormulation,
 }
 
+/// Checks that `segments` are finite, non-empty, sorted and non-overlapping, and for the
+/// convex-combination formulation contiguous and continuous. `bad` builds the error.
+fn validate_segments(
+    segments: &[Segment],
+    formulation: SegmentFormulation,
+    bad: impl Fn(String) -> ModelError,
+) -> Result<()> {
+    if segments.is_empty() {
+        return Err(bad("at least one segment is needed".into()));
+    }
+    for (k, s) in segments.iter().enumerate() {
+        if ![s.lo, s.hi, s.slope, s.intercept]
+            .iter()
+            .all(|v| v.is_finite())
+        {
+            return Err(bad(format!("segment {k} has a non-finite number")));
+        }
+        if s.lo > s.hi {
+            return Err(bad(format!("segment {k} has lo {} > hi {}", s.lo, s.hi)));
+        }
+        if k > 0 && segments[k - 1].hi > s.lo + 1e-12 {
+            return Err(bad(format!(
+                "segments {} and {k} overlap or are not sorted",
+                k - 1
+            )));
+        }
+    }
+    if formulation == SegmentFormulation::ConvexCombination {
+        validate_continuous(segments, bad)?;
+    }
+    Ok(())
+}
+
+/// The convex combination needs contiguous segments and a continuous function.
+fn validate_continuous(segments: &[Segment], bad: impl Fn(String) -> ModelError) -> Result<()> {
+    for k in 1..segments.len() {
+        let (a, b) = (&segments[k - 1], &segments[k]);
+        let scale = 1.0 + a.hi.abs();
+        if (a.hi - b.lo).abs() > 1e-9 * scale {
+            return Err(bad(format!(
+                "convex combination needs contiguous segments; gap between {} and {k}",
+                k - 1
+            )));
+        }
+        let (fa, fb) = (a.value(a.hi), b.value(b.lo));
+        if (fa - fb).abs() > 1e-9 * (1.0 + fa.abs()) {
+            return Err(bad(format!(
+                "convex combination needs a continuous function; jump {} at x = {} between segments {} and {k}",
+                fb - fa,
+                a.hi,
+                k - 1
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// `count` auxiliary variables `{name}.{tag}[i]` of `kind` in `[0, 1]`, created by `name`.
+fn auxiliaries(
+    vars: &mut VarStore,
+    name: &str,
+    tag: &str,
+    count: usize,
+    kind: VarKind,
+) -> Result<Vec<Var>> {
+    (0..count)
+        .map(|i| {
+            vars.add(
+                format!("{name}.{tag}[{i}]"),
+                kind,
+                0.0,
+                1.0,
+                Some(name.to_string()),
+            )
+        })
+        .collect()
+}
+
 impl SegmentSelection {
+    /// Validates the declaration and creates its selectors (and weights) in `vars`.
     pub(crate) fn new(
-        model: &mut Model,
+        vars: &mut VarStore,
         name: &str,
         x: Var,
         y: Var,
         segments: &[Segment],
         formulation: SegmentFormulation,
     ) -> Result<Self> {
-        model.own(x, name)?;
-        model.own(y, name)?;
-        let bad = |message: String| ModelError::InvalidSegments {
-            context: name.to_string(),
-            message,
-        };
-        if segments.is_empty() {
-            return Err(bad("at least one segment is needed".into()));
-        }
-        for (k, s) in segments.iter().enumerate() {
-            if ![s.lo, s.hi, s.slope, s.intercept]
-                .iter()
-                .all(|v| v.is_finite())
-            {
-                return Err(bad(format!("segment {k} has a non-finite number")));
+        vars.own(x, name)?;
+        vars.own(y, name)?;
+        validate_segments(segments, formulation, |message| {
+            ModelError::InvalidSegments {
+                context: name.to_string(),
+                message,
             }
-            if s.lo > s.hi {
-                return Err(bad(format!("segment {k} has lo {} > hi {}", s.lo, s.hi)));
-            }
-            if k > 0 && segments[k - 1].hi > s.lo + 1e-12 {
-                return Err(bad(format!(
-                    "segments {} and {k} overlap or are not sorted",
-                    k - 1
-                )));
-            }
-        }
-        if formulation == SegmentFormulation::ConvexCombination {
-            for k in 1..segments.len() {
-                let (a, b) = (&segments[k - 1], &segments[k]);
-                let scale = 1.0 + a.hi.abs();
-                if (a.hi - b.lo).abs() > 1e-9 * scale {
-                    return Err(bad(format!(
-                        "convex combination needs contiguous segments; gap between {} and {k}",
-                        k - 1
-                    )));
-                }
-                let (fa, fb) = (a.value(a.hi), b.value(b.lo));
-                if (fa - fb).abs() > 1e-9 * (1.0 + fa.abs()) {
-                    return Err(bad(format!(
-                        "convex combination needs a continuous function; jump {} at x = {} between segments {} and {k}",
-                        fb - fa,
-                        a.hi,
-                        k - 1
-                    )));
-                }
-            }
-        }
-        let selectors = (0..segments.len())
-            .map(|k| {
-                model.add_var_with_origin(
-                    format!("{name}.s[{k}]"),
-                    VarKind::Binary,
-                    0.0,
-                    1.0,
-                    Some(name.to_string()),
-                )
-            })
-            .collect::<Result<Vec<_>>>()?;
+        })?;
+        let selectors = auxiliaries(vars, name, "s", segments.len(), VarKind::Binary)?;
         let weights = if formulation == SegmentFormulation::ConvexCombination {
-            (0..=segments.len())
-                .map(|i| {
-                    model.add_var_with_origin(
-                        format!("{name}.w[{i}]"),
-                        VarKind::Continuous,
-                        0.0,
-                        1.0,
-                        Some(name.to_string()),
-                    )
-                })
-                .collect::<Result<Vec<_>>>()?
+            auxiliaries(vars, name, "w", segments.len() + 1, VarKind::Continuous)?
         } else {
             Vec::new()
         };
@@ -178,7 +209,9 @@ impl SegmentSelection {
             formulation,
         };
         if formulation == SegmentFormulation::BigM {
-            sel.lower(model, name)?; // validates that every M is finite
+            // Validates that every M is finite.
+            let mut rows = Vec::new();
+            sel.lower(vars, &mut RowBuilder::new(&mut rows, name, Pass::Segment))?;
         }
         Ok(sel)
     }
@@ -191,11 +224,10 @@ impl SegmentSelection {
     }
 
     /// The domain the selection implies for `x` and `y`, intersected with their bounds.
-    fn domain(&self, model: &Model) -> ((f64, f64), (f64, f64)) {
-        let (xl, xh) = model.bounds(self.x);
-        let (yl, yh) = model.bounds(self.y);
-        let first = self.segments[0].lo;
-        let last = self.segments[self.segments.len() - 1].hi;
+    fn domain(&self, vars: &VarStore) -> ((f64, f64), (f64, f64)) {
+        let (xl, xh) = vars.bounds(self.x);
+        let (yl, yh) = vars.bounds(self.y);
+        let (first, last) = self.span();
         let (xl, xh) = (xl.max(first), xh.min(last));
         let mut fmin = f64::INFINITY;
         let mut fmax = f64::NEG_INFINITY;
@@ -208,105 +240,95 @@ impl SegmentSelection {
         ((xl, xh), (yl.max(fmin), yh.min(fmax)))
     }
 
-    /// Lowers to rows (see the module docs for each formulation).
-    pub(crate) fn lower(&self, model: &Model, name: &str) -> Result<Vec<Row>> {
-        let mut rows = Vec::new();
-        let one: Vec<(usize, f64)> = self.selectors.iter().map(|s| (s.index(), 1.0)).collect();
-        rows.push(Row::new(
-            one,
-            1.0,
-            1.0,
-            Provenance::new(name, Pass::Segment, "select-one"),
-        ));
-        match self.formulation {
-            SegmentFormulation::BigM => {
-                let ((xl, xh), (yl, yh)) = self.domain(model);
-                let first = self.segments[0].lo;
-                let last = self.segments[self.segments.len() - 1].hi;
-                rows.push(Row::new(
-                    vec![(self.x.index(), 1.0)],
-                    first,
-                    last,
-                    Provenance::new(name, Pass::Segment, "domain"),
-                ));
-                let bounds = |v: Var| {
-                    if v == self.x {
-                        (xl, xh)
-                    } else if v == self.y {
-                        (yl, yh)
-                    } else {
-                        model.bounds(v)
-                    }
-                };
-                for (k, seg) in self.segments.iter().enumerate() {
-                    let z = self.selectors[k];
-                    let source = format!("{name}[{k}]");
-                    let in_seg = Implication {
-                        indicator: z,
-                        activation: Activation::OnOne,
-                        constraint: LinExpr::from(self.x).in_range(seg.lo, seg.hi),
-                        explicit_m: None,
-                    };
-                    let on_line = Implication {
-                        indicator: z,
-                        activation: Activation::OnOne,
-                        constraint: (LinExpr::from(self.y) - seg.slope * self.x)
-                            .in_range(seg.intercept, seg.intercept),
-                        explicit_m: None,
-                    };
-                    for (imp, what) in [(in_seg, "x"), (on_line, "y")] {
-                        let m = imp.big_m_over(model, name, bounds)?;
-                        for mut r in imp.rows(m, &source, Pass::Segment) {
-                            r.origin.role = format!("{what}-{}", r.origin.role);
-                            rows.push(r);
-                        }
-                    }
-                }
+    /// `(λ_0⁻, λ_{K−1}⁺)`: the left end of the first segment and the right end of the last.
+    fn span(&self) -> (f64, f64) {
+        (
+            self.segments[0].lo,
+            self.segments[self.segments.len() - 1].hi,
+        )
+    }
+
+    /// The big-M formulation: the domain row, then per segment `s_k ⇒ x ∈ [λ_k⁻, λ_k⁺]` and
+    /// `s_k ⇒ y − m_k x = n_k`, with M over the domain the selection implies.
+    fn lower_big_m(&self, vars: &VarStore, out: &mut RowBuilder<'_>) -> Result<()> {
+        let name = out.source();
+        let ((xl, xh), (yl, yh)) = self.domain(vars);
+        let (first, last) = self.span();
+        out.row(vec![(self.x.index(), 1.0)], first, last, "domain");
+        let bounds = |v: Var| {
+            if v == self.x {
+                (xl, xh)
+            } else if v == self.y {
+                (yl, yh)
+            } else {
+                vars.bounds(v)
             }
-            SegmentFormulation::ConvexCombination => {
-                let b = self.breakpoints();
-                let w = &self.weights;
-                let k_last = self.segments.len() - 1;
-                let fvals: Vec<f64> = (0..b.len())
-                    .map(|i| {
-                        if i == 0 {
-                            self.segments[0].value(b[0])
-                        } else {
-                            self.segments[i - 1].value(b[i])
-                        }
-                    })
-                    .collect();
-                let p = |role: &str| Provenance::new(name, Pass::Segment, role);
-                rows.push(Row::new(
-                    w.iter().map(|v| (v.index(), 1.0)).collect(),
-                    1.0,
-                    1.0,
-                    p("weights-sum"),
-                ));
-                let mut xr: Vec<(usize, f64)> = vec![(self.x.index(), 1.0)];
-                xr.extend(w.iter().zip(&b).map(|(v, bi)| (v.index(), -bi)));
-                rows.push(Row::new(xr, 0.0, 0.0, p("weights-x")));
-                let mut yr: Vec<(usize, f64)> = vec![(self.y.index(), 1.0)];
-                yr.extend(w.iter().zip(&fvals).map(|(v, fi)| (v.index(), -fi)));
-                rows.push(Row::new(yr, 0.0, 0.0, p("weights-y")));
-                for (i, wi) in w.iter().enumerate() {
-                    let mut r = vec![(wi.index(), 1.0)];
-                    if i > 0 {
-                        r.push((self.selectors[i - 1].index(), -1.0));
-                    }
-                    if i <= k_last {
-                        r.push((self.selectors[i].index(), -1.0));
-                    }
-                    rows.push(Row::new(
-                        r,
-                        f64::NEG_INFINITY,
-                        0.0,
-                        Provenance::new(&format!("{name}[{i}]"), Pass::Segment, "adjacent"),
-                    ));
-                }
+        };
+        for (k, seg) in self.segments.iter().enumerate() {
+            let z = self.selectors[k];
+            let source = format!("{name}[{k}]");
+            let implied = |constraint| Implication {
+                indicator: z,
+                activation: Activation::OnOne,
+                constraint,
+                explicit_m: None,
+            };
+            let in_seg = implied(LinExpr::from(self.x).in_range(seg.lo, seg.hi));
+            let on_line = implied(
+                (LinExpr::from(self.y) - seg.slope * self.x).in_range(seg.intercept, seg.intercept),
+            );
+            for (imp, what) in [(in_seg, "x-"), (on_line, "y-")] {
+                let m: BigM = imp.big_m_over(vars, name, bounds)?;
+                imp.emit(m, out, &source, what);
             }
         }
-        Ok(rows)
+        Ok(())
+    }
+
+    /// `f(b_i)` at every breakpoint.
+    fn breakpoint_values(&self, b: &[f64]) -> Vec<f64> {
+        (0..b.len())
+            .map(|i| {
+                if i == 0 {
+                    self.segments[0].value(b[0])
+                } else {
+                    self.segments[i - 1].value(b[i])
+                }
+            })
+            .collect()
+    }
+
+    /// The convex-combination formulation: `Σ w_i = 1`, `x = Σ w_i b_i`, `y = Σ w_i f(b_i)`, and
+    /// the adjacency rows `w_i ≤ s_{i−1} + s_i`.
+    fn lower_convex_combination(&self, out: &mut RowBuilder<'_>) {
+        let name = out.source();
+        let b = self.breakpoints();
+        let w = &self.weights;
+        let k_last = self.segments.len() - 1;
+        let fvals = self.breakpoint_values(&b);
+        out.row(
+            w.iter().map(|v| (v.index(), 1.0)).collect(),
+            1.0,
+            1.0,
+            "weights-sum",
+        );
+        let mut xr: Vec<(usize, f64)> = vec![(self.x.index(), 1.0)];
+        xr.extend(w.iter().zip(&b).map(|(v, bi)| (v.index(), -bi)));
+        out.row(xr, 0.0, 0.0, "weights-x");
+        let mut yr: Vec<(usize, f64)> = vec![(self.y.index(), 1.0)];
+        yr.extend(w.iter().zip(&fvals).map(|(v, fi)| (v.index(), -fi)));
+        out.row(yr, 0.0, 0.0, "weights-y");
+        for (i, wi) in w.iter().enumerate() {
+            let mut r = vec![(wi.index(), 1.0)];
+            if i > 0 {
+                r.push((self.selectors[i - 1].index(), -1.0));
+            }
+            if i <= k_last {
+                r.push((self.selectors[i].index(), -1.0));
+            }
+            let origin = out.provenance(&format!("{name}[{i}]"), "adjacent");
+            out.push(Row::new(r, f64::NEG_INFINITY, 0.0, origin));
+        }
     }
 
     /// Violation of the original meaning: exactly one selector set (rounded), `x` in its segment
@@ -326,5 +348,45 @@ impl SegmentSelection {
         }
         let out = (seg.lo - x).max(x - seg.hi).max(0.0);
         out.max((y - seg.value(x)).abs())
+    }
+}
+
+impl Reformulation for SegmentSelection {
+    fn name(&self) -> &'static str {
+        "segment"
+    }
+    fn pass(&self) -> Pass {
+        Pass::Segment
+    }
+    fn lower(&self, vars: &VarStore, out: &mut RowBuilder<'_>) -> Result<()> {
+        let one: Vec<(usize, f64)> = self.selectors.iter().map(|s| (s.index(), 1.0)).collect();
+        out.row(one, 1.0, 1.0, "select-one");
+        match self.formulation {
+            SegmentFormulation::BigM => self.lower_big_m(vars, out)?,
+            SegmentFormulation::ConvexCombination => self.lower_convex_combination(out),
+        }
+        Ok(())
+    }
+    fn violation(&self, x: &[f64]) -> f64 {
+        SegmentSelection::violation(self, x)
+    }
+    fn describe(&self, vars: &VarStore, _name: &str) -> String {
+        let (x, y) = (vars.name(self.x), vars.name(self.y));
+        let mut b = format!(
+            "{y} = f({x}) by {}, {} segment(s)",
+            self.formulation.name(),
+            self.segments.len()
+        );
+        for (k, seg) in self.segments.iter().enumerate() {
+            let _ = write!(
+                b,
+                "\n      {}: {x} in [{}, {}] => {y} = {}",
+                vars.name(self.selectors[k]),
+                num(seg.lo),
+                num(seg.hi),
+                terms(&[(x.to_string(), seg.slope)], seg.intercept)
+            );
+        }
+        b
     }
 }

@@ -4,7 +4,7 @@
 //! (for objectives). Terms live in insertion-ordered maps (indexmap) and every lowering sorts them
 //! by column, so equal models lower to byte-identical matrices whatever order terms were written in.
 
-use crate::variable::Var;
+use super::variable::Var;
 use indexmap::IndexMap;
 use std::iter::Sum;
 use std::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
@@ -80,22 +80,6 @@ impl LinExpr {
                 .iter()
                 .map(|(v, a)| a * values.get(v.index()).copied().unwrap_or(f64::NAN))
                 .sum::<f64>()
-    }
-    /// `lhs ≤ rhs` as a constraint (function ∈ set).
-    pub fn leq(self, rhs: impl Into<LinExpr>) -> crate::LinearConstraint {
-        crate::LinearConstraint::from_sides(self, rhs.into(), crate::Sense::Le)
-    }
-    /// `lhs ≥ rhs` as a constraint.
-    pub fn geq(self, rhs: impl Into<LinExpr>) -> crate::LinearConstraint {
-        crate::LinearConstraint::from_sides(self, rhs.into(), crate::Sense::Ge)
-    }
-    /// `lhs = rhs` as a constraint.
-    pub fn equals(self, rhs: impl Into<LinExpr>) -> crate::LinearConstraint {
-        crate::LinearConstraint::from_sides(self, rhs.into(), crate::Sense::Eq)
-    }
-    /// `lo ≤ expr ≤ hi` as a constraint.
-    pub fn in_range(self, lo: f64, hi: f64) -> crate::LinearConstraint {
-        crate::LinearConstraint::range(self, lo, hi)
     }
 }
 
@@ -311,25 +295,6 @@ impl Mul<Var> for LinExpr {
     type Output = QuadExpr;
     fn mul(self, rhs: Var) -> QuadExpr {
         self * LinExpr::from(rhs)
-    }
-}
-
-impl Var {
-    /// `self ≤ rhs` as a constraint.
-    pub fn leq(self, rhs: impl Into<LinExpr>) -> crate::LinearConstraint {
-        LinExpr::from(self).leq(rhs)
-    }
-    /// `self ≥ rhs` as a constraint.
-    pub fn geq(self, rhs: impl Into<LinExpr>) -> crate::LinearConstraint {
-        LinExpr::from(self).geq(rhs)
-    }
-    /// `self = rhs` as a constraint.
-    pub fn equals(self, rhs: impl Into<LinExpr>) -> crate::LinearConstraint {
-        LinExpr::from(self).equals(rhs)
-    }
-    /// `lo ≤ self ≤ hi` as a constraint.
-    pub fn in_range(self, lo: f64, hi: f64) -> crate::LinearConstraint {
-        LinExpr::from(self).in_range(lo, hi)
     }
 }
 

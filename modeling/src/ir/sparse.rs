@@ -92,4 +92,13 @@ impl CscMatrix {
         }
         y
     }
+
+    /// Row-wise view: the `(column, value)` entries of every row, in column order.
+    pub fn rows(&self) -> Vec<Vec<(usize, f64)>> {
+        let mut rows = vec![Vec::new(); self.nrows];
+        for (i, j, v) in self.triplets() {
+            rows[i].push((j, v));
+        }
+        rows
+    }
 }

@@ -5,7 +5,8 @@
 //! - [`Cone::SecondOrder`]: `‖(e₁,…,e_k)‖₂ ≤ t`.
 //! - [`Cone::RotatedSecondOrder`]: `2·u·v ≥ ‖(e₁,…,e_k)‖₂²`, `u, v ≥ 0`.
 
-use crate::expr::LinExpr;
+use super::expr::LinExpr;
+use super::variable::Var;
 
 /// The sense of a one-sided linear constraint.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -69,6 +70,46 @@ impl LinearConstraint {
             return f64::INFINITY;
         }
         (self.lo - v).max(v - self.hi).max(0.0)
+    }
+}
+
+// The constraint constructors of expressions live beside the sets they build, so that
+// expressions (expr.rs) do not depend on constraints.
+impl LinExpr {
+    /// `lhs ≤ rhs` as a constraint (function ∈ set).
+    pub fn leq(self, rhs: impl Into<LinExpr>) -> LinearConstraint {
+        LinearConstraint::from_sides(self, rhs.into(), Sense::Le)
+    }
+    /// `lhs ≥ rhs` as a constraint.
+    pub fn geq(self, rhs: impl Into<LinExpr>) -> LinearConstraint {
+        LinearConstraint::from_sides(self, rhs.into(), Sense::Ge)
+    }
+    /// `lhs = rhs` as a constraint.
+    pub fn equals(self, rhs: impl Into<LinExpr>) -> LinearConstraint {
+        LinearConstraint::from_sides(self, rhs.into(), Sense::Eq)
+    }
+    /// `lo ≤ expr ≤ hi` as a constraint.
+    pub fn in_range(self, lo: f64, hi: f64) -> LinearConstraint {
+        LinearConstraint::range(self, lo, hi)
+    }
+}
+
+impl Var {
+    /// `self ≤ rhs` as a constraint.
+    pub fn leq(self, rhs: impl Into<LinExpr>) -> LinearConstraint {
+        LinExpr::from(self).leq(rhs)
+    }
+    /// `self ≥ rhs` as a constraint.
+    pub fn geq(self, rhs: impl Into<LinExpr>) -> LinearConstraint {
+        LinExpr::from(self).geq(rhs)
+    }
+    /// `self = rhs` as a constraint.
+    pub fn equals(self, rhs: impl Into<LinExpr>) -> LinearConstraint {
+        LinExpr::from(self).equals(rhs)
+    }
+    /// `lo ≤ self ≤ hi` as a constraint.
+    pub fn in_range(self, lo: f64, hi: f64) -> LinearConstraint {
+        LinExpr::from(self).in_range(lo, hi)
     }
 }
 
