@@ -46,7 +46,7 @@ pub use status::ModelStatus;
 use crate::common::{support, termination};
 use modeling::{
     Capabilities, MilpForm, Model, Options, ProblemClass, Solution, SolveError, Solver, Stats,
-    Status,
+    Status, UniqueNames,
 };
 use std::path::Path;
 use std::time::Instant;
@@ -160,30 +160,19 @@ impl Highs {
 const LP_NAME_CHARS: &str =
     "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789.!\"#$%&(),;?@_{}~";
 
-/// Names made legal for HiGHS's LP format, kept unique.
+/// Names made legal for HiGHS's LP format, kept unique (`modeling::UniqueNames` with `~`).
 fn lp_file_names(names: &[String]) -> Vec<String> {
-    let mut used = std::collections::HashSet::new();
-    names
-        .iter()
-        .map(|n| {
-            let base: String = n
-                .chars()
-                .map(|c| match c {
-                    '[' => '(',
-                    ']' => ')',
-                    c if LP_NAME_CHARS.contains(c) => c,
-                    _ => '_',
-                })
-                .collect();
-            let mut name = base.clone();
-            let mut k = 1;
-            while !used.insert(name.clone()) {
-                k += 1;
-                name = format!("{base}~{k}");
-            }
-            name
-        })
-        .collect()
+    let legal = names.iter().map(|n| {
+        n.chars()
+            .map(|c| match c {
+                '[' => '(',
+                ']' => ')',
+                c if LP_NAME_CHARS.contains(c) => c,
+                _ => '_',
+            })
+            .collect::<String>()
+    });
+    UniqueNames::all("~", legal)
 }
 
 fn finish(mut s: Solution, start: Instant) -> Solution {
