@@ -8,13 +8,14 @@
 use super::parse_error::parse_error;
 use crate::algebra::constraint::LinearConstraint;
 use crate::algebra::expr::{LinExpr, QuadExpr};
-use crate::algebra::variable::VarKind;
+use crate::algebra::variable::{Var, VarKind};
 use crate::error::{ModelError, Result};
 use crate::ir::row::canonical;
 use crate::lower::MilpForm;
 use crate::model::{Model, ObjectiveSense};
 use crate::text::number::{exact_num as num, exact_num_or_infinite};
 use crate::text::unique::UniqueNames;
+use indexmap::IndexMap;
 use std::fmt::Write;
 
 /// A number in an LP file: exact, with `+inf` / `-inf`.
@@ -79,8 +80,40 @@ pub fn lp_names(names: &[String]) -> Vec<String> {
 /// column or row is listed in a comment at the top (`\ name LP_NAME = ORIGINAL`).
 pub fn write_lp(form: &MilpForm) -> String {
     let names = &lp_names(&form.col_names);
-    // LP readers disagree on `lo <= a·x <= hi` (HiGHS rejects it): a range becomes two rows,
-    // `name#lo` and `name#hi`.
+    let (orig_rows, bodies) = row_bodies(form, names);
+    let row_names = lp_names(&orig_rows);
+    let mut s = String::new();
+    let _ = writeln!(s, "\\ strider model {}", form.name);
+    for (safe, orig) in names
+        .iter()
+        .zip(&form.col_names)
+        .chain(row_names.iter().zip(&orig_rows))
+    {
+        if safe != orig {
+            let _ = writeln!(s, "\\ name {safe} = {orig}");
+        }
+    }
+    if form.negated {
+        let _ = writeln!(
+            s,
+            "\\ the model maximises; this file minimises the negated objective"
+        );
+    }
+    let _ = writeln!(s, "Minimize");
+    let _ = writeln!(s, " obj: {}", objective_text(form, names));
+    let _ = writeln!(s, "Subject To");
+    for (n, line) in row_names.iter().zip(&bodies) {
+        let _ = writeln!(s, " {n}: {line}");
+    }
+    write_bounds(&mut s, form, names);
+    write_integers(&mut s, form, names);
+    let _ = writeln!(s, "End");
+    s
+}
+
+/// Each row's name and `body (<=|>=|=) rhs`. LP readers disagree on `lo <= a·x <= hi` (HiGHS
+/// rejects it): a range becomes two rows, `name#lo` and `name#hi`.
+fn row_bodies(form: &MilpForm, names: &[String]) -> (Vec<String>, Vec<String>) {
     let rows = form.a.rows();
     let mut orig_rows: Vec<String> = Vec::new();
     let mut bodies: Vec<String> = Vec::new();
@@ -105,26 +138,11 @@ pub fn write_lp(form: &MilpForm) -> String {
             push(format!("{orig}#hi"), format!("{body} <= {}", lp_num(hi)));
         }
     }
-    let row_names = lp_names(&orig_rows);
-    let row_lines: Vec<(String, String)> = row_names.iter().cloned().zip(bodies).collect();
-    let mut s = String::new();
-    let _ = writeln!(s, "\\ strider model {}", form.name);
-    for (safe, orig) in names
-        .iter()
-        .zip(&form.col_names)
-        .chain(row_names.iter().zip(&orig_rows))
-    {
-        if safe != orig {
-            let _ = writeln!(s, "\\ name {safe} = {orig}");
-        }
-    }
-    if form.negated {
-        let _ = writeln!(
-            s,
-            "\\ the model maximises; this file minimises the negated objective"
-        );
-    }
-    let _ = writeln!(s, "Minimize");
+    (orig_rows, bodies)
+}
+
+/// `c·x + [ Q_ii x_i ^ 2 + 2 Q_ij x_i * x_j ] / 2 ± offset` (`0 x₀` when empty).
+fn objective_text(form: &MilpForm, names: &[String]) -> String {
     let lin: Vec<(usize, f64)> = form
         .c
         .iter()
@@ -172,11 +190,12 @@ pub fn write_lp(form: &MilpForm) -> String {
     if obj.is_empty() {
         obj = format!("0 {}", names.first().map(String::as_str).unwrap_or(""));
     }
-    let _ = writeln!(s, " obj: {obj}");
-    let _ = writeln!(s, "Subject To");
-    for (n, line) in &row_lines {
-        let _ = writeln!(s, " {n}: {line}");
-    }
+    obj
+}
+
+/// `Bounds`: explicitly unless `[0, +∞)`; a column in no row and not in the objective is
+/// declared with `>= 0` all the same.
+fn write_bounds(s: &mut String, form: &MilpForm, names: &[String]) {
     let _ = writeln!(s, "Bounds");
     let mut used: Vec<bool> = (0..form.num_cols())
         .map(|j| form.a.col_ptr[j + 1] > form.a.col_ptr[j] || form.c[j] != 0.0)
@@ -200,12 +219,17 @@ pub fn write_lp(form: &MilpForm) -> String {
             let _ = writeln!(s, " {n} >= 0");
         }
     }
+}
+
+/// `General` (integer columns other than `[0, 1]`) and `Binary` (integer `[0, 1]` columns).
+fn write_integers(s: &mut String, form: &MilpForm, names: &[String]) {
+    let binary = |j: usize| form.col_lo[j] == 0.0 && form.col_hi[j] == 1.0;
     let ints: Vec<&str> = (0..form.num_cols())
-        .filter(|&j| form.integrality[j] && !(form.col_lo[j] == 0.0 && form.col_hi[j] == 1.0))
+        .filter(|&j| form.integrality[j] && !binary(j))
         .map(|j| names[j].as_str())
         .collect();
     let bins: Vec<&str> = (0..form.num_cols())
-        .filter(|&j| form.integrality[j] && form.col_lo[j] == 0.0 && form.col_hi[j] == 1.0)
+        .filter(|&j| form.integrality[j] && binary(j))
         .map(|j| names[j].as_str())
         .collect();
     if !ints.is_empty() {
@@ -214,8 +238,6 @@ pub fn write_lp(form: &MilpForm) -> String {
     if !bins.is_empty() {
         let _ = writeln!(s, "Binary\n {}", bins.join(" "));
     }
-    let _ = writeln!(s, "End");
-    s
 }
 
 impl Model {
@@ -343,7 +365,7 @@ enum Section {
 /// Variables and rows as read, before the model is built.
 #[derive(Default)]
 struct LpData {
-    vars: indexmap::IndexMap<String, LpVar>,
+    vars: IndexMap<String, LpVar>,
     rows: Vec<LpRow>,
     obj_lin: Vec<(usize, f64)>,
     obj_quad: Vec<(usize, usize, f64)>,
@@ -505,46 +527,70 @@ impl Parser {
             None => Err(lp_err(line, format!("{what}: unexpected end of file"))),
         }
     }
+    /// True when the token after the current one is `:` (the current one is a label).
+    fn label_next(&self) -> bool {
+        matches!(
+            self.peek_at(1),
+            Some(Token {
+                tok: Tok::Op(":"),
+                ..
+            })
+        )
+    }
+    /// True at `<=`, `>=` or `=`.
+    fn at_comparison(&self) -> bool {
+        self.is_op("<=") || self.is_op(">=") || self.is_op("=")
+    }
+    /// A run of `+` and `-`: the sign they make, and whether there was any.
+    fn signs(&mut self) -> (f64, bool) {
+        let mut sign = 1.0;
+        let mut signed = false;
+        while self.is_op("+") || self.is_op("-") {
+            if self.is_op("-") {
+                sign = -sign;
+            }
+            signed = true;
+            self.bump();
+        }
+        (sign, signed)
+    }
+    /// An optional number (and `*`) after the signs: the coefficient and whether a number was
+    /// there.
+    fn coefficient(&mut self, sign: f64) -> (f64, bool) {
+        if let Some(Token {
+            tok: Tok::Num(v), ..
+        }) = self.peek()
+        {
+            let coef = sign * *v;
+            self.bump();
+            if self.is_op("*") {
+                self.bump();
+            }
+            return (coef, true);
+        }
+        (sign, false)
+    }
     /// A linear expression (and, where `quad` is allowed, `[ … ]` or `[ … ] / 2` parts) up to a
     /// comparison operator, a section keyword or the end. Returns the constant as well.
     fn expression(
         &mut self,
         data: &mut LpData,
         what: &str,
-        quad: Option<&mut Vec<(usize, usize, f64)>>,
+        mut quad: Option<&mut Vec<(usize, usize, f64)>>,
     ) -> Result<(Vec<(usize, f64)>, f64)> {
         let mut terms = Vec::new();
         let mut constant = 0.0;
-        let mut quad = quad;
         let mut first = true;
         loop {
-            if self.at_section() || self.peek().is_none() {
-                break;
-            }
-            if self.is_op("<=") || self.is_op(">=") || self.is_op("=") {
+            if self.at_section() || self.peek().is_none() || self.at_comparison() {
                 break;
             }
             // A label `name:` starts the next constraint (expressions cannot contain `:`).
-            if matches!(
-                self.peek_at(1),
-                Some(Token {
-                    tok: Tok::Op(":"),
-                    ..
-                })
-            ) && !terms.is_empty()
-            {
+            if self.label_next() && !terms.is_empty() {
                 break;
             }
             let line = self.line();
-            let mut sign = 1.0;
-            let mut signed = false;
-            while self.is_op("+") || self.is_op("-") {
-                if self.is_op("-") {
-                    sign = -sign;
-                }
-                signed = true;
-                self.bump();
-            }
+            let (sign, signed) = self.signs();
             if !signed && !first {
                 let t = self.peek().map(|t| describe(&t.tok)).unwrap_or_default();
                 return Err(lp_err(
@@ -553,34 +599,14 @@ impl Parser {
                 ));
             }
             first = false;
-            let mut coef = sign;
-            let mut has_num = false;
-            if let Some(Token {
-                tok: Tok::Num(v), ..
-            }) = self.peek()
-            {
-                coef *= *v;
-                has_num = true;
-                self.bump();
-                if self.is_op("*") {
-                    self.bump();
-                }
-            }
+            let (coef, has_num) = self.coefficient(sign);
             if self.is_op("->") {
                 return Err(lp_err(line, "indicator constraints are not supported"));
             }
             let ends = self.peek().is_none()
                 || self.at_section()
-                || self.is_op("<=")
-                || self.is_op(">=")
-                || self.is_op("=")
-                || matches!(
-                    self.peek_at(1),
-                    Some(Token {
-                        tok: Tok::Op(":"),
-                        ..
-                    })
-                );
+                || self.at_comparison()
+                || self.label_next();
             if ends {
                 if has_num {
                     constant += coef;
@@ -589,28 +615,7 @@ impl Parser {
                 return Err(lp_err(line, format!("{what}: dangling sign at the end")));
             }
             match self.peek().map(|t| t.tok.clone()) {
-                Some(Tok::Op("[")) => {
-                    let line = self.line();
-                    self.bump();
-                    let Some(q) = quad.as_deref_mut() else {
-                        return Err(lp_err(
-                            line,
-                            format!("{what}: quadratic terms are only supported in the objective"),
-                        ));
-                    };
-                    let mut part = Vec::new();
-                    self.quadratic(data, &mut part)?;
-                    let mut scale = coef;
-                    if self.is_op("/") {
-                        self.bump();
-                        let d = self.number("the divisor after `]`")?;
-                        if d == 0.0 || !d.is_finite() {
-                            return Err(lp_err(line, "`[ … ] / d` needs a finite non-zero d"));
-                        }
-                        scale /= d;
-                    }
-                    q.extend(part.into_iter().map(|(i, j, v)| (i, j, v * scale)));
-                }
+                Some(Tok::Op("[")) => self.bracket(data, what, coef, quad.as_deref_mut())?,
                 Some(Tok::Name(n)) if !(has_num && infinite_name(&n)) => {
                     self.bump();
                     if self.is_op("^") || self.is_op("*") {
@@ -630,6 +635,37 @@ impl Parser {
             }
         }
         Ok((terms, constant))
+    }
+    /// `[ … ]` or `[ … ] / d` at the current `[`, scaled by `coef / d`, into `quad` (only the
+    /// objective has one).
+    fn bracket(
+        &mut self,
+        data: &mut LpData,
+        what: &str,
+        coef: f64,
+        quad: Option<&mut Vec<(usize, usize, f64)>>,
+    ) -> Result<()> {
+        let line = self.line();
+        self.bump();
+        let Some(q) = quad else {
+            return Err(lp_err(
+                line,
+                format!("{what}: quadratic terms are only supported in the objective"),
+            ));
+        };
+        let mut part = Vec::new();
+        self.quadratic(data, &mut part)?;
+        let mut scale = coef;
+        if self.is_op("/") {
+            self.bump();
+            let d = self.number("the divisor after `]`")?;
+            if d == 0.0 || !d.is_finite() {
+                return Err(lp_err(line, "`[ … ] / d` needs a finite non-zero d"));
+            }
+            scale /= d;
+        }
+        q.extend(part.into_iter().map(|(i, j, v)| (i, j, v * scale)));
+        Ok(())
     }
     /// The inside of `[ … ]` up to and including `]`: `c x ^ 2` and `c x * y` terms.
     fn quadratic(&mut self, data: &mut LpData, out: &mut Vec<(usize, usize, f64)>) -> Result<()> {
@@ -807,101 +843,116 @@ fn parse_constraints(p: &mut Parser, data: &mut LpData) -> Result<()> {
     Ok(())
 }
 
+/// True when the bound entry at the current token starts with its value (`-1 <= x`, `-inf <= x`).
+fn value_first(p: &Parser) -> bool {
+    let mut k = 0;
+    while matches!(
+        p.peek_at(k),
+        Some(Token {
+            tok: Tok::Op("+" | "-"),
+            ..
+        })
+    ) {
+        k += 1;
+    }
+    match p.peek_at(k) {
+        Some(Token {
+            tok: Tok::Num(_), ..
+        }) => true,
+        Some(Token {
+            tok: Tok::Name(n), ..
+        }) => k > 0 && infinite_name(n),
+        _ => false,
+    }
+}
+
+/// Applies `x op v` (the variable on the left) or `v op x` to the bounds of variable `j`.
+fn set_bound(data: &mut LpData, j: usize, op: &str, v: f64, var_left: bool) {
+    let b = &mut data.vars[j];
+    let op = match (op, var_left) {
+        ("<=", false) => ">=",
+        (">=", false) => "<=",
+        (o, _) => o,
+    };
+    match op {
+        "<=" => {
+            b.hi = v;
+            b.hi_set = true;
+        }
+        ">=" => {
+            b.lo = v;
+            b.lo_set = true;
+        }
+        _ => {
+            b.lo = v;
+            b.hi = v;
+            b.lo_set = true;
+            b.hi_set = true;
+        }
+    }
+}
+
+/// `v op x` and `v op x op w`.
+fn bound_value_first(p: &mut Parser, data: &mut LpData, line: usize) -> Result<()> {
+    let v = p.number("bound")?;
+    let op = p.comparison("bound")?;
+    let j = match p.bump().map(|t| t.tok) {
+        Some(Tok::Name(n)) => data.var(&n, line),
+        _ => {
+            return Err(lp_err(
+                line,
+                "bound: expected a variable after the comparison",
+            ))
+        }
+    };
+    set_bound(data, j, op, v, false);
+    if p.at_comparison() {
+        let op2 = p.comparison("bound")?;
+        let w = p.number("bound")?;
+        set_bound(data, j, op2, w, true);
+    }
+    Ok(())
+}
+
+/// `x op v` and `x free`; `false` at the end of the file.
+fn bound_variable_first(p: &mut Parser, data: &mut LpData, line: usize) -> Result<bool> {
+    let j = match p.bump().map(|t| t.tok) {
+        Some(Tok::Name(n)) => data.var(&n, line),
+        Some(t) => {
+            return Err(lp_err(
+                line,
+                format!("bound: expected a variable, found {}", describe(&t)),
+            ))
+        }
+        None => return Ok(false),
+    };
+    if let Some(Token {
+        tok: Tok::Name(w), ..
+    }) = p.peek()
+    {
+        if w.eq_ignore_ascii_case("free") {
+            p.bump();
+            let b = &mut data.vars[j];
+            b.lo = f64::NEG_INFINITY;
+            b.hi = f64::INFINITY;
+            b.lo_set = true;
+            b.hi_set = true;
+            return Ok(true);
+        }
+    }
+    let op = p.comparison("bound")?;
+    let v = p.number("bound")?;
+    set_bound(data, j, op, v, true);
+    Ok(true)
+}
+
 fn parse_bounds(p: &mut Parser, data: &mut LpData) -> Result<()> {
     while p.peek().is_some() && !p.at_section() {
         let line = p.line();
-        let value_first = {
-            let mut k = 0;
-            while matches!(
-                p.peek_at(k),
-                Some(Token {
-                    tok: Tok::Op("+" | "-"),
-                    ..
-                })
-            ) {
-                k += 1;
-            }
-            match p.peek_at(k) {
-                Some(Token {
-                    tok: Tok::Num(_), ..
-                }) => true,
-                Some(Token {
-                    tok: Tok::Name(n), ..
-                }) => k > 0 && infinite_name(n),
-                _ => false,
-            }
-        };
-        let set = |data: &mut LpData, j: usize, op: &str, v: f64, var_left: bool| {
-            let b = &mut data.vars[j];
-            // `x op v` with the variable on the left, or `v op x`.
-            let op = match (op, var_left) {
-                ("<=", false) => ">=",
-                (">=", false) => "<=",
-                (o, _) => o,
-            };
-            match op {
-                "<=" => {
-                    b.hi = v;
-                    b.hi_set = true;
-                }
-                ">=" => {
-                    b.lo = v;
-                    b.lo_set = true;
-                }
-                _ => {
-                    b.lo = v;
-                    b.hi = v;
-                    b.lo_set = true;
-                    b.hi_set = true;
-                }
-            }
-        };
-        if value_first {
-            let v = p.number("bound")?;
-            let op = p.comparison("bound")?;
-            let j = match p.bump().map(|t| t.tok) {
-                Some(Tok::Name(n)) => data.var(&n, line),
-                _ => {
-                    return Err(lp_err(
-                        line,
-                        "bound: expected a variable after the comparison",
-                    ))
-                }
-            };
-            set(data, j, op, v, false);
-            if p.is_op("<=") || p.is_op(">=") || p.is_op("=") {
-                let op2 = p.comparison("bound")?;
-                let w = p.number("bound")?;
-                set(data, j, op2, w, true);
-            }
-        } else {
-            let j = match p.bump().map(|t| t.tok) {
-                Some(Tok::Name(n)) => data.var(&n, line),
-                Some(t) => {
-                    return Err(lp_err(
-                        line,
-                        format!("bound: expected a variable, found {}", describe(&t)),
-                    ))
-                }
-                None => break,
-            };
-            if let Some(Token {
-                tok: Tok::Name(w), ..
-            }) = p.peek()
-            {
-                if w.eq_ignore_ascii_case("free") {
-                    p.bump();
-                    let b = &mut data.vars[j];
-                    b.lo = f64::NEG_INFINITY;
-                    b.hi = f64::INFINITY;
-                    b.lo_set = true;
-                    b.hi_set = true;
-                    continue;
-                }
-            }
-            let op = p.comparison("bound")?;
-            let v = p.number("bound")?;
-            set(data, j, op, v, true);
+        if value_first(p) {
+            bound_value_first(p, data, line)?;
+        } else if !bound_variable_first(p, data, line)? {
+            break;
         }
     }
     Ok(())
@@ -924,6 +975,44 @@ fn parse_names(p: &mut Parser, data: &mut LpData, kind: VarKind) -> Result<()> {
             None => break,
         }
     }
+    Ok(())
+}
+
+/// Skips the header of a section this reader refuses (`semi-continuous`, `sos`, …) at the
+/// current token; true when the section is empty (HiGHS writes `semi` and `sos` headers with
+/// nothing under them), which is harmless. One with entries is refused by the caller.
+fn skip_unsupported_header(p: &mut Parser) -> bool {
+    p.bump();
+    while p.is_op("-")
+        || matches!(p.peek(), Some(Token { tok: Tok::Name(n), .. }) if n.eq_ignore_ascii_case("continuous") || n.eq_ignore_ascii_case("constraints") || n.eq_ignore_ascii_case("cuts"))
+    {
+        p.bump();
+    }
+    p.peek().is_none() || p.at_section()
+}
+
+/// The objective after its keyword: an optional `name:` label, then the expression.
+fn parse_objective(p: &mut Parser, data: &mut LpData) -> Result<()> {
+    if let (
+        Some(Token {
+            tok: Tok::Name(_), ..
+        }),
+        Some(Token {
+            tok: Tok::Op(":"), ..
+        }),
+    ) = (p.peek(), p.peek_at(1))
+    {
+        p.bump();
+        p.bump();
+    }
+    let mut quad = Vec::new();
+    let (lin, c) = p.expression(data, "objective", Some(&mut quad))?;
+    if p.at_comparison() {
+        return Err(lp_err(p.line(), "objective: unexpected comparison"));
+    }
+    data.obj_lin = lin;
+    data.obj_quad = quad;
+    data.obj_const = c;
     Ok(())
 }
 
@@ -959,15 +1048,7 @@ pub fn read_lp(text: &str) -> Result<Model> {
     while p.peek().is_some() {
         let line = p.line();
         if let Some(msg) = p.unsupported_section() {
-            // An empty section (HiGHS writes `semi` and `sos` headers with nothing under them)
-            // is harmless; one with entries is refused.
-            p.bump();
-            while p.is_op("-")
-                || matches!(p.peek(), Some(Token { tok: Tok::Name(n), .. }) if n.eq_ignore_ascii_case("continuous") || n.eq_ignore_ascii_case("constraints") || n.eq_ignore_ascii_case("cuts"))
-            {
-                p.bump();
-            }
-            if p.peek().is_none() || p.at_section() {
+            if skip_unsupported_header(&mut p) {
                 continue;
             }
             return Err(lp_err(line, msg));
@@ -989,26 +1070,7 @@ pub fn read_lp(text: &str) -> Result<Model> {
                 }
                 seen_objective = true;
                 data.sense = sense;
-                if let (
-                    Some(Token {
-                        tok: Tok::Name(_), ..
-                    }),
-                    Some(Token {
-                        tok: Tok::Op(":"), ..
-                    }),
-                ) = (p.peek(), p.peek_at(1))
-                {
-                    p.bump();
-                    p.bump();
-                }
-                let mut quad = Vec::new();
-                let (lin, c) = p.expression(&mut data, "objective", Some(&mut quad))?;
-                if p.is_op("<=") || p.is_op(">=") || p.is_op("=") {
-                    return Err(lp_err(p.line(), "objective: unexpected comparison"));
-                }
-                data.obj_lin = lin;
-                data.obj_quad = quad;
-                data.obj_const = c;
+                parse_objective(&mut p, &mut data)?;
             }
             Section::Constraints => parse_constraints(&mut p, &mut data)?,
             Section::Bounds => parse_bounds(&mut p, &mut data)?,
@@ -1031,29 +1093,56 @@ pub fn read_lp(text: &str) -> Result<Model> {
     build_lp_model(data, &comments)
 }
 
-fn build_lp_model(mut data: LpData, comments: &[String]) -> Result<Model> {
-    // strider's own comments: original names and the maximisation.
-    let mut rename: indexmap::IndexMap<String, String> = indexmap::IndexMap::new();
-    let mut model_name = String::from("lp");
-    let mut negated = false;
-    for c in comments {
-        let c = c.trim();
-        if let Some(rest) = c.strip_prefix("name ") {
-            if let Some((safe, orig)) = rest.split_once(" = ") {
-                let orig = orig.trim();
-                if !orig.is_empty() && !orig.contains(char::is_whitespace) {
-                    rename.insert(safe.trim().to_string(), orig.to_string());
+/// What strider's own comments say: original names by LP name, the model's name, and whether
+/// the model maximises.
+struct WriterNotes {
+    rename: IndexMap<String, String>,
+    model_name: String,
+    negated: bool,
+}
+
+impl WriterNotes {
+    fn read(comments: &[String]) -> Self {
+        let mut notes = WriterNotes {
+            rename: IndexMap::new(),
+            model_name: String::from("lp"),
+            negated: false,
+        };
+        for c in comments {
+            let c = c.trim();
+            if let Some(rest) = c.strip_prefix("name ") {
+                if let Some((safe, orig)) = rest.split_once(" = ") {
+                    let orig = orig.trim();
+                    if !orig.is_empty() && !orig.contains(char::is_whitespace) {
+                        notes
+                            .rename
+                            .insert(safe.trim().to_string(), orig.to_string());
+                    }
                 }
+            } else if let Some(rest) = c.strip_prefix("strider model ") {
+                if !rest.trim().is_empty() && !rest.contains(char::is_whitespace) {
+                    notes.model_name = rest.trim().to_string();
+                }
+            } else if c
+                .starts_with("the model maximises; this file minimises the negated objective")
+            {
+                notes.negated = true;
             }
-        } else if let Some(rest) = c.strip_prefix("strider model ") {
-            if !rest.trim().is_empty() && !rest.contains(char::is_whitespace) {
-                model_name = rest.trim().to_string();
-            }
-        } else if c.starts_with("the model maximises; this file minimises the negated objective") {
-            negated = true;
         }
+        notes
     }
-    let mut model = Model::new(model_name);
+    /// The original name of LP name `name`.
+    fn original(&self, name: &str) -> String {
+        self.rename
+            .get(name)
+            .cloned()
+            .unwrap_or_else(|| name.to_string())
+    }
+}
+
+/// The variables, with the binaries' bounds and checked intervals, under their original names
+/// (the LP name when the original clashes).
+fn lp_variables(data: &mut LpData, notes: &WriterNotes, model: &mut Model) -> Result<Vec<Var>> {
     let mut vars = Vec::with_capacity(data.vars.len());
     for (name, v) in &mut data.vars {
         let line = v.line;
@@ -1081,8 +1170,7 @@ fn build_lp_model(mut data: LpData, comments: &[String]) -> Result<Model> {
                 ),
             ));
         }
-        let wanted = rename.get(name).cloned().unwrap_or_else(|| name.clone());
-        let var = match model.add_var(wanted, v.kind, v.lo, v.hi) {
+        let var = match model.add_var(notes.original(name), v.kind, v.lo, v.hi) {
             Ok(x) => x,
             Err(ModelError::DuplicateName { .. }) => {
                 model.add_var(name.clone(), v.kind, v.lo, v.hi)?
@@ -1091,23 +1179,25 @@ fn build_lp_model(mut data: LpData, comments: &[String]) -> Result<Model> {
         };
         vars.push(var);
     }
+    Ok(vars)
+}
+
+/// The rows as constraints under their original names; the writer's `name#lo` (>=),
+/// `name#hi` (<=) pair becomes one range row again.
+fn lp_constraints(
+    data: &LpData,
+    notes: &WriterNotes,
+    vars: &[Var],
+    model: &mut Model,
+) -> Result<()> {
     let expr =
         |terms: &[(usize, f64)]| LinExpr::from_terms(terms.iter().map(|&(j, a)| (vars[j], a)));
     let mut k = 0;
     while k < data.rows.len() {
         let r = &data.rows[k];
-        let name = rename
-            .get(&r.name)
-            .cloned()
-            .unwrap_or_else(|| r.name.clone());
-        let (lo, mut hi, mut name) = (r.lo, r.hi, name);
-        // The writer's `name#lo` (>=), `name#hi` (<=) pair is one range row.
+        let (lo, mut hi, mut name) = (r.lo, r.hi, notes.original(&r.name));
         if let (Some(base), Some(next)) = (name.strip_suffix("#lo"), data.rows.get(k + 1)) {
-            let next_name = rename
-                .get(&next.name)
-                .cloned()
-                .unwrap_or_else(|| next.name.clone());
-            if next_name == format!("{base}#hi")
+            if notes.original(&next.name) == format!("{base}#hi")
                 && canonical_terms(&next.terms) == canonical_terms(&r.terms)
                 && hi == f64::INFINITY
                 && next.lo == f64::NEG_INFINITY
@@ -1127,7 +1217,15 @@ fn build_lp_model(mut data: LpData, comments: &[String]) -> Result<Model> {
         }
         k += 1;
     }
-    let sign = if negated { -1.0 } else { 1.0 };
+    Ok(())
+}
+
+fn build_lp_model(mut data: LpData, comments: &[String]) -> Result<Model> {
+    let notes = WriterNotes::read(comments);
+    let mut model = Model::new(notes.model_name.clone());
+    let vars = lp_variables(&mut data, &notes, &mut model)?;
+    lp_constraints(&data, &notes, &vars, &mut model)?;
+    let sign = if notes.negated { -1.0 } else { 1.0 };
     let mut obj = QuadExpr::from(LinExpr::constant(sign * data.obj_const));
     let mut lin = LinExpr::new();
     for &(j, a) in &data.obj_lin {
@@ -1137,7 +1235,7 @@ fn build_lp_model(mut data: LpData, comments: &[String]) -> Result<Model> {
     for &(i, j, a) in &data.obj_quad {
         obj.add_quad_term(vars[i], vars[j], sign * a);
     }
-    let sense = match (data.sense, negated) {
+    let sense = match (data.sense, notes.negated) {
         (ObjectiveSense::Minimize, true) => ObjectiveSense::Maximize,
         (s, _) => s,
     };

@@ -44,14 +44,30 @@ pub fn write_mps(form: &MilpForm) -> String {
             &form.name
         }
     );
-    let _ = writeln!(s, "ROWS");
     // The objective row's name must not be a constraint's.
     let mut obj = String::from("obj");
     while form.row_names.contains(&obj) {
         obj.push('_');
     }
-    let _ = writeln!(s, " N {obj}");
-    let kinds: Vec<char> = (0..form.num_rows())
+    let kinds = row_kinds(form);
+    write_rows(&mut s, form, &obj, &kinds);
+    write_columns(&mut s, form, &obj);
+    write_rhs_and_ranges(&mut s, form, &obj, &kinds);
+    write_bounds(&mut s, form);
+    if !form.q.is_empty() {
+        let _ = writeln!(s, "QUADOBJ");
+        for &(i, j, v) in &form.q {
+            let _ = writeln!(s, " {} {} {}", form.col_names[i], form.col_names[j], num(v));
+        }
+    }
+    let _ = writeln!(s, "ENDATA");
+    s
+}
+
+/// The MPS type of every row: `E` (equality), `L` (`≤` only), else `G` (with a range when
+/// both sides are finite).
+fn row_kinds(form: &MilpForm) -> Vec<char> {
+    (0..form.num_rows())
         .map(|i| {
             let (lo, hi) = (form.row_lo[i], form.row_hi[i]);
             if lo == hi {
@@ -62,10 +78,21 @@ pub fn write_mps(form: &MilpForm) -> String {
                 'G'
             }
         })
-        .collect();
+        .collect()
+}
+
+/// `ROWS`: the objective row `obj`, then every row with its type.
+fn write_rows(s: &mut String, form: &MilpForm, obj: &str, kinds: &[char]) {
+    let _ = writeln!(s, "ROWS");
+    let _ = writeln!(s, " N {obj}");
     for i in 0..form.num_rows() {
         let _ = writeln!(s, " {} {}", kinds[i], form.row_names[i]);
     }
+}
+
+/// `COLUMNS`: each column's objective and matrix entries (a column in neither gets an explicit
+/// 0 on the objective), integer runs between `MARKER` lines.
+fn write_columns(s: &mut String, form: &MilpForm, obj: &str) {
     let _ = writeln!(s, "COLUMNS");
     let mut in_int = false;
     let mut marker = 0;
@@ -102,6 +129,11 @@ pub fn write_mps(form: &MilpForm) -> String {
     if in_int {
         let _ = writeln!(s, " MARKER{marker} 'MARKER' 'INTEND'");
     }
+}
+
+/// `RHS` (the objective's is the negated offset) and `RANGES` (`R = hi − lo` on two-sided `G`
+/// rows).
+fn write_rhs_and_ranges(s: &mut String, form: &MilpForm, obj: &str, kinds: &[char]) {
     let _ = writeln!(s, "RHS");
     if form.offset != 0.0 {
         let _ = writeln!(s, " RHS {obj} {}", num(-form.offset));
@@ -129,6 +161,11 @@ pub fn write_mps(form: &MilpForm) -> String {
             );
         }
     }
+}
+
+/// `BOUNDS`: every column that is not `[0, +∞)`, and every integer column (so a reader does not
+/// take it for a binary).
+fn write_bounds(s: &mut String, form: &MilpForm) {
     let _ = writeln!(s, "BOUNDS");
     for j in 0..form.num_cols() {
         let (lo, hi) = (form.col_lo[j], form.col_hi[j]);
@@ -152,14 +189,6 @@ pub fn write_mps(form: &MilpForm) -> String {
             }
         }
     }
-    if !form.q.is_empty() {
-        let _ = writeln!(s, "QUADOBJ");
-        for &(i, j, v) in &form.q {
-            let _ = writeln!(s, " {} {} {}", form.col_names[i], form.col_names[j], num(v));
-        }
-    }
-    let _ = writeln!(s, "ENDATA");
-    s
 }
 
 impl Model {
@@ -214,29 +243,7 @@ fn parse_coef(tok: &str, line: usize) -> Result<f64> {
 /// integer column with no `BOUNDS` entry is binary. Semi-continuous bounds (`SC`, `SI`) are
 /// rejected with an error naming the column.
 pub fn read_mps(text: &str) -> Result<MilpForm> {
-    let err = |line: usize, message: String| ModelError::Parse {
-        format: "MPS",
-        line,
-        message,
-    };
-    let mut name = String::from("model");
-    let mut section = "";
-    let mut obj_row: Option<String> = None;
-    let mut rows: IndexMap<String, (char, f64, f64)> = IndexMap::new(); // kind, lo, hi
-    let mut cols: IndexMap<String, usize> = IndexMap::new();
-    let mut c: Vec<f64> = Vec::new();
-    let mut integ: Vec<bool> = Vec::new();
-    let mut lo: Vec<f64> = Vec::new();
-    let mut hi: Vec<f64> = Vec::new();
-    let mut bounded: Vec<bool> = Vec::new();
-    let mut lo_set: Vec<bool> = Vec::new();
-    let mut trip: Vec<(usize, usize, f64)> = Vec::new();
-    let mut q: Vec<(usize, usize, f64)> = Vec::new();
-    let mut rhs: IndexMap<String, f64> = IndexMap::new();
-    let mut ranges: IndexMap<String, (f64, usize)> = IndexMap::new(); // value, line
-    let mut in_int = false;
-    let mut offset = 0.0;
-    let mut maximize = false;
+    let mut r = MpsReader::default();
     for (ln0, raw) in text.lines().enumerate() {
         let ln = ln0 + 1;
         if raw.starts_with('*') || raw.trim().is_empty() {
@@ -244,285 +251,397 @@ pub fn read_mps(text: &str) -> Result<MilpForm> {
         }
         let toks: Vec<&str> = raw.split_whitespace().collect();
         if !raw.starts_with(' ') && !raw.starts_with('\t') {
-            section = match toks[0] {
-                "NAME" => {
-                    if let Some(n) = toks.get(1) {
-                        name = n.to_string();
-                    }
-                    "NAME"
-                }
-                "OBJSENSE" => {
-                    if toks.get(1).is_some_and(|t| {
-                        t.eq_ignore_ascii_case("MAX") || t.eq_ignore_ascii_case("MAXIMIZE")
-                    }) {
-                        maximize = true;
-                    }
-                    "OBJSENSE"
-                }
-                "ROWS" => "ROWS",
-                "COLUMNS" => "COLUMNS",
-                "RHS" => "RHS",
-                "RANGES" => "RANGES",
-                "BOUNDS" => "BOUNDS",
-                "QUADOBJ" | "QMATRIX" => toks[0],
-                "ENDATA" => break,
-                other => return Err(err(ln, format!("unknown section `{other}`"))),
-            };
+            match r.header(&toks, ln)? {
+                Some(section) => r.section = section,
+                None => break,
+            }
             continue;
         }
-        let mut col_index = |n: &str, integer: bool| -> usize {
-            if let Some(&j) = cols.get(n) {
-                return j;
-            }
-            let j = cols.len();
-            cols.insert(n.to_string(), j);
-            c.push(0.0);
-            integ.push(integer);
-            lo.push(0.0);
-            hi.push(f64::INFINITY);
-            bounded.push(false);
-            lo_set.push(false);
-            j
-        };
-        match section {
+        match r.section {
             "OBJSENSE" => {
                 if toks[0].eq_ignore_ascii_case("MAX") || toks[0].eq_ignore_ascii_case("MAXIMIZE") {
-                    maximize = true;
+                    r.maximize = true;
                 }
             }
-            "ROWS" => {
-                if toks.len() < 2 {
-                    return Err(err(ln, "ROWS entry needs a type and a name".into()));
-                }
-                let kind = toks[0].chars().next().unwrap_or('?').to_ascii_uppercase();
-                match kind {
-                    'N' => {
-                        if obj_row.is_none() {
-                            obj_row = Some(toks[1].to_string());
-                        }
-                    }
-                    'E' | 'L' | 'G' => {
-                        rows.insert(toks[1].to_string(), (kind, 0.0, 0.0));
-                    }
-                    _ => return Err(err(ln, format!("unknown row type `{}`", toks[0]))),
-                }
+            "ROWS" => r.row(&toks, ln)?,
+            "COLUMNS" => r.column(&toks, ln)?,
+            "RHS" | "RANGES" => r.rhs_or_range(&toks, ln)?,
+            "BOUNDS" => r.bound(&toks, ln)?,
+            "QUADOBJ" | "QMATRIX" => r.quadratic(&toks, ln)?,
+            _ => {
+                return Err(mps_err(
+                    ln,
+                    format!("data outside a section: `{}`", raw.trim()),
+                ))
             }
-            "COLUMNS" => {
-                if toks.len() >= 3
-                    && toks[1].trim_matches('\'') == "MARKER"
-                    && (toks[2].contains("INTORG") || toks[2].contains("INTEND"))
-                {
-                    in_int = toks[2].contains("INTORG");
-                    continue;
-                }
-                if toks.len() < 3 || toks.len().is_multiple_of(2) {
-                    return Err(err(
-                        ln,
-                        "COLUMNS entry needs a column and (row, value) pairs".into(),
-                    ));
-                }
-                let j = col_index(toks[0], in_int);
-                for pair in toks[1..].chunks(2) {
-                    let v = parse_coef(pair[1], ln)?;
-                    if Some(pair[0]) == obj_row.as_deref() {
-                        c[j] += v;
-                    } else if let Some(i) = rows.get_index_of(pair[0]) {
-                        trip.push((i, j, v));
-                    } else {
-                        return Err(err(ln, format!("unknown row `{}`", pair[0])));
-                    }
-                }
-            }
-            "RHS" | "RANGES" => {
-                let body = if toks.len() % 2 == 1 {
-                    &toks[1..]
-                } else {
-                    &toks[..]
-                };
-                for pair in body.chunks(2) {
-                    if pair.len() < 2 {
-                        return Err(err(ln, "expected (row, value) pairs".into()));
-                    }
-                    let v = parse_num(pair[1], ln)?;
-                    if section == "RHS" && Some(pair[0]) == obj_row.as_deref() {
-                        offset = -parse_coef(pair[1], ln)?;
-                    } else if !rows.contains_key(pair[0]) {
-                        return Err(err(ln, format!("unknown row `{}`", pair[0])));
-                    } else if section == "RHS" {
-                        rhs.insert(pair[0].to_string(), v);
-                    } else {
-                        ranges.insert(pair[0].to_string(), (v, ln));
-                    }
-                }
-            }
-            "BOUNDS" => {
-                let btype = toks[0].to_ascii_uppercase();
-                let needs_value = matches!(btype.as_str(), "UP" | "UI" | "LO" | "LI" | "FX");
-                // The bound-set name may be omitted (`UP x 4`, `FR x`): then the column is the
-                // second field.
-                let omitted = if needs_value {
-                    toks.len() == 3 && cols.contains_key(toks[1]) && !cols.contains_key(toks[2])
-                } else {
-                    toks.len() == 2
-                };
-                let (ci, vi) = if omitted { (1, 2) } else { (2, 3) };
-                if toks.len() <= ci {
-                    return Err(err(
-                        ln,
-                        "BOUNDS entry needs a type, a set name and a column".into(),
-                    ));
-                }
-                let j = *cols
-                    .get(toks[ci])
-                    .ok_or_else(|| err(ln, format!("unknown column `{}`", toks[ci])))?;
-                let val = || toks.get(vi).map(|t| parse_num(t, ln)).transpose();
-                let need = |v: Option<f64>| {
-                    v.ok_or_else(|| err(ln, format!("bound type {btype} needs a value")))
-                };
-                match btype.as_str() {
-                    "UP" | "UI" => {
-                        let v = need(val()?)?;
-                        // A negative upper bound on a column whose lower bound is still the
-                        // default 0 makes the lower bound −∞ (the convention of CPLEX and HiGHS).
-                        if v < 0.0 && lo[j] == 0.0 && !lo_set[j] {
-                            lo[j] = f64::NEG_INFINITY;
-                        }
-                        hi[j] = v;
-                        if btype == "UI" {
-                            integ[j] = true;
-                        }
-                    }
-                    "LO" | "LI" => {
-                        lo[j] = need(val()?)?;
-                        lo_set[j] = true;
-                        if btype == "LI" {
-                            integ[j] = true;
-                        }
-                    }
-                    "FX" => {
-                        let v = need(val()?)?;
-                        lo[j] = v;
-                        hi[j] = v;
-                        lo_set[j] = true;
-                    }
-                    "FR" => {
-                        lo[j] = f64::NEG_INFINITY;
-                        hi[j] = f64::INFINITY;
-                        lo_set[j] = true;
-                    }
-                    "MI" => {
-                        lo[j] = f64::NEG_INFINITY;
-                        lo_set[j] = true;
-                    }
-                    "PL" => hi[j] = f64::INFINITY,
-                    "BV" => {
-                        lo[j] = 0.0;
-                        hi[j] = 1.0;
-                        integ[j] = true;
-                        lo_set[j] = true;
-                    }
-                    "SC" | "SI" => {
-                        return Err(err(
-                            ln,
-                            format!(
-                                "bound type {btype} (semi-continuous column `{}`) is not supported",
-                                toks[ci]
-                            ),
-                        ))
-                    }
-                    other => return Err(err(ln, format!("unknown bound type `{other}`"))),
-                }
-                bounded[j] = true;
-            }
-            "QUADOBJ" | "QMATRIX" => {
-                if toks.len() < 3 {
-                    return Err(err(
-                        ln,
-                        "QUADOBJ entry needs two columns and a value".into(),
-                    ));
-                }
-                let i = *cols
-                    .get(toks[0])
-                    .ok_or_else(|| err(ln, format!("unknown column `{}`", toks[0])))?;
-                let j = *cols
-                    .get(toks[1])
-                    .ok_or_else(|| err(ln, format!("unknown column `{}`", toks[1])))?;
-                let v = parse_coef(toks[2], ln)?;
-                let (a, b) = if i <= j { (i, j) } else { (j, i) };
-                if section == "QMATRIX" && a != b {
-                    // QMATRIX lists both triangles: keep one.
-                    if i < j {
-                        q.push((a, b, v));
-                    }
-                } else {
-                    q.push((a, b, v));
-                }
-            }
-            _ => return Err(err(ln, format!("data outside a section: `{}`", raw.trim()))),
         }
     }
-    let n = cols.len();
-    let mut row_lo = Vec::with_capacity(rows.len());
-    let mut row_hi = Vec::with_capacity(rows.len());
-    for (rname, (kind, _, _)) in &rows {
-        let b = rhs.get(rname).copied().unwrap_or(0.0);
-        let (mut l, mut h) = match kind {
-            'E' => (b, b),
-            'L' => (f64::NEG_INFINITY, b),
-            _ => (b, f64::INFINITY),
+    r.finish()
+}
+
+fn mps_err(line: usize, message: String) -> ModelError {
+    ModelError::Parse {
+        format: "MPS",
+        line,
+        message,
+    }
+}
+
+/// What [`read_mps`] has read so far: the current section, rows by name, columns in
+/// first-appearance order with their data, and the objective.
+struct MpsReader {
+    name: String,
+    section: &'static str,
+    obj_row: Option<String>,
+    /// Row kind (`E`, `L`, `G`) by name, in file order.
+    rows: IndexMap<String, char>,
+    cols: IndexMap<String, usize>,
+    c: Vec<f64>,
+    integ: Vec<bool>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    /// The column has a `BOUNDS` entry.
+    bounded: Vec<bool>,
+    /// The column's lower bound was set explicitly.
+    lo_set: Vec<bool>,
+    trip: Vec<(usize, usize, f64)>,
+    q: Vec<(usize, usize, f64)>,
+    rhs: IndexMap<String, f64>,
+    /// Range value and its line, by row.
+    ranges: IndexMap<String, (f64, usize)>,
+    in_int: bool,
+    offset: f64,
+    maximize: bool,
+}
+
+impl Default for MpsReader {
+    fn default() -> Self {
+        MpsReader {
+            name: String::from("model"),
+            section: "",
+            obj_row: None,
+            rows: IndexMap::new(),
+            cols: IndexMap::new(),
+            c: Vec::new(),
+            integ: Vec::new(),
+            lo: Vec::new(),
+            hi: Vec::new(),
+            bounded: Vec::new(),
+            lo_set: Vec::new(),
+            trip: Vec::new(),
+            q: Vec::new(),
+            rhs: IndexMap::new(),
+            ranges: IndexMap::new(),
+            in_int: false,
+            offset: 0.0,
+            maximize: false,
+        }
+    }
+}
+
+impl MpsReader {
+    /// A section header line: the new section, or `None` at `ENDATA`.
+    fn header(&mut self, toks: &[&str], ln: usize) -> Result<Option<&'static str>> {
+        Ok(Some(match toks[0] {
+            "NAME" => {
+                if let Some(n) = toks.get(1) {
+                    self.name = n.to_string();
+                }
+                "NAME"
+            }
+            "OBJSENSE" => {
+                if toks.get(1).is_some_and(|t| {
+                    t.eq_ignore_ascii_case("MAX") || t.eq_ignore_ascii_case("MAXIMIZE")
+                }) {
+                    self.maximize = true;
+                }
+                "OBJSENSE"
+            }
+            "ROWS" => "ROWS",
+            "COLUMNS" => "COLUMNS",
+            "RHS" => "RHS",
+            "RANGES" => "RANGES",
+            "BOUNDS" => "BOUNDS",
+            "QUADOBJ" => "QUADOBJ",
+            "QMATRIX" => "QMATRIX",
+            "ENDATA" => return Ok(None),
+            other => return Err(mps_err(ln, format!("unknown section `{other}`"))),
+        }))
+    }
+
+    /// The index of column `n`, created (continuous unless `integer`, `[0, +∞)`) if new.
+    fn col_index(&mut self, n: &str, integer: bool) -> usize {
+        if let Some(&j) = self.cols.get(n) {
+            return j;
+        }
+        let j = self.cols.len();
+        self.cols.insert(n.to_string(), j);
+        self.c.push(0.0);
+        self.integ.push(integer);
+        self.lo.push(0.0);
+        self.hi.push(f64::INFINITY);
+        self.bounded.push(false);
+        self.lo_set.push(false);
+        j
+    }
+
+    /// The index of an existing column named by token `tok`.
+    fn known_col(&self, tok: &str, ln: usize) -> Result<usize> {
+        self.cols
+            .get(tok)
+            .copied()
+            .ok_or_else(|| mps_err(ln, format!("unknown column `{tok}`")))
+    }
+
+    /// A `ROWS` entry: `N obj` (the first one is the objective) or `E`/`L`/`G name`.
+    fn row(&mut self, toks: &[&str], ln: usize) -> Result<()> {
+        if toks.len() < 2 {
+            return Err(mps_err(ln, "ROWS entry needs a type and a name".into()));
+        }
+        let kind = toks[0].chars().next().unwrap_or('?').to_ascii_uppercase();
+        match kind {
+            'N' => {
+                if self.obj_row.is_none() {
+                    self.obj_row = Some(toks[1].to_string());
+                }
+            }
+            'E' | 'L' | 'G' => {
+                self.rows.insert(toks[1].to_string(), kind);
+            }
+            _ => return Err(mps_err(ln, format!("unknown row type `{}`", toks[0]))),
+        }
+        Ok(())
+    }
+
+    /// A `COLUMNS` entry: a `MARKER` line, or a column with `(row, value)` pairs.
+    fn column(&mut self, toks: &[&str], ln: usize) -> Result<()> {
+        if toks.len() >= 3
+            && toks[1].trim_matches('\'') == "MARKER"
+            && (toks[2].contains("INTORG") || toks[2].contains("INTEND"))
+        {
+            self.in_int = toks[2].contains("INTORG");
+            return Ok(());
+        }
+        if toks.len() < 3 || toks.len().is_multiple_of(2) {
+            return Err(mps_err(
+                ln,
+                "COLUMNS entry needs a column and (row, value) pairs".into(),
+            ));
+        }
+        let j = self.col_index(toks[0], self.in_int);
+        for pair in toks[1..].chunks(2) {
+            let v = parse_coef(pair[1], ln)?;
+            if Some(pair[0]) == self.obj_row.as_deref() {
+                self.c[j] += v;
+            } else if let Some(i) = self.rows.get_index_of(pair[0]) {
+                self.trip.push((i, j, v));
+            } else {
+                return Err(mps_err(ln, format!("unknown row `{}`", pair[0])));
+            }
+        }
+        Ok(())
+    }
+
+    /// An `RHS` or `RANGES` entry: an optional set name, then `(row, value)` pairs; the
+    /// objective's RHS is the negated offset.
+    fn rhs_or_range(&mut self, toks: &[&str], ln: usize) -> Result<()> {
+        let body = if toks.len() % 2 == 1 {
+            &toks[1..]
+        } else {
+            toks
         };
-        if let Some(&(r, line)) = ranges.get(rname) {
-            match kind {
-                'L' => l = h - r.abs(),
-                'G' => h = l + r.abs(),
-                _ => {
-                    if r >= 0.0 {
-                        h = l + r
-                    } else {
-                        l = h + r
+        for pair in body.chunks(2) {
+            if pair.len() < 2 {
+                return Err(mps_err(ln, "expected (row, value) pairs".into()));
+            }
+            let v = parse_num(pair[1], ln)?;
+            if self.section == "RHS" && Some(pair[0]) == self.obj_row.as_deref() {
+                self.offset = -parse_coef(pair[1], ln)?;
+            } else if !self.rows.contains_key(pair[0]) {
+                return Err(mps_err(ln, format!("unknown row `{}`", pair[0])));
+            } else if self.section == "RHS" {
+                self.rhs.insert(pair[0].to_string(), v);
+            } else {
+                self.ranges.insert(pair[0].to_string(), (v, ln));
+            }
+        }
+        Ok(())
+    }
+
+    /// A `BOUNDS` entry: `TYPE [SET] COLUMN [VALUE]`.
+    fn bound(&mut self, toks: &[&str], ln: usize) -> Result<()> {
+        let btype = toks[0].to_ascii_uppercase();
+        let needs_value = matches!(btype.as_str(), "UP" | "UI" | "LO" | "LI" | "FX");
+        // The bound-set name may be omitted (`UP x 4`, `FR x`): then the column is the
+        // second field.
+        let omitted = if needs_value {
+            toks.len() == 3 && self.cols.contains_key(toks[1]) && !self.cols.contains_key(toks[2])
+        } else {
+            toks.len() == 2
+        };
+        let (ci, vi) = if omitted { (1, 2) } else { (2, 3) };
+        if toks.len() <= ci {
+            return Err(mps_err(
+                ln,
+                "BOUNDS entry needs a type, a set name and a column".into(),
+            ));
+        }
+        let j = self.known_col(toks[ci], ln)?;
+        let value = || -> Result<f64> {
+            toks.get(vi)
+                .map(|t| parse_num(t, ln))
+                .transpose()?
+                .ok_or_else(|| mps_err(ln, format!("bound type {btype} needs a value")))
+        };
+        match btype.as_str() {
+            "UP" | "UI" => {
+                let v = value()?;
+                // A negative upper bound on a column whose lower bound is still the
+                // default 0 makes the lower bound −∞ (the convention of CPLEX and HiGHS).
+                if v < 0.0 && self.lo[j] == 0.0 && !self.lo_set[j] {
+                    self.lo[j] = f64::NEG_INFINITY;
+                }
+                self.hi[j] = v;
+                self.integ[j] |= btype == "UI";
+            }
+            "LO" | "LI" => {
+                self.lo[j] = value()?;
+                self.lo_set[j] = true;
+                self.integ[j] |= btype == "LI";
+            }
+            "FX" => {
+                let v = value()?;
+                self.set_lo(j, v);
+                self.hi[j] = v;
+            }
+            "FR" => {
+                self.set_lo(j, f64::NEG_INFINITY);
+                self.hi[j] = f64::INFINITY;
+            }
+            "MI" => self.set_lo(j, f64::NEG_INFINITY),
+            "PL" => self.hi[j] = f64::INFINITY,
+            "BV" => {
+                self.set_lo(j, 0.0);
+                self.hi[j] = 1.0;
+                self.integ[j] = true;
+            }
+            "SC" | "SI" => {
+                return Err(mps_err(
+                    ln,
+                    format!(
+                        "bound type {btype} (semi-continuous column `{}`) is not supported",
+                        toks[ci]
+                    ),
+                ))
+            }
+            other => return Err(mps_err(ln, format!("unknown bound type `{other}`"))),
+        }
+        self.bounded[j] = true;
+        Ok(())
+    }
+
+    fn set_lo(&mut self, j: usize, v: f64) {
+        self.lo[j] = v;
+        self.lo_set[j] = true;
+    }
+
+    /// A `QUADOBJ` (one triangle) or `QMATRIX` (both; the lower one is dropped) entry.
+    fn quadratic(&mut self, toks: &[&str], ln: usize) -> Result<()> {
+        if toks.len() < 3 {
+            return Err(mps_err(
+                ln,
+                "QUADOBJ entry needs two columns and a value".into(),
+            ));
+        }
+        let i = self.known_col(toks[0], ln)?;
+        let j = self.known_col(toks[1], ln)?;
+        let v = parse_coef(toks[2], ln)?;
+        let (a, b) = if i <= j { (i, j) } else { (j, i) };
+        // QMATRIX lists both triangles: keep one.
+        if self.section != "QMATRIX" || a == b || i < j {
+            self.q.push((a, b, v));
+        }
+        Ok(())
+    }
+
+    /// The sides of every row from its kind, RHS and range.
+    fn row_sides(&self) -> Result<(Vec<f64>, Vec<f64>)> {
+        let mut row_lo = Vec::with_capacity(self.rows.len());
+        let mut row_hi = Vec::with_capacity(self.rows.len());
+        for (rname, kind) in &self.rows {
+            let b = self.rhs.get(rname).copied().unwrap_or(0.0);
+            let (mut l, mut h) = match kind {
+                'E' => (b, b),
+                'L' => (f64::NEG_INFINITY, b),
+                _ => (b, f64::INFINITY),
+            };
+            if let Some(&(r, line)) = self.ranges.get(rname) {
+                match kind {
+                    'L' => l = h - r.abs(),
+                    'G' => h = l + r.abs(),
+                    _ => {
+                        if r >= 0.0 {
+                            h = l + r
+                        } else {
+                            l = h + r
+                        }
                     }
                 }
+                if l.is_nan() || h.is_nan() {
+                    // An infinite range on an infinite right-hand side.
+                    return Err(mps_err(
+                        line,
+                        format!(
+                            "row `{rname}`: the range and the right-hand side give no interval"
+                        ),
+                    ));
+                }
             }
-            if l.is_nan() || h.is_nan() {
-                // An infinite range on an infinite right-hand side.
-                return Err(err(
-                    line,
-                    format!("row `{rname}`: the range and the right-hand side give no interval"),
-                ));
+            row_lo.push(l);
+            row_hi.push(h);
+        }
+        Ok((row_lo, row_hi))
+    }
+
+    /// The form: rows with their sides, binaries for unbounded integer columns, the objective
+    /// negated for a maximisation.
+    fn finish(mut self) -> Result<MilpForm> {
+        let (row_lo, row_hi) = self.row_sides()?;
+        // Integer columns (between MARKERs) without any BOUNDS entry are binary, the MPS
+        // convention of CPLEX, HiGHS and MIPLIB (the writer always writes an integer column's
+        // bounds).
+        for j in 0..self.cols.len() {
+            if self.integ[j] && !self.bounded[j] {
+                self.hi[j] = 1.0;
             }
         }
-        row_lo.push(l);
-        row_hi.push(h);
+        let sign = if self.maximize { -1.0 } else { 1.0 };
+        self.q.sort_by_key(|&(i, j, _)| (i, j));
+        let row_names: Vec<String> = self.rows.keys().cloned().collect();
+        Ok(MilpForm {
+            name: self.name,
+            c: self.c.iter().map(|v| sign * v).collect(),
+            q: self
+                .q
+                .into_iter()
+                .map(|(i, j, v)| (i, j, sign * v))
+                .collect(),
+            offset: sign * self.offset,
+            negated: self.maximize,
+            a: CscMatrix::from_triplets(self.rows.len(), self.cols.len(), &self.trip, false),
+            row_lo,
+            row_hi,
+            col_lo: self.lo,
+            col_hi: self.hi,
+            integrality: self.integ,
+            col_names: self.cols.keys().cloned().collect(),
+            row_origin: row_names
+                .iter()
+                .map(|r| Provenance::new(r, Pass::Direct, "mps"))
+                .collect(),
+            row_names,
+        })
     }
-    // Integer columns (between MARKERs) without any BOUNDS entry are binary, the MPS convention
-    // of CPLEX, HiGHS and MIPLIB (the writer always writes an integer column's bounds).
-    for j in 0..cols.len() {
-        if integ[j] && !bounded[j] {
-            hi[j] = 1.0;
-        }
-    }
-    let sign = if maximize { -1.0 } else { 1.0 };
-    q.sort_by_key(|&(i, j, _)| (i, j));
-    let row_names: Vec<String> = rows.keys().cloned().collect();
-    Ok(MilpForm {
-        name,
-        c: c.iter().map(|v| sign * v).collect(),
-        q: q.into_iter().map(|(i, j, v)| (i, j, sign * v)).collect(),
-        offset: sign * offset,
-        negated: maximize,
-        a: CscMatrix::from_triplets(rows.len(), n, &trip, false),
-        row_lo,
-        row_hi,
-        col_lo: lo,
-        col_hi: hi,
-        integrality: integ,
-        col_names: cols.keys().cloned().collect(),
-        row_origin: row_names
-            .iter()
-            .map(|r| Provenance::new(r, Pass::Direct, "mps"))
-            .collect(),
-        row_names,
-    })
 }
 
 /// Reads free MPS text into a [`Model`] ([`read_mps`], then [`super::milp_to_model`]).
