@@ -40,13 +40,16 @@
 //! Hand-written (see [`crate::format`]); the format follows the CBF specification of CBLIB.
 
 use super::parse_error::parse_error;
+use crate::algebra::blocks::{connected_blocks, Blocks};
 use crate::algebra::constraint::Cone;
 use crate::algebra::expr::{LinExpr, QuadExpr};
 use crate::algebra::variable::{Var, VarKind};
 use crate::error::{ModelError, Result};
-use crate::ir::row::canonical;
+use crate::ir::lowered::Column;
+use crate::ir::objective::restore_sense;
+use crate::ir::row::{canonical, Row};
 use crate::lower::lower;
-use crate::model::{ConstraintKind, Model, ObjectiveSense};
+use crate::model::{ConstraintView, Model, ObjectiveSense};
 use crate::text::number::exact_num as num;
 use indexmap::IndexMap;
 use std::fmt::Write;
@@ -298,8 +301,20 @@ fn index(tok: &str, line: usize, what: &str, n: usize) -> Result<usize> {
 
 /// Reads CBF text into a [`Model`] (see the module docs for the mapping and what is rejected).
 pub fn read_cbf(text: &str) -> Result<Model> {
-    let mut names: IndexMap<usize, String> = IndexMap::new();
-    let mut model_name = String::from("cbf");
+    let (mut lines, mut data) = comments_and_lines(text);
+    while let Some((ln, kw)) = lines.next() {
+        data.keyword(kw, ln, &mut lines)?;
+    }
+    if !data.version_seen {
+        return Err(parse_error("CBF", 1, "the file has no VER section"));
+    }
+    data.build()
+}
+
+/// The content lines of `text` with their numbers, and the data the comments give: the
+/// variables' names (`#v J NAME`) and the model's (`# strider model NAME`).
+fn comments_and_lines(text: &str) -> (Lines<'_>, CbfData) {
+    let mut data = CbfData::default();
     let mut raw = Vec::new();
     for (k, l) in text.lines().enumerate() {
         let t = l.trim();
@@ -307,7 +322,7 @@ pub fn read_cbf(text: &str) -> Result<Model> {
             let f = tokens(rest);
             if f.len() == 2 {
                 if let Ok(j) = f[0].parse::<usize>() {
-                    names.insert(j, f[1].to_string());
+                    data.names.insert(j, f[1].to_string());
                 }
             }
             continue;
@@ -315,7 +330,7 @@ pub fn read_cbf(text: &str) -> Result<Model> {
         if let Some(rest) = t.strip_prefix("# strider model ") {
             let rest = rest.trim();
             if !rest.is_empty() && !rest.contains(char::is_whitespace) {
-                model_name = rest.to_string();
+                data.model_name = rest.to_string();
             }
             continue;
         }
@@ -324,161 +339,253 @@ pub fn read_cbf(text: &str) -> Result<Model> {
         }
         raw.push((k + 1, t));
     }
-    let mut lines = Lines { lines: raw, pos: 0 };
-    let mut version_seen = false;
-    let mut sense = ObjectiveSense::Minimize;
-    let mut var_blocks: Option<Vec<(Domain, usize)>> = None;
-    let mut con_blocks: Option<Vec<(Domain, usize)>> = None;
-    let mut n = 0usize;
-    let mut m = 0usize;
-    let mut ints: Vec<usize> = Vec::new();
-    let mut obj: Vec<(usize, f64)> = Vec::new();
-    let mut obj_const = 0.0;
-    let mut acoord: Vec<(usize, usize, f64)> = Vec::new();
-    let mut bcoord: Vec<f64> = Vec::new();
-    while let Some((ln, line)) = lines.next() {
-        let kw = line;
+    (Lines { lines: raw, pos: 0 }, data)
+}
+
+/// What a CBF file states, as read.
+struct CbfData {
+    model_name: String,
+    names: IndexMap<usize, String>,
+    version_seen: bool,
+    sense: ObjectiveSense,
+    var_blocks: Option<Vec<(Domain, usize)>>,
+    con_blocks: Option<Vec<(Domain, usize)>>,
+    /// Number of variables and of rows.
+    n: usize,
+    m: usize,
+    ints: Vec<usize>,
+    obj: Vec<(usize, f64)>,
+    obj_const: f64,
+    acoord: Vec<(usize, usize, f64)>,
+    bcoord: Vec<f64>,
+}
+
+impl Default for CbfData {
+    fn default() -> Self {
+        CbfData {
+            model_name: String::from("cbf"),
+            names: IndexMap::new(),
+            version_seen: false,
+            sense: ObjectiveSense::Minimize,
+            var_blocks: None,
+            con_blocks: None,
+            n: 0,
+            m: 0,
+            ints: Vec::new(),
+            obj: Vec::new(),
+            obj_const: 0.0,
+            acoord: Vec::new(),
+            bcoord: Vec::new(),
+        }
+    }
+}
+
+impl CbfData {
+    /// Reads the section of keyword `kw` (at line `ln`) from `lines`.
+    fn keyword(&mut self, kw: &str, ln: usize, lines: &mut Lines<'_>) -> Result<()> {
         match kw {
-            "VER" => {
-                let (l, v) = lines.need("VER", ln)?;
-                let ver = parse_usize(v, l, "VER")?;
-                if !(1..=3).contains(&ver) {
-                    return Err(parse_error(
-                        "CBF",
-                        l,
-                        format!("version {ver} is not supported (versions 1 to 3 are)"),
-                    ));
-                }
-                version_seen = true;
-            }
-            "OBJSENSE" => {
-                let (l, s) = lines.need("OBJSENSE", ln)?;
-                sense = match s {
-                    "MIN" => ObjectiveSense::Minimize,
-                    "MAX" => ObjectiveSense::Maximize,
-                    other => {
-                        return Err(parse_error(
-                            "CBF",
-                            l,
-                            format!("OBJSENSE: expected MIN or MAX, found `{other}`"),
-                        ))
-                    }
-                };
-            }
-            "VAR" => {
-                if var_blocks.is_some() {
-                    return Err(parse_error("CBF", ln, "VAR given twice"));
-                }
-                let b = read_blocks(&mut lines, "VAR", ln)?;
-                n = b.iter().map(|x| x.1).sum();
-                var_blocks = Some(b);
-            }
-            "CON" => {
-                if con_blocks.is_some() {
-                    return Err(parse_error("CBF", ln, "CON given twice"));
-                }
-                let b = read_blocks(&mut lines, "CON", ln)?;
-                m = b.iter().map(|x| x.1).sum();
-                con_blocks = Some(b);
-                bcoord = vec![0.0; m];
-            }
-            "INT" => {
-                if var_blocks.is_none() {
-                    return Err(parse_error("CBF", ln, "INT before VAR"));
-                }
-                for (l, t) in read_entries(&mut lines, "INT", ln, 1)? {
-                    ints.push(index(t[0], l, "INT", n)?);
-                }
-            }
-            "OBJACOORD" => {
-                if var_blocks.is_none() {
-                    return Err(parse_error("CBF", ln, "OBJACOORD before VAR"));
-                }
-                for (l, t) in read_entries(&mut lines, "OBJACOORD", ln, 2)? {
-                    let j = index(t[0], l, "OBJACOORD", n)?;
-                    obj.push((j, parse_f64(t[1], l, "OBJACOORD")?));
-                }
-            }
-            "OBJBCOORD" => {
-                let (l, v) = lines.need("OBJBCOORD", ln)?;
-                obj_const = parse_f64(v, l, "OBJBCOORD")?;
-            }
-            "ACOORD" => {
-                if var_blocks.is_none() || con_blocks.is_none() {
-                    return Err(parse_error("CBF", ln, "ACOORD before VAR and CON"));
-                }
-                for (l, t) in read_entries(&mut lines, "ACOORD", ln, 3)? {
-                    let i = index(t[0], l, "ACOORD row", m)?;
-                    let j = index(t[1], l, "ACOORD column", n)?;
-                    acoord.push((i, j, parse_f64(t[2], l, "ACOORD")?));
-                }
-            }
-            "BCOORD" => {
-                if con_blocks.is_none() {
-                    return Err(parse_error("CBF", ln, "BCOORD before CON"));
-                }
-                for (l, t) in read_entries(&mut lines, "BCOORD", ln, 2)? {
-                    let i = index(t[0], l, "BCOORD", m)?;
-                    bcoord[i] += parse_f64(t[1], l, "BCOORD")?;
-                }
-            }
+            "VER" => self.version(lines, ln),
+            "OBJSENSE" => self.objective_sense(lines, ln),
+            "VAR" | "CON" => self.blocks(kw, lines, ln),
+            "INT" | "OBJACOORD" | "OBJBCOORD" => self.objective_and_integers(kw, lines, ln),
+            "ACOORD" | "BCOORD" => self.coordinates(kw, lines, ln),
             "PSDVAR" | "PSDCON" | "OBJFCOORD" | "FCOORD" | "HCOORD" | "DCOORD" => {
-                return Err(parse_error(
+                Err(parse_error(
                     "CBF",
                     ln,
                     format!("`{kw}`: semidefinite parts are not supported (only linear and second-order cone problems)"),
                 ))
             }
-            "POWCONES" | "POW*CONES" => {
-                return Err(parse_error(
-                    "CBF",
-                    ln,
-                    format!("`{kw}`: power cones are not supported"),
-                ))
-            }
+            "POWCONES" | "POW*CONES" => Err(parse_error(
+                "CBF",
+                ln,
+                format!("`{kw}`: power cones are not supported"),
+            )),
+            other => Err(parse_error(
+                "CBF",
+                ln,
+                format!("unknown keyword `{other}`"),
+            )),
+        }
+    }
+
+    fn version(&mut self, lines: &mut Lines<'_>, ln: usize) -> Result<()> {
+        let (l, v) = lines.need("VER", ln)?;
+        let ver = parse_usize(v, l, "VER")?;
+        if !(1..=3).contains(&ver) {
+            return Err(parse_error(
+                "CBF",
+                l,
+                format!("version {ver} is not supported (versions 1 to 3 are)"),
+            ));
+        }
+        self.version_seen = true;
+        Ok(())
+    }
+
+    fn objective_sense(&mut self, lines: &mut Lines<'_>, ln: usize) -> Result<()> {
+        let (l, s) = lines.need("OBJSENSE", ln)?;
+        self.sense = match s {
+            "MIN" => ObjectiveSense::Minimize,
+            "MAX" => ObjectiveSense::Maximize,
             other => {
                 return Err(parse_error(
                     "CBF",
-                    ln,
-                    format!("unknown keyword `{other}`"),
+                    l,
+                    format!("OBJSENSE: expected MIN or MAX, found `{other}`"),
                 ))
             }
+        };
+        Ok(())
+    }
+
+    /// `VAR` or `CON`: the blocks, once.
+    fn blocks(&mut self, kw: &str, lines: &mut Lines<'_>, ln: usize) -> Result<()> {
+        let slot = if kw == "VAR" {
+            &mut self.var_blocks
+        } else {
+            &mut self.con_blocks
+        };
+        if slot.is_some() {
+            return Err(parse_error("CBF", ln, format!("{kw} given twice")));
         }
+        let b = read_blocks(lines, kw, ln)?;
+        let total = b.iter().map(|x| x.1).sum();
+        *slot = Some(b);
+        if kw == "VAR" {
+            self.n = total;
+        } else {
+            self.m = total;
+            self.bcoord = vec![0.0; total];
+        }
+        Ok(())
     }
-    if !version_seen {
-        return Err(parse_error("CBF", 1, "the file has no VER section"));
+
+    /// `INT`, `OBJACOORD` (both after `VAR`) and `OBJBCOORD`.
+    fn objective_and_integers(&mut self, kw: &str, lines: &mut Lines<'_>, ln: usize) -> Result<()> {
+        if kw == "OBJBCOORD" {
+            let (l, v) = lines.need("OBJBCOORD", ln)?;
+            self.obj_const = parse_f64(v, l, "OBJBCOORD")?;
+            return Ok(());
+        }
+        if self.var_blocks.is_none() {
+            return Err(parse_error("CBF", ln, format!("{kw} before VAR")));
+        }
+        if kw == "INT" {
+            for (l, t) in read_entries(lines, "INT", ln, 1)? {
+                self.ints.push(index(t[0], l, "INT", self.n)?);
+            }
+        } else {
+            for (l, t) in read_entries(lines, "OBJACOORD", ln, 2)? {
+                let j = index(t[0], l, "OBJACOORD", self.n)?;
+                self.obj.push((j, parse_f64(t[1], l, "OBJACOORD")?));
+            }
+        }
+        Ok(())
     }
-    let var_blocks = var_blocks.unwrap_or_default();
-    let con_blocks = con_blocks.unwrap_or_default();
-    build_model(
-        &model_name,
-        &names,
-        sense,
-        &var_blocks,
-        &con_blocks,
-        &ints,
-        &obj,
-        obj_const,
-        &acoord,
-        &bcoord,
-    )
+
+    /// `ACOORD` (after `VAR` and `CON`) and `BCOORD` (after `CON`).
+    fn coordinates(&mut self, kw: &str, lines: &mut Lines<'_>, ln: usize) -> Result<()> {
+        if kw == "ACOORD" {
+            if self.var_blocks.is_none() || self.con_blocks.is_none() {
+                return Err(parse_error("CBF", ln, "ACOORD before VAR and CON"));
+            }
+            for (l, t) in read_entries(lines, "ACOORD", ln, 3)? {
+                let i = index(t[0], l, "ACOORD row", self.m)?;
+                let j = index(t[1], l, "ACOORD column", self.n)?;
+                self.acoord.push((i, j, parse_f64(t[2], l, "ACOORD")?));
+            }
+            return Ok(());
+        }
+        if self.con_blocks.is_none() {
+            return Err(parse_error("CBF", ln, "BCOORD before CON"));
+        }
+        for (l, t) in read_entries(lines, "BCOORD", ln, 2)? {
+            let i = index(t[0], l, "BCOORD", self.m)?;
+            self.bcoord[i] += parse_f64(t[1], l, "BCOORD")?;
+        }
+        Ok(())
+    }
+
+    /// The model: variable domains as bounds (and cones), singleton rows as bounds, the other
+    /// rows as constraints and cones, the objective.
+    fn build(self) -> Result<Model> {
+        let var_blocks = self.var_blocks.clone().unwrap_or_default();
+        let con_blocks = self.con_blocks.clone().unwrap_or_default();
+        let n: usize = var_blocks.iter().map(|b| b.1).sum();
+        let m = self.bcoord.len();
+        let (mut lo, mut hi, var_cones) = variable_domains(&var_blocks, n);
+        // Rows of A, coefficients merged.
+        let mut rows: Vec<Vec<(usize, f64)>> = vec![Vec::new(); m];
+        for &(i, j, a) in &self.acoord {
+            rows[i].push((j, a));
+        }
+        let rows: Vec<Vec<(usize, f64)>> = rows.into_iter().map(canonical).collect();
+        let (row_domain, con_cones) = row_domains(&con_blocks, m);
+        let as_bound = singletons_as_bounds(&rows, &row_domain, &self.bcoord, &mut lo, &mut hi);
+        let mut model = Model::new(self.model_name.as_str());
+        let vars = self.add_variables(&mut model, &lo, &hi)?;
+        let rows = CbfRows {
+            rows: &rows,
+            bcoord: &self.bcoord,
+            domain: &row_domain,
+            as_bound: &as_bound,
+            vars: &vars,
+        };
+        rows.add_to(&mut model, &con_cones)?;
+        for &(d, s, size) in &var_cones {
+            let exprs: Vec<LinExpr> = (s..s + size).map(|j| LinExpr::from(vars[j])).collect();
+            model.add_cone(format!("vcone{s}"), cone_of(d, exprs))?;
+        }
+        let mut e = LinExpr::constant(self.obj_const);
+        for &(j, a) in &self.obj {
+            e.add_term(vars[j], a);
+        }
+        model.set_objective(self.sense, QuadExpr::from(e))?;
+        Ok(model)
+    }
+
+    /// One variable per column, named by its `#v` comment (else, or on a clash, `x<j>`),
+    /// integer when listed in `INT`.
+    fn add_variables(&self, model: &mut Model, lo: &[f64], hi: &[f64]) -> Result<Vec<Var>> {
+        let n = lo.len();
+        let mut is_int = vec![false; n];
+        for &j in &self.ints {
+            is_int[j] = true;
+        }
+        let mut vars: Vec<Var> = Vec::with_capacity(n);
+        for j in 0..n {
+            let name = self
+                .names
+                .get(&j)
+                .filter(|s| !s.is_empty())
+                .cloned()
+                .unwrap_or_else(|| format!("x{j}"));
+            let kind = if is_int[j] {
+                VarKind::Integer
+            } else {
+                VarKind::Continuous
+            };
+            let v = match model.add_var(name, kind, lo[j], hi[j]) {
+                Ok(v) => v,
+                Err(ModelError::DuplicateName { .. }) | Err(ModelError::InvalidName { .. }) => {
+                    model.add_var(format!("x{j}"), kind, lo[j], hi[j])?
+                }
+                Err(e) => return Err(e),
+            };
+            vars.push(v);
+        }
+        Ok(vars)
+    }
 }
 
-#[allow(clippy::too_many_arguments)]
-fn build_model(
-    model_name: &str,
-    names: &IndexMap<usize, String>,
-    sense: ObjectiveSense,
+/// The bounds each variable's domain gives (`L+`, `L-`, `L=`; the heads of a `Q` block and the
+/// two heads of a `QR` block are ≥ 0), and the cone blocks `(domain, first, size)`.
+#[allow(clippy::type_complexity)]
+fn variable_domains(
     var_blocks: &[(Domain, usize)],
-    con_blocks: &[(Domain, usize)],
-    ints: &[usize],
-    obj: &[(usize, f64)],
-    obj_const: f64,
-    acoord: &[(usize, usize, f64)],
-    bcoord: &[f64],
-) -> Result<Model> {
-    let n: usize = var_blocks.iter().map(|b| b.1).sum();
-    let m = bcoord.len();
+    n: usize,
+) -> (Vec<f64>, Vec<f64>, Vec<(Domain, usize, usize)>) {
     let mut lo = vec![f64::NEG_INFINITY; n];
     let mut hi = vec![f64::INFINITY; n];
     let mut var_cones: Vec<(Domain, usize, usize)> = Vec::new();
@@ -508,13 +615,14 @@ fn build_model(
         }
         start += size;
     }
-    // Rows of A, coefficients merged.
-    let mut rows: Vec<Vec<(usize, f64)>> = vec![Vec::new(); m];
-    for &(i, j, a) in acoord {
-        rows[i].push((j, a));
-    }
-    let rows: Vec<Vec<(usize, f64)>> = rows.into_iter().map(canonical).collect();
-    // Row domains; singleton scalar rows become bounds where the interval stays non-empty.
+    (lo, hi, var_cones)
+}
+
+/// The domain of every row, and the cone blocks `(domain, first row, size)`.
+fn row_domains(
+    con_blocks: &[(Domain, usize)],
+    m: usize,
+) -> (Vec<Domain>, Vec<(Domain, usize, usize)>) {
     let mut row_domain = Vec::with_capacity(m);
     let mut con_cones: Vec<(Domain, usize, usize)> = Vec::new();
     let mut start = 0;
@@ -525,8 +633,20 @@ fn build_model(
         }
         start += size;
     }
-    let mut as_bound = vec![false; m];
-    for i in 0..m {
+    (row_domain, con_cones)
+}
+
+/// Turns each scalar row with a single variable into a bound of that variable where the
+/// interval stays non-empty; true for the rows that became bounds.
+fn singletons_as_bounds(
+    rows: &[Vec<(usize, f64)>],
+    row_domain: &[Domain],
+    bcoord: &[f64],
+    lo: &mut [f64],
+    hi: &mut [f64],
+) -> Vec<bool> {
+    let mut as_bound = vec![false; rows.len()];
+    for i in 0..rows.len() {
         let d = row_domain[i];
         if d.is_cone() || d == Domain::Free || rows[i].len() != 1 {
             continue;
@@ -546,70 +666,54 @@ fn build_model(
             as_bound[i] = true;
         }
     }
-    let mut is_int = vec![false; n];
-    for &j in ints {
-        is_int[j] = true;
-    }
-    let mut model = Model::new(model_name);
-    let mut vars: Vec<Var> = Vec::with_capacity(n);
-    for j in 0..n {
-        let name = names
-            .get(&j)
-            .filter(|s| !s.is_empty())
-            .cloned()
-            .unwrap_or_else(|| format!("x{j}"));
-        let kind = if is_int[j] {
-            VarKind::Integer
-        } else {
-            VarKind::Continuous
-        };
-        let v = match model.add_var(name, kind, lo[j], hi[j]) {
-            Ok(v) => v,
-            Err(ModelError::DuplicateName { .. }) | Err(ModelError::InvalidName { .. }) => {
-                model.add_var(format!("x{j}"), kind, lo[j], hi[j])?
-            }
-            Err(e) => return Err(e),
-        };
-        vars.push(v);
-    }
-    let expr = |i: usize| {
-        let mut e = LinExpr::from_terms(rows[i].iter().map(|&(j, a)| (vars[j], a)));
-        e += LinExpr::constant(bcoord[i]);
+    as_bound
+}
+
+/// The rows of `A x + b` with their domains, over the model's variables.
+struct CbfRows<'a> {
+    rows: &'a [Vec<(usize, f64)>],
+    bcoord: &'a [f64],
+    domain: &'a [Domain],
+    as_bound: &'a [bool],
+    vars: &'a [Var],
+}
+
+impl CbfRows<'_> {
+    /// Row `i` as an affine expression.
+    fn expr(&self, i: usize) -> LinExpr {
+        let mut e = LinExpr::from_terms(self.rows[i].iter().map(|&(j, a)| (self.vars[j], a)));
+        e += LinExpr::constant(self.bcoord[i]);
         e
-    };
-    let mut next_cone = con_cones.iter().peekable();
-    let mut i = 0;
-    while i < m {
-        if let Some(&&(d, s, size)) = next_cone.peek() {
-            if s == i {
-                let exprs: Vec<LinExpr> = (i..i + size).map(expr).collect();
-                model.add_cone(format!("cone{i}"), cone_of(d, exprs))?;
-                next_cone.next();
-                i += size;
-                continue;
+    }
+    /// Cone blocks as cones `cone<i>`, the other rows (not turned into bounds, not free) as
+    /// constraints `c<i>`, in row order.
+    fn add_to(&self, model: &mut Model, con_cones: &[(Domain, usize, usize)]) -> Result<()> {
+        let m = self.rows.len();
+        let mut next_cone = con_cones.iter().peekable();
+        let mut i = 0;
+        while i < m {
+            if let Some(&&(d, s, size)) = next_cone.peek() {
+                if s == i {
+                    let exprs: Vec<LinExpr> = (i..i + size).map(|k| self.expr(k)).collect();
+                    model.add_cone(format!("cone{i}"), cone_of(d, exprs))?;
+                    next_cone.next();
+                    i += size;
+                    continue;
+                }
             }
+            if !self.as_bound[i] && self.domain[i] != Domain::Free {
+                let e = self.expr(i);
+                let c = match self.domain[i] {
+                    Domain::NonNeg => e.geq(0.0),
+                    Domain::NonPos => e.leq(0.0),
+                    _ => e.equals(0.0),
+                };
+                model.add_constraint(format!("c{i}"), c)?;
+            }
+            i += 1;
         }
-        if !as_bound[i] && row_domain[i] != Domain::Free {
-            let e = expr(i);
-            let c = match row_domain[i] {
-                Domain::NonNeg => e.geq(0.0),
-                Domain::NonPos => e.leq(0.0),
-                _ => e.equals(0.0),
-            };
-            model.add_constraint(format!("c{i}"), c)?;
-        }
-        i += 1;
+        Ok(())
     }
-    for &(d, s, size) in &var_cones {
-        let exprs: Vec<LinExpr> = (s..s + size).map(|j| LinExpr::from(vars[j])).collect();
-        model.add_cone(format!("vcone{s}"), cone_of(d, exprs))?;
-    }
-    let mut e = LinExpr::constant(obj_const);
-    for &(j, a) in obj {
-        e.add_term(vars[j], a);
-    }
-    model.set_objective(sense, QuadExpr::from(e))?;
-    Ok(model)
 }
 
 fn cone_of(d: Domain, mut exprs: Vec<LinExpr>) -> Cone {
@@ -640,35 +744,15 @@ fn push_scalar(blocks: &mut Vec<Block>, d: Domain, coeffs: Vec<(usize, f64)>, b:
 /// connected block of variables. Pivots `≤ 1e-12·scale` are dropped (the matrix is PSD: the
 /// model checked the objective's convexity).
 fn square_factors(q: &[(usize, usize, f64)]) -> Vec<Vec<(usize, f64)>> {
-    let mut idx: IndexMap<usize, usize> = IndexMap::new();
-    for &(i, j, _) in q {
-        for v in [i, j] {
-            let k = idx.len();
-            idx.entry(v).or_insert(k);
-        }
-    }
-    let mut parent: Vec<usize> = (0..idx.len()).collect();
-    fn find(p: &mut [usize], mut i: usize) -> usize {
-        while p[i] != i {
-            p[i] = p[p[i]];
-            i = p[i];
-        }
-        i
-    }
-    for &(i, j, _) in q {
-        let (a, b) = (find(&mut parent, idx[&i]), find(&mut parent, idx[&j]));
-        if a != b {
-            parent[a] = b;
-        }
-    }
-    let mut blocks: IndexMap<usize, Vec<usize>> = IndexMap::new();
-    for k in 0..idx.len() {
-        let r = find(&mut parent, k);
-        blocks.entry(r).or_default().push(k);
-    }
-    let cols: Vec<usize> = idx.keys().copied().collect();
+    let pairs: Vec<(usize, usize)> = q.iter().map(|&(i, j, _)| (i, j)).collect();
+    let Blocks {
+        columns: cols,
+        local: idx,
+        blocks,
+        ..
+    } = connected_blocks(&pairs);
     let mut out = Vec::new();
-    for members in blocks.values() {
+    for members in &blocks {
         let nb = members.len();
         let pos: IndexMap<usize, usize> =
             members.iter().enumerate().map(|(p, &k)| (k, p)).collect();
@@ -724,105 +808,37 @@ fn square_factors(q: &[(usize, usize, f64)]) -> Vec<Vec<(usize, f64)>> {
 /// (e.g. an implication whose big-M cannot be derived).
 pub fn write_cbf(model: &Model) -> Result<String> {
     let low = lower(model)?;
-    let mut n = low.columns.len();
     let objective = &low.objective;
-    let factors = square_factors(&objective.q);
-    let epigraph = if objective.q.is_empty() {
-        None
-    } else {
-        let j = n;
-        n += 1;
-        Some(j)
-    };
-    // Variable domains and bound rows.
-    let mut var_domains: Vec<Domain> = Vec::with_capacity(n);
+    let epigraph = (!objective.q.is_empty()).then_some(low.columns.len());
+    let n = low.columns.len() + usize::from(epigraph.is_some());
     let mut blocks: Vec<Block> = Vec::new();
-    for (j, col) in low.columns.iter().enumerate() {
-        let (lo, hi) = (col.lo, col.hi);
-        let d = if lo == 0.0 && hi == 0.0 {
-            Domain::Zero
-        } else if lo == 0.0 {
-            Domain::NonNeg
-        } else if hi == 0.0 {
-            Domain::NonPos
-        } else {
-            Domain::Free
-        };
-        var_domains.push(d);
-        match d {
-            Domain::Zero => {}
-            Domain::NonNeg if hi.is_finite() => {
-                push_scalar(&mut blocks, Domain::NonNeg, vec![(j, -1.0)], hi)
-            }
-            Domain::NonPos if lo.is_finite() => {
-                push_scalar(&mut blocks, Domain::NonNeg, vec![(j, 1.0)], -lo)
-            }
-            Domain::Free if lo == hi => push_scalar(&mut blocks, Domain::Zero, vec![(j, 1.0)], -lo),
-            Domain::Free => {
-                if lo.is_finite() {
-                    push_scalar(&mut blocks, Domain::NonNeg, vec![(j, 1.0)], -lo);
-                }
-                if hi.is_finite() {
-                    push_scalar(&mut blocks, Domain::NonNeg, vec![(j, -1.0)], hi);
-                }
-            }
-            _ => {}
-        }
-    }
+    let mut var_domains = column_domains(&low.columns, &mut blocks);
     if epigraph.is_some() {
         var_domains.push(Domain::Free);
     }
-    for r in &low.rows {
-        let (lo, hi) = (r.lo, r.hi);
-        if lo == hi {
-            push_scalar(&mut blocks, Domain::Zero, r.coeffs.clone(), -lo);
-        } else {
-            if lo.is_finite() {
-                push_scalar(&mut blocks, Domain::NonNeg, r.coeffs.clone(), -lo);
-            }
-            if hi.is_finite() {
-                push_scalar(&mut blocks, Domain::NonPos, r.coeffs.clone(), -hi);
-            }
-        }
-    }
-    let aff = |e: &LinExpr| {
-        (
-            canonical(e.terms().map(|(v, a)| (v.index(), a)).collect()),
-            e.constant_term(),
-        )
-    };
-    for entry in model.constraints() {
-        if let ConstraintKind::Cone(cone) = &entry.kind {
-            let d = match cone {
-                Cone::SecondOrder { .. } => Domain::Soc,
-                Cone::RotatedSecondOrder { .. } => Domain::RotatedSoc,
-            };
-            blocks.push((d, cone.expressions().into_iter().map(aff).collect()));
-        }
-    }
+    row_blocks(&low.rows, &mut blocks);
+    cone_blocks(model, &mut blocks);
     if let Some(t) = epigraph {
         // 2·τ·½ ≥ Σ_k (f_kᵀx)²
         let mut rows = vec![(vec![(t, 1.0)], 0.0), (Vec::new(), 0.5)];
-        rows.extend(factors.into_iter().map(|f| (f, 0.0)));
+        rows.extend(square_factors(&objective.q).into_iter().map(|f| (f, 0.0)));
         if rows.len() == 2 {
             rows.push((Vec::new(), 0.0));
         }
         blocks.push((Domain::RotatedSoc, rows));
     }
     // Objective: the model's sense; the lowered form is a minimisation (negated when maximising).
-    let sign = if objective.negated { -1.0 } else { 1.0 };
+    let negated = objective.negated;
     let mut obj: Vec<(usize, f64)> = objective
         .c
         .iter()
         .enumerate()
         .filter(|(_, c)| **c != 0.0)
-        .map(|(j, c)| (j, sign * c))
+        .map(|(j, c)| (j, restore_sense(*c, negated)))
         .collect();
     if let Some(t) = epigraph {
-        obj.push((t, sign));
+        obj.push((t, restore_sense(1.0, negated)));
     }
-    let offset = sign * objective.offset;
-
     let mut s = String::new();
     let _ = writeln!(s, "# strider model {}", model.name());
     if epigraph.is_some() {
@@ -839,26 +855,114 @@ pub fn write_cbf(model: &Model) -> Result<String> {
         let _ = writeln!(s, "#v {t} {EPIGRAPH_NAME}");
     }
     let _ = writeln!(s, "VER\n3\n");
-    let _ = writeln!(
-        s,
-        "OBJSENSE\n{}\n",
-        if objective.negated { "MAX" } else { "MIN" }
-    );
-    // VAR: runs of equal domains.
+    let _ = writeln!(s, "OBJSENSE\n{}\n", if negated { "MAX" } else { "MIN" });
+    write_var_and_int(&mut s, &var_domains, &low.columns);
+    write_con(&mut s, &blocks);
+    if !obj.is_empty() {
+        let _ = writeln!(s, "OBJACOORD\n{}", obj.len());
+        for (j, a) in &obj {
+            let _ = writeln!(s, "{j} {}", num(*a));
+        }
+        let _ = writeln!(s);
+    }
+    let offset = restore_sense(objective.offset, negated);
+    if offset != 0.0 {
+        let _ = writeln!(s, "OBJBCOORD\n{}\n", num(offset));
+    }
+    write_coordinates(&mut s, &blocks);
+    Ok(s)
+}
+
+/// Each column's domain (`L=` fixed at 0, `L+` lower bound 0, `L-` upper bound 0, else `F`);
+/// every other finite bound becomes a one-variable row in `blocks`.
+fn column_domains(columns: &[Column], blocks: &mut Vec<Block>) -> Vec<Domain> {
+    let mut var_domains: Vec<Domain> = Vec::with_capacity(columns.len() + 1);
+    for (j, col) in columns.iter().enumerate() {
+        let (lo, hi) = (col.lo, col.hi);
+        let d = if lo == 0.0 && hi == 0.0 {
+            Domain::Zero
+        } else if lo == 0.0 {
+            Domain::NonNeg
+        } else if hi == 0.0 {
+            Domain::NonPos
+        } else {
+            Domain::Free
+        };
+        var_domains.push(d);
+        match d {
+            Domain::Zero => {}
+            Domain::NonNeg if hi.is_finite() => {
+                push_scalar(blocks, Domain::NonNeg, vec![(j, -1.0)], hi)
+            }
+            Domain::NonPos if lo.is_finite() => {
+                push_scalar(blocks, Domain::NonNeg, vec![(j, 1.0)], -lo)
+            }
+            Domain::Free if lo == hi => push_scalar(blocks, Domain::Zero, vec![(j, 1.0)], -lo),
+            Domain::Free => {
+                if lo.is_finite() {
+                    push_scalar(blocks, Domain::NonNeg, vec![(j, 1.0)], -lo);
+                }
+                if hi.is_finite() {
+                    push_scalar(blocks, Domain::NonNeg, vec![(j, -1.0)], hi);
+                }
+            }
+            _ => {}
+        }
+    }
+    var_domains
+}
+
+/// The lowered rows: `a·x − lo ∈ L+`, `a·x − hi ∈ L-`, `a·x − b ∈ L=`.
+fn row_blocks(rows: &[Row], blocks: &mut Vec<Block>) {
+    for r in rows {
+        let (lo, hi) = (r.lo, r.hi);
+        if lo == hi {
+            push_scalar(blocks, Domain::Zero, r.coeffs.clone(), -lo);
+        } else {
+            if lo.is_finite() {
+                push_scalar(blocks, Domain::NonNeg, r.coeffs.clone(), -lo);
+            }
+            if hi.is_finite() {
+                push_scalar(blocks, Domain::NonPos, r.coeffs.clone(), -hi);
+            }
+        }
+    }
+}
+
+/// Every cone of the model as a `Q` or `QR` block of its affine entries.
+fn cone_blocks(model: &Model, blocks: &mut Vec<Block>) {
+    let aff = |e: &LinExpr| {
+        (
+            canonical(e.terms().map(|(v, a)| (v.index(), a)).collect()),
+            e.constant_term(),
+        )
+    };
+    for entry in model.constraints() {
+        if let ConstraintView::Cone(cone) = entry.kind.view() {
+            let d = match cone {
+                Cone::SecondOrder { .. } => Domain::Soc,
+                Cone::RotatedSecondOrder { .. } => Domain::RotatedSoc,
+            };
+            blocks.push((d, cone.expressions().into_iter().map(aff).collect()));
+        }
+    }
+}
+
+/// `VAR` (runs of equal domains) and `INT`.
+fn write_var_and_int(s: &mut String, var_domains: &[Domain], columns: &[Column]) {
     let mut runs: Vec<(Domain, usize)> = Vec::new();
-    for &d in &var_domains {
+    for &d in var_domains {
         match runs.last_mut() {
             Some((last, k)) if *last == d => *k += 1,
             _ => runs.push((d, 1)),
         }
     }
-    let _ = writeln!(s, "VAR\n{n} {}", runs.len());
+    let _ = writeln!(s, "VAR\n{} {}", var_domains.len(), runs.len());
     for (d, k) in &runs {
         let _ = writeln!(s, "{} {k}", d.tag());
     }
     let _ = writeln!(s);
-    let ints: Vec<usize> = low
-        .columns
+    let ints: Vec<usize> = columns
         .iter()
         .enumerate()
         .filter(|(_, c)| c.kind.is_integral())
@@ -871,29 +975,27 @@ pub fn write_cbf(model: &Model) -> Result<String> {
         }
         let _ = writeln!(s);
     }
+}
+
+/// `CON`: the blocks' domains and sizes.
+fn write_con(s: &mut String, blocks: &[Block]) {
     let m: usize = blocks.iter().map(|b| b.1.len()).sum();
     if m > 0 {
         let _ = writeln!(s, "CON\n{m} {}", blocks.len());
-        for (d, rows) in &blocks {
+        for (d, rows) in blocks {
             let _ = writeln!(s, "{} {}", d.tag(), rows.len());
         }
         let _ = writeln!(s);
     }
-    if !obj.is_empty() {
-        let _ = writeln!(s, "OBJACOORD\n{}", obj.len());
-        for (j, a) in &obj {
-            let _ = writeln!(s, "{j} {}", num(*a));
-        }
-        let _ = writeln!(s);
-    }
-    if offset != 0.0 {
-        let _ = writeln!(s, "OBJBCOORD\n{}\n", num(offset));
-    }
+}
+
+/// `ACOORD` and `BCOORD`: the rows' coefficients and constants, row by row.
+fn write_coordinates(s: &mut String, blocks: &[Block]) {
     let mut a_entries = String::new();
     let mut b_entries = String::new();
     let (mut na, mut nb) = (0usize, 0usize);
     let mut i = 0usize;
-    for (_, rows) in &blocks {
+    for (_, rows) in blocks {
         for (coeffs, b) in rows {
             for &(j, a) in coeffs {
                 let _ = writeln!(a_entries, "{i} {j} {}", num(a));
@@ -912,7 +1014,6 @@ pub fn write_cbf(model: &Model) -> Result<String> {
     if nb > 0 {
         let _ = writeln!(s, "BCOORD\n{nb}\n{b_entries}");
     }
-    Ok(s)
 }
 
 impl Model {
