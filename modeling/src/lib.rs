@@ -31,7 +31,7 @@
 //! | 3 | `ir/` | the lowered IR: [`Row`], [`Provenance`], [`Pass`], [`CscMatrix`], [`Lowered`], [`RowBuilder`], [`restore_sense`] |
 //! | 4 | `reform/` | the reformulations, one file each behind the [`Reformulation`] trait: [`Implication`], [`SegmentSelection`], [`Product`], [`IntegerSquare`] |
 //! | 5 | `model/` | [`Model`] (private fields, accessors), [`ConstraintKind`] — the one registration point of reformulations — [`ProblemClass`], the convexity check |
-//! | 6 | `lower/` | the pass chain [`lower`], [`MilpForm`] (HiGHS shape), [`ConicForm`] (Clarabel shape) |
+//! | 6 | `lower/` | the pass chain [`lower()`], [`MilpForm`] (HiGHS shape), [`ConicForm`] (Clarabel shape) |
 //! | 7 | `dump/`, `check.rs`, `format/`, `solver.rs` | the consumers: canonical dumps, [`Model::check`], LP/MPS/CBF, the backend contract |
 //!
 //! ## What is in it

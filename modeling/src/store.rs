@@ -147,7 +147,7 @@ impl VarStore {
     }
     /// The handle of the variable at column `index` (`None` past the end).
     pub fn handle(&self, index: usize) -> Option<Var> {
-        (index < self.vars.len()).then(|| Var {
+        (index < self.vars.len()).then_some(Var {
             model: self.id,
             index: index as u32,
         })

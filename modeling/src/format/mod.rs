@@ -3,15 +3,15 @@
 //! | format | write | read | holds |
 //! |---|---|---|---|
 //! | CPLEX LP ([`lp`]) | [`Model::to_lp`] | [`lp::read_lp`] | LP, MILP, (MI)QP |
-//! | free MPS ([`mps`]) | [`Model::to_mps`] | [`mps::read_mps`] (a [`MilpForm`]), [`mps::read_mps_model`] | LP, MILP, (MI)QP (`QUADOBJ`/`QMATRIX`) |
+//! | free MPS ([`mps`]) | [`Model::to_mps`] | [`mps::read_mps`] (a [`MilpForm`](crate::MilpForm)), [`mps::read_mps_model`] | LP, MILP, (MI)QP (`QUADOBJ`/`QMATRIX`) |
 //! | CBF, the Conic Benchmark Format of CBLIB ([`cbf`]) | [`Model::to_cbf`] | [`cbf::read_cbf`] | LP, MILP, (MI)SOCP; a quadratic objective is written through an epigraph cone |
 //!
-//! The LP and MPS writers work from a [`MilpForm`] (so models with cones are refused by the
+//! The LP and MPS writers work from a [`MilpForm`](crate::MilpForm) (so models with cones are refused by the
 //! lowering with a clear error) and write the minimisation form: a maximised model is written
 //! negated, with a comment saying so. The CBF writer keeps the sense (`OBJSENSE MAX`).
 //!
 //! Every reader is a plain function `&str -> Result<_, ModelError>`; a malformed file is a
-//! [`ModelError::Parse`] naming the format, the 1-based line and what is wrong — never a panic.
+//! [`ModelError::Parse`](crate::ModelError::Parse) naming the format, the 1-based line and what is wrong — never a panic.
 //! [`read_model`] picks the reader by [`FileFormat`] (from a file's extension with
 //! [`FileFormat::from_path`]).
 //!
