@@ -37,6 +37,11 @@ impl<'s> ZmpPlanner<'s> {
         self
     }
 
+    /// Declares the model (exposed for export and tests).
+    pub fn model(&self, schedule: &Schedule, scenario: &Scenario) -> Result<Model, PlannerError> {
+        Ok(build(schedule, scenario)?.0)
+    }
+
     /// Plans the ZMP trajectory and scores it.
     pub fn plan(
         &self,
@@ -44,24 +49,7 @@ impl<'s> ZmpPlanner<'s> {
         scenario: &Scenario,
     ) -> Result<MotionPlan, PlannerError> {
         let t0 = Instant::now();
-        let ms = scenario.motion();
-        let g0 = ms.gravity;
-        let mut m = Model::new(format!("zmp_{}", scenario.name()));
-        let com = declare_com(&mut m, schedule, ms.com_ellipsoid)?;
-        let mut obj = QuadExpr::new();
-        for (k, s) in schedule.samples.iter().enumerate() {
-            let stance_z = s.contacts.iter().map(|c| c.position.z).sum::<f64>()
-                / s.contacts.len().max(1) as f64;
-            let hc = s.r_bar.z - stance_z;
-            for ax in 0..2 {
-                let z = com[k].r[ax] - (hc / g0) * com[k].rdd[ax];
-                obj += ms.zmp_weight * square(z - s.p_d[ax]);
-            }
-            for ax in 0..3 {
-                obj += ms.zmp_acceleration_weight * square(com[k].rdd[ax]);
-            }
-        }
-        m.minimize(obj)?;
+        let (m, com) = build(schedule, scenario)?;
         let build_seconds = t0.elapsed().as_secs_f64();
         let sol = self.solver.solve(&m, &self.options)?;
         check_solution(&m, &sol, "zmp")?;
@@ -78,4 +66,29 @@ impl<'s> ZmpPlanner<'s> {
             samples,
         })
     }
+}
+
+fn build(
+    schedule: &Schedule,
+    scenario: &Scenario,
+) -> Result<(Model, Vec<super::dynamics::ComVars>), PlannerError> {
+    let ms = scenario.motion();
+    let g0 = ms.gravity;
+    let mut m = Model::new(format!("zmp_{}", scenario.name()));
+    let com = declare_com(&mut m, schedule, ms.com_ellipsoid)?;
+    let mut obj = QuadExpr::new();
+    for (k, s) in schedule.samples.iter().enumerate() {
+        let stance_z =
+            s.contacts.iter().map(|c| c.position.z).sum::<f64>() / s.contacts.len().max(1) as f64;
+        let hc = s.r_bar.z - stance_z;
+        for ax in 0..2 {
+            let z = com[k].r[ax] - (hc / g0) * com[k].rdd[ax];
+            obj += ms.zmp_weight * square(z - s.p_d[ax]);
+        }
+        for ax in 0..3 {
+            obj += ms.zmp_acceleration_weight * square(com[k].rdd[ax]);
+        }
+    }
+    m.minimize(obj)?;
+    Ok((m, com))
 }
