@@ -64,6 +64,12 @@ pub struct Pipeline<'s> {
     /// Stage-2 parts replacing [`MotionParts::robust`] (`None`: the robust parts;
     /// [`crate::motion::parts`]).
     pub motion_parts: Option<MotionParts>,
+    /// Parts of the tracking ZMP baseline replacing [`MotionParts::zmp_tracking`] (`None`: the
+    /// standard ones).
+    pub zmp_parts: Option<MotionParts>,
+    /// Parts of the support-polygon ZMP baseline replacing
+    /// [`MotionParts::zmp_support_polygon`] (`None`: the standard ones).
+    pub zmp_support_parts: Option<MotionParts>,
 }
 
 impl<'s> Pipeline<'s> {
@@ -79,6 +85,8 @@ impl<'s> Pipeline<'s> {
             zmp: ZmpBaselines::default(),
             contact_parts: None,
             motion_parts: None,
+            zmp_parts: None,
+            zmp_support_parts: None,
         }
     }
 
@@ -113,14 +121,19 @@ impl<'s> Pipeline<'s> {
         }
         let motion = motion_planner.plan(&schedule, scenario)?;
         let tracking = || {
-            ZmpPlanner::new(self.motion_solver)
-                .with_options(self.options.clone())
-                .plan(&schedule, scenario)
+            let mut zmp = ZmpPlanner::new(self.motion_solver).with_options(self.options.clone());
+            if let Some(parts) = &self.zmp_parts {
+                zmp = zmp.with_parts(parts.clone());
+            }
+            zmp.plan(&schedule, scenario)
         };
         let support = || {
-            SupportPolygonZmpPlanner::new(self.motion_solver)
-                .with_options(self.options.clone())
-                .plan(&schedule, scenario)
+            let mut zmp = SupportPolygonZmpPlanner::new(self.motion_solver)
+                .with_options(self.options.clone());
+            if let Some(parts) = &self.zmp_support_parts {
+                zmp = zmp.with_parts(parts.clone());
+            }
+            zmp.plan(&schedule, scenario)
         };
         let (zmp, kind, extra) = match self.zmp {
             ZmpBaselines::Tracking => (tracking()?, ZmpKind::Tracking, None),

@@ -1,9 +1,13 @@
-//! The robust stage-2 SOCP as named parts (planner::motion::parts): the standard list, a user
-//! part that adds a per-sample acceleration limit through the context's accessors (planned
-//! through the Pipeline, checked by `Plan::validate`), and errors that name a missing part.
+//! The stage-2 models as named parts (planner::motion::parts): the robust list, a user part that
+//! adds a per-sample acceleration limit through the context's accessors (planned through the
+//! Pipeline, checked by `Plan::validate`), errors that name a missing part, and the ZMP
+//! baselines' lists with one part replaced (the support margin, re-checked on the trajectory).
 
-use planner::motion::{MotionContext, MotionPart, MotionParts};
+use planner::contact::ContactPlanner;
+use planner::motion::parts::ZmpSupportPart;
+use planner::motion::{MotionContext, MotionPart, MotionParts, SupportPolygonZmpPlanner};
 use planner::scenario::{Horizon, Scenario};
+use planner::schedule::Schedule;
 use planner::{Pipeline, PlannerError};
 
 fn flat() -> Scenario {
@@ -104,4 +108,114 @@ fn a_missing_part_is_an_error_that_names_it() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("no part named `moment`"), "{e}");
+}
+
+/// Inward distance of `z` from the boundary of the convex polygon `feet` (≥ 3 feet, in any
+/// order) and the polygon's depth (the smallest distance from the feet's mean to an edge).
+fn inside_distance(feet: &[[f64; 2]], z: [f64; 2]) -> (f64, f64) {
+    let n = feet.len() as f64;
+    let c = feet
+        .iter()
+        .fold([0.0, 0.0], |a, f| [a[0] + f[0] / n, a[1] + f[1] / n]);
+    let mut ccw = feet.to_vec();
+    ccw.sort_by(|a, b| {
+        let ta = (a[1] - c[1]).atan2(a[0] - c[0]);
+        let tb = (b[1] - c[1]).atan2(b[0] - c[0]);
+        ta.total_cmp(&tb)
+    });
+    let (mut dist, mut depth) = (f64::INFINITY, f64::INFINITY);
+    for i in 0..ccw.len() {
+        let (a, b) = (ccw[i], ccw[(i + 1) % ccw.len()]);
+        let d = [b[0] - a[0], b[1] - a[1]];
+        let len = d[0].hypot(d[1]);
+        let inward = |p: [f64; 2]| (-d[1] * (p[0] - a[0]) + d[0] * (p[1] - a[1])) / len;
+        dist = dist.min(inward(z));
+        depth = depth.min(inward(c));
+    }
+    (dist, depth)
+}
+
+/// The smallest `distance − required` over the samples with three or more feet, where the ZMP
+/// `z = r_xy − (h_c / g₀) r̈_xy` is re-evaluated from the plan and `required = min(margin,
+/// depth / 2)`.
+fn support_slack(
+    s: &Scenario,
+    sch: &Schedule,
+    plan: &planner::motion::MotionPlan,
+    margin: f64,
+) -> f64 {
+    let g0 = s.motion().gravity;
+    let mut worst = f64::INFINITY;
+    for (ms, ss) in plan.samples.iter().zip(&sch.samples) {
+        if ss.contacts.len() < 3 {
+            continue;
+        }
+        let stance_z =
+            ss.contacts.iter().map(|c| c.position.z).sum::<f64>() / ss.contacts.len() as f64;
+        let hc = ss.r_bar.z - stance_z;
+        let z = [0, 1].map(|a| ms.com[a] - hc / g0 * ms.com_acceleration[a]);
+        let feet: Vec<[f64; 2]> = ss
+            .contacts
+            .iter()
+            .map(|c| [c.position.x, c.position.y])
+            .collect();
+        let (dist, depth) = inside_distance(&feet, z);
+        worst = worst.min(dist - margin.min(depth / 2.0));
+    }
+    worst
+}
+
+#[test]
+fn the_zmp_baselines_are_part_lists_and_a_replaced_part_changes_the_plan() {
+    assert_eq!(
+        MotionParts::zmp_tracking().names(),
+        [
+            "com",
+            "boundary",
+            "ellipsoid",
+            "zmp_tracking",
+            "acceleration_squares"
+        ]
+    );
+    assert_eq!(
+        MotionParts::zmp_support_polygon().names(),
+        [
+            "com",
+            "boundary",
+            "ellipsoid",
+            "zmp_support",
+            "acceleration_squares"
+        ]
+    );
+    let s = flat();
+    let oa = solvers::OuterApproximation::new();
+    let cp = ContactPlanner::new(&oa).plan(&s).unwrap();
+    let sch = Schedule::new(&cp, &s).unwrap();
+    let clarabel = solvers::Clarabel::new();
+    let standard = SupportPolygonZmpPlanner::new(&clarabel)
+        .plan(&sch, &s)
+        .unwrap();
+    let wide = 0.03;
+    let parts = MotionParts::zmp_support_polygon()
+        .replace("zmp_support", ZmpSupportPart { margin: Some(wide) })
+        .unwrap();
+    let widened = SupportPolygonZmpPlanner::new(&clarabel)
+        .with_parts(parts)
+        .plan(&sch, &s)
+        .unwrap();
+    let default_margin = s.motion().zmp_support_margin;
+    // Each plan keeps its own margin (re-evaluated from the trajectory, not read from the model)…
+    assert!(support_slack(&s, &sch, &standard, default_margin) >= -1e-6);
+    assert!(support_slack(&s, &sch, &widened, wide) >= -1e-6);
+    // … the standard plan does not keep the wider one, and keeping it costs acceleration.
+    let standard_wide = support_slack(&s, &sch, &standard, wide);
+    assert!(
+        standard_wide < -1e-3,
+        "standard plan already {standard_wide} inside"
+    );
+    assert!(widened.objective > standard.objective + 1e-9);
+    eprintln!(
+        "support-polygon ZMP: objective {:.6e} (margin {default_margin}) -> {:.6e} (margin {wide}); standard plan's slack to the wide margin {standard_wide:.4}",
+        standard.objective, widened.objective
+    );
 }

@@ -251,6 +251,8 @@ fn plan_scenario(scenario: &Scenario, solve: &SolveArgs) -> Result<Plan, Planner
         zmp: ZmpBaselines::Both,
         contact_parts: None,
         motion_parts: None,
+        zmp_parts: None,
+        zmp_support_parts: None,
     };
     pipeline.run(scenario)
 }

@@ -100,6 +100,8 @@ pub fn plan(
         zmp: solve.zmp.into(),
         contact_parts: None,
         motion_parts: None,
+        zmp_parts: None,
+        zmp_support_parts: None,
     };
     let t0 = Instant::now();
     let plan = pipeline.run(&scenario)?;

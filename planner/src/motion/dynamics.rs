@@ -1,4 +1,5 @@
-//! The CoM integration shared by the robust planner and the ZMP baseline (FORMULATION.md §4.4):
+//! The CoM integration shared by the robust planner and the ZMP baselines (the `com`, `boundary`
+//! and `ellipsoid` parts) (FORMULATION.md §4.4):
 //! trapezoidal position, backward-Euler velocity, and the boundary conditions `r_{1,xy} = r̄_{1,xy}`,
 //! `r_{n,xy} = r̄_{n,xy}`; the CoM ellipsoid `‖A_c⁻¹(r_k − r̄_k)‖ ≤ 1` (an infinite semi-axis drops
 //! that axis).
@@ -27,18 +28,6 @@ pub(crate) fn vec3(m: &mut Model, name: &str, k: usize) -> Result<[Var; 3], Mode
         )?);
     }
     Ok([out[0], out[1], out[2]])
-}
-
-/// Declares the CoM variables, the integration rows, the boundary conditions and the ellipsoids.
-pub(crate) fn declare_com(
-    m: &mut Model,
-    schedule: &Schedule,
-    ellipsoid: [f64; 3],
-) -> Result<Vec<ComVars>, ModelError> {
-    let vars = declare_com_vars(m, schedule)?;
-    declare_boundary(m, schedule, &vars)?;
-    declare_ellipsoids(m, schedule, &vars, ellipsoid)?;
-    Ok(vars)
 }
 
 /// The CoM variables of every sample and their integration rows.

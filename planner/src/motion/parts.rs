@@ -7,7 +7,12 @@
 //! terms and the objective). Running the phases across parts keeps the declaration order of the
 //! model as it was written in one function, so lowered models stay byte-identical.
 //!
-//! The standard list ([`MotionParts::robust`]):
+//! Three standard lists share their common parts (`com`, `boundary`, `ellipsoid`):
+//! [`MotionParts::robust`] (the robust SOCP), [`MotionParts::zmp_tracking`] (the tracking ZMP
+//! baseline of §5, [`super::ZmpPlanner`]) and [`MotionParts::zmp_support_polygon`] (the ZMP kept
+//! in the shrunk support polygon, [`super::SupportPolygonZmpPlanner`]).
+//!
+//! The robust list:
 //!
 //! | name | part | declares |
 //! |---|---|---|
@@ -18,9 +23,20 @@
 //! | `margin` | [`MarginPart`] | `ε_k ≥ 0`, the CWC rows `a_i·w_k + ν_i ε_k ≤ 0`, `A_eq w_k = 0`; `−w_ε Σ_{k≥2} ε_k` |
 //! | `momentum_bound` | [`MomentumBoundPart`] | `s_k ≥ 0`, the k_G bound of §4.3 (8 cones); `w_s Σ s_k` |
 //! | `acceleration` | [`AccelerationPart`] | `‖(r̈_1, …, r̈_n)‖ ≤ a`; `w_a a` |
+//!
+//! The ZMP lists, with `z_k = r_{k,xy} − (h_c / g₀) r̈_{k,xy}` ([`MotionContext::zmp`]):
+//!
+//! | name | tracking | support polygon |
+//! |---|---|---|
+//! | `com`, `boundary` | [`ComPart`], [`BoundaryPart`] | the same |
+//! | `ellipsoid` | [`EllipsoidPart`] | [`HeightBandPart`]: only `|r_z − r̄_z| ≤ A_c,z` (the CoM is free in xy) |
+//! | ZMP | `zmp_tracking`: [`ZmpTrackingPart`], `w_z Σ_k ‖z_k − p_{d,xy}‖²` | `zmp_support`: [`ZmpSupportPart`], `z_k ∈ shrink(support polygon, δ)` |
+//! | `acceleration_squares` | [`AccelerationSquaresPart`]: `w_a Σ_k ‖r̈_k‖²` | the same |
 
 use super::dynamics::{self, vec3, ComVars};
-use super::robust::{cone_at, dot6, params, wrench_exprs, RobustModel, SIGNS};
+use super::robust::{cone_at, dot6, params, wrench_exprs, SIGNS};
+pub use super::zmp::{AccelerationSquaresPart, ZmpTrackingPart};
+pub use super::zmp_support::{HeightBandPart, ZmpSupportPart};
 use crate::cwc::ConeCache;
 use crate::error::PlannerError;
 use crate::part_list::PartList;
@@ -100,6 +116,13 @@ impl<'a> MotionContext<'a> {
             .map(|c| (c.r, c.rd, c.rdd))
             .ok_or_else(|| missing(&self.part, &format!("the CoM of sample {k}"), "com"))
     }
+    /// The CoM variables of every sample (an error naming `com` when it has not run).
+    pub(crate) fn com_vars(&self) -> Result<Vec<ComVars>, PlannerError> {
+        if self.com.len() != self.samples() {
+            return Err(missing(&self.part, "the CoM of every sample", "com"));
+        }
+        Ok(self.com.clone())
+    }
     /// `k_O` and `k̇_O` of sample `k`.
     pub fn momentum(&self, k: usize) -> Result<([Var; 3], [Var; 3]), PlannerError> {
         match (self.k_o.get(k), self.kd_o.get(k)) {
@@ -142,9 +165,48 @@ impl<'a> MotionContext<'a> {
     pub fn cone(&self, k: usize) -> Result<&crate::cwc::WrenchCone, PlannerError> {
         cone_at(self.cache, self.cone_idx[k])
     }
+    /// The height `h_c` of the nominal CoM `r̄_k` above the mean height of sample `k`'s stance
+    /// feet (the ZMP baselines' pendulum height, §5).
+    pub fn zmp_height(&self, k: usize) -> f64 {
+        let s = &self.schedule.samples[k];
+        let stance_z =
+            s.contacts.iter().map(|c| c.position.z).sum::<f64>() / s.contacts.len().max(1) as f64;
+        s.r_bar.z - stance_z
+    }
+    /// The ZMP of sample `k`, `z_k = r_{k,xy} − (h_c / g₀) r̈_{k,xy}` with `h_c` of
+    /// [`MotionContext::zmp_height`] (§5).
+    pub fn zmp(&self, k: usize) -> Result<[LinExpr; 2], PlannerError> {
+        let (r, _, rdd) = self.com(k)?;
+        let (hc, g0) = (self.zmp_height(k), self.scenario.motion().gravity);
+        Ok([0, 1].map(|ax| r[ax] - (hc / g0) * rdd[ax]))
+    }
     /// Adds `term` to the objective (minimised once every part ran).
     pub fn add_objective(&mut self, term: QuadExpr) {
         self.objective += term;
+    }
+}
+
+/// The declared stage-2 model and the handles needed to read a solution.
+pub(crate) struct MotionModel {
+    pub model: Model,
+    pub com: Vec<ComVars>,
+    pub k_o: Vec<[Var; 3]>,
+    pub kd_o: Vec<[Var; 3]>,
+    pub s: Vec<Var>,
+}
+
+impl MotionModel {
+    /// `k_O` and `k̇_O` of every sample (the robust planner reads them back), or the error that
+    /// names the `momentum` part.
+    pub fn momentum(&self) -> Result<super::robust::MomentumVars<'_>, PlannerError> {
+        if self.k_o.len() != self.com.len() || self.kd_o.len() != self.com.len() {
+            return Err(missing(
+                "(reading the motion back)",
+                "the CoM and k_O of every sample",
+                "com` and `momentum",
+            ));
+        }
+        Ok((&self.k_o, &self.kd_o))
     }
 }
 
@@ -152,6 +214,7 @@ impl<'a> MotionContext<'a> {
 #[derive(Clone)]
 pub struct MotionParts {
     parts: PartList<dyn MotionPart>,
+    model_name: &'static str,
 }
 
 impl std::fmt::Debug for MotionParts {
@@ -161,7 +224,13 @@ impl std::fmt::Debug for MotionParts {
 }
 
 impl MotionParts {
-    /// The robust SOCP of §4.4 (module docs).
+    fn of(parts: Vec<Arc<dyn MotionPart>>, model_name: &'static str) -> Self {
+        MotionParts {
+            parts: PartList::new(parts, |p| p.name(), "motion formulation"),
+            model_name,
+        }
+    }
+    /// The robust SOCP of §4.4 (module docs); the model is called `motion_SCENARIO`.
     pub fn robust() -> Self {
         let parts: Vec<Arc<dyn MotionPart>> = vec![
             Arc::new(ComPart),
@@ -172,9 +241,30 @@ impl MotionParts {
             Arc::new(MomentumBoundPart),
             Arc::new(AccelerationPart),
         ];
-        MotionParts {
-            parts: PartList::new(parts, |p| p.name(), "motion formulation"),
-        }
+        MotionParts::of(parts, "motion")
+    }
+    /// The tracking ZMP baseline of §5 (module docs); the model is called `zmp_SCENARIO`.
+    pub fn zmp_tracking() -> Self {
+        let parts: Vec<Arc<dyn MotionPart>> = vec![
+            Arc::new(ComPart),
+            Arc::new(BoundaryPart),
+            Arc::new(EllipsoidPart),
+            Arc::new(ZmpTrackingPart),
+            Arc::new(AccelerationSquaresPart),
+        ];
+        MotionParts::of(parts, "zmp")
+    }
+    /// The support-polygon ZMP baseline (module docs); the model is called
+    /// `zmp_support_SCENARIO`.
+    pub fn zmp_support_polygon() -> Self {
+        let parts: Vec<Arc<dyn MotionPart>> = vec![
+            Arc::new(ComPart),
+            Arc::new(BoundaryPart),
+            Arc::new(HeightBandPart),
+            Arc::new(ZmpSupportPart::default()),
+            Arc::new(AccelerationSquaresPart),
+        ];
+        MotionParts::of(parts, "zmp_support")
     }
     /// The names, in order.
     pub fn names(&self) -> Vec<&str> {
@@ -210,20 +300,20 @@ impl MotionParts {
     }
 
     /// Declares the model: the five phases of the module docs over every part in order, then
-    /// minimises the objective terms.
+    /// minimises the objective terms. Every list must declare the CoM (`com`).
     pub(crate) fn build(
         &self,
         schedule: &Schedule,
         scenario: &Scenario,
         cache: &ConeCache,
         cone_idx: &[usize],
-    ) -> Result<RobustModel, PlannerError> {
+    ) -> Result<MotionModel, PlannerError> {
         let mut cx = MotionContext {
             schedule,
             scenario,
             cache,
             cone_idx,
-            model: Model::new(format!("motion_{}", scenario.name())),
+            model: Model::new(format!("{}_{}", self.model_name, scenario.name())),
             com: Vec::new(),
             k_o: Vec::new(),
             kd_o: Vec::new(),
@@ -251,14 +341,14 @@ impl MotionParts {
         each(&mut cx, &|p, cx| p.finish(cx))?;
         let objective = std::mem::take(&mut cx.objective);
         cx.model.minimize(objective)?;
-        if cx.com.len() != n || cx.k_o.len() != n {
+        if cx.com.len() != n {
             return Err(missing(
                 "(reading the motion back)",
-                "the CoM and k_O of every sample",
-                "com` and `momentum",
+                "the CoM of every sample",
+                "com",
             ));
         }
-        Ok(RobustModel {
+        Ok(MotionModel {
             model: cx.model,
             com: cx.com,
             k_o: cx.k_o,
@@ -289,7 +379,8 @@ impl MotionPart for BoundaryPart {
         "boundary"
     }
     fn declare(&self, cx: &mut MotionContext) -> Result<(), PlannerError> {
-        dynamics::declare_boundary(&mut cx.model, cx.schedule, &cx.com)?;
+        let com = cx.com_vars()?;
+        dynamics::declare_boundary(&mut cx.model, cx.schedule, &com)?;
         Ok(())
     }
 }
@@ -303,7 +394,8 @@ impl MotionPart for EllipsoidPart {
     }
     fn declare(&self, cx: &mut MotionContext) -> Result<(), PlannerError> {
         let ac = cx.scenario.motion().com_ellipsoid;
-        dynamics::declare_ellipsoids(&mut cx.model, cx.schedule, &cx.com, ac)?;
+        let com = cx.com_vars()?;
+        dynamics::declare_ellipsoids(&mut cx.model, cx.schedule, &com, ac)?;
         Ok(())
     }
 }

@@ -34,15 +34,6 @@ pub struct MotionPlanner<'s> {
     parts: MotionParts,
 }
 
-/// The declared robust model and its handles.
-pub(crate) struct RobustModel {
-    pub model: Model,
-    pub com: Vec<ComVars>,
-    pub k_o: Vec<[Var; 3]>,
-    pub kd_o: Vec<[Var; 3]>,
-    pub s: Vec<Var>,
-}
-
 /// The cones of every sample (shared by the cache).
 pub(crate) fn cones_of(
     schedule: &Schedule,
@@ -297,6 +288,7 @@ impl<'s> MotionPlanner<'s> {
         let t0 = Instant::now();
         let (cache, idx) = cones_of(schedule, scenario)?;
         let rm = self.parts.build(schedule, scenario, &cache, &idx)?;
+        let momentum = rm.momentum()?;
         let build_seconds = t0.elapsed().as_secs_f64();
         let sol = self.solver.solve(&rm.model, &self.options)?;
         check_solution(&rm.model, &sol, "motion")?;
@@ -307,7 +299,7 @@ impl<'s> MotionPlanner<'s> {
             &cache,
             &idx,
             &rm.com,
-            Some((&rm.k_o, &rm.kd_o)),
+            Some(momentum),
             Some(rm.s.as_slice()).filter(|s| s.len() == schedule.samples.len()),
         )?;
         Ok(MotionPlan {

@@ -2,25 +2,30 @@
 //! boundary conditions and ellipsoids as the robust planner, and
 //!
 //! ```text
-//! min Σ_k ‖z_k − p_{d,xy}(t_k)‖² + w_a Σ_k ‖r̈_k‖²,   z_k = r_{k,xy} − (h_c / g₀) r̈_{k,xy}
+//! min Σ_k w_z ‖z_k − p_{d,xy}(t_k)‖² + w_a Σ_k ‖r̈_k‖²,   z_k = r_{k,xy} − (h_c / g₀) r̈_{k,xy}
 //! ```
 //!
 //! with `h_c` the height of `r̄` above the mean stance height at the sample. Its trajectory is
 //! scored with zero centroidal angular momentum (§4.5), so both plans get a margin per sample.
+//!
+//! The model is the part list [`MotionParts::zmp_tracking`] (`com`, `boundary`, `ellipsoid`,
+//! `zmp_tracking`, `acceleration_squares`; [`super::parts`]); [`ZmpPlanner::with_parts`] plans
+//! with a list where parts were replaced, removed or added by name.
 
-use super::dynamics::declare_com;
+use super::parts::{MotionContext, MotionPart, MotionParts};
 use super::robust::{check_solution, cones_of, samples_of};
 use super::trajectory::MotionPlan;
 use crate::error::PlannerError;
 use crate::scenario::Scenario;
 use crate::schedule::Schedule;
-use modeling::{square, Model, Options, QuadExpr, Solver};
+use modeling::{square, Model, Options, Solver};
 use std::time::Instant;
 
 /// The ZMP baseline planner.
 pub struct ZmpPlanner<'s> {
     solver: &'s dyn Solver,
     options: Options,
+    parts: MotionParts,
 }
 
 impl<'s> ZmpPlanner<'s> {
@@ -29,6 +34,7 @@ impl<'s> ZmpPlanner<'s> {
         ZmpPlanner {
             solver,
             options: Options::default(),
+            parts: MotionParts::zmp_tracking(),
         }
     }
     /// Uses these solver options.
@@ -36,10 +42,16 @@ impl<'s> ZmpPlanner<'s> {
         self.options = options;
         self
     }
+    /// Declares the model with these parts instead of [`MotionParts::zmp_tracking`].
+    pub fn with_parts(mut self, parts: MotionParts) -> Self {
+        self.parts = parts;
+        self
+    }
 
     /// Declares the model (exposed for export and tests).
     pub fn model(&self, schedule: &Schedule, scenario: &Scenario) -> Result<Model, PlannerError> {
-        Ok(build(schedule, scenario)?.0)
+        let (cache, idx) = cones_of(schedule, scenario)?;
+        Ok(self.parts.build(schedule, scenario, &cache, &idx)?.model)
     }
 
     /// Plans the ZMP trajectory and scores it.
@@ -48,47 +60,84 @@ impl<'s> ZmpPlanner<'s> {
         schedule: &Schedule,
         scenario: &Scenario,
     ) -> Result<MotionPlan, PlannerError> {
+        let zmp = ZeroMomentumPlanning {
+            solver: self.solver,
+            options: &self.options,
+            parts: &self.parts,
+            stage: "zmp",
+        };
+        zmp.plan(schedule, scenario)
+    }
+}
+
+/// Plans a ZMP baseline from its part list and scores the trajectory with zero centroidal
+/// angular momentum (§4.5); shared by both ZMP planners.
+pub(crate) struct ZeroMomentumPlanning<'a> {
+    pub solver: &'a dyn Solver,
+    pub options: &'a Options,
+    pub parts: &'a MotionParts,
+    /// The stage named by errors (`zmp`, `zmp (support polygon)`).
+    pub stage: &'static str,
+}
+
+impl ZeroMomentumPlanning<'_> {
+    pub(crate) fn plan(
+        &self,
+        schedule: &Schedule,
+        scenario: &Scenario,
+    ) -> Result<MotionPlan, PlannerError> {
         let t0 = Instant::now();
-        let (m, com) = build(schedule, scenario)?;
-        let build_seconds = t0.elapsed().as_secs_f64();
-        let sol = self.solver.solve(&m, &self.options)?;
-        check_solution(&m, &sol, "zmp")?;
         let (cache, idx) = cones_of(schedule, scenario)?;
-        let samples = samples_of(&sol, schedule, scenario, &cache, &idx, &com, None, None)?;
+        let zm = self.parts.build(schedule, scenario, &cache, &idx)?;
+        let build_seconds = t0.elapsed().as_secs_f64();
+        let sol = self.solver.solve(&zm.model, self.options)?;
+        check_solution(&zm.model, &sol, self.stage)?;
+        let samples = samples_of(&sol, schedule, scenario, &cache, &idx, &zm.com, None, None)?;
         Ok(MotionPlan {
             seconds: sol.stats.seconds,
             build_seconds,
             status: sol.status.to_string(),
             objective: sol.objective,
-            variables: m.num_vars(),
-            constraints: m.num_constraints(),
+            variables: zm.model.num_vars(),
+            constraints: zm.model.num_constraints(),
             momentum_norm_weights: scenario.motion().momentum_norm_weights,
             samples,
         })
     }
 }
 
-fn build(
-    schedule: &Schedule,
-    scenario: &Scenario,
-) -> Result<(Model, Vec<super::dynamics::ComVars>), PlannerError> {
-    let ms = scenario.motion();
-    let g0 = ms.gravity;
-    let mut m = Model::new(format!("zmp_{}", scenario.name()));
-    let com = declare_com(&mut m, schedule, ms.com_ellipsoid)?;
-    let mut obj = QuadExpr::new();
-    for (k, s) in schedule.samples.iter().enumerate() {
-        let stance_z =
-            s.contacts.iter().map(|c| c.position.z).sum::<f64>() / s.contacts.len().max(1) as f64;
-        let hc = s.r_bar.z - stance_z;
-        for ax in 0..2 {
-            let z = com[k].r[ax] - (hc / g0) * com[k].rdd[ax];
-            obj += ms.zmp_weight * square(z - s.p_d[ax]);
-        }
-        for ax in 0..3 {
-            obj += ms.zmp_acceleration_weight * square(com[k].rdd[ax]);
-        }
+/// The tracking term `w_z Σ_k ‖z_k − p_{d,xy}(t_k)‖²` (`motion.zmp_weight`), `z_k` of
+/// [`MotionContext::zmp`].
+pub struct ZmpTrackingPart;
+
+impl MotionPart for ZmpTrackingPart {
+    fn name(&self) -> &str {
+        "zmp_tracking"
     }
-    m.minimize(obj)?;
-    Ok((m, com))
+    fn sample_rows(&self, cx: &mut MotionContext, k: usize) -> Result<(), PlannerError> {
+        let w = cx.scenario.motion().zmp_weight;
+        let p_d = cx.schedule.samples[k].p_d;
+        for (ax, z) in cx.zmp(k)?.into_iter().enumerate() {
+            cx.add_objective(w * square(z - p_d[ax]));
+        }
+        Ok(())
+    }
+}
+
+/// The acceleration term of both ZMP baselines, `w_a Σ_k ‖r̈_k‖²`
+/// (`motion.zmp_acceleration_weight`).
+pub struct AccelerationSquaresPart;
+
+impl MotionPart for AccelerationSquaresPart {
+    fn name(&self) -> &str {
+        "acceleration_squares"
+    }
+    fn sample_rows(&self, cx: &mut MotionContext, k: usize) -> Result<(), PlannerError> {
+        let w = cx.scenario.motion().zmp_acceleration_weight;
+        let (_, _, rdd) = cx.com(k)?;
+        for v in rdd {
+            cx.add_objective(w * square(v));
+        }
+        Ok(())
+    }
 }

@@ -21,17 +21,22 @@
 //! empty. The trajectory is scored by the CWC margin with zero centroidal angular momentum (§4.5),
 //! like the tracking baseline.
 //!
+//! The model is the part list [`MotionParts::zmp_support_polygon`] (`com`, `boundary`,
+//! `ellipsoid` = [`HeightBandPart`], `zmp_support` = [`ZmpSupportPart`], `acceleration_squares`;
+//! [`super::parts`]); [`SupportPolygonZmpPlanner::with_parts`] plans with a modified list.
+//!
 //! The convex hull is a hand-written monotone chain over at most a handful of feet: the planner
 //! must tell a segment (two-foot phase) from a polygon, which a general polygon type hides.
 
-use super::dynamics::declare_com;
-use super::robust::{check_solution, cones_of, samples_of};
+use super::dynamics;
+use super::parts::{MotionContext, MotionPart, MotionParts};
+use super::robust::cones_of;
 use super::trajectory::MotionPlan;
+use super::zmp::ZeroMomentumPlanning;
 use crate::error::PlannerError;
 use crate::scenario::Scenario;
 use crate::schedule::Schedule;
-use modeling::{square, LinExpr, Model, Options, QuadExpr, Solver};
-use std::time::Instant;
+use modeling::{Model, Options, Solver};
 
 /// Points closer than this (m) are one point of the support polygon.
 const SAME_POINT: f64 = 1e-9;
@@ -40,6 +45,7 @@ const SAME_POINT: f64 = 1e-9;
 pub struct SupportPolygonZmpPlanner<'s> {
     solver: &'s dyn Solver,
     options: Options,
+    parts: MotionParts,
 }
 
 impl<'s> SupportPolygonZmpPlanner<'s> {
@@ -48,6 +54,7 @@ impl<'s> SupportPolygonZmpPlanner<'s> {
         SupportPolygonZmpPlanner {
             solver,
             options: Options::default(),
+            parts: MotionParts::zmp_support_polygon(),
         }
     }
     /// Uses these solver options.
@@ -55,10 +62,16 @@ impl<'s> SupportPolygonZmpPlanner<'s> {
         self.options = options;
         self
     }
+    /// Declares the model with these parts instead of [`MotionParts::zmp_support_polygon`].
+    pub fn with_parts(mut self, parts: MotionParts) -> Self {
+        self.parts = parts;
+        self
+    }
 
     /// Declares the model (exposed for export and tests).
     pub fn model(&self, schedule: &Schedule, scenario: &Scenario) -> Result<Model, PlannerError> {
-        Ok(build(schedule, scenario)?.0)
+        let (cache, idx) = cones_of(schedule, scenario)?;
+        Ok(self.parts.build(schedule, scenario, &cache, &idx)?.model)
     }
 
     /// Plans the ZMP trajectory and scores it.
@@ -67,66 +80,69 @@ impl<'s> SupportPolygonZmpPlanner<'s> {
         schedule: &Schedule,
         scenario: &Scenario,
     ) -> Result<MotionPlan, PlannerError> {
-        let t0 = Instant::now();
-        let (m, com) = build(schedule, scenario)?;
-        let build_seconds = t0.elapsed().as_secs_f64();
-        let sol = self.solver.solve(&m, &self.options)?;
-        check_solution(&m, &sol, "zmp (support polygon)")?;
-        let (cache, idx) = cones_of(schedule, scenario)?;
-        let samples = samples_of(&sol, schedule, scenario, &cache, &idx, &com, None, None)?;
-        Ok(MotionPlan {
-            seconds: sol.stats.seconds,
-            build_seconds,
-            status: sol.status.to_string(),
-            objective: sol.objective,
-            variables: m.num_vars(),
-            constraints: m.num_constraints(),
-            momentum_norm_weights: scenario.motion().momentum_norm_weights,
-            samples,
-        })
+        let zmp = ZeroMomentumPlanning {
+            solver: self.solver,
+            options: &self.options,
+            parts: &self.parts,
+            stage: "zmp (support polygon)",
+        };
+        zmp.plan(schedule, scenario)
     }
 }
 
-type Built = (Model, Vec<super::dynamics::ComVars>);
+/// The CoM kept within `motion.com_ellipsoid[2]` of its nominal height and free in xy: the
+/// `ellipsoid` part of the support-polygon list (a traditional ZMP planner constrains only the
+/// ZMP).
+pub struct HeightBandPart;
 
-fn build(schedule: &Schedule, scenario: &Scenario) -> Result<Built, PlannerError> {
-    let ms = scenario.motion();
-    let g0 = ms.gravity;
-    let mut m = Model::new(format!("zmp_support_{}", scenario.name()));
-    // The CoM is free in xy (only the ZMP is constrained) and kept at its nominal height.
-    let ellipsoid = [f64::INFINITY, f64::INFINITY, ms.com_ellipsoid[2]];
-    let com = declare_com(&mut m, schedule, ellipsoid)?;
-    let mut obj = QuadExpr::new();
-    for (k, s) in schedule.samples.iter().enumerate() {
-        let stance_z =
-            s.contacts.iter().map(|c| c.position.z).sum::<f64>() / s.contacts.len().max(1) as f64;
-        let hc = s.r_bar.z - stance_z;
-        let z: [LinExpr; 2] = [0, 1].map(|ax| com[k].r[ax] - (hc / g0) * com[k].rdd[ax]);
-        let feet: Vec<[f64; 2]> = s
+impl MotionPart for HeightBandPart {
+    fn name(&self) -> &str {
+        "ellipsoid"
+    }
+    fn declare(&self, cx: &mut MotionContext) -> Result<(), PlannerError> {
+        let ac = cx.scenario.motion().com_ellipsoid;
+        let band = [f64::INFINITY, f64::INFINITY, ac[2]];
+        let com = cx.com_vars()?;
+        dynamics::declare_ellipsoids(&mut cx.model, cx.schedule, &com, band)?;
+        Ok(())
+    }
+}
+
+/// `z_k ∈ shrink(conv{f_xy : f ∈ stance_k}, δ_k)` per sample (module docs), `z_k` of
+/// [`MotionContext::zmp`]; `δ` is `motion.zmp_support_margin` unless `margin` overrides it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ZmpSupportPart {
+    /// The margin `δ` (m) instead of `motion.zmp_support_margin` (still capped per sample).
+    pub margin: Option<f64>,
+}
+
+impl MotionPart for ZmpSupportPart {
+    fn name(&self) -> &str {
+        "zmp_support"
+    }
+    fn sample_rows(&self, cx: &mut MotionContext, k: usize) -> Result<(), PlannerError> {
+        let margin = self
+            .margin
+            .unwrap_or(cx.scenario.motion().zmp_support_margin);
+        let z = cx.zmp(k)?;
+        let feet: Vec<[f64; 2]> = cx.schedule.samples[k]
             .contacts
             .iter()
             .map(|c| [c.position.x, c.position.y])
             .collect();
-        for (i, row) in support_rows(&feet, ms.zmp_support_margin)
-            .into_iter()
-            .enumerate()
-        {
+        for (i, row) in support_rows(&feet, margin).into_iter().enumerate() {
             let e = row.a[0] * z[0].clone() + row.a[1] * z[1].clone();
             let name = format!("support[{k},{i}]");
             if row.lo == row.hi {
-                m.add_constraint(name, e.equals(row.lo))?;
+                cx.model.add_constraint(name, e.equals(row.lo))?;
             } else if row.hi.is_finite() {
-                m.add_constraint(name, e.in_range(row.lo, row.hi))?;
+                cx.model.add_constraint(name, e.in_range(row.lo, row.hi))?;
             } else {
-                m.add_constraint(name, e.geq(row.lo))?;
+                cx.model.add_constraint(name, e.geq(row.lo))?;
             }
         }
-        for ax in 0..3 {
-            obj += ms.zmp_acceleration_weight * square(com[k].rdd[ax]);
-        }
+        Ok(())
     }
-    m.minimize(obj)?;
-    Ok((m, com))
 }
 
 /// One row `lo ≤ a·z ≤ hi` of the shrunk support set.
