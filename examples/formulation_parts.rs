@@ -1,7 +1,7 @@
 //! Replacing parts of the stage-1 formulation (`planner::contact::parts`): the model is a list
-//! of named parts (`yaw`, `reachability`, `footholds`, `reach_shape`, `regions`, `terrain`,
-//! `height_links`, `gait`, `objective`); a new formulation replaces, removes or inserts one
-//! part and keeps the others.
+//! of named parts (`yaw`, `reachability`, `footholds`, `trunk`, `reach_shape`, `regions`,
+//! `terrain`, `height_links`, `gait`, `objective`); a new formulation replaces, removes or
+//! inserts one part and keeps the others (`examples/paper_eq7.rs` replaces the `trunk`).
 //!
 //! 1. **A finer yaw approximation** (`replace("yaw", ...)`): the paper's saturated-linear
 //!    sin/cos (3 segments over a plan's yaw range, `‖(c, s)‖` up to 1.15 at mid yaws) become 8

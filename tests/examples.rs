@@ -166,6 +166,7 @@ fn formulation_parts_replace_the_yaw_and_extend_the_gait() {
             "yaw",
             "reachability",
             "footholds",
+            "trunk",
             "reach_shape",
             "regions",
             "terrain",

@@ -15,7 +15,7 @@
 //! | S4 | sector consistency | `sector[b].cos[q]`, `sector[b].sin[q]` (by interval overlap) |
 //! | S5 | sector transitions | omitted: implied by S11 (every segment is wider than the yaw step) |
 //! | S6 | octagon | `octagon[b,k]` |
-//! | S7 | trunk = block centroid | affine expressions `p_b` |
+//! | S7 | trunk = block centroid | affine expressions `p_j`, recorded by the `trunk` part |
 //! | S8 | nominal foot | affine expressions `r_nom_j` |
 //! | S9 | shape box | `shape[j].x/.y` |
 //! | S10 | reach box | `reach[j].x/.y` |

@@ -1,6 +1,6 @@
-//! The `reachability`, `footholds` and `reach_shape` parts: the region-pruning analysis, the
-//! foot variables with their bounds (FORMULATION.md S1, S7, S8) and the shape and reach boxes
-//! (S9, S10).
+//! The `reachability`, `footholds`, `trunk` and `reach_shape` parts: the region-pruning
+//! analysis, the foot variables with their bounds (FORMULATION.md S1), the trunk position of
+//! every step (S7) and the shape and reach boxes about the nominal feet (S8–S10).
 
 use super::{ContactContext, ContactPart};
 use crate::contact::reachability::Reachability;
@@ -28,7 +28,7 @@ impl ContactPart for ReachabilityPart {
     }
 }
 
-/// S1, S7, S8: position variables `f[j]` of the movable steps, bounded by the step's reachable
+/// S1: position variables `f[j]` of the movable steps, bounded by the step's reachable
 /// regions (with pruning) or by the regions' bounding box; the initial stance is data.
 pub struct FootholdPart;
 
@@ -59,9 +59,30 @@ impl ContactPart for FootholdPart {
     }
 }
 
-/// S9 (shape box about the own block's nominal foot) and S10 (reach box about the previous
-/// block's nominal foot). Region pruning assumes these rows: a formulation without them must
-/// turn pruning off.
+/// S7, the code's trunk: `p_j` = the centroid of the footholds of step `j`'s block (the same for
+/// the `n` steps of a block; block 0 is the start stance), `p_j = (1/n) Σ_{j' ∈ b(j)} f_{j',xy}`.
+/// Affine in the feet, so it declares no variable and no row; it records `p_j` for
+/// [`ContactContext::trunk_at`]. Region pruning's analysis assumes this trunk.
+pub struct TrunkPart;
+
+impl ContactPart for TrunkPart {
+    fn name(&self) -> &str {
+        "trunk"
+    }
+
+    fn declare(&self, cx: &mut ContactContext) -> Result<(), PlannerError> {
+        let n = cx.legs();
+        let trunk = (0..n + cx.steps())
+            .map(|j| cx.trunk(j / n))
+            .collect::<Result<Vec<_>, _>>()?;
+        cx.set_trunk(trunk);
+        Ok(())
+    }
+}
+
+/// S9 (shape box about the step's own nominal foot `r_nom_j`) and S10 (reach box about the same
+/// leg's previous nominal foot `r_nom_{j−n}`), both from the `trunk` part's `p` (S8). Region
+/// pruning assumes these rows: a formulation without them must turn pruning off.
 pub struct ReachShapePart;
 
 impl ContactPart for ReachShapePart {

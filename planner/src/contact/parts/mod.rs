@@ -2,7 +2,7 @@
 //!
 //! A [`ContactPart`] declares one piece of the model of FORMULATION.md §2.3–§2.4 into a
 //! [`ContactContext`], which holds the model and every variable the parts declared so far, with
-//! typed accessors (`cos(b)`, `trunk(b)`, `nominal_foot(j)`, `dz(j)`, `gait()`, ...). A
+//! typed accessors (`cos(b)`, `trunk_at(j)`, `nominal_foot(b, l)`, `dz(i)`, `gait()`, ...). A
 //! [`ContactParts`] is the ordered list of parts that builds a [`ContactModel`]; a user replaces,
 //! removes or inserts parts by name, so writing a new formulation means writing the one part that
 //! differs, not copying the model.
@@ -14,8 +14,9 @@
 //! |---|---|---|
 //! | `yaw` | [`YawPart`] | S2, S3 (sin/cos segment selections), S4, S6, S11 |
 //! | `reachability` | [`ReachabilityPart`] | the region pruning analysis (no rows) |
-//! | `footholds` | [`FootholdPart`] | S1, S7, S8: foot variables and their bounds |
-//! | `reach_shape` | [`ReachShapePart`] | S9, S10 |
+//! | `footholds` | [`FootholdPart`] | S1: foot variables and their bounds |
+//! | `trunk` | [`TrunkPart`] | S7: the trunk position `p_j` of every step (block centroids; no rows) |
+//! | `reach_shape` | [`ReachShapePart`] | S8 (`r_nom` from the trunk), S9, S10 |
 //! | `regions` | [`RegionPart`] | S13 (and the `region_box` valid rows) |
 //! | `terrain` | [`TerrainPart`] | S12, S17: `dz`, up/down indicators, `δ` |
 //! | `height_links` | [`HeightLinkPart`] | the `height_link` valid rows |
@@ -34,7 +35,7 @@ mod regions;
 mod terrain;
 mod yaw;
 
-pub use footholds::{FootholdPart, ReachShapePart, ReachabilityPart};
+pub use footholds::{FootholdPart, ReachShapePart, ReachabilityPart, TrunkPart};
 pub use gait::{swing_patterns, GaitPart, GaitVars, MAX_PATTERNS};
 pub use objective::ObjectivePart;
 pub use regions::RegionPart;
@@ -74,6 +75,7 @@ pub struct ContactContext<'i, 'a> {
     pub(crate) reach: Option<Reachability>,
     pub(crate) feet: Vec<[Var; 3]>,
     pub(crate) pos: Vec<[LinExpr; 3]>,
+    pub(crate) trunk: Vec<[LinExpr; 2]>,
     pub(crate) region: Vec<Vec<Var>>,
     pub(crate) region_ids: Vec<Vec<usize>>,
     pub(crate) dz: Vec<Var>,
@@ -138,6 +140,7 @@ impl<'i, 'a> ContactContext<'i, 'a> {
             reach: None,
             feet: Vec::new(),
             pos,
+            trunk: Vec::new(),
             region: Vec::new(),
             region_ids: Vec::new(),
             dz: Vec::new(),
@@ -224,7 +227,9 @@ impl<'i, 'a> ContactContext<'i, 'a> {
             )
         })
     }
-    /// The trunk position `p_b` of block `b` (S7: the block's centroid in the plane).
+    /// The centroid of block `b`'s footholds in the plane (block 0: the start stance's), which
+    /// is S7's trunk position. The trunk the model uses is [`ContactContext::trunk_at`], declared
+    /// by the `trunk` part (the standard one records exactly these centroids).
     pub fn trunk(&self, b: usize) -> Result<[LinExpr; 2], PlannerError> {
         let n = self.legs;
         let mut out = [LinExpr::new(), LinExpr::new()];
@@ -237,12 +242,26 @@ impl<'i, 'a> ContactContext<'i, 'a> {
         }
         Ok(out)
     }
-    /// The nominal foot `r_nom` of leg `l` about block `b`'s trunk and yaw (S8).
+    /// The trunk position `p_j` (xy) the model uses for global step `j` (`0..n` is the start
+    /// stance), declared by the `trunk` part: S7's block centroid `trunk(j / n)` in the
+    /// standard model. The shape box, the reach box and J₁'s trunk term read it (through
+    /// [`ContactContext::nominal_foot`] and directly).
+    pub fn trunk_at(&self, j: usize) -> Result<[LinExpr; 2], PlannerError> {
+        self.trunk.get(j).cloned().ok_or_else(|| {
+            missing(
+                &self.part,
+                &format!("the trunk position of step {j}"),
+                "trunk",
+            )
+        })
+    }
+    /// The nominal foot `r_nom_j` of step `j = b·n + l` (leg `l` of block `b`): the step's trunk
+    /// [`ContactContext::trunk_at`] plus leg `l`'s hip offset turned by block `b`'s yaw (S8).
     pub fn nominal_foot(&self, b: usize, l: usize) -> Result<[LinExpr; 2], PlannerError> {
         let leg = &self.input.robot.legs[l];
         let (cp, sp) = (leg.hip_angle.cos(), leg.hip_angle.sin());
         let rad = leg.hip_radius;
-        let [px, py] = self.trunk(b)?;
+        let [px, py] = self.trunk_at(b * self.legs + l)?;
         let (c, s) = (self.cos(b)?, self.sin(b)?);
         Ok([
             px + rad * cp * c.clone() - rad * sp * s.clone(),
@@ -319,6 +338,11 @@ impl<'i, 'a> ContactContext<'i, 'a> {
             .extend(feet.iter().map(|f| [f[0].into(), f[1].into(), f[2].into()]));
         self.feet = feet;
     }
+    /// Records the trunk position `p_j` (xy) of every global step `j = 0..n + N_f` (for a
+    /// replacement `trunk` part).
+    pub fn set_trunk(&mut self, trunk: Vec<[LinExpr; 2]>) {
+        self.trunk = trunk;
+    }
     /// Records the region binaries and their region indices per movable step (for a
     /// replacement `regions` part; an empty binary list means a single region).
     pub fn set_regions(&mut self, region: Vec<Vec<Var>>, region_ids: Vec<Vec<usize>>) {
@@ -364,6 +388,7 @@ impl ContactParts {
                 enabled: fm.region_pruning,
             }),
             Arc::new(FootholdPart),
+            Arc::new(TrunkPart),
             Arc::new(ReachShapePart),
             Arc::new(RegionPart {
                 box_rows: fm.region_box_rows,

@@ -1,6 +1,6 @@
 //! The `objective` part: J₁ of FORMULATION.md §2.4 — the goal term of the last block, the
-//! relative terms (trunk motion, feet about their nominal points, yaw change), `q_t Σ t` and the
-//! gait part's terrain term.
+//! relative terms (trunk motion `p_j − p_{j−n}` with the `trunk` part's `p`, feet about their
+//! nominal points, yaw change), `q_t Σ t` and the gait part's terrain term.
 
 use super::{ContactContext, ContactPart};
 use crate::error::PlannerError;
@@ -34,7 +34,7 @@ impl ContactPart for ObjectivePart {
             let j = n + i;
             let (b, l) = (j / n, j % n);
             let own = cx.nominal_foot(b, l)?;
-            let (now, before) = (cx.trunk(b)?, cx.trunk(b - 1)?);
+            let (now, before) = (cx.trunk_at(j)?, cx.trunk_at(j - n)?);
             let pos = cx.foot(j)?;
             obj += qr * square(now[0].clone() - before[0].clone());
             obj += qr * square(now[1].clone() - before[1].clone());
