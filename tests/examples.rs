@@ -257,3 +257,84 @@ fn formulation_parts_replace_the_yaw_and_extend_the_gait() {
         );
     }
 }
+
+#[allow(dead_code)]
+#[path = "../examples/paper_eq7.rs"]
+mod paper_eq7;
+
+/// The paper's eq. 7 trunk (the mean of the feet in support, bilinear in the gait, written with
+/// exact products) replaces the `trunk` part: at every solution the trunk equals the mean of
+/// the support feet re-evaluated outside the solver from the solution's phases and feet, on
+/// both gait encodings (same optimum); the standard S7 trunk does not, and the optimum moves.
+#[test]
+fn paper_eq7_trunk_is_the_mean_of_the_support_feet() {
+    let s = paper_eq7::run().expect("paper_eq7 runs");
+    let labels: Vec<&str> = s.variants.iter().map(|v| v.label.as_str()).collect();
+    assert_eq!(
+        labels,
+        [
+            "flat/s7/patterns",
+            "flat/eq7/patterns",
+            "flat/s7/matrix",
+            "flat/eq7/matrix",
+            "steps/s7/patterns",
+            "steps/eq7/patterns"
+        ]
+    );
+    for v in &s.variants {
+        assert_eq!(v.violations, 0, "{}", v.label);
+        assert_eq!(v.trunk_vs_support.len(), 8, "{}", v.label);
+        if v.eq7 {
+            assert!(v.products > 0, "{}", v.label);
+            for (j, (p, mean)) in v.trunk_vs_support.iter().enumerate() {
+                for a in 0..2 {
+                    assert!(
+                        (p[a] - mean[a]).abs() <= 1e-6,
+                        "{} step {j}: p {p:?} vs support mean {mean:?}",
+                        v.label
+                    );
+                }
+            }
+        } else {
+            // S7's block centroid is not the support mean: the eq. 7 rows bind.
+            assert!(v.eq7_residual > 1e-2, "{}: {}", v.label, v.eq7_residual);
+        }
+    }
+    let by = |label: &str| s.variants.iter().find(|v| v.label == label).unwrap();
+    for (a, b) in [
+        ("flat/s7/patterns", "flat/s7/matrix"),
+        ("flat/eq7/patterns", "flat/eq7/matrix"),
+    ] {
+        let (a, b) = (by(a), by(b));
+        assert!(
+            (a.objective - b.objective).abs() <= 1e-5 * a.objective.abs(),
+            "{} {} vs {} {}",
+            a.label,
+            a.objective,
+            b.label,
+            b.objective
+        );
+    }
+    for (std7, eq7) in [
+        ("flat/s7/patterns", "flat/eq7/patterns"),
+        ("steps/s7/patterns", "steps/eq7/patterns"),
+    ] {
+        let (a, b) = (by(std7), by(eq7));
+        assert!(
+            (a.objective - b.objective).abs() > 1.0,
+            "{} vs {}",
+            a.objective,
+            b.objective
+        );
+    }
+    // The pruning analysis assumes S7's trunk: eq. 7 with pruning on is an error naming it.
+    let scenario = paper_eq7::scenario("flat", 4).unwrap();
+    let oa = solvers::OuterApproximation::new();
+    let fm = planner::contact::ContactFormulation::default();
+    let input = paper_eq7::planner_for(&oa, fm, None).first_input(&scenario);
+    let e = paper_eq7::paper_eq7_parts(&fm)
+        .unwrap()
+        .build(&input)
+        .unwrap_err();
+    assert!(e.to_string().contains("region_pruning off"), "{e}");
+}
