@@ -5,6 +5,8 @@
 
 use planner::scenario::Region;
 use planner::terrain::HeightMap;
+use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::error::Error;
@@ -33,19 +35,37 @@ pub fn write_terrain_svg(
     }
 }
 
+/// The plotting area of `draw`: the chart in map coordinates.
+type MapChart<'a, 'b> =
+    ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// The map's extent: `x = (x0, x1)`, `y = (y0, y1)` and the height range `z = (zlo, zhi)`.
+struct Extent {
+    x: (f64, f64),
+    y: (f64, f64),
+    z: (f64, f64),
+}
+
+fn extent(map: &HeightMap) -> Extent {
+    let (w, h) = (map.width(), map.height());
+    let res = map.resolution();
+    let [x0, y0] = map.origin();
+    Extent {
+        x: (x0, x0 + w as f64 * res),
+        y: (y0, y0 + h as f64 * res),
+        z: map.height_span().unwrap_or((0.0, 1.0)),
+    }
+}
+
+/// Draws the map (cells, regions, colour bar) and writes the file.
 fn draw(
     map: &HeightMap,
     regions: &[Region],
     title: &str,
     path: &Path,
 ) -> Result<(), Box<dyn Error>> {
-    let (w, h) = (map.width(), map.height());
-    let res = map.resolution();
-    let [x0, y0] = map.origin();
-    let (x1, y1) = (x0 + w as f64 * res, y0 + h as f64 * res);
-    let (zlo, zhi) = map.height_span().unwrap_or((0.0, 1.0));
-    let zspan = if zhi > zlo { zhi - zlo } else { 1.0 };
-
+    let ext = extent(map);
+    let ((x0, x1), (y0, y1)) = (ext.x, ext.y);
     // Equal scale: the plotting area's aspect follows the map's.
     let (plot_w, bar_w, margin, label_area) = (900u32, 120u32, 16u32, 60u32);
     let aspect = (y1 - y0) / (x1 - x0);
@@ -66,7 +86,24 @@ fn draw(
         .y_desc("y (m)")
         .label_style((FONT, 13))
         .draw()?;
+    draw_cells(&mut chart, map, ext.z)?;
+    draw_regions(&mut chart, regions)?;
+    draw_colour_bar(&bar, plot_h, ext.z)?;
+    root.present()?;
+    Ok(())
+}
 
+/// The cells in blocks of at most [`MAX_BLOCKS`] a side, each coloured by the mean of its known
+/// cells (grey when none is known).
+fn draw_cells(
+    chart: &mut MapChart,
+    map: &HeightMap,
+    (zlo, zhi): (f64, f64),
+) -> Result<(), Box<dyn Error>> {
+    let (w, h) = (map.width(), map.height());
+    let res = map.resolution();
+    let [x0, y0] = map.origin();
+    let zspan = if zhi > zlo { zhi - zlo } else { 1.0 };
     let b = w.max(h).div_ceil(MAX_BLOCKS).max(1);
     for bj in (0..h).step_by(b) {
         for bi in (0..w).step_by(b) {
@@ -96,7 +133,11 @@ fn draw(
             )))?;
         }
     }
+    Ok(())
+}
 
+/// Every region: light fill, red outline, its name and height at its vertices' mean.
+fn draw_regions(chart: &mut MapChart, regions: &[Region]) -> Result<(), Box<dyn Error>> {
     for r in regions {
         let pts: Vec<(f64, f64)> = r.vertices().iter().map(|v| (v[0], v[1])).collect();
         chart.draw_series(std::iter::once(Polygon::new(
@@ -123,8 +164,15 @@ fn draw(
                 .pos(Pos::new(HPos::Center, VPos::Center)),
         )))?;
     }
+    Ok(())
+}
 
-    // Colour bar.
+/// The colour bar beside the map: 50 bands from `zlo` to `zhi`, and the unknown-cell swatch.
+fn draw_colour_bar(
+    bar: &DrawingArea<SVGBackend, Shift>,
+    plot_h: u32,
+    (zlo, zhi): (f64, f64),
+) -> Result<(), Box<dyn Error>> {
     let steps = 50;
     let (top, bottom) = (60i32, plot_h as i32 - 40);
     for k in 0..steps {
@@ -149,6 +197,5 @@ fn draw(
         UNKNOWN.filled(),
     ))?;
     bar.draw(&Text::new("unknown", (50, bottom + 13), style))?;
-    root.present()?;
     Ok(())
 }
