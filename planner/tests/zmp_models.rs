@@ -19,7 +19,7 @@ fn scenario(name: &str) -> Scenario {
 }
 
 /// The start stance shifted by `start_dx`, then one block of steps `dx` forward swung in the
-/// groups `phases`; `height(x)` and `region(x)` give each foothold's height and region name.
+/// groups `phases`; `ground(x)` gives each foothold's height and region name.
 fn hand_plan(
     s: &Scenario,
     start_dx: f64,
@@ -45,10 +45,10 @@ fn hand_plan(
         }
     };
     let mut footsteps: Vec<Footstep> = (0..n).map(|l| step(l, l, start_dx, 0)).collect();
-    for l in 0..n {
+    for (l, leg) in legs.iter().enumerate() {
         let phase = 1 + phases
             .iter()
-            .position(|g| g.contains(&legs[l].as_str()))
+            .position(|g| g.contains(&leg.as_str()))
             .expect("every leg swings once");
         footsteps.push(step(l, n + l, start_dx + dx, phase));
     }
