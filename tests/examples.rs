@@ -285,6 +285,9 @@ fn replan_latency_loops_agree_across_backends() {
             .all(|(t, s)| *t >= *s && *s > 0.0));
     }
     assert!(replan_latency::quantile(&a.total, 0.5) <= replan_latency::quantile(&a.total, 0.99));
+}
+
+#[allow(dead_code)]
 #[path = "../examples/paper_eq7.rs"]
 mod paper_eq7;
 
