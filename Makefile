@@ -6,7 +6,7 @@ SHELL := /bin/bash
 CARGO ?= cargo
 PACKAGES := cmake libclang-dev g++
 
-.PHONY: test demo deps lint bench campaign viewer test-viewer viewer-check chromium test-python python-check python-env tools test-setup campaign-ray
+.PHONY: test demo deps lint bench campaign viewer test-viewer viewer-check chromium test-python python-check python-env tools test-setup campaign-ray scip-env
 
 deps:
 	@missing=""; \
@@ -149,3 +149,13 @@ python-check: python-env
 campaign-ray: test-python
 	$(VENV)/bin/python python/examples/ray_campaign.py --count $(or $(COUNT),40) \
 	  --workers $(or $(WORKERS),2) --out out/ray-campaign
+
+# SCIP for `strider bench --compare scip` (optional; never a dependency of `test`): a virtual
+# environment in .venv-scip/ (git-ignored) with pyscipopt from PyPI, whose wheel bundles SCIP.
+# Then: strider bench --compare scip --scip-python .venv-scip/bin/python (the default path).
+SCIP_VENV := .venv-scip
+scip-env: tools
+	@test -x $(SCIP_VENV)/bin/python || $(PYTHON) -m venv $(SCIP_VENV)
+	$(SCIP_VENV)/bin/python -m pip install -q --upgrade pip
+	$(SCIP_VENV)/bin/python -m pip install -q pyscipopt
+	$(SCIP_VENV)/bin/python -c 'import pyscipopt; print("pyscipopt", pyscipopt.__version__, "SCIP", pyscipopt.Model().version())'

@@ -6,7 +6,13 @@
 //! field, each run with and without per-step region pruning. They are generated here with a
 //! hand-written splitmix64 (a few lines, seeded) so the bench does not depend on the terrain
 //! generator module.
+//!
+//! `--compare scip` ([`super::scip_compare`]) exports every stage-1 model as it is solved and
+//! times SCIP on the same models afterwards; stage 2 stays strider-only.
 
+use super::scip_compare::{
+    print_comparison, probe, run_scip, ComparedPlan, ComparedRow, Recorder, ScipExport, ScipSetup,
+};
 use super::CliError;
 use modeling::{ConicForm, Options, Solver};
 use planner::contact::{ContactFormulation, ContactPlanner, GaitEncoding};
@@ -195,6 +201,34 @@ struct ContactRow {
     integers: Vec<usize>,
     objective: Vec<f64>,
     status: Vec<String>,
+    /// With `--compare scip`: each plan's model id in the SCIP manifest (or why it has none).
+    scip: Vec<Result<String, String>>,
+}
+
+impl ContactRow {
+    fn new(case: &str, backend: &str, formulation: &'static str) -> Self {
+        ContactRow {
+            case: case.to_string(),
+            backend: backend.to_string(),
+            formulation,
+            seconds: Vec::new(),
+            nodes: Vec::new(),
+            integers: Vec::new(),
+            objective: Vec::new(),
+            status: Vec::new(),
+            scip: Vec::new(),
+        }
+    }
+
+    /// The median seconds of receding plan `k` over the runs.
+    fn median_seconds(&self, k: usize) -> f64 {
+        let mut t: Vec<f64> = self
+            .seconds
+            .iter()
+            .filter_map(|run| run.get(k).copied())
+            .collect();
+        median(&mut t)
+    }
 }
 
 /// Which formulations a bench case runs.
@@ -205,104 +239,163 @@ enum Variants {
     Pruning,
 }
 
-/// Runs the benchmark and prints the tables; `only` keeps the cases whose label contains it.
-pub fn run(quick: bool, runs: usize, dir: &Path, only: Option<&str>) -> Result<(), CliError> {
-    let bnb = solvers::BranchAndBound::new();
-    let oa = solvers::OuterApproximation::new();
-    let backends: [(&str, &dyn Solver); 2] =
-        [("outer-approximation", &oa), ("branch-and-bound", &bnb)];
-    let limit = Options::default().time_limit(if quick { 30.0 } else { 120.0 });
-    let mut cases: Vec<(String, &str, Option<Horizon>, Variants)> = Vec::new();
+/// One stage-1 case: a label, the scenario (a library file or a generated terrain), an optional
+/// horizon override and its formulations.
+struct Case {
+    label: String,
+    name: &'static str,
+    horizon: Option<Horizon>,
+    which: Variants,
+}
+
+/// What `strider bench` runs.
+pub struct BenchArgs<'a> {
+    /// Fewer, shorter cases.
+    pub quick: bool,
+    /// Runs per case (the median is reported).
+    pub runs: usize,
+    /// Directory of the scenario files.
+    pub dir: &'a Path,
+    /// Keep the stage-1 cases whose label contains this; skip stage 2.
+    pub only: Option<&'a str>,
+    /// `--compare scip`: time SCIP on every stage-1 model too.
+    pub scip: Option<ScipSetup>,
+}
+
+/// The stage-1 cases of the bench (`--quick`: fewer and shorter), filtered by `only`.
+fn cases(quick: bool, only: Option<&str>) -> Vec<Case> {
+    let mut cases = Vec::new();
     let flat: &[usize] = if quick { &[8, 12] } else { &[8, 12, 16, 20] };
     for &n in flat {
-        cases.push((
-            format!("flat N_f={n}"),
-            "flat",
-            Some(Horizon { steps: n, plans: 1 }),
-            Variants::Encodings(false),
-        ));
+        cases.push(Case {
+            label: format!("flat N_f={n}"),
+            name: "flat",
+            horizon: Some(Horizon { steps: n, plans: 1 }),
+            which: Variants::Encodings(false),
+        });
     }
-    cases.push((
-        "steps".into(),
-        "steps",
-        if quick {
-            Some(Horizon {
-                steps: 12,
-                plans: 1,
-            })
-        } else {
-            None
-        },
-        Variants::Encodings(!quick),
-    ));
+    cases.push(Case {
+        label: "steps".into(),
+        name: "steps",
+        horizon: quick.then_some(Horizon {
+            steps: 12,
+            plans: 1,
+        }),
+        which: Variants::Encodings(!quick),
+    });
     if !quick {
-        cases.push(("blocks".into(), "blocks", None, Variants::Encodings(false)));
-        cases.push(("tilted".into(), "tilted", None, Variants::Encodings(false)));
+        for name in ["blocks", "tilted"] {
+            cases.push(Case {
+                label: name.into(),
+                name,
+                horizon: None,
+                which: Variants::Encodings(false),
+            });
+        }
     }
-    // Many regions (generated below): 4 plans of 12 steps, or 1 plan with --quick.
+    // Many regions (generated here): 4 plans of 12 steps, or 1 plan with --quick.
     let many_horizon = quick.then_some(Horizon {
         steps: 12,
         plans: 1,
     });
     for name in ["grid40", "grid80", "grid160", "rubble200"] {
-        cases.push((name.into(), name, many_horizon, Variants::Pruning));
+        cases.push(Case {
+            label: name.into(),
+            name,
+            horizon: many_horizon,
+            which: Variants::Pruning,
+        });
     }
     if let Some(o) = only {
-        cases.retain(|c| c.0.contains(o));
+        cases.retain(|c| c.label.contains(o));
     }
-    let mut rows: Vec<ContactRow> = Vec::new();
-    for (label, name, horizon, which) in &cases {
-        let mut s = match *name {
-            "grid40" => stone_grid(2, 40)?,
-            "grid80" => stone_grid(4, 80)?,
-            "grid160" => stone_grid(8, 160)?,
-            "rubble200" => rubble(200)?,
-            _ => load(dir, name)?,
-        };
-        if let Some(h) = horizon {
-            s.set_horizon(*h)
-                .map_err(|e| CliError::input(e.to_string()))?;
+    cases
+}
+
+/// The scenario of a case, with its horizon override.
+fn case_scenario(case: &Case, dir: &Path) -> Result<Scenario, CliError> {
+    let mut s = match case.name {
+        "grid40" => stone_grid(2, 40)?,
+        "grid80" => stone_grid(4, 80)?,
+        "grid160" => stone_grid(8, 160)?,
+        "rubble200" => rubble(200)?,
+        name => load(dir, name)?,
+    };
+    if let Some(h) = case.horizon {
+        s.set_horizon(h)
+            .map_err(|e| CliError::input(e.to_string()))?;
+    }
+    Ok(s)
+}
+
+/// Times one case / backend / formulation `runs` times. With `export`, the first run solves
+/// through a [`Recorder`] and its models go to the SCIP export.
+fn time_row(
+    mut row: ContactRow,
+    solver: &dyn Solver,
+    f: ContactFormulation,
+    s: &Scenario,
+    limit: &Options,
+    runs: usize,
+    mut export: Option<&mut ScipExport>,
+) -> Result<ContactRow, CliError> {
+    for run in 0..runs {
+        let recorder = Recorder::new(solver);
+        let record = run == 0 && export.is_some();
+        let backend: &dyn Solver = if record { &recorder } else { solver };
+        let planner = ContactPlanner::new(backend)
+            .with_options(limit.clone())
+            .with_formulation(f);
+        let result = planner.plan(s);
+        if let (true, Some(ex)) = (record, export.as_deref_mut()) {
+            for rec in recorder.take() {
+                row.scip.push(ex.add(rec)?);
+            }
         }
-        let vs = match which {
-            Variants::Encodings(all) => variants(*all),
+        match result {
+            Ok(p) => {
+                row.seconds
+                    .push(p.solves.iter().map(|x| x.seconds).collect());
+                row.nodes = p.solves.iter().map(|x| x.nodes).collect();
+                row.integers = p.solves.iter().map(|x| x.integers).collect();
+                row.objective = p.solves.iter().map(|x| x.objective).collect();
+                row.status = p.solves.iter().map(|x| x.status.clone()).collect();
+            }
+            Err(e) => {
+                row.status = vec![format!("error: {e}")];
+                break;
+            }
+        }
+    }
+    Ok(row)
+}
+
+/// Times every stage-1 case on both backends and each of its formulations.
+fn contact_rows(
+    args: &BenchArgs,
+    limit: &Options,
+    mut export: Option<&mut ScipExport>,
+) -> Result<Vec<ContactRow>, CliError> {
+    let bnb = solvers::BranchAndBound::new();
+    let oa = solvers::OuterApproximation::new();
+    let backends: [(&str, &dyn Solver); 2] =
+        [("outer-approximation", &oa), ("branch-and-bound", &bnb)];
+    let mut rows: Vec<ContactRow> = Vec::new();
+    for case in cases(args.quick, args.only) {
+        let s = case_scenario(&case, args.dir)?;
+        let vs = match case.which {
+            Variants::Encodings(all) => variants(all),
             Variants::Pruning => pruning_variants(),
         };
         for (bname, solver) in backends {
             // The many-region terrains run on the outer approximation only (branch-and-bound on
             // Clarabel relaxations takes minutes per plan there).
-            if matches!(which, Variants::Pruning) && bname != "outer-approximation" {
+            if matches!(case.which, Variants::Pruning) && bname != "outer-approximation" {
                 continue;
             }
             for &(fname, f) in &vs {
-                let mut row = ContactRow {
-                    case: label.clone(),
-                    backend: bname.to_string(),
-                    formulation: fname,
-                    seconds: Vec::new(),
-                    nodes: Vec::new(),
-                    integers: Vec::new(),
-                    objective: Vec::new(),
-                    status: Vec::new(),
-                };
-                for _ in 0..runs {
-                    let planner = ContactPlanner::new(solver)
-                        .with_options(limit.clone())
-                        .with_formulation(f);
-                    match planner.plan(&s) {
-                        Ok(p) => {
-                            row.seconds
-                                .push(p.solves.iter().map(|x| x.seconds).collect());
-                            row.nodes = p.solves.iter().map(|x| x.nodes).collect();
-                            row.integers = p.solves.iter().map(|x| x.integers).collect();
-                            row.objective = p.solves.iter().map(|x| x.objective).collect();
-                            row.status = p.solves.iter().map(|x| x.status.clone()).collect();
-                        }
-                        Err(e) => {
-                            row.status = vec![format!("error: {e}")];
-                            break;
-                        }
-                    }
-                }
+                let row = ContactRow::new(&case.label, bname, fname);
+                let row = time_row(row, solver, f, &s, limit, args.runs, export.as_deref_mut())?;
                 eprintln!(
                     "  {} / {} / {} done",
                     row.case, row.backend, row.formulation
@@ -311,6 +404,11 @@ pub fn run(quick: bool, runs: usize, dir: &Path, only: Option<&str>) -> Result<(
             }
         }
     }
+    Ok(rows)
+}
+
+/// Prints the stage-1 table: one line per receding plan, the total of multi-plan rows.
+fn print_contact_table(rows: &[ContactRow], runs: usize) {
     out!("stage 1 (contacts and gait), median of {runs} run(s), seconds per receding plan");
     out!(
         "{:<12} {:<20} {:<24} {:>5} {:>9} {:>7} {:>8} {:>14}  status",
@@ -323,16 +421,11 @@ pub fn run(quick: bool, runs: usize, dir: &Path, only: Option<&str>) -> Result<(
         "integers",
         "objective"
     );
-    for r in &rows {
+    for r in rows {
         let plans = r.nodes.len();
         let mut total = 0.0;
         for k in 0..plans {
-            let mut t: Vec<f64> = r
-                .seconds
-                .iter()
-                .filter_map(|run| run.get(k).copied())
-                .collect();
-            let t = median(&mut t);
+            let t = r.median_seconds(k);
             total += t;
             out!(
                 "{:<12} {:<20} {:<24} {:>5} {:>9.3} {:>7} {:>8} {:>14.4}  {}",
@@ -372,11 +465,50 @@ pub fn run(quick: bool, runs: usize, dir: &Path, only: Option<&str>) -> Result<(
             );
         }
     }
+}
 
-    if only.is_some() {
-        return Ok(());
-    }
+/// The stage-1 rows as the comparison table reads them.
+fn compared_rows(rows: &[ContactRow]) -> Vec<ComparedRow> {
+    rows.iter()
+        .map(|r| ComparedRow {
+            case: r.case.clone(),
+            backend: r.backend.clone(),
+            formulation: r.formulation.to_string(),
+            plans: (0..r.nodes.len())
+                .map(|k| ComparedPlan {
+                    seconds: r.median_seconds(k),
+                    objective: r.objective[k],
+                    model: r.scip.get(k).cloned().unwrap_or(Err("not recorded".into())),
+                })
+                .collect(),
+            error: (r.nodes.is_empty()).then(|| r.status.join(" ")),
+        })
+        .collect()
+}
+
+/// Times SCIP on the exported models and prints the comparison table.
+fn compare_with_scip(
+    setup: &ScipSetup,
+    export: &ScipExport,
+    rows: &[ContactRow],
+    args: &BenchArgs,
+    time_limit: f64,
+) -> Result<(), CliError> {
+    let manifest = export.write_manifest(time_limit, args.runs)?;
+    eprintln!(
+        "  SCIP: {} distinct model(s) of {} in {}",
+        export.len(),
+        export.added,
+        manifest.display()
+    );
+    let scip = run_scip(setup, &manifest)?;
     out!();
+    print_comparison(&compared_rows(rows), &scip, args.runs, time_limit);
+    Ok(())
+}
+
+/// Prints the stage-2 table: the robust SOCP and the ZMP baseline on Clarabel.
+fn bench_motion(quick: bool, runs: usize, dir: &Path) -> Result<(), CliError> {
     out!("stage 2 (robust SOCP) and ZMP baseline on Clarabel, median of {runs} run(s)");
     out!(
         "{:<22} {:<7} {:>7} {:>7} {:>9} {:>9} {:>9} {:>12}",
@@ -389,7 +521,7 @@ pub fn run(quick: bool, runs: usize, dir: &Path, only: Option<&str>) -> Result<(
         "solve s",
         "min margin"
     );
-    let clarabel = solvers::Clarabel::new();
+    let oa = solvers::OuterApproximation::new();
     let motion_cases: &[(&str, usize, usize)] = if quick {
         &[("flat", 8, 1)]
     } else {
@@ -403,44 +535,135 @@ pub fn run(quick: bool, runs: usize, dir: &Path, only: Option<&str>) -> Result<(
         let schedule = Schedule::new(&cp, &s)?;
         let case = format!("{name} ({} samples)", schedule.samples.len());
         for stage in ["robust", "zmp"] {
-            let (mut solve, mut build, mut lower) = (Vec::new(), Vec::new(), Vec::new());
-            let (mut vars, mut cons, mut margin) = (0, 0, f64::NAN);
-            for _ in 0..runs {
-                let mp = if stage == "robust" {
-                    let mplanner = MotionPlanner::new(&clarabel);
-                    let model = mplanner.model(&schedule, &s)?;
-                    let t0 = Instant::now();
-                    let form = ConicForm::from_model(&model)
-                        .map_err(|e| CliError::failed(e.to_string()))?;
-                    lower.push(t0.elapsed().as_secs_f64());
-                    drop(form);
-                    mplanner.plan(&schedule, &s)?
-                } else {
-                    ZmpPlanner::new(&clarabel).plan(&schedule, &s)?
-                };
-                solve.push(mp.seconds);
-                build.push(mp.build_seconds);
-                vars = mp.variables;
-                cons = mp.constraints;
-                margin = mp.min_margin();
-            }
-            let lower_s = if lower.is_empty() {
-                "-".to_string()
-            } else {
-                format!("{:.4}", median(&mut lower))
-            };
-            out!(
-                "{:<22} {:<7} {:>7} {:>7} {:>9.4} {:>9} {:>9.3} {:>12.4}",
-                case,
-                stage,
-                vars,
-                cons,
-                median(&mut build),
-                lower_s,
-                median(&mut solve),
-                margin
-            );
+            motion_row(&case, stage, &schedule, &s, runs)?;
         }
     }
     Ok(())
+}
+
+/// Times one stage-2 row (`robust` or `zmp`) and prints it.
+fn motion_row(
+    case: &str,
+    stage: &str,
+    schedule: &Schedule,
+    s: &Scenario,
+    runs: usize,
+) -> Result<(), CliError> {
+    let clarabel = solvers::Clarabel::new();
+    let (mut solve, mut build, mut lower) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut vars, mut cons, mut margin) = (0, 0, f64::NAN);
+    for _ in 0..runs {
+        let mp = if stage == "robust" {
+            let mplanner = MotionPlanner::new(&clarabel);
+            let model = mplanner.model(schedule, s)?;
+            let t0 = Instant::now();
+            let form =
+                ConicForm::from_model(&model).map_err(|e| CliError::failed(e.to_string()))?;
+            lower.push(t0.elapsed().as_secs_f64());
+            drop(form);
+            mplanner.plan(schedule, s)?
+        } else {
+            ZmpPlanner::new(&clarabel).plan(schedule, s)?
+        };
+        solve.push(mp.seconds);
+        build.push(mp.build_seconds);
+        vars = mp.variables;
+        cons = mp.constraints;
+        margin = mp.min_margin();
+    }
+    let lower_s = if lower.is_empty() {
+        "-".to_string()
+    } else {
+        format!("{:.4}", median(&mut lower))
+    };
+    out!(
+        "{:<22} {:<7} {:>7} {:>7} {:>9.4} {:>9} {:>9.3} {:>12.4}",
+        case,
+        stage,
+        vars,
+        cons,
+        median(&mut build),
+        lower_s,
+        median(&mut solve),
+        margin
+    );
+    Ok(())
+}
+
+/// Runs the benchmark and prints the tables: stage 1 (with `--compare scip`, SCIP on the same
+/// models after it), then stage 2 unless `only` is given.
+pub fn run(args: &BenchArgs) -> Result<(), CliError> {
+    let time_limit = if args.quick { 30.0 } else { 120.0 };
+    let limit = Options::default().time_limit(time_limit);
+    let mut export = match &args.scip {
+        Some(setup) => {
+            let version = probe(setup)?;
+            eprintln!("  comparing with {version} ({})", setup.python.display());
+            Some(ScipExport::new(&setup.dir)?)
+        }
+        None => None,
+    };
+    let rows = contact_rows(args, &limit, export.as_mut())?;
+    print_contact_table(&rows, args.runs);
+    if let (Some(setup), Some(export)) = (&args.scip, &export) {
+        compare_with_scip(setup, export, &rows, args, time_limit)?;
+    }
+    if args.only.is_some() {
+        return Ok(());
+    }
+    out!();
+    bench_motion(args.quick, args.runs, args.dir)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ok<T>(r: Result<T, CliError>) -> T {
+        r.unwrap_or_else(|e| panic!("{}", e.message))
+    }
+
+    /// With an export, every receding plan's model is recorded as it was solved: plan 1's file is
+    /// the model `model_of_plan` builds from plan 0's solution, not plan 0's model again.
+    #[test]
+    fn each_receding_plan_exports_the_model_strider_solved() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+        let mut s = ok(load(&dir, "flat"));
+        s.set_horizon(Horizon { steps: 8, plans: 2 }).unwrap();
+        let out = std::env::temp_dir().join(format!("strider-bench-export-{}", std::process::id()));
+        let mut export = ok(ScipExport::new(&out));
+        let oa = solvers::OuterApproximation::new();
+        let limit = Options::default().time_limit(30.0);
+        let f = ContactFormulation::default();
+        let row = ContactRow::new("flat", "outer-approximation", "patterns");
+        let row = ok(time_row(row, &oa, f, &s, &limit, 2, Some(&mut export)));
+        assert_eq!(row.seconds.len(), 2, "two timed runs");
+        let ids: Vec<String> = row.scip.iter().map(|r| r.clone().unwrap()).collect();
+        assert_eq!(ids, ["m0", "m1"], "one model per plan, recorded once");
+        let planner = ContactPlanner::new(&oa)
+            .with_options(limit)
+            .with_formulation(f);
+        for (k, id) in ids.iter().enumerate() {
+            let file = std::fs::read_to_string(out.join(format!("{id}.mps"))).unwrap();
+            let expected = planner
+                .model_of_plan(&s, k)
+                .unwrap()
+                .model
+                .to_mps()
+                .unwrap();
+            assert_eq!(file, expected, "plan {k}");
+        }
+        let manifest = ok(export.write_manifest(30.0, 1));
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(manifest).unwrap()).unwrap();
+        for (k, m) in v["models"].as_array().unwrap().iter().enumerate() {
+            assert_eq!(m["gap"], s.contact().mip_gap);
+            let j = m["strider_objective"].as_f64().unwrap();
+            assert!(
+                (j - row.objective[k]).abs() <= 1e-9 * j.abs(),
+                "plan {k}: {j}"
+            );
+        }
+        let _ = std::fs::remove_dir_all(&out);
+    }
 }

@@ -12,6 +12,7 @@ mod batch;
 mod bench;
 mod commands;
 mod generate;
+mod scip_compare;
 mod solve;
 mod terrain;
 
@@ -104,6 +105,13 @@ pub enum Stage {
     Contact,
     /// Stage 2: the robust CoM / momentum SOCP.
     Motion,
+}
+
+/// `strider bench --compare`: the reference solver timed on the same models.
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum CompareWith {
+    /// SCIP through pyscipopt (`scripts/scip_bench.py`, one Python process per bench run).
+    Scip,
 }
 
 /// Options shared by the commands that solve.
@@ -291,7 +299,7 @@ enum Command {
         #[command(flatten)]
         solve: SolveArgs,
     },
-    /// Timing table per scenario, stage and backend (median of runs).
+    /// Timing table per scenario, stage and backend (median of runs); `--compare scip` times SCIP on the same stage-1 models.
     Bench {
         /// Fewer, shorter cases.
         #[arg(long)]
@@ -305,6 +313,19 @@ enum Command {
         /// Only the stage-1 cases whose label contains this (e.g. `grid`); skips stage 2.
         #[arg(long)]
         only: Option<String>,
+        /// Also time another solver on every stage-1 model strider solved (each receding plan's
+        /// exact model, exported as MPS after strider solved it), one thread, the scenario's
+        /// relative gap and the bench's time limit; prints both times, the ratio and whether the
+        /// objectives agree. Stage 2 stays strider-only. Needs `make scip-env`.
+        #[arg(long, value_enum)]
+        compare: Option<CompareWith>,
+        /// Python interpreter with pyscipopt (default: .venv-scip/bin/python when it exists,
+        /// else python3).
+        #[arg(long, value_name = "PATH", requires = "compare")]
+        scip_python: Option<PathBuf>,
+        /// Where `--compare` writes the MPS files, manifest.json and SCIP's results (scip.jsonl).
+        #[arg(long, value_name = "DIR", default_value = "out/bench-scip")]
+        scip_dir: PathBuf,
     },
     /// Write a generated scenario (stairs, stones, gap, beam, slope, turn, rubble, mixed); --list shows the parameters.
     Generate {
@@ -405,7 +426,19 @@ pub fn run() -> Result<(), CliError> {
             runs,
             dir,
             only,
-        } => bench::run(quick, runs.max(1), &dir, only.as_deref()),
+            compare,
+            scip_python,
+            scip_dir,
+        } => bench::run(&bench::BenchArgs {
+            quick,
+            runs: runs.max(1),
+            dir: &dir,
+            only: only.as_deref(),
+            scip: compare.map(|CompareWith::Scip| scip_compare::ScipSetup {
+                python: scip_python.unwrap_or_else(scip_compare::default_python),
+                dir: scip_dir,
+            }),
+        }),
         Command::Batch {
             inputs,
             jobs,
