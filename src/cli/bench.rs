@@ -478,6 +478,7 @@ fn compared_rows(rows: &[ContactRow]) -> Vec<ComparedRow> {
                 .map(|k| ComparedPlan {
                     seconds: r.median_seconds(k),
                     objective: r.objective[k],
+                    finished: matches!(r.status[k].as_str(), "optimal" | "almost-optimal"),
                     model: r.scip.get(k).cloned().unwrap_or(Err("not recorded".into())),
                 })
                 .collect(),

@@ -364,6 +364,9 @@ pub struct ComparedPlan {
     pub seconds: f64,
     /// Strider's objective.
     pub objective: f64,
+    /// Strider proved its answer within the gap (status `optimal` or `almost-optimal`, not a
+    /// limit).
+    pub finished: bool,
     /// The model's manifest id, or why it has none.
     pub model: Result<String, String>,
 }
@@ -406,6 +409,22 @@ struct PlanCompare {
     status: String,
 }
 
+/// SCIP's statuses that end a solve without a limit (`gaplimit`: stopped at the relative gap).
+const SCIP_FINISHED: [&str; 5] = [
+    "optimal",
+    "gaplimit",
+    "infeasible",
+    "unbounded",
+    "inforunbd",
+];
+
+/// Agreement when both solvers finished (SCIP finding no solution to a model strider solved is a
+/// disagreement); `None` when a limit stopped either, since then neither answer is proven.
+fn agreement(p: &ComparedPlan, r: &ScipResult) -> Option<bool> {
+    (p.finished && SCIP_FINISHED.contains(&r.status.as_str()))
+        .then(|| r.objective.is_some_and(|j| agree(p.objective, j)))
+}
+
 fn compare_plan(p: &ComparedPlan, scip: &ScipRun) -> PlanCompare {
     let r = match &p.model {
         Ok(id) => scip
@@ -418,7 +437,7 @@ fn compare_plan(p: &ComparedPlan, scip: &ScipRun) -> PlanCompare {
         Ok(r) if r.error.is_none() => PlanCompare {
             scip_seconds: Some(r.seconds),
             scip_objective: r.objective,
-            agree: r.objective.map(|j| agree(p.objective, j)),
+            agree: agreement(p, r),
             status: r.status.clone(),
         },
         Ok(r) => PlanCompare {
@@ -444,8 +463,8 @@ pub fn print_comparison(rows: &[ComparedRow], scip: &ScipRun, runs: usize, time_
 }
 
 /// The comparison table: per receding plan strider's and SCIP's seconds, the ratio SCIP/strider,
-/// both objectives, whether they agree and SCIP's status; a total line for multi-plan rows
-/// (seconds summed, `agreed/plans`).
+/// both objectives, whether they agree ([`agreement`]) and SCIP's status; a total line for
+/// multi-plan rows (seconds summed, `agreed/plans`).
 pub fn comparison_lines(
     rows: &[ComparedRow],
     scip: &ScipRun,
@@ -454,7 +473,8 @@ pub fn comparison_lines(
 ) -> Vec<String> {
     let mut lines = vec![format!(
         "stage 1 next to {}: the same models, one thread each, median of {runs} run(s) each, \
-         relative gap of the scenario, {time_limit} s limit; agree: |ΔJ| ≤ 1e-4·max(1,|J|)",
+         relative gap of the scenario, {time_limit} s limit; agree: |ΔJ| ≤ 1e-4·max(1,|J|) \
+         (`-` when a limit stopped either)",
         scip.version
     )];
     lines.push(format!(
@@ -597,6 +617,7 @@ mod tests {
         ComparedPlan {
             seconds,
             objective,
+            finished: true,
             model: Ok(model.to_string()),
         }
     }
@@ -626,6 +647,7 @@ mod tests {
                     ComparedPlan {
                         seconds: 1.0,
                         objective: 2.0,
+                        finished: true,
                         model: Err("cones".into()),
                     },
                 ],
@@ -689,5 +711,31 @@ mod tests {
             lines[9]
         );
         assert_eq!(lines.len(), 10);
+    }
+
+    #[test]
+    fn agreement_is_judged_only_when_neither_stopped_at_a_limit() {
+        let scip = |status: &str, objective: Option<f64>| ScipResult {
+            status: status.into(),
+            objective,
+            ..ScipResult::default()
+        };
+        let ours = plan(1.0, 3639.1, "m0");
+        assert_eq!(
+            agreement(&ours, &scip("gaplimit", Some(3639.2))),
+            Some(true)
+        );
+        assert_eq!(
+            agreement(&ours, &scip("optimal", Some(4023.0))),
+            Some(false)
+        );
+        // SCIP finding the model infeasible contradicts strider's checked solution.
+        assert_eq!(agreement(&ours, &scip("infeasible", None)), Some(false));
+        assert_eq!(agreement(&ours, &scip("timelimit", Some(4023.0))), None);
+        let limited = ComparedPlan {
+            finished: false,
+            ..plan(30.0, 3639.1, "m0")
+        };
+        assert_eq!(agreement(&limited, &scip("optimal", Some(3500.0))), None);
     }
 }
