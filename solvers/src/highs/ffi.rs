@@ -138,6 +138,65 @@ fn ptr_or_null<T>(v: &[T]) -> *const T {
     }
 }
 
+/// The arrays `Highs_passModel` reads for one [`MilpForm`] (see `HighsModel::model_arrays`).
+struct PassModelArrays {
+    /// `OBJECTIVE_SENSE_MINIMIZE`, or `MAXIMIZE` for a negated form loaded in native sense.
+    sense: sys::HighsInt,
+    /// +1, or −1 when the stored (negated) objective is flipped back.
+    sign: f64,
+    cost: Vec<f64>,
+    col_lo: Vec<f64>,
+    col_hi: Vec<f64>,
+    row_lo: Vec<f64>,
+    row_hi: Vec<f64>,
+    a_start: Vec<sys::HighsInt>,
+    a_index: Vec<sys::HighsInt>,
+    q_start: Vec<sys::HighsInt>,
+    q_index: Vec<sys::HighsInt>,
+    q_value: Vec<f64>,
+    integrality: Vec<sys::HighsInt>,
+}
+
+/// Checks every length and index HiGHS will read from `form`: bound and integrality vectors
+/// against the dimensions, the CSC matrix (shape, monotone column pointers ending at nnz, row
+/// indices `< m`) and the Hessian (upper-triangle entries inside `n × n`).
+fn validate_form(call: &'static str, form: &MilpForm) -> Result<(), HighsError> {
+    let n = form.num_cols();
+    let m = form.num_rows();
+    check_len(call, "col_lo", form.col_lo.len(), n)?;
+    check_len(call, "col_hi", form.col_hi.len(), n)?;
+    check_len(call, "integrality", form.integrality.len(), n)?;
+    check_len(call, "row_hi", form.row_hi.len(), m)?;
+    let a = &form.a;
+    if a.ncols != n || a.nrows != m {
+        return Err(HighsError::new(
+            call,
+            format!("matrix is {}×{}, expected {m}×{n}", a.nrows, a.ncols),
+        ));
+    }
+    check_len(call, "matrix col_ptr", a.col_ptr.len(), n + 1)?;
+    check_len(call, "matrix values", a.values.len(), a.row_idx.len())?;
+    if a.col_ptr.first() != Some(&0)
+        || a.col_ptr.windows(2).any(|w| w[0] > w[1])
+        || a.col_ptr[n] != a.row_idx.len()
+    {
+        return Err(HighsError::new(
+            call,
+            "matrix column pointers are malformed",
+        ));
+    }
+    if let Some(&i) = a.row_idx.iter().find(|&&i| i >= m) {
+        return Err(HighsError::new(call, format!("matrix row index {i} ≥ {m}")));
+    }
+    if let Some(&(i, j, _)) = form.q.iter().find(|&&(i, j, _)| i > j || j >= n) {
+        return Err(HighsError::new(
+            call,
+            format!("Hessian entry ({i}, {j}) is not in the upper triangle of {n}×{n}"),
+        ));
+    }
+    Ok(())
+}
+
 /// Sparse rows or columns in compressed form, checked and converted for HiGHS.
 struct Compressed {
     starts: Vec<sys::HighsInt>,
@@ -386,39 +445,66 @@ impl HighsModel {
         native_sense: bool,
     ) -> Result<(), HighsError> {
         const CALL: &str = "Highs_passModel";
-        let n = form.num_cols();
-        let m = form.num_rows();
-        check_len(CALL, "col_lo", form.col_lo.len(), n)?;
-        check_len(CALL, "col_hi", form.col_hi.len(), n)?;
-        check_len(CALL, "integrality", form.integrality.len(), n)?;
-        check_len(CALL, "row_hi", form.row_hi.len(), m)?;
-        let a = &form.a;
-        if a.ncols != n || a.nrows != m {
-            return Err(HighsError::new(
-                CALL,
-                format!("matrix is {}×{}, expected {m}×{n}", a.nrows, a.ncols),
-            ));
-        }
-        check_len(CALL, "matrix col_ptr", a.col_ptr.len(), n + 1)?;
-        check_len(CALL, "matrix values", a.values.len(), a.row_idx.len())?;
-        if a.col_ptr.first() != Some(&0)
-            || a.col_ptr.windows(2).any(|w| w[0] > w[1])
-            || a.col_ptr[n] != a.row_idx.len()
-        {
-            return Err(HighsError::new(
-                CALL,
-                "matrix column pointers are malformed",
-            ));
-        }
-        if let Some(&i) = a.row_idx.iter().find(|&&i| i >= m) {
-            return Err(HighsError::new(CALL, format!("matrix row index {i} ≥ {m}")));
-        }
-        if let Some(&(i, j, _)) = form.q.iter().find(|&&(i, j, _)| i > j || j >= n) {
-            return Err(HighsError::new(
-                CALL,
-                format!("Hessian entry ({i}, {j}) is not in the upper triangle of {n}×{n}"),
-            ));
-        }
+        validate_form(CALL, form)?;
+        let arrays = self.model_arrays(CALL, form, keep_integrality, native_sense)?;
+        let (n, m) = (form.num_cols(), form.num_rows());
+        let (num_col, num_row) = (hint(CALL, n)?, hint(CALL, m)?);
+        let num_nz = hint(CALL, arrays.a_index.len())?;
+        let q_nz = hint(CALL, arrays.q_index.len())?;
+        let quadratic = !arrays.q_value.is_empty();
+        let any_int = arrays.integrality.contains(&sys::VAR_TYPE_INTEGER);
+        let if_quadratic = |v: &[sys::HighsInt]| if quadratic { v.as_ptr() } else { ptr::null() };
+        // SAFETY: every array has the length HiGHS reads for these dimensions (checked in
+        // `validate_form`: n costs/bounds/starts/integrality, m row bounds, num_nz index/values,
+        // q_nz Hessian entries); null is passed only for absent (empty) data.
+        let s = unsafe {
+            sys::Highs_passModel(
+                self.raw(),
+                num_col,
+                num_row,
+                num_nz,
+                q_nz,
+                sys::MATRIX_FORMAT_COLUMN_WISE,
+                sys::kHighsHessianFormatTriangular,
+                arrays.sense,
+                arrays.sign * form.offset,
+                ptr_or_null(&arrays.cost),
+                ptr_or_null(&arrays.col_lo),
+                ptr_or_null(&arrays.col_hi),
+                ptr_or_null(&arrays.row_lo),
+                ptr_or_null(&arrays.row_hi),
+                ptr_or_null(&arrays.a_start),
+                ptr_or_null(&arrays.a_index),
+                ptr_or_null(&form.a.values),
+                if_quadratic(&arrays.q_start),
+                if_quadratic(&arrays.q_index),
+                if quadratic {
+                    arrays.q_value.as_ptr()
+                } else {
+                    ptr::null()
+                },
+                if any_int {
+                    arrays.integrality.as_ptr()
+                } else {
+                    ptr::null()
+                },
+            )
+        };
+        self.check(CALL, s)?;
+        self.note_dims();
+        self.pass_names(form)
+    }
+
+    /// Converts `form` into the arrays `Highs_passModel` reads: objective signed for the
+    /// requested sense, bounds clamped to HiGHS's infinity, indices as `HighsInt`, the Hessian
+    /// as its lower triangle, integrality kept only if `keep_integrality`.
+    fn model_arrays(
+        &self,
+        call: &'static str,
+        form: &MilpForm,
+        keep_integrality: bool,
+        native_sense: bool,
+    ) -> Result<PassModelArrays, HighsError> {
         let flip = native_sense && form.negated;
         let sign = if flip { -1.0 } else { 1.0 };
         let sense = if flip {
@@ -427,18 +513,17 @@ impl HighsModel {
             sys::OBJECTIVE_SENSE_MINIMIZE
         };
         let cost: Vec<f64> = form.c.iter().map(|c| sign * c).collect();
-        let col_lo = self.bounds(CALL, &form.col_lo)?;
-        let col_hi = self.bounds(CALL, &form.col_hi)?;
-        let row_lo = self.bounds(CALL, &form.row_lo)?;
-        let row_hi = self.bounds(CALL, &form.row_hi)?;
-        let a_start = hints(CALL, &a.col_ptr)?;
-        let a_index = hints(CALL, &a.row_idx)?;
+        let col_lo = self.bounds(call, &form.col_lo)?;
+        let col_hi = self.bounds(call, &form.col_hi)?;
+        let row_lo = self.bounds(call, &form.row_lo)?;
+        let row_hi = self.bounds(call, &form.row_hi)?;
+        let a_start = hints(call, &form.a.col_ptr)?;
+        let a_index = hints(call, &form.a.row_idx)?;
         let hess = form.hessian_lower_csc();
-        let q_start = hints(CALL, &hess.col_ptr)?;
-        let q_index = hints(CALL, &hess.row_idx)?;
+        let q_start = hints(call, &hess.col_ptr)?;
+        let q_index = hints(call, &hess.row_idx)?;
         let q_value: Vec<f64> = hess.values.iter().map(|v| sign * v).collect();
-        let quadratic = !q_value.is_empty();
-        let integrality: Vec<sys::HighsInt> = form
+        let integrality = form
             .integrality
             .iter()
             .map(|&b| {
@@ -449,62 +534,32 @@ impl HighsModel {
                 }
             })
             .collect();
-        let any_int = integrality.contains(&sys::VAR_TYPE_INTEGER);
-        let (num_col, num_row) = (hint(CALL, n)?, hint(CALL, m)?);
-        let (num_nz, q_nz) = (hint(CALL, a_index.len())?, hint(CALL, q_index.len())?);
-        // SAFETY: every array has the length HiGHS reads for these dimensions (checked above:
-        // n costs/bounds/starts/integrality, m row bounds, num_nz index/values, q_nz Hessian
-        // entries); null is passed only for absent (empty) data.
-        let s = unsafe {
-            sys::Highs_passModel(
-                self.raw(),
-                num_col,
-                num_row,
-                num_nz,
-                q_nz,
-                sys::MATRIX_FORMAT_COLUMN_WISE,
-                sys::kHighsHessianFormatTriangular,
-                sense,
-                sign * form.offset,
-                ptr_or_null(&cost),
-                ptr_or_null(&col_lo),
-                ptr_or_null(&col_hi),
-                ptr_or_null(&row_lo),
-                ptr_or_null(&row_hi),
-                ptr_or_null(&a_start),
-                ptr_or_null(&a_index),
-                ptr_or_null(&a.values),
-                if quadratic {
-                    q_start.as_ptr()
-                } else {
-                    ptr::null()
-                },
-                if quadratic {
-                    q_index.as_ptr()
-                } else {
-                    ptr::null()
-                },
-                if quadratic {
-                    q_value.as_ptr()
-                } else {
-                    ptr::null()
-                },
-                if any_int {
-                    integrality.as_ptr()
-                } else {
-                    ptr::null()
-                },
-            )
-        };
-        self.check(CALL, s)?;
-        self.note_dims();
+        Ok(PassModelArrays {
+            sense,
+            sign,
+            cost,
+            col_lo,
+            col_hi,
+            row_lo,
+            row_hi,
+            a_start,
+            a_index,
+            q_start,
+            q_index,
+            q_value,
+            integrality,
+        })
+    }
+
+    /// Passes the column and row names of `form` when it has one for every column (row).
+    fn pass_names(&mut self, form: &MilpForm) -> Result<(), HighsError> {
         self.set_model_name(&form.name)?;
-        if form.col_names.len() == n {
+        if form.col_names.len() == form.num_cols() {
             for (j, name) in form.col_names.iter().enumerate() {
                 self.set_col_name(j, name)?;
             }
         }
-        if form.row_names.len() == m {
+        if form.row_names.len() == form.num_rows() {
             for (i, name) in form.row_names.iter().enumerate() {
                 self.set_row_name(i, name)?;
             }
