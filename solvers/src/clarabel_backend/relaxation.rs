@@ -32,7 +32,7 @@
 use crate::clarabel_backend;
 use crate::relaxation::{RelaxResult, RelaxStatus, Relaxation, RelaxationFactory};
 use clarabel::algebra::CscMatrix as ClCsc;
-use clarabel::solver::{DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use clarabel::solver::{DefaultSolution, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 use modeling::{CscMatrix, Lowered, SolveError};
 
 /// Builds [`ClarabelRelaxation`]s (name `clarabel`). The default is documented on each field;
@@ -114,27 +114,68 @@ impl Layout {
     /// Lays out `l` with bound rows where `has_lo` / `has_hi` say.
     fn new(l: &Lowered, has_lo: &[bool], has_hi: &[bool]) -> Layout {
         let n = l.columns.len();
-        let mut trip: Vec<(usize, usize, f64)> = Vec::new();
-        let mut b: Vec<f64> = Vec::new();
-        let mut push = |coeffs: &mut dyn Iterator<Item = (usize, f64)>, rhs: f64| {
-            let i = b.len();
-            for (j, a) in coeffs {
-                trip.push((i, j, a));
-            }
-            b.push(rhs);
-            i
-        };
+        let mut rows = RowTriplets::default();
         let mut cones = Vec::new();
-        // Equalities.
-        let mut n_eq = 0;
-        for r in l.rows.iter().filter(|r| r.lo == r.hi && r.hi.is_finite()) {
-            push(&mut r.coeffs.iter().copied(), r.hi);
-            n_eq += 1;
-        }
+        let n_eq = rows.push_equalities(l);
         if n_eq > 0 {
             cones.push(SupportedConeT::ZeroConeT(n_eq));
         }
-        // Inequalities, then bound rows.
+        let mut n_ineq = rows.push_inequalities(l);
+        let (lo_rows, hi_rows) = rows.push_bound_rows(l, has_lo, has_hi);
+        n_ineq += lo_rows.iter().chain(&hi_rows).flatten().count();
+        if n_ineq > 0 {
+            cones.push(SupportedConeT::NonnegativeConeT(n_ineq));
+        }
+        rows.push_cone_rows(l, &mut cones);
+        let a = CscMatrix::from_triplets(rows.b.len(), n, &rows.trip, true);
+        let (a_is_bound, lo_row, hi_row) = bound_entries(&a, &lo_rows, &hi_rows);
+        let p = CscMatrix::from_triplets(n, n, &l.objective.q, true);
+        Layout {
+            p_row: p.row_idx.clone(),
+            p_col: entry_columns(&p),
+            p: clarabel_backend::to_clarabel_csc(&p),
+            q: l.objective.c.clone(),
+            a: clarabel_backend::to_clarabel_csc(&a),
+            a_is_bound,
+            b: rows.b,
+            cones,
+            lo_row,
+            hi_row,
+        }
+    }
+}
+
+/// The rows of `A x + s = b` as triplets of `A` and entries of `b`, appended one row at a time.
+#[derive(Default)]
+struct RowTriplets {
+    trip: Vec<(usize, usize, f64)>,
+    b: Vec<f64>,
+}
+
+impl RowTriplets {
+    /// Appends the row `coeffs · x + s = rhs` and returns its index.
+    fn push(&mut self, coeffs: impl Iterator<Item = (usize, f64)>, rhs: f64) -> usize {
+        let i = self.b.len();
+        for (j, a) in coeffs {
+            self.trip.push((i, j, a));
+        }
+        self.b.push(rhs);
+        i
+    }
+
+    /// Appends one row per equality of `l` (`s ∈ {0}`); returns how many.
+    fn push_equalities(&mut self, l: &Lowered) -> usize {
+        let mut n_eq = 0;
+        for r in l.rows.iter().filter(|r| r.lo == r.hi && r.hi.is_finite()) {
+            self.push(r.coeffs.iter().copied(), r.hi);
+            n_eq += 1;
+        }
+        n_eq
+    }
+
+    /// Appends `a·x ≤ hi` and `−a·x ≤ −lo` for each finite side of every other row (`s ≥ 0`);
+    /// returns how many.
+    fn push_inequalities(&mut self, l: &Lowered) -> usize {
         let mut n_ineq = 0;
         for r in l
             .rows
@@ -142,91 +183,106 @@ impl Layout {
             .filter(|r| !(r.lo == r.hi && r.hi.is_finite()))
         {
             if r.hi.is_finite() {
-                push(&mut r.coeffs.iter().copied(), r.hi);
+                self.push(r.coeffs.iter().copied(), r.hi);
                 n_ineq += 1;
             }
             if r.lo.is_finite() {
-                push(&mut r.coeffs.iter().map(|&(j, a)| (j, -a)), -r.lo);
+                self.push(r.coeffs.iter().map(|&(j, a)| (j, -a)), -r.lo);
                 n_ineq += 1;
             }
         }
+        n_ineq
+    }
+
+    /// Appends the bound rows `−x_j + s = −l_j` / `x_j + s = u_j` where `has_lo` / `has_hi`
+    /// say (`b = 1` for an infinite side); returns the row of each column's lower and upper side.
+    fn push_bound_rows(
+        &mut self,
+        l: &Lowered,
+        has_lo: &[bool],
+        has_hi: &[bool],
+    ) -> (Vec<Option<usize>>, Vec<Option<usize>>) {
+        let n = l.columns.len();
         let mut lo_rows = vec![None; n];
         let mut hi_rows = vec![None; n];
         for j in 0..n {
             let c = &l.columns[j];
             if has_lo[j] {
                 let v = if c.lo.is_finite() { -c.lo } else { 1.0 };
-                lo_rows[j] = Some(push(&mut std::iter::once((j, -1.0)), v));
-                n_ineq += 1;
+                lo_rows[j] = Some(self.push(std::iter::once((j, -1.0)), v));
             }
             if has_hi[j] {
                 let v = if c.hi.is_finite() { c.hi } else { 1.0 };
-                hi_rows[j] = Some(push(&mut std::iter::once((j, 1.0)), v));
-                n_ineq += 1;
+                hi_rows[j] = Some(self.push(std::iter::once((j, 1.0)), v));
             }
         }
-        if n_ineq > 0 {
-            cones.push(SupportedConeT::NonnegativeConeT(n_ineq));
-        }
-        // Cones: f(x) = g·x + c becomes −g·x + s = c.
+        (lo_rows, hi_rows)
+    }
+
+    /// Appends each second-order cone of `l`: `f(x) = g·x + c` becomes `−g·x + s = c`.
+    fn push_cone_rows(&mut self, l: &Lowered, cones: &mut Vec<SupportedConeT<f64>>) {
         for cone in &l.cones {
             for f in &cone.rows {
-                push(&mut f.coeffs.iter().map(|&(j, a)| (j, -a)), f.constant);
+                self.push(f.coeffs.iter().map(|&(j, a)| (j, -a)), f.constant);
             }
             cones.push(SupportedConeT::SecondOrderConeT(cone.rows.len()));
         }
-        let m = b.len();
-        let a = CscMatrix::from_triplets(m, n, &trip, true);
-        let mut bound_col = vec![usize::MAX; m];
-        for j in 0..n {
-            if let Some(i) = lo_rows[j] {
-                bound_col[i] = j;
-            }
-            if let Some(i) = hi_rows[j] {
-                bound_col[i] = j;
-            }
+    }
+}
+
+/// A column's lower or upper bound row and the index of its entry in `A`.
+type BoundEntry = Option<(usize, usize)>;
+
+/// Marks the entries of `a` that are a column's coefficient in its own bound row and returns,
+/// per column, the `(row, entry)` of its lower and upper bound rows.
+fn bound_entries(
+    a: &CscMatrix,
+    lo_rows: &[Option<usize>],
+    hi_rows: &[Option<usize>],
+) -> (Vec<bool>, Vec<BoundEntry>, Vec<BoundEntry>) {
+    let n = lo_rows.len();
+    let mut bound_col = vec![usize::MAX; a.nrows];
+    for j in 0..n {
+        if let Some(i) = lo_rows[j] {
+            bound_col[i] = j;
         }
-        let mut a_is_bound = vec![false; a.nnz()];
-        let mut lo_row = vec![None; n];
-        let mut hi_row = vec![None; n];
-        for j in 0..n {
-            for (k, &i) in a
-                .row_idx
-                .iter()
-                .enumerate()
-                .take(a.col_ptr[j + 1])
-                .skip(a.col_ptr[j])
-            {
-                if bound_col[i] == j {
-                    a_is_bound[k] = true;
-                    if lo_rows[j] == Some(i) {
-                        lo_row[j] = Some((i, k));
-                    } else {
-                        hi_row[j] = Some((i, k));
-                    }
+        if let Some(i) = hi_rows[j] {
+            bound_col[i] = j;
+        }
+    }
+    let mut a_is_bound = vec![false; a.nnz()];
+    let mut lo_row = vec![None; n];
+    let mut hi_row = vec![None; n];
+    for j in 0..n {
+        for (k, &i) in a
+            .row_idx
+            .iter()
+            .enumerate()
+            .take(a.col_ptr[j + 1])
+            .skip(a.col_ptr[j])
+        {
+            if bound_col[i] == j {
+                a_is_bound[k] = true;
+                if lo_rows[j] == Some(i) {
+                    lo_row[j] = Some((i, k));
+                } else {
+                    hi_row[j] = Some((i, k));
                 }
             }
         }
-        let p = CscMatrix::from_triplets(n, n, &l.objective.q, true);
-        let mut p_col = Vec::with_capacity(p.nnz());
-        for j in 0..n {
-            for _ in p.col_ptr[j]..p.col_ptr[j + 1] {
-                p_col.push(j);
-            }
-        }
-        Layout {
-            p_row: p.row_idx.clone(),
-            p_col,
-            p: clarabel_backend::to_clarabel_csc(&p),
-            q: l.objective.c.clone(),
-            a: clarabel_backend::to_clarabel_csc(&a),
-            a_is_bound,
-            b,
-            cones,
-            lo_row,
-            hi_row,
+    }
+    (a_is_bound, lo_row, hi_row)
+}
+
+/// The column of each stored entry of the CSC matrix `p`.
+fn entry_columns(p: &CscMatrix) -> Vec<usize> {
+    let mut p_col = Vec::with_capacity(p.nnz());
+    for j in 0..p.ncols {
+        for _ in p.col_ptr[j]..p.col_ptr[j + 1] {
+            p_col.push(j);
         }
     }
+    p_col
 }
 
 /// A Clarabel relaxation of one lowered model, re-solved in place for new column bounds (see the
@@ -408,60 +464,64 @@ impl ClarabelRelaxation {
     }
 }
 
-impl Relaxation for ClarabelRelaxation {
-    fn solve(&mut self, lo: &[f64], hi: &[f64]) -> RelaxResult {
-        let n = self.lowered.columns.len();
+impl ClarabelRelaxation {
+    /// A failed relaxation with `why` and no point.
+    fn failed(why: String) -> RelaxResult {
+        Self::result(RelaxStatus::Failed(why), Vec::new(), f64::NAN, 0)
+    }
+
+    /// The answer for bounds that can be decided without solving: wrong lengths (failed) or an
+    /// empty domain (infeasible; NaN bounds count as empty).
+    fn reject_bounds(n: usize, lo: &[f64], hi: &[f64]) -> Option<RelaxResult> {
         if lo.len() != n || hi.len() != n {
-            return Self::result(
-                RelaxStatus::Failed(format!(
-                    "bounds of length {}/{} for {n} columns",
-                    lo.len(),
-                    hi.len()
-                )),
+            return Some(Self::failed(format!(
+                "bounds of length {}/{} for {n} columns",
+                lo.len(),
+                hi.len()
+            )));
+        }
+        if (0..n).any(|j| lo[j].is_nan() || hi[j].is_nan() || lo[j] > hi[j]) {
+            return Some(Self::result(
+                RelaxStatus::Infeasible,
                 Vec::new(),
                 f64::NAN,
                 0,
-            );
+            ));
         }
-        // Empty domains (NaN bounds count as empty).
-        if (0..n).any(|j| lo[j].is_nan() || hi[j].is_nan() || lo[j] > hi[j]) {
-            return Self::result(RelaxStatus::Infeasible, Vec::new(), f64::NAN, 0);
-        }
-        if n == 0 {
-            return self.solve_empty();
-        }
-        // A finite bound without a row: add rows and rebuild.
+        None
+    }
+
+    /// Adds the bound rows a finite side of `[lo, hi]` lacks and rebuilds the solver (also when
+    /// there is none yet); a failed rebuild leaves no solver.
+    fn ensure_bound_rows(&mut self, lo: &[f64], hi: &[f64]) -> Result<(), RelaxResult> {
+        let n = lo.len();
         let missing = (0..n).any(|j| {
             (lo[j].is_finite() && !self.has_lo[j]) || (hi[j].is_finite() && !self.has_hi[j])
         });
-        if missing || self.solver.is_none() {
-            for j in 0..n {
-                self.has_lo[j] |= lo[j].is_finite();
-                self.has_hi[j] |= hi[j].is_finite();
-            }
-            self.layout = Layout::new(&self.lowered, &self.has_lo, &self.has_hi);
-            match self.make_solver() {
-                Ok(s) => self.solver = Some(s),
-                Err(e) => {
-                    self.solver = None;
-                    return Self::result(
-                        RelaxStatus::Failed(e.to_string()),
-                        Vec::new(),
-                        f64::NAN,
-                        0,
-                    );
-                }
-            }
-            self.rebuilds += 1;
+        if !missing && self.solver.is_some() {
+            return Ok(());
         }
-        self.fill(lo, hi);
+        for j in 0..n {
+            self.has_lo[j] |= lo[j].is_finite();
+            self.has_hi[j] |= hi[j].is_finite();
+        }
+        self.layout = Layout::new(&self.lowered, &self.has_lo, &self.has_hi);
+        match self.make_solver() {
+            Ok(s) => self.solver = Some(s),
+            Err(e) => {
+                self.solver = None;
+                return Err(Self::failed(e.to_string()));
+            }
+        }
+        self.rebuilds += 1;
+        Ok(())
+    }
+
+    /// Hands the filled work vectors to the solver and sets what is left of the deadline as
+    /// its time limit (Clarabel checks it every iteration and answers `MaxTime`).
+    fn load_node(&mut self) -> Result<(), RelaxResult> {
         let Some(solver) = self.solver.as_mut() else {
-            return Self::result(
-                RelaxStatus::Failed("no solver".into()),
-                Vec::new(),
-                f64::NAN,
-                0,
-            );
+            return Err(Self::failed("no solver".into()));
         };
         let updated = solver
             .update_P(&self.p_vals)
@@ -469,15 +529,8 @@ impl Relaxation for ClarabelRelaxation {
             .and_then(|_| solver.update_A(&self.a_vals))
             .and_then(|_| solver.update_b(&self.b_vals));
         if let Err(e) = updated {
-            return Self::result(
-                RelaxStatus::Failed(format!("clarabel data update failed: {e}")),
-                Vec::new(),
-                f64::NAN,
-                0,
-            );
+            return Err(Self::failed(format!("clarabel data update failed: {e}")));
         }
-        // The deadline: what is left of it is this solve's time limit (Clarabel checks it
-        // every iteration and answers `MaxTime`).
         let limit = match self.deadline {
             Some(d) => d
                 .saturating_duration_since(std::time::Instant::now())
@@ -486,59 +539,83 @@ impl Relaxation for ClarabelRelaxation {
             None => self.cfg.time_limit.unwrap_or(f64::INFINITY),
         };
         if limit <= 0.0 {
-            return Self::result(
-                RelaxStatus::Failed("deadline passed".into()),
-                Vec::new(),
-                f64::NAN,
-                0,
-            );
+            return Err(Self::failed("deadline passed".into()));
         }
         if solver.settings().time_limit != limit {
             let mut st = solver.settings().clone();
             st.time_limit = limit;
             if let Err(e) = solver.update_settings(st) {
-                return Self::result(
-                    RelaxStatus::Failed(format!("clarabel time limit update failed: {e}")),
-                    Vec::new(),
-                    f64::NAN,
-                    0,
-                );
+                return Err(Self::failed(format!(
+                    "clarabel time limit update failed: {e}"
+                )));
             }
         }
-        solver.solve();
-        let sol = &solver.solution;
-        let iterations = u64::from(sol.iterations);
-        let (status, almost) = relax_status(sol.status);
-        if status != RelaxStatus::Optimal {
-            return Self::result(status, Vec::new(), f64::NAN, iterations);
+        Ok(())
+    }
+}
+
+/// The relaxation result of Clarabel's solution `sol` of the substituted problem: the full
+/// point (fixed columns put back), its objective and the dual bound.
+fn solved_result(
+    sol: &DefaultSolution<f64>,
+    fixed: &[Option<f64>],
+    lowered: &Lowered,
+) -> RelaxResult {
+    let iterations = u64::from(sol.iterations);
+    let (status, almost) = relax_status(sol.status);
+    if status != RelaxStatus::Optimal {
+        return ClarabelRelaxation::result(status, Vec::new(), f64::NAN, iterations);
+    }
+    let mut x = sol.x.clone();
+    for (xj, f) in x.iter_mut().zip(fixed) {
+        if let Some(v) = f {
+            *xj = *v;
         }
-        let mut x = sol.x.clone();
-        for (xj, f) in x.iter_mut().zip(&self.fixed) {
-            if let Some(v) = f {
-                *xj = *v;
-            }
+    }
+    let objective = lowered.objective.min_value(&x);
+    // Clarabel's objectives are of the substituted problem (fixed columns and the offset
+    // moved out); the difference to `objective` is that constant. The bound is the dual
+    // objective (weak duality), which after a reduced-accuracy solve may be well below the
+    // primal value.
+    let shift = objective - sol.obj_val;
+    let bound = if sol.obj_val_dual.is_finite() && shift.is_finite() {
+        objective.min(sol.obj_val_dual + shift)
+    } else if almost {
+        f64::NEG_INFINITY
+    } else {
+        objective
+    };
+    RelaxResult {
+        status,
+        x,
+        objective,
+        bound,
+        almost,
+        iterations,
+    }
+}
+
+impl Relaxation for ClarabelRelaxation {
+    fn solve(&mut self, lo: &[f64], hi: &[f64]) -> RelaxResult {
+        let n = self.lowered.columns.len();
+        if let Some(r) = Self::reject_bounds(n, lo, hi) {
+            return r;
         }
-        let objective = self.lowered.objective.min_value(&x);
-        // Clarabel's objectives are of the substituted problem (fixed columns and the offset
-        // moved out); the difference to `objective` is that constant. The bound is the dual
-        // objective (weak duality), which after a reduced-accuracy solve may be well below the
-        // primal value.
-        let shift = objective - sol.obj_val;
-        let bound = if sol.obj_val_dual.is_finite() && shift.is_finite() {
-            objective.min(sol.obj_val_dual + shift)
-        } else if almost {
-            f64::NEG_INFINITY
-        } else {
-            objective
+        if n == 0 {
+            return self.solve_empty();
+        }
+        if let Err(r) = self.ensure_bound_rows(lo, hi) {
+            return r;
+        }
+        self.fill(lo, hi);
+        if let Err(r) = self.load_node() {
+            return r;
+        }
+        let Some(solver) = self.solver.as_mut() else {
+            return Self::failed("no solver".into());
         };
-        RelaxResult {
-            status,
-            x,
-            objective,
-            bound,
-            almost,
-            iterations,
-        }
+        solver.solve();
+        solved_result(&solver.solution, &self.fixed, &self.lowered)
     }
 
     fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {
