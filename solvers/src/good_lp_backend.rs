@@ -19,7 +19,7 @@
 //! naming `Highs`, `Clarabel` and `BranchAndBound`. Statistics: seconds, branch-and-bound nodes
 //! and simplex pivots as microlp reports them; the best bound is microlp's.
 
-use good_lp::solvers::microlp::microlp;
+use good_lp::solvers::microlp::{microlp, MicroLpSolution};
 use good_lp::{
     variable, Expression, ProblemVariables, ResolutionError, Solution as _, SolverModel, Variable,
     WithMipGap, WithTimeLimit,
@@ -150,24 +150,12 @@ fn run(
     feasibility: bool,
     options: &Options,
 ) -> Result<Solution, SolveError> {
-    let mut vars = ProblemVariables::new();
-    let xs: Vec<Variable> = (0..form.num_cols())
-        .map(|j| {
-            let mut def = variable().min(form.col_lo[j]).max(form.col_hi[j]);
-            if integral && form.integrality[j] {
-                def = def.integer();
-            }
-            vars.add(def)
-        })
-        .collect();
-    let mut objective = Expression::with_capacity(form.num_cols());
-    if !feasibility {
-        for (j, &c) in form.c.iter().enumerate() {
-            if c != 0.0 {
-                objective.add_mul(c, xs[j]);
-            }
-        }
-    }
+    let (vars, xs) = columns(form, integral);
+    let objective = if feasibility {
+        Expression::with_capacity(form.num_cols())
+    } else {
+        linear_objective(form, &xs)
+    };
     let mut problem = vars.minimise(objective).using(microlp);
     if let Some(t) = options.time_limit {
         problem = problem.with_time_limit(t.as_secs_f64());
@@ -180,6 +168,48 @@ fn run(
             message: format!("invalid relative gap {}: {e}", options.rel_gap),
         })?;
     }
+    add_rows(&mut problem, form, rows, &xs);
+    match problem.solve() {
+        Ok(solved) => Ok(solution_of(form, &xs, solved, integral)),
+        Err(e) => failed_solve(e),
+    }
+}
+
+/// One good_lp variable per column of `form`, with its bounds (integer if `integral` and the
+/// column is).
+fn columns(form: &MilpForm, integral: bool) -> (ProblemVariables, Vec<Variable>) {
+    let mut vars = ProblemVariables::new();
+    let xs: Vec<Variable> = (0..form.num_cols())
+        .map(|j| {
+            let mut def = variable().min(form.col_lo[j]).max(form.col_hi[j]);
+            if integral && form.integrality[j] {
+                def = def.integer();
+            }
+            vars.add(def)
+        })
+        .collect();
+    (vars, xs)
+}
+
+/// `cᵀx` over the nonzero costs of `form` (the offset is added back by `model_objective`).
+fn linear_objective(form: &MilpForm, xs: &[Variable]) -> Expression {
+    let mut objective = Expression::with_capacity(form.num_cols());
+    for (j, &c) in form.c.iter().enumerate() {
+        if c != 0.0 {
+            objective.add_mul(c, xs[j]);
+        }
+    }
+    objective
+}
+
+/// Adds each row with coefficients as `a·x = lo` (when `lo = hi`) or `a·x ≥ lo` and/or
+/// `a·x ≤ hi` for its finite sides.
+fn add_rows(
+    problem: &mut impl SolverModel,
+    form: &MilpForm,
+    rows: &[Vec<(usize, f64)>],
+    xs: &[Variable],
+) {
     for (i, r) in rows.iter().enumerate() {
         if r.is_empty() {
             continue;
@@ -200,25 +230,32 @@ fn run(
             problem.add_constraint(e.leq(hi));
         }
     }
+}
 
-    let solved = match problem.solve() {
-        Ok(s) => s,
-        Err(ResolutionError::Infeasible) => {
-            return Ok(Solution::without_point(Status::Infeasible, NAME))
+/// The answer for a microlp error: infeasible, unbounded and time-limited solves are statuses
+/// without a point, anything else a backend error.
+fn failed_solve(e: ResolutionError) -> Result<Solution, SolveError> {
+    match e {
+        ResolutionError::Infeasible => Ok(Solution::without_point(Status::Infeasible, NAME)),
+        ResolutionError::Unbounded => Ok(Solution::without_point(Status::Unbounded, NAME)),
+        ResolutionError::Other(m) if m.contains("Time limit") => {
+            Ok(Solution::without_point(Status::TimeLimit, NAME))
         }
-        Err(ResolutionError::Unbounded) => {
-            return Ok(Solution::without_point(Status::Unbounded, NAME))
-        }
-        Err(ResolutionError::Other(m)) if m.contains("Time limit") => {
-            return Ok(Solution::without_point(Status::TimeLimit, NAME))
-        }
-        Err(e) => {
-            return Err(SolveError::Backend {
-                backend: NAME.into(),
-                message: e.to_string(),
-            })
-        }
-    };
+        e => Err(SolveError::Backend {
+            backend: NAME.into(),
+            message: e.to_string(),
+        }),
+    }
+}
+
+/// The solution of a successful microlp solve: values, the model objective (sign restored),
+/// the best bound and microlp's statistics.
+fn solution_of(
+    form: &MilpForm,
+    xs: &[Variable],
+    solved: MicroLpSolution,
+    integral: bool,
+) -> Solution {
     let status = match solved.status() {
         good_lp::SolutionStatus::Optimal | good_lp::SolutionStatus::GapLimit => Status::Optimal,
         good_lp::SolutionStatus::TimeLimit => Status::TimeLimit,
@@ -231,7 +268,7 @@ fn run(
         (_, Some(b)) if b.is_finite() => modeling::restore_sense(b + form.offset, form.negated),
         _ => f64::NAN,
     };
-    Ok(Solution {
+    Solution {
         status,
         values,
         objective,
@@ -242,7 +279,7 @@ fn run(
             ..Stats::default()
         },
         backend: NAME.into(),
-    })
+    }
 }
 
 #[cfg(test)]
