@@ -292,7 +292,22 @@ impl Nonlinear {
 /// Factorises `½xᵀQx` (upper-triangle triplets, `½xᵀQx` convention) into squares
 /// `½ d (l·x)²` per connected block. Returns `(l, d)` pairs with `d > 0`.
 pub(crate) fn factor_blocks(n: usize, q: &[(usize, usize, f64)]) -> Vec<(Vec<(usize, f64)>, f64)> {
-    // Union-find over the columns that appear.
+    let q: Vec<(usize, usize, f64)> = q
+        .iter()
+        .copied()
+        .filter(|&(i, j, v)| i < n && j < n && v != 0.0 && v.is_finite())
+        .collect();
+    let mut out = Vec::new();
+    for members in connected_blocks(n, &q) {
+        let s = block_matrix(&members, &q);
+        factor_block(&members, s, &mut out);
+    }
+    out
+}
+
+/// The columns of `q` (entries filtered to `< n`) grouped into connected blocks by union-find,
+/// each block sorted, blocks ordered by their smallest column.
+fn connected_blocks(n: usize, q: &[(usize, usize, f64)]) -> Vec<Vec<usize>> {
     let mut parent: Vec<usize> = (0..n).collect();
     fn find(p: &mut [usize], mut i: usize) -> usize {
         while p[i] != i {
@@ -301,13 +316,8 @@ pub(crate) fn factor_blocks(n: usize, q: &[(usize, usize, f64)]) -> Vec<(Vec<(us
         }
         i
     }
-    let q: Vec<(usize, usize, f64)> = q
-        .iter()
-        .copied()
-        .filter(|&(i, j, v)| i < n && j < n && v != 0.0 && v.is_finite())
-        .collect();
     let mut used = vec![false; n];
-    for &(i, j, _) in &q {
+    for &(i, j, _) in q {
         used[i] = true;
         used[j] = true;
         let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
@@ -320,63 +330,72 @@ pub(crate) fn factor_blocks(n: usize, q: &[(usize, usize, f64)]) -> Vec<(Vec<(us
         let r = find(&mut parent, j);
         blocks.entry(r).or_default().push(j);
     }
-    let mut out = Vec::new();
-    for members in blocks.values() {
-        let k = members.len();
-        let pos: BTreeMap<usize, usize> =
-            members.iter().enumerate().map(|(a, &b)| (b, a)).collect();
-        let mut s = vec![0.0; k * k];
-        for &(i, j, v) in &q {
-            if let (Some(&a), Some(&b)) = (pos.get(&i), pos.get(&j)) {
-                if a == b {
-                    s[a * k + a] += v;
-                } else {
-                    s[a * k + b] += v;
-                    s[b * k + a] += v;
-                }
+    blocks.into_values().collect()
+}
+
+/// The dense symmetric `k × k` matrix (row-major) of the entries of `q` within the block
+/// `members`.
+fn block_matrix(members: &[usize], q: &[(usize, usize, f64)]) -> Vec<f64> {
+    let k = members.len();
+    let pos: BTreeMap<usize, usize> = members.iter().enumerate().map(|(a, &b)| (b, a)).collect();
+    let mut s = vec![0.0; k * k];
+    for &(i, j, v) in q {
+        if let (Some(&a), Some(&b)) = (pos.get(&i), pos.get(&j)) {
+            if a == b {
+                s[a * k + a] += v;
+            } else {
+                s[a * k + b] += v;
+                s[b * k + a] += v;
             }
-        }
-        let max_diag = (0..k).map(|a| s[a * k + a]).fold(0.0f64, f64::max);
-        if max_diag <= 0.0 {
-            continue;
-        }
-        let tol = 1e-12 * max_diag;
-        let mut done = vec![false; k];
-        for _ in 0..k {
-            // Largest remaining diagonal.
-            let Some(p) = (0..k)
-                .filter(|&a| !done[a])
-                .max_by(|&a, &b| s[a * k + a].total_cmp(&s[b * k + b]).then(b.cmp(&a)))
-            else {
-                break;
-            };
-            let d = s[p * k + p];
-            if d <= tol {
-                break;
-            }
-            done[p] = true;
-            let l: Vec<f64> = (0..k)
-                .map(|a| {
-                    if done[a] && a != p {
-                        0.0
-                    } else {
-                        s[a * k + p] / d
-                    }
-                })
-                .collect();
-            for a in 0..k {
-                for b in 0..k {
-                    s[a * k + b] -= d * l[a] * l[b];
-                }
-            }
-            let lv: Vec<(usize, f64)> = (0..k)
-                .filter(|&a| l[a] != 0.0 && (a == p || l[a].abs() > 1e-15))
-                .map(|a| (members[a], if a == p { 1.0 } else { l[a] }))
-                .collect();
-            out.push((lv, d));
         }
     }
-    out
+    s
+}
+
+/// Diagonally pivoted LDLᵀ of the block matrix `s` over `members`: pushes `(l, d)` per pivot
+/// (largest remaining diagonal first, `l` at the pivot = 1) until the remaining diagonal is
+/// below `1e-12 ×` the largest one.
+fn factor_block(members: &[usize], mut s: Vec<f64>, out: &mut Vec<(Vec<(usize, f64)>, f64)>) {
+    let k = members.len();
+    let max_diag = (0..k).map(|a| s[a * k + a]).fold(0.0f64, f64::max);
+    if max_diag <= 0.0 {
+        return;
+    }
+    let tol = 1e-12 * max_diag;
+    let mut done = vec![false; k];
+    for _ in 0..k {
+        // Largest remaining diagonal.
+        let Some(p) = (0..k)
+            .filter(|&a| !done[a])
+            .max_by(|&a, &b| s[a * k + a].total_cmp(&s[b * k + b]).then(b.cmp(&a)))
+        else {
+            break;
+        };
+        let d = s[p * k + p];
+        if d <= tol {
+            break;
+        }
+        done[p] = true;
+        let l: Vec<f64> = (0..k)
+            .map(|a| {
+                if done[a] && a != p {
+                    0.0
+                } else {
+                    s[a * k + p] / d
+                }
+            })
+            .collect();
+        for a in 0..k {
+            for b in 0..k {
+                s[a * k + b] -= d * l[a] * l[b];
+            }
+        }
+        let lv: Vec<(usize, f64)> = (0..k)
+            .filter(|&a| l[a] != 0.0 && (a == p || l[a].abs() > 1e-15))
+            .map(|a| (members[a], if a == p { 1.0 } else { l[a] }))
+            .collect();
+        out.push((lv, d));
+    }
 }
 
 #[cfg(test)]
