@@ -322,79 +322,87 @@ impl Propagator {
         let range = self.row_ptr[i]..self.row_ptr[i + 1];
         let cols = &self.row_col[range.clone()];
         let vals = &self.row_val[range];
-        let (rlo, rhi) = (self.row_lo[i], self.row_hi[i]);
         let act = activity(cols, vals, lo, hi);
-        let row_fail = |what: &str, act_v: f64, side: f64| Infeasible {
-            reason: format!(
-                "row `{}`: {what} activity {act_v} vs side {side}",
-                self.row_names[i]
-            ),
-        };
-        if act.min_inf == 0 && act.min > rhi + feas(rhi, act.scale) {
-            return Err(row_fail("minimum", act.min, rhi));
-        }
-        if act.max_inf == 0 && act.max < rlo - feas(rlo, act.scale) {
-            return Err(row_fail("maximum", act.max, rlo));
-        }
-        let upper_useful = rhi.is_finite() && act.min_inf <= 1;
-        let lower_useful = rlo.is_finite() && act.max_inf <= 1;
-        if !upper_useful && !lower_useful {
-            return Ok(0);
-        }
-        // Redundant on both sides: nothing to derive.
-        if act.min_inf == 0 && act.max_inf == 0 && act.min >= rlo && act.max <= rhi {
+        let row = RowPass::new(i, self.row_lo[i], self.row_hi[i], act);
+        self.check_row_activity(&row)?;
+        if !row.derives_bounds() {
             return Ok(0);
         }
         let mut count = 0;
         for (&j, &a) in cols.iter().zip(vals) {
-            let (mn, mx) = contribution(a, lo[j], hi[j]);
-            let col = ColInfo {
-                integral: self.integral[j],
-                name: &self.col_names[j],
-            };
-            let why = || format!("row `{}`", self.row_names[i]);
-            let mut changed = false;
-            if upper_useful {
-                // Residual minimum activity without column j.
-                let res = if mn.is_finite() {
-                    (act.min_inf == 0).then_some(act.min - mn)
-                } else {
-                    (act.min_inf == 1).then_some(act.min)
-                };
-                if let Some(res) = res {
-                    let margin = REL_EPS * (1.0 + rhi.abs() + act.scale) / a.abs();
-                    let bound = (rhi - res) / a;
-                    if a > 0.0 {
-                        changed |= tighten_hi(j, bound + margin, lo, hi, &col, &why)?;
-                    } else {
-                        changed |= tighten_lo(j, bound - margin, lo, hi, &col, &why)?;
-                    }
-                }
-            }
-            if lower_useful {
-                // `mx` uses the bounds before the update above: the residual is then a weaker
-                // (still valid) estimate.
-                let res = if mx.is_finite() {
-                    (act.max_inf == 0).then_some(act.max - mx)
-                } else {
-                    (act.max_inf == 1).then_some(act.max)
-                };
-                if let Some(res) = res {
-                    let margin = REL_EPS * (1.0 + rlo.abs() + act.scale) / a.abs();
-                    let bound = (rlo - res) / a;
-                    if a > 0.0 {
-                        changed |= tighten_lo(j, bound - margin, lo, hi, &col, &why)?;
-                    } else {
-                        changed |= tighten_hi(j, bound + margin, lo, hi, &col, &why)?;
-                    }
-                }
-            }
-            if changed {
+            if self.tighten_column(&row, j, a, lo, hi)? {
                 count += 1;
                 on_change(j);
             }
         }
         Ok(count)
+    }
+
+    /// Fails when the row's activity range misses its sides (beyond the feasibility
+    /// tolerance): minimum above `hi`, or maximum below `lo`.
+    #[inline]
+    fn check_row_activity(&self, row: &RowPass) -> Result<(), Infeasible> {
+        let act = &row.act;
+        let row_fail = |what: &str, act_v: f64, side: f64| Infeasible {
+            reason: format!(
+                "row `{}`: {what} activity {act_v} vs side {side}",
+                self.row_names[row.i]
+            ),
+        };
+        if act.min_inf == 0 && act.min > row.rhi + feas(row.rhi, act.scale) {
+            return Err(row_fail("minimum", act.min, row.rhi));
+        }
+        if act.max_inf == 0 && act.max < row.rlo - feas(row.rlo, act.scale) {
+            return Err(row_fail("maximum", act.max, row.rlo));
+        }
+        Ok(())
+    }
+
+    /// Tightens column `j` (coefficient `a`) of `row` from each useful side: with the residual
+    /// activity `res` of the other columns, `a·x_j ≤ hi − res_min` and `a·x_j ≥ lo − res_max`
+    /// (each widened by a relative margin). True when a bound of `j` changed.
+    #[inline]
+    fn tighten_column(
+        &self,
+        row: &RowPass,
+        j: usize,
+        a: f64,
+        lo: &mut [f64],
+        hi: &mut [f64],
+    ) -> Result<bool, Infeasible> {
+        let act = &row.act;
+        let (mn, mx) = contribution(a, lo[j], hi[j]);
+        let col = ColInfo {
+            integral: self.integral[j],
+            name: &self.col_names[j],
+        };
+        let why = || format!("row `{}`", self.row_names[row.i]);
+        let mut changed = false;
+        if row.upper_useful {
+            if let Some(res) = residual(mn, act.min, act.min_inf) {
+                let margin = REL_EPS * (1.0 + row.rhi.abs() + act.scale) / a.abs();
+                let bound = (row.rhi - res) / a;
+                if a > 0.0 {
+                    changed |= tighten_hi(j, bound + margin, lo, hi, &col, &why)?;
+                } else {
+                    changed |= tighten_lo(j, bound - margin, lo, hi, &col, &why)?;
+                }
+            }
+        }
+        if row.lower_useful {
+            // `mx` uses the bounds before the update above: the residual is then a weaker
+            // (still valid) estimate.
+            if let Some(res) = residual(mx, act.max, act.max_inf) {
+                let margin = REL_EPS * (1.0 + row.rlo.abs() + act.scale) / a.abs();
+                let bound = (row.rlo - res) / a;
+                if a > 0.0 {
+                    changed |= tighten_lo(j, bound - margin, lo, hi, &col, &why)?;
+                } else {
+                    changed |= tighten_hi(j, bound + margin, lo, hi, &col, &why)?;
+                }
+            }
+        }
+        Ok(changed)
     }
 
     /// Column names (for messages).
@@ -405,6 +413,56 @@ impl Propagator {
     /// Whether column `j` is integral.
     pub(crate) fn is_integral(&self, j: usize) -> bool {
         self.integral.get(j).copied().unwrap_or(false)
+    }
+}
+
+/// One row during a propagation pass: its sides, its activity over the current box and which
+/// sides can derive column bounds (a finite side with at most one infinite contribution).
+#[derive(Clone, Copy)]
+struct RowPass {
+    /// The row index (for messages).
+    i: usize,
+    rlo: f64,
+    rhi: f64,
+    act: Activity,
+    /// `hi` is finite and the minimum activity has at most one infinite contribution.
+    upper_useful: bool,
+    /// `lo` is finite and the maximum activity has at most one infinite contribution.
+    lower_useful: bool,
+}
+
+impl RowPass {
+    #[inline]
+    fn new(i: usize, rlo: f64, rhi: f64, act: Activity) -> Self {
+        RowPass {
+            i,
+            rlo,
+            rhi,
+            act,
+            upper_useful: rhi.is_finite() && act.min_inf <= 1,
+            lower_useful: rlo.is_finite() && act.max_inf <= 1,
+        }
+    }
+
+    /// False when no side is useful or the row is redundant on both sides (nothing to derive).
+    #[inline]
+    fn derives_bounds(&self) -> bool {
+        if !self.upper_useful && !self.lower_useful {
+            return false;
+        }
+        let act = &self.act;
+        !(act.min_inf == 0 && act.max_inf == 0 && act.min >= self.rlo && act.max <= self.rhi)
+    }
+}
+
+/// The activity sum `total` (with `n_inf` infinite contributions) without one column's
+/// contribution `c`; `None` when that residual is infinite.
+#[inline]
+fn residual(c: f64, total: f64, n_inf: usize) -> Option<f64> {
+    if c.is_finite() {
+        (n_inf == 0).then_some(total - c)
+    } else {
+        (n_inf == 1).then_some(total)
     }
 }
 
