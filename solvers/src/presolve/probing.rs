@@ -35,14 +35,9 @@ pub(crate) fn probe(
     work: &mut usize,
 ) -> Result<ProbeOutcome, Infeasible> {
     let mut out = ProbeOutcome::default();
-    let mut cands: Vec<usize> = (0..prop.num_cols())
-        .filter(|&j| binary[j] && lo[j] == 0.0 && hi[j] == 1.0 && !prop.rows_of(j).is_empty())
-        .collect();
-    // Most-connected first; ties by index (deterministic).
-    cands.sort_by_key(|&j| (std::cmp::Reverse(prop.rows_of(j).len()), j));
-    cands.truncate(max_probes);
+    let limits = ProbeLimits { rounds, budget };
     let mut log = Vec::new();
-    for j in cands {
+    for j in probe_candidates(prop, binary, lo, hi, max_probes) {
         if *work >= budget {
             break;
         }
@@ -50,19 +45,7 @@ pub(crate) fn probe(
             continue;
         }
         out.probes += 1;
-        let mut sides: Vec<Option<Side>> = Vec::with_capacity(2);
-        for v in [0.0, 1.0] {
-            let (mut l, mut h) = (lo.clone(), hi.clone());
-            l[j] = v;
-            h[j] = v;
-            log.clear();
-            let r =
-                prop.propagate_budget(&mut l, &mut h, &[j], rounds, budget, work, Some(&mut log));
-            sides.push(r.ok().map(|_| (l, h, log.clone())));
-        }
-        let s1 = sides.pop().flatten();
-        let s0 = sides.pop().flatten();
-        match (s0, s1) {
+        match probe_both_sides(prop, &limits, lo, hi, j, work, &mut log) {
             (None, None) => {
                 return Err(Infeasible {
                     reason: format!(
@@ -76,33 +59,94 @@ pub(crate) fn probe(
                 *hi = h;
                 out.fixed += 1;
             }
-            (Some((l0, h0, c0)), Some((l1, h1, c1))) => {
-                // Only columns changed on either side can move.
-                let mut touched: Vec<usize> = c0.into_iter().chain(c1).collect();
-                touched.sort_unstable();
-                touched.dedup();
-                for k in touched {
-                    if k == j {
-                        continue;
-                    }
-                    let nl = l0[k].min(l1[k]);
-                    let nh = h0[k].max(h1[k]);
-                    let integral = prop.is_integral(k);
-                    let mut changed = false;
-                    if nl > lo[k] && (integral || worth_tightening(lo[k], nl, hi[k])) {
-                        lo[k] = nl.min(hi[k]);
-                        changed = true;
-                    }
-                    if nh < hi[k] && (integral || worth_tightening(hi[k], nh, lo[k])) {
-                        hi[k] = nh.max(lo[k]);
-                        changed = true;
-                    }
-                    if changed {
-                        out.tightened += 1;
-                    }
-                }
-            }
+            (Some(s0), Some(s1)) => out.tightened += tighten_to_hull(prop, j, &s0, &s1, lo, hi),
         }
     }
     Ok(out)
+}
+
+/// Propagation limits of one probe side: rounds, and the work budget shared by all probes.
+struct ProbeLimits {
+    rounds: usize,
+    budget: usize,
+}
+
+/// The unfixed binary columns that occur in some row, most-connected first (ties by index,
+/// deterministic), at most `max_probes` of them.
+fn probe_candidates(
+    prop: &Propagator,
+    binary: &[bool],
+    lo: &[f64],
+    hi: &[f64],
+    max_probes: usize,
+) -> Vec<usize> {
+    let mut cands: Vec<usize> = (0..prop.num_cols())
+        .filter(|&j| binary[j] && lo[j] == 0.0 && hi[j] == 1.0 && !prop.rows_of(j).is_empty())
+        .collect();
+    cands.sort_by_key(|&j| (std::cmp::Reverse(prop.rows_of(j).len()), j));
+    cands.truncate(max_probes);
+    cands
+}
+
+/// The box propagated from `[lo, hi]` with `z_j = 0` and with `z_j = 1` (in that order, both
+/// charged to `work`); `None` for an infeasible side. `log` is scratch space.
+fn probe_both_sides(
+    prop: &Propagator,
+    limits: &ProbeLimits,
+    lo: &[f64],
+    hi: &[f64],
+    j: usize,
+    work: &mut usize,
+    log: &mut Vec<usize>,
+) -> (Option<Side>, Option<Side>) {
+    let mut side = |v: f64| {
+        let (mut l, mut h) = (lo.to_vec(), hi.to_vec());
+        l[j] = v;
+        h[j] = v;
+        log.clear();
+        let (rounds, budget) = (limits.rounds, limits.budget);
+        let r = prop.propagate_budget(&mut l, &mut h, &[j], rounds, budget, work, Some(&mut *log));
+        r.ok().map(|_| (l, h, log.clone()))
+    };
+    let s0 = side(0.0);
+    let s1 = side(1.0);
+    (s0, s1)
+}
+
+/// Tightens every column other than `j` changed on either side to the hull of the two sides'
+/// bounds (integral columns always, continuous ones when worth it); returns how many changed.
+fn tighten_to_hull(
+    prop: &Propagator,
+    j: usize,
+    (l0, h0, c0): &Side,
+    (l1, h1, c1): &Side,
+    lo: &mut [f64],
+    hi: &mut [f64],
+) -> usize {
+    // Only columns changed on either side can move.
+    let mut touched: Vec<usize> = c0.iter().chain(c1).copied().collect();
+    touched.sort_unstable();
+    touched.dedup();
+    let mut tightened = 0;
+    for k in touched {
+        if k == j {
+            continue;
+        }
+        let nl = l0[k].min(l1[k]);
+        let nh = h0[k].max(h1[k]);
+        let integral = prop.is_integral(k);
+        let mut changed = false;
+        if nl > lo[k] && (integral || worth_tightening(lo[k], nl, hi[k])) {
+            lo[k] = nl.min(hi[k]);
+            changed = true;
+        }
+        if nh < hi[k] && (integral || worth_tightening(hi[k], nh, lo[k])) {
+            hi[k] = nh.max(lo[k]);
+            changed = true;
+        }
+        if changed {
+            tightened += 1;
+        }
+    }
+    tightened
 }
