@@ -107,34 +107,19 @@ pub(crate) fn solve(
     let deadline = options.time_limit.and_then(|t| start.checked_add(t));
     let mut relax = factory.build(&work)?;
     relax.set_deadline(deadline);
-    let integer_cols: Vec<usize> = work
-        .columns
-        .iter()
-        .enumerate()
-        .filter(|(_, c)| c.kind.is_integral())
-        .map(|(j, _)| j)
-        .collect();
+    let integer_cols = integer_columns(&work);
     let propagator = if settings.node_propagation && !integer_cols.is_empty() {
         NodePropagator::new(&work, settings.propagation_rounds)
     } else {
         None
     };
-    progress.message(&format!(
-        "{}: {} columns ({} integer), {} rows, {} cones; relaxation on {}",
-        work.name,
-        work.columns.len(),
-        integer_cols.len(),
-        work.rows.len(),
-        work.cones.len(),
-        factory.name()
-    ));
-    // `None`: the root is the un-presolved root (presolve changed nothing); `Some(bound)`:
-    // presolve changed the model and `bound` is the original model's root (if solved).
-    let mut unpresolved_root: Option<Option<f64>> = presolve_changed.then_some(None);
+    log_model(&progress, &work, integer_cols.len(), factory.name());
     let mut extra = Counters::default();
-    if presolve_changed && settings.root_bound_before_presolve {
-        unpresolved_root = Some(root_bound(factory, &original, deadline, &mut extra)?);
-    }
+    let unpresolved_root = if presolve_changed {
+        unpresolved_root(factory, &original, settings, deadline, &mut extra)?
+    } else {
+        None
+    };
     let n = work.columns.len();
     let incumbents = Incumbents::new(model, &original.objective, settings.check_tol);
     let mut search = Search {
@@ -166,6 +151,47 @@ pub(crate) fn solve(
         return settle_unbounded(sol, model, options, settings, factory, start, deadline);
     }
     Ok(sol)
+}
+
+/// The integral columns of `work`, in order.
+fn integer_columns(work: &Lowered) -> Vec<usize> {
+    work.columns
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| c.kind.is_integral())
+        .map(|(j, _)| j)
+        .collect()
+}
+
+/// Logs the size of the model searched and the relaxation backend.
+fn log_model(progress: &Progress, work: &Lowered, integers: usize, relaxation: &str) {
+    progress.message(&format!(
+        "{}: {} columns ({} integer), {} rows, {} cones; relaxation on {}",
+        work.name,
+        work.columns.len(),
+        integers,
+        work.rows.len(),
+        work.cones.len(),
+        relaxation
+    ));
+}
+
+/// What `Search::finish` gets as `unpresolved_root` for a model presolve changed (an unchanged
+/// model passes `None`: its root is the un-presolved root): `Some(bound)`, where `bound` is the
+/// original model's root relaxation bound when `settings.root_bound_before_presolve` and that
+/// solve is optimal, else `None`.
+fn unpresolved_root(
+    factory: &dyn RelaxationFactory,
+    original: &Lowered,
+    settings: &BnbSettings,
+    deadline: Option<Instant>,
+    counters: &mut Counters,
+) -> Result<Option<Option<f64>>, SolveError> {
+    if settings.root_bound_before_presolve {
+        Ok(Some(root_bound(factory, original, deadline, counters)?))
+    } else {
+        Ok(Some(None))
+    }
 }
 
 /// Root presolve of `work` when `settings.presolve`: `Some((ran, changed))`, or `None` when it
