@@ -168,7 +168,15 @@ fn fmt_list(v: &[f64], digits: usize) -> String {
 
 /// Plans the scenario without and with each rule and prints the differences.
 pub fn run() -> Result<Summary, Box<dyn Error>> {
-    // flat.json, one plan of 12 movable steps, the goal turned by GOAL_YAW.
+    let scenario = turned_scenario()?;
+    let variants = plan_variants(&scenario)?;
+    print_table(&variants);
+    print_differences(&variants);
+    Ok(Summary { variants })
+}
+
+/// flat.json, one plan of 12 movable steps, the goal turned by `GOAL_YAW`.
+fn turned_scenario() -> Result<Scenario, Box<dyn Error>> {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/flat.json");
     let mut json = Scenario::from_file(path)?.to_json_value();
     json["goal"]["yaw"] = serde_json::json!(GOAL_YAW);
@@ -177,7 +185,11 @@ pub fn run() -> Result<Summary, Box<dyn Error>> {
         steps: 12,
         plans: 1,
     })?;
+    Ok(scenario)
+}
 
+/// The unmodified plan (`none`), then one plan per rule, all with outer approximation.
+fn plan_variants(scenario: &Scenario) -> Result<Vec<Variant>, Box<dyn Error>> {
     let solver = solvers::OuterApproximation::new();
     let options = Options::default()
         .rel_gap(scenario.contact().mip_gap)
@@ -191,16 +203,20 @@ pub fn run() -> Result<Summary, Box<dyn Error>> {
     ];
     let base = ContactPlanner::new(&solver)
         .with_options(options.clone())
-        .plan(&scenario)?;
+        .plan(scenario)?;
     let mut variants = vec![variant("none", &base)];
     for (name, rule) in rules {
         let plan = ContactPlanner::new(&solver)
             .with_options(options.clone())
             .with_customization(rule)
-            .plan(&scenario)?;
+            .plan(scenario)?;
         variants.push(variant(name, &plan));
     }
+    Ok(variants)
+}
 
+/// One line per variant: objective, effort, block yaws, yaw offset, feet in the strip, gait.
+fn print_table(variants: &[Variant]) {
     println!(
         "flat.json, 12 movable steps, goal yaw {GOAL_YAW} rad; rules: yaw-change weight {YAW_CHANGE_WEIGHT}, \
          yaw band ±{YAW_BAND} rad, no foot in {} < x < {} m",
@@ -212,7 +228,7 @@ pub fn run() -> Result<Summary, Box<dyn Error>> {
         "rule", "objective", "seconds", "nodes", "block yaws (rad)", "max|Δyaw|", "in strip"
     );
     println!("{}", "-".repeat(140));
-    for v in &variants {
+    for v in variants {
         println!(
             "{:<20} {:>12.4} {:>8.3} {:>5}  {:<30} {:>9.3} {:>8}  {}",
             v.rule,
@@ -227,8 +243,15 @@ pub fn run() -> Result<Summary, Box<dyn Error>> {
     }
     println!("(objectives include the rule's own terms; max|Δyaw| is measured from the start yaw)");
     println!();
-    let base = &variants[0];
-    for v in &variants[1..] {
+}
+
+/// Each rule against `none` (the first variant): objective, yaw changes and range, gait,
+/// footholds.
+fn print_differences(variants: &[Variant]) {
+    let Some((base, rest)) = variants.split_first() else {
+        return;
+    };
+    for v in rest {
         println!("{} vs none:", v.rule);
         println!(
             "  objective {:+.4}; Σ(Δyaw)² {} -> {}; yaw range [{}, {}] -> [{}, {}]",
@@ -251,7 +274,6 @@ pub fn run() -> Result<Summary, Box<dyn Error>> {
         println!("  foot x {}", fmt_list(&base.foot_x, 3));
         println!("      -> {}", fmt_list(&v.foot_x, 3));
     }
-    Ok(Summary { variants })
 }
 
 fn min(v: &[f64]) -> f64 {
