@@ -744,15 +744,7 @@ pub const MAX_ABS_YAW: f64 = 4.0 * std::f64::consts::PI;
 
 fn pose(obj: &Obj<'_>) -> Result<TrunkPose, PlannerError> {
     let path = obj.path_of("yaw");
-    let yaw = json::number(obj.req("yaw")?, &path)?;
-    if yaw.abs() > MAX_ABS_YAW {
-        return Err(PlannerError::InvalidField {
-            field: path,
-            message: format!(
-                "yaw {yaw} rad is more than two turns (|yaw| ≤ 4π); give it in radians"
-            ),
-        });
-    }
+    let yaw = check_yaw(json::number(obj.req("yaw")?, &path)?, &path)?;
     Ok(TrunkPose {
         position: json::point::<2>(obj.req("position")?, &obj.path_of("position"))?,
         yaw,
@@ -767,14 +759,19 @@ fn check_pose(p: &TrunkPose, what: &str) -> Result<(), PlannerError> {
         json::check_coordinate(x, &json::index(&path, i))?;
     }
     let path = format!("{what}.yaw");
-    json::check_finite(p.yaw, &path)?;
-    if p.yaw.abs() > MAX_ABS_YAW {
+    check_yaw(json::check_finite(p.yaw, &path)?, &path)?;
+    Ok(())
+}
+
+/// `yaw` if `|yaw| ≤ 4π`, else an error naming `path`.
+fn check_yaw(yaw: f64, path: &str) -> Result<f64, PlannerError> {
+    if yaw.abs() > MAX_ABS_YAW {
         return Err(json::invalid(
-            &path,
-            format!("yaw {} rad is more than two turns (|yaw| ≤ 4π)", p.yaw),
+            path,
+            format!("yaw {yaw} rad is more than two turns (|yaw| ≤ 4π); give it in radians"),
         ));
     }
-    Ok(())
+    Ok(yaw)
 }
 
 /// `start.feet`: an object with one `[x, y, z]` per leg name, every leg present.
