@@ -116,7 +116,9 @@ pub(crate) fn solve(
     log_model(&progress, &work, integer_cols.len(), factory.name());
     let mut extra = Counters::default();
     let unpresolved_root = if presolve_changed {
-        unpresolved_root(factory, &original, settings, deadline, &mut extra)?
+        Some(unpresolved_root(
+            factory, &original, settings, deadline, &mut extra,
+        )?)
     } else {
         None
     };
@@ -176,21 +178,20 @@ fn log_model(progress: &Progress, work: &Lowered, integers: usize, relaxation: &
     ));
 }
 
-/// What `Search::finish` gets as `unpresolved_root` for a model presolve changed (an unchanged
-/// model passes `None`: its root is the un-presolved root): `Some(bound)`, where `bound` is the
-/// original model's root relaxation bound when `settings.root_bound_before_presolve` and that
-/// solve is optimal, else `None`.
+/// The root relaxation bound of the original model of a model presolve changed (`Search::finish`
+/// reports it as `Stats::root_bound`): solved only when `settings.root_bound_before_presolve`,
+/// `None` when not solved or not optimal.
 fn unpresolved_root(
     factory: &dyn RelaxationFactory,
     original: &Lowered,
     settings: &BnbSettings,
     deadline: Option<Instant>,
     counters: &mut Counters,
-) -> Result<Option<Option<f64>>, SolveError> {
+) -> Result<Option<f64>, SolveError> {
     if settings.root_bound_before_presolve {
-        Ok(Some(root_bound(factory, original, deadline, counters)?))
+        root_bound(factory, original, deadline, counters)
     } else {
-        Ok(Some(None))
+        Ok(None)
     }
 }
 
