@@ -25,8 +25,7 @@ use good_lp::{
     WithMipGap, WithTimeLimit,
 };
 use modeling::{
-    Capabilities, MilpForm, Model, Options, ProblemClass, Solution, SolveError, Solver, Stats,
-    Status,
+    Capabilities, MilpForm, Model, Options, Solution, SolveError, Solver, Stats, Status,
 };
 use std::time::Instant;
 
@@ -82,9 +81,7 @@ impl Solver for GoodLp {
     }
 
     fn capabilities(&self) -> Capabilities {
-        Capabilities {
-            classes: vec![ProblemClass::Lp, ProblemClass::Milp],
-        }
+        crate::common::catalogue::GOOD_LP.capabilities()
     }
 
     fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {
@@ -286,7 +283,7 @@ fn solution_of(
 mod tests {
     use super::*;
     use crate::Highs;
-    use modeling::{square, Cone, LinExpr, VarKind};
+    use modeling::{square, Cone, LinExpr, ProblemClass, VarKind};
 
     fn close(a: f64, b: f64) -> bool {
         (a - b).abs() <= 1e-6 * (1.0 + b.abs())

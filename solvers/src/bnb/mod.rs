@@ -127,7 +127,7 @@ impl Solver for BranchAndBound {
     }
 
     fn capabilities(&self) -> Capabilities {
-        Capabilities::all()
+        crate::common::catalogue::BRANCH_AND_BOUND.capabilities()
     }
 
     fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {

@@ -35,21 +35,17 @@
 //! branch-and-bound relaxations on Clarabel, updated in place between nodes.
 
 mod relaxation;
+mod translate;
 
 pub use relaxation::{ClarabelRelaxation, ClarabelRelaxations};
+pub use translate::NAME;
 
-use clarabel::algebra::CscMatrix as ClCsc;
-use clarabel::solver::{
-    DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
-};
+use clarabel::solver::{DefaultSettings, IPSolver};
 use modeling::{
-    Capabilities, ConeSpec, ConicForm, CscMatrix, Model, Options, ProblemClass, Solution,
-    SolveError, Solver, Stats, Status,
+    Capabilities, ConicForm, Model, Options, Solution, SolveError, Solver, Stats, Status,
 };
 use std::time::Instant;
-
-/// Backend name.
-pub const NAME: &str = "clarabel";
+use translate::{map_status, settings, validate_ipm, ClarabelData};
 
 /// The Clarabel interior-point solver (LP, QP, SOCP), presolve on for one-shot solves. The
 /// default is documented on each field; [`Clarabel::validate`] checks them once per solve.
@@ -70,14 +66,6 @@ impl Default for Clarabel {
             tolerance: 1e-8,
         }
     }
-}
-
-/// The checks shared by [`Clarabel`] and [`ClarabelRelaxations`]: `max_iter` ≥ 1, `tolerance`
-/// in `[1e-12, 1e-3]`.
-pub(crate) fn validate_ipm(owner: &str, max_iter: u32, tolerance: f64) -> Result<(), SolveError> {
-    SolveError::check_setting(max_iter >= 1, owner, "max_iter", max_iter, "≥ 1")?;
-    let ok = (1e-12..=1e-3).contains(&tolerance);
-    SolveError::check_setting(ok, owner, "tolerance", tolerance, "in [1e-12, 1e-3]")
 }
 
 impl Clarabel {
@@ -161,121 +149,13 @@ impl Clarabel {
     }
 }
 
-/// Clarabel settings: iteration limit, tolerance, verbosity, time limit (seconds), one thread and
-/// QDLDL (deterministic); `updatable` = presolve off and structural zeros kept.
-pub(crate) fn settings(
-    max_iter: u32,
-    tol: f64,
-    verbose: bool,
-    time_limit: Option<f64>,
-    updatable: bool,
-) -> Result<DefaultSettings<f64>, SolveError> {
-    DefaultSettingsBuilder::default()
-        .max_iter(max_iter)
-        .tol_gap_abs(tol)
-        .tol_gap_rel(tol)
-        .tol_feas(tol)
-        .verbose(verbose)
-        .time_limit(time_limit.map_or(f64::INFINITY, |t| t.max(0.0)))
-        .max_threads(1)
-        .direct_solve_method("qdldl".to_string())
-        .presolve_enable(!updatable)
-        .input_sparse_dropzeros(false)
-        .build()
-        .map_err(|e| backend_error(format!("invalid settings: {e}")))
-}
-
-/// A `SolveError::Backend` from Clarabel.
-pub(crate) fn backend_error(message: String) -> SolveError {
-    SolveError::Backend {
-        backend: NAME.to_string(),
-        message,
-    }
-}
-
-/// Maps every Clarabel status to a [`Status`] (see the module table). `AlmostSolved` is
-/// `AlmostOptimal`, never `Optimal`; `AlmostPrimalInfeasible` is `AlmostInfeasible`, never
-/// `Infeasible`.
-pub(crate) fn map_status(s: SolverStatus) -> Status {
-    match s {
-        SolverStatus::Solved => Status::Optimal,
-        SolverStatus::AlmostSolved => Status::AlmostOptimal,
-        SolverStatus::PrimalInfeasible => Status::Infeasible,
-        SolverStatus::AlmostPrimalInfeasible => Status::AlmostInfeasible,
-        SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => Status::Unbounded,
-        SolverStatus::MaxIterations => Status::IterationLimit,
-        SolverStatus::MaxTime => Status::TimeLimit,
-        SolverStatus::NumericalError | SolverStatus::InsufficientProgress => Status::NumericalError,
-        SolverStatus::Unsolved | SolverStatus::CallbackTerminated => Status::Other,
-    }
-}
-
-/// A [`modeling::CscMatrix`] as Clarabel's CSC matrix (same layout, zeros kept).
-pub(crate) fn to_clarabel_csc(m: &CscMatrix) -> ClCsc<f64> {
-    ClCsc::new(
-        m.nrows,
-        m.ncols,
-        m.col_ptr.clone(),
-        m.row_idx.clone(),
-        m.values.clone(),
-    )
-}
-
-/// The cones of a [`ConicForm`] as Clarabel cones.
-pub(crate) fn to_clarabel_cones(cones: &[ConeSpec]) -> Vec<SupportedConeT<f64>> {
-    cones
-        .iter()
-        .map(|c| match *c {
-            ConeSpec::Zero(d) => SupportedConeT::ZeroConeT(d),
-            ConeSpec::Nonnegative(d) => SupportedConeT::NonnegativeConeT(d),
-            ConeSpec::SecondOrder(d) => SupportedConeT::SecondOrderConeT(d),
-        })
-        .collect()
-}
-
-/// Problem data in Clarabel's types.
-pub(crate) struct ClarabelData {
-    /// Upper-triangular `P`.
-    pub p: ClCsc<f64>,
-    /// Linear objective.
-    pub q: Vec<f64>,
-    /// Constraint matrix.
-    pub a: ClCsc<f64>,
-    /// Right-hand side.
-    pub b: Vec<f64>,
-    /// Cones in row order.
-    pub cones: Vec<SupportedConeT<f64>>,
-}
-
-impl ClarabelData {
-    /// Converts a conic form.
-    pub fn from_form(form: &ConicForm) -> Self {
-        ClarabelData {
-            p: to_clarabel_csc(&form.p),
-            q: form.q.clone(),
-            a: to_clarabel_csc(&form.a),
-            b: form.b.clone(),
-            cones: to_clarabel_cones(&form.cones),
-        }
-    }
-
-    /// A solver for this data (Clarabel validates the dimensions and returns an error instead of
-    /// panicking on inconsistent data).
-    pub fn solver(&self, settings: DefaultSettings<f64>) -> Result<DefaultSolver<f64>, SolveError> {
-        DefaultSolver::new(&self.p, &self.q, &self.a, &self.b, &self.cones, settings)
-            .map_err(|e| backend_error(format!("setup failed: {e}")))
-    }
-}
-
 impl Solver for Clarabel {
     fn name(&self) -> &str {
         NAME
     }
 
     fn capabilities(&self) -> Capabilities {
-        Capabilities {
-            classes: vec![ProblemClass::Lp, ProblemClass::Qp, ProblemClass::Socp],
-        }
+        crate::common::catalogue::CLARABEL.capabilities()
     }
 
     fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {
@@ -320,24 +200,6 @@ mod tests {
     fn assert_checked(m: &Model, s: &Solution) {
         let v = m.check(s, 1e-6);
         assert!(v.is_empty(), "violations: {v:?}");
-    }
-
-    #[test]
-    fn status_mapping_covers_every_status() {
-        use SolverStatus::*;
-        assert_eq!(map_status(Solved), Status::Optimal);
-        assert_eq!(map_status(AlmostSolved), Status::AlmostOptimal);
-        assert_ne!(map_status(AlmostSolved), Status::Optimal);
-        assert_eq!(map_status(PrimalInfeasible), Status::Infeasible);
-        assert_eq!(map_status(AlmostPrimalInfeasible), Status::AlmostInfeasible);
-        assert_eq!(map_status(DualInfeasible), Status::Unbounded);
-        assert_eq!(map_status(AlmostDualInfeasible), Status::Unbounded);
-        assert_eq!(map_status(MaxIterations), Status::IterationLimit);
-        assert_eq!(map_status(MaxTime), Status::TimeLimit);
-        assert_eq!(map_status(NumericalError), Status::NumericalError);
-        assert_eq!(map_status(InsufficientProgress), Status::NumericalError);
-        assert_eq!(map_status(Unsolved), Status::Other);
-        assert_eq!(map_status(CallbackTerminated), Status::Other);
     }
 
     #[test]
@@ -513,7 +375,7 @@ mod tests {
         m.maximize(x)?;
         match Clarabel::new().solve(&m, &Options::default()) {
             Err(SolveError::Unsupported { class, hint, .. }) => {
-                assert_eq!(class, ProblemClass::Milp);
+                assert_eq!(class, modeling::ProblemClass::Milp);
                 assert!(hint.contains("BranchAndBound") && hint.contains("OuterApproximation"));
             }
             other => panic!("expected Unsupported, got {other:?}"),

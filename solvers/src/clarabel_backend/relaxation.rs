@@ -29,7 +29,7 @@
 //! (`AlmostPrimalInfeasible` / `AlmostDualInfeasible` are never proofs). A deadline set with
 //! [`Relaxation::set_deadline`] becomes each solve's Clarabel time limit.
 
-use crate::clarabel_backend;
+use super::translate;
 use crate::relaxation::{RelaxResult, RelaxStatus, Relaxation, RelaxationFactory};
 use clarabel::algebra::CscMatrix as ClCsc;
 use clarabel::solver::{DefaultSolution, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
@@ -66,7 +66,7 @@ impl ClarabelRelaxations {
     /// NaN); the error names the field.
     pub fn validate(&self) -> Result<(), SolveError> {
         let owner = "ClarabelRelaxations";
-        clarabel_backend::validate_ipm(owner, self.max_iter, self.tolerance)?;
+        translate::validate_ipm(owner, self.max_iter, self.tolerance)?;
         let t = self.time_limit.unwrap_or(0.0);
         SolveError::check_setting(t >= 0.0, owner, "time_limit", t, "≥ 0")
     }
@@ -84,7 +84,7 @@ impl ClarabelRelaxations {
 
 impl RelaxationFactory for ClarabelRelaxations {
     fn name(&self) -> &str {
-        clarabel_backend::NAME
+        translate::NAME
     }
 
     fn build(&self, lowered: &Lowered) -> Result<Box<dyn Relaxation>, SolveError> {
@@ -133,9 +133,9 @@ impl Layout {
         Layout {
             p_row: p.row_idx.clone(),
             p_col: entry_columns(&p),
-            p: clarabel_backend::to_clarabel_csc(&p),
+            p: translate::to_clarabel_csc(&p),
             q: l.objective.c.clone(),
-            a: clarabel_backend::to_clarabel_csc(&a),
+            a: translate::to_clarabel_csc(&a),
             a_is_bound,
             b: rows.b,
             cones,
@@ -346,7 +346,7 @@ impl ClarabelRelaxation {
     }
 
     fn make_solver(&self) -> Result<DefaultSolver<f64>, SolveError> {
-        let settings = clarabel_backend::settings(
+        let settings = translate::settings(
             self.cfg.max_iter,
             self.cfg.tolerance,
             false,
@@ -355,7 +355,7 @@ impl ClarabelRelaxation {
         )?;
         let lay = &self.layout;
         DefaultSolver::new(&lay.p, &lay.q, &lay.a, &lay.b, &lay.cones, settings)
-            .map_err(|e| clarabel_backend::backend_error(format!("relaxation setup failed: {e}")))
+            .map_err(|e| translate::backend_error(format!("relaxation setup failed: {e}")))
     }
 
     fn result(status: RelaxStatus, x: Vec<f64>, objective: f64, iterations: u64) -> RelaxResult {

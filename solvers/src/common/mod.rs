@@ -1,5 +1,6 @@
 //! What every backend and engine would otherwise repeat, written once:
 //!
+//! - [`catalogue`]: every backend as data (type name, name, classes);
 //! - [`support`]: `SolveError::Unsupported` derived from a backend's
 //!   [`Capabilities`](modeling::Capabilities);
 //! - [`fixing`]: the fixed-integer problem (B&B repair, OA's `NLP(ŷ)`);
@@ -9,6 +10,7 @@
 //!
 //! Restoring a maximised objective is [`modeling::restore_sense`].
 
+pub(crate) mod catalogue;
 pub(crate) mod fixing;
 pub(crate) mod incumbent;
 pub(crate) mod support;

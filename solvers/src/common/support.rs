@@ -4,7 +4,7 @@
 //!
 //! [`Options::relax_integrality`]: modeling::Options::relax_integrality
 
-use crate::{BranchAndBound, Clarabel, GoodLp, Highs, OuterApproximation};
+use super::catalogue;
 use modeling::{Capabilities, ProblemClass, SolveError, Solver};
 
 /// The continuous relaxation of `class` (integrality dropped).
@@ -14,17 +14,6 @@ pub(crate) fn continuous(class: ProblemClass) -> ProblemClass {
         ProblemClass::Qp | ProblemClass::Miqp => ProblemClass::Qp,
         ProblemClass::Socp | ProblemClass::Misocp => ProblemClass::Socp,
     }
-}
-
-/// Every backend of the crate, with the type name a user writes.
-fn catalogue() -> Vec<(&'static str, Box<dyn Solver>)> {
-    vec![
-        ("Highs", Box::new(Highs)),
-        ("Clarabel", Box::new(Clarabel::new())),
-        ("BranchAndBound", Box::new(BranchAndBound::new())),
-        ("OuterApproximation", Box::new(OuterApproximation::new())),
-        ("GoodLp", Box::new(GoodLp)),
-    ]
 }
 
 /// `"A"`, `"A or B"`, `"A, B or C"` (with `conj` = "or").
@@ -55,10 +44,10 @@ pub(crate) fn check(
         return Ok(());
     }
     let own: Vec<&str> = caps.classes.iter().map(|c| c.name()).collect();
-    let others: Vec<&str> = catalogue()
+    let others: Vec<&str> = catalogue::ALL
         .iter()
-        .filter(|(_, s)| s.name() != name && s.capabilities().supports(needed))
-        .map(|(t, _)| *t)
+        .filter(|b| b.name != name && b.classes.contains(&needed))
+        .map(|b| b.type_name)
         .collect();
     let mut hint = format!(": {name} solves {}", list(&own, "and"));
     if !others.is_empty() {
@@ -95,6 +84,30 @@ pub(crate) fn unsupported(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::{BranchAndBound, Clarabel, GoodLp, Highs, OuterApproximation};
+
+    /// Every backend of the crate, with the type name a user writes.
+    fn catalogue() -> Vec<(&'static str, Box<dyn Solver>)> {
+        vec![
+            ("Highs", Box::new(Highs)),
+            ("Clarabel", Box::new(Clarabel::new())),
+            ("BranchAndBound", Box::new(BranchAndBound::new())),
+            ("OuterApproximation", Box::new(OuterApproximation::new())),
+            ("GoodLp", Box::new(GoodLp)),
+        ]
+    }
+
+    #[test]
+    fn the_table_is_the_backends() {
+        let table = catalogue::ALL;
+        let real = catalogue();
+        assert_eq!(table.len(), real.len());
+        for (row, (type_name, solver)) in table.iter().zip(&real) {
+            assert_eq!(row.type_name, *type_name);
+            assert_eq!(row.name, solver.name());
+            assert_eq!(row.capabilities(), solver.capabilities());
+        }
+    }
 
     #[test]
     fn refusals_follow_the_capabilities_and_name_the_alternatives() {

@@ -36,6 +36,7 @@
 //! `status` maps HiGHS statuses.
 
 mod ffi;
+mod options;
 mod relaxation;
 mod status;
 
@@ -83,21 +84,7 @@ impl Highs {
     /// Applies `options` to a HiGHS instance: `output_flag`, `threads`, `parallel`,
     /// `random_seed`, `time_limit`, `mip_rel_gap`, `mip_abs_gap`, `mip_max_nodes`.
     pub fn configure(h: &mut HighsModel, options: &Options) -> Result<(), HighsError> {
-        h.set_bool_option("output_flag", options.verbose)?;
-        let threads = i32::try_from(options.threads.max(1)).unwrap_or(i32::MAX);
-        h.set_int_option("threads", threads)?;
-        h.set_string_option("parallel", if threads == 1 { "off" } else { "choose" })?;
-        let seed = i32::try_from(options.seed % (1u64 << 31)).unwrap_or(0);
-        h.set_int_option("random_seed", seed)?;
-        if let Some(t) = options.time_limit {
-            h.set_double_option("time_limit", t.as_secs_f64())?;
-        }
-        h.set_double_option("mip_rel_gap", options.rel_gap)?;
-        h.set_double_option("mip_abs_gap", options.abs_gap)?;
-        if let Some(n) = options.node_limit {
-            h.set_int_option("mip_max_nodes", i32::try_from(n).unwrap_or(i32::MAX))?;
-        }
-        Ok(())
+        options::configure(h, options)
     }
 
     /// Writes `model` through HiGHS's own writers; the extension picks the format (`.mps` free
@@ -299,9 +286,7 @@ impl Solver for Highs {
     }
 
     fn capabilities(&self) -> Capabilities {
-        Capabilities {
-            classes: vec![ProblemClass::Lp, ProblemClass::Milp, ProblemClass::Qp],
-        }
+        crate::common::catalogue::HIGHS.capabilities()
     }
 
     fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {

@@ -7,7 +7,9 @@
 //! answers are exact (`bound = objective`); a deadline ([`Relaxation::set_deadline`]) interrupts
 //! a run through HiGHS's callback and gives `Failed`.
 
-use super::{Highs, HighsModel, ModelStatus};
+use super::ffi::HighsModel;
+use super::options::configure;
+use super::status::ModelStatus;
 use crate::relaxation::{RelaxResult, RelaxStatus, Relaxation, RelaxationFactory};
 use modeling::{Lowered, MilpForm, Options, ProblemClass, SolveError};
 
@@ -46,7 +48,7 @@ impl RelaxationFactory for HighsRelaxations {
         }
         let form = MilpForm::from_lowered(lowered)?;
         let mut h = HighsModel::new()?;
-        Highs::configure(&mut h, &self.options)?;
+        configure(&mut h, &self.options)?;
         h.pass_form(&form, false)?;
         Ok(Box::new(HighsRelaxation { h }))
     }

@@ -172,7 +172,7 @@ impl Solver for OuterApproximation {
     }
 
     fn capabilities(&self) -> Capabilities {
-        Capabilities::all()
+        crate::common::catalogue::OUTER_APPROXIMATION.capabilities()
     }
 
     fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {

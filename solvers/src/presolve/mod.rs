@@ -32,12 +32,12 @@ mod propagator;
 #[cfg(test)]
 mod tests;
 
+pub use numerics::Infeasible;
 pub use propagator::Propagator;
 
 use modeling::{Lowered, VarKind};
 use numerics::round_integral;
 use std::fmt;
-use thiserror::Error;
 
 /// Presolve settings. Defaults: 5 rounds, work limit 50 nonzero visits per nonzero, probing on
 /// (at most 2 000 binaries, 5 propagation rounds each), redundant rows removed.
@@ -131,14 +131,6 @@ impl fmt::Display for PresolveReport {
             self.work
         )
     }
-}
-
-/// The model was proven infeasible; `reason` names the row or column.
-#[derive(Clone, Debug, PartialEq, Eq, Error)]
-#[error("infeasible: {reason}")]
-pub struct Infeasible {
-    /// What proved it (row provenance or column name and the bounds involved).
-    pub reason: String,
 }
 
 /// Presolves `lowered` in place (same variables; tighter bounds, tightened or fewer rows).

@@ -9,7 +9,15 @@
 //! (`lo > hi`) are an infeasibility only when they cross by more than [`CROSS_TOL`] (relative);
 //! smaller crossings are rounding noise and are clamped.
 
-use super::Infeasible;
+use thiserror::Error;
+
+/// The model was proven infeasible; `reason` names the row or column.
+#[derive(Clone, Debug, PartialEq, Eq, Error)]
+#[error("infeasible: {reason}")]
+pub struct Infeasible {
+    /// What proved it (row provenance or column name and the bounds involved).
+    pub reason: String,
+}
 
 /// Relative safety margin added to every derived bound (`10⁻⁹ · (1 + |rhs| + Σ|aⱼ·bⱼ|)`).
 pub(crate) const REL_EPS: f64 = 1e-9;

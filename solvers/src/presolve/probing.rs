@@ -8,8 +8,8 @@
 //! `z = 0` or `z = 1`, so it lies in one of the two propagated boxes.
 
 use super::numerics::worth_tightening;
+use super::numerics::Infeasible;
 use super::propagator::Propagator;
-use super::Infeasible;
 
 /// Counts of what probing did.
 #[derive(Clone, Copy, Debug, Default)]

@@ -18,8 +18,7 @@
 //!
 //! each widened by `10⁻⁹·(1 + |side| + Σ|aⱼ bⱼ|)/|aₖ|` and applied by `numerics::tighten_*`.
 
-use super::numerics::{tighten_hi, tighten_lo, ColInfo, FEAS_TOL, REL_EPS};
-use super::Infeasible;
+use super::numerics::{tighten_hi, tighten_lo, ColInfo, Infeasible, FEAS_TOL, REL_EPS};
 use modeling::Lowered;
 
 /// Activity bounds of one row over a box.
