@@ -149,9 +149,12 @@ impl ContactModelSize {
         let (gait_bin, gait_rows) = if matrix_gait {
             (sq, sq.saturating_mul(4 + n / 2))
         } else {
-            let patterns = crate::contact::swing_patterns(robot, crate::contact::MAX_PATTERNS)
-                .map(|p| p.len())
-                .unwrap_or(crate::contact::MAX_PATTERNS);
+            let patterns = crate::contact::parts::gait::swing_patterns(
+                robot,
+                crate::contact::parts::gait::MAX_PATTERNS,
+            )
+            .map(|p| p.len())
+            .unwrap_or(crate::contact::parts::gait::MAX_PATTERNS);
             (
                 blocks.saturating_mul(patterns),
                 steps.saturating_mul(n).saturating_mul(4),
@@ -194,7 +197,7 @@ impl ContactModelSize {
 /// L/4)` per axis pair), then a hold of `phase_hold`; plus the first and last holds.
 pub fn max_samples_estimate(
     robot: &Robot,
-    motion: &crate::scenario::MotionSettings,
+    motion: &crate::scenario::settings::MotionSettings,
     total_steps: usize,
 ) -> f64 {
     let l_max = robot.legs.iter().map(|l| l.hip_radius).fold(0.0, f64::max);
@@ -214,7 +217,7 @@ pub fn max_samples_estimate(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::contact::{ContactFormulation, ContactModel, GaitEncoding, PlanInput};
+    use crate::contact::model::{ContactFormulation, ContactModel, GaitEncoding, PlanInput};
     use crate::scenario::Scenario;
 
     fn library(name: &str) -> Scenario {

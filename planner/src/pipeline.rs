@@ -19,12 +19,18 @@
 //! distance (in the plane) to the segment from the trunk to the goal, then by their distance to
 //! the nearest foot.
 
-use crate::contact::{ContactFormulation, ContactParts, ContactPlanner, ProgressFn};
+use crate::contact::model::ContactFormulation;
+use crate::contact::parts::ContactParts;
+use crate::contact::{ContactPlanner, ProgressFn};
 use crate::error::PlannerError;
 use crate::limits;
-use crate::motion::{MotionParts, MotionPlanner, SupportPolygonZmpPlanner, ZmpPlanner};
+use crate::motion::parts::MotionParts;
+use crate::motion::robust::MotionPlanner;
+use crate::motion::zmp::ZmpPlanner;
+use crate::motion::zmp_support::SupportPolygonZmpPlanner;
 use crate::plan::{NearRegion, Plan, Shortfall, StopReason, ZmpKind};
-use crate::scenario::{Region, Scenario};
+use crate::scenario::region::Region;
+use crate::scenario::Scenario;
 use crate::schedule::Schedule;
 use modeling::{Options, Solver};
 

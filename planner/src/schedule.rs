@@ -18,8 +18,8 @@
 //! Swing paths: every planned footstep gets its [`SwingPath`] (knots of [`crate::swing`]) timed
 //! over its phase's swing interval.
 
-use crate::contact::{ContactPlan, Phase};
-use crate::cwc::Contact;
+use crate::contact::plan::{ContactPlan, Phase};
+use crate::cwc::rays::Contact;
 use crate::error::PlannerError;
 use crate::scenario::Scenario;
 use crate::swing::{SwingPath, SwingShape};

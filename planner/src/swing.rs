@@ -26,7 +26,7 @@
 //! requires the foot's height to be at least the region's plane height minus [`HEIGHT_TOL`] at
 //! the ends of every such piece; both are linear along a piece, so that is exact.
 
-use crate::scenario::Region;
+use crate::scenario::region::Region;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 

@@ -282,7 +282,7 @@ fn solution_of(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Highs;
+    use crate::highs::Highs;
     use modeling::{square, Cone, LinExpr, ProblemClass, VarKind};
 
     fn close(a: f64, b: f64) -> bool {

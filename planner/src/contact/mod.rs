@@ -5,9 +5,9 @@
 //! answer with `Model::check` in the original model, and merges the plans into a [`ContactPlan`]:
 //! each later plan starts from the last stance of the one before, with its yaw.
 
-mod model;
+pub(crate) mod model;
 pub mod parts;
-mod plan;
+pub(crate) mod plan;
 mod reachability;
 mod replan;
 mod symmetry;

@@ -43,13 +43,15 @@
 //! Phase windows (cheap, exact): a step of movable block β can only swing in phases
 //! `[(β−1)·m + 1, N_t − (B−β)·m]`, `m = ⌈n / largest swing group⌉`; `T` outside is fixed to 0 by bounds.
 
-use super::parts::{swing_patterns, ContactParts, GaitVars, MAX_PATTERNS};
+use super::parts::gait::{swing_patterns, GaitVars, MAX_PATTERNS};
+use super::parts::ContactParts;
 use super::reachability::Reachability;
 use super::symmetry::FirstSwing;
 use super::yaw::YawGrid;
 use crate::error::PlannerError;
 use crate::robot::Robot;
-use crate::scenario::{ContactSettings, Region};
+use crate::scenario::region::Region;
+use crate::scenario::settings::ContactSettings;
 use modeling::{LinExpr, Model, SegmentFormulation, Solution, Var};
 
 /// Switches between equivalent formulations of the stage-1 model (same feasible plans, same optimum).

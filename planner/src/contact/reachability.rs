@@ -42,7 +42,7 @@
 use super::model::PlanInput;
 use super::yaw::YawGrid;
 use crate::error::PlannerError;
-use crate::scenario::Region;
+use crate::scenario::region::Region;
 
 /// Widening (m) of every reach box before regions are tested against it.
 pub const REACH_TOL: f64 = 1e-7;

@@ -11,7 +11,8 @@
 //! declared anew — on flat ground with `N_f = 8` that is about a tenth of a replan's time, see
 //! README "Replanning"), and no warm start from the previous replan.
 
-use super::{ContactPlan, ContactPlanner};
+use super::plan::ContactPlan;
+use super::ContactPlanner;
 use crate::error::PlannerError;
 use crate::scenario::{Horizon, Scenario, Start, TrunkPose};
 use std::time::Instant;

@@ -18,7 +18,7 @@
 //! symmetry nothing is added. [`FirstSwing::FirstLeg`] keeps the paper's `T₁₁ = 1` as an explicit,
 //! possibly cutting choice, and [`FirstSwing::Free`] adds nothing.
 
-use super::PlanInput;
+use super::model::PlanInput;
 
 /// Tolerance of the symmetry test (m and rad).
 const TOL: f64 = 1e-9;

@@ -8,7 +8,7 @@ use indexmap::IndexMap;
 
 use super::cone::WrenchCone;
 use super::rays::Contact;
-use crate::PlannerError;
+use crate::error::PlannerError;
 
 /// A key that identifies a stance exactly: the edge count and the IEEE-754 bit patterns of every
 /// contact's position, normal and friction, in order (`-0.0` is folded into `0.0`). Two stances

@@ -33,7 +33,7 @@ use super::double_description::{choose_basis, cone_facets};
 use super::exact::exact_cone_facets;
 use super::linalg::svd;
 use super::rays::{contact_wrench_rays, Contact};
-use crate::PlannerError;
+use crate::error::PlannerError;
 
 /// Relative tolerance of the rank decision (`σ > RANK_TOL·σ_max`).
 pub const RANK_TOL: f64 = 1e-9;

@@ -22,7 +22,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::linalg::svd;
-use crate::PlannerError;
+use crate::error::PlannerError;
 
 /// A set of generator indices (a zero set), as a bit vector.
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -20,7 +20,7 @@ use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{Signed, ToPrimitive, Zero};
 
-use crate::PlannerError;
+use crate::error::PlannerError;
 
 /// Fractional bits kept when the generators are rounded to integers.
 const FRACTION_BITS: i32 = 52;

@@ -12,7 +12,7 @@
 
 use nalgebra::{DMatrix, DVector, SVD};
 
-use crate::PlannerError;
+use crate::error::PlannerError;
 
 /// Iteration cap for nalgebra's SVD (the default is unbounded).
 const SVD_MAX_ITER: usize = 10_000;

@@ -27,7 +27,7 @@
 use nalgebra::{DMatrix, DVector, Matrix6, Vector3, Vector6};
 
 use super::cone::WrenchCone;
-use crate::PlannerError;
+use crate::error::PlannerError;
 
 /// Gravitational acceleration g₀ (m/s²), FORMULATION.md conventions.
 pub const G0: f64 = 9.81;

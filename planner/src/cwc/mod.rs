@@ -68,15 +68,15 @@
 //! 0.5) and static margin ε = 4.845 at μ = 1; 3 legs → 25 facets; the diagonal pair {FR, BL} →
 //! 12 inequalities + 1 equality.
 
-mod cache;
-mod cone;
+pub(crate) mod cache;
+pub(crate) mod cone;
 mod double_description;
 mod exact;
 mod linalg;
-mod margin;
+pub(crate) mod margin;
 #[cfg(test)]
 mod property_tests;
-mod rays;
+pub(crate) mod rays;
 #[cfg(test)]
 mod test_support;
 

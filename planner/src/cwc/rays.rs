@@ -12,7 +12,7 @@
 
 use nalgebra::{Rotation3, Vector3, Vector6};
 
-use crate::PlannerError;
+use crate::error::PlannerError;
 
 /// How far `‖n‖` may be from 1 before a contact normal is rejected as not a unit vector.
 pub const NORMAL_UNIT_TOL: f64 = 1e-6;

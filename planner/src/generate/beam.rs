@@ -7,9 +7,10 @@
 //! widths must keep every nominal foot 1 cm inside its plank after the lateral shift.
 
 use super::params::ParamSpec;
+use super::params::Resolved;
 use super::sections::{course, robot_limit, Section};
 use super::witness::{FOOT_MARGIN, HEIGHT_SLACK};
-use super::{jitter, rect, Design, Geometry, Resolved, Rng};
+use super::{jitter, rect, Design, Geometry, Rng};
 use crate::error::PlannerError;
 
 /// Parameters of `beam`.

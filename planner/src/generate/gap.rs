@@ -10,9 +10,10 @@
 //! 0.045 m. The far side's height change stays within the step height limit.
 
 use super::params::ParamSpec;
+use super::params::Resolved;
 use super::sections::{course, landing_half_width, robot_limit, Section};
 use super::witness::{FOOT_MARGIN, HEIGHT_SLACK};
-use super::{jitter, Design, Geometry, Resolved, Rng};
+use super::{jitter, Design, Geometry, Rng};
 use crate::error::PlannerError;
 
 /// Parameters of `gap`.

@@ -16,7 +16,7 @@ use std::path::Path;
 use serde_json::{json, Value};
 
 use crate::error::PlannerError;
-use crate::scenario::Region;
+use crate::scenario::region::Region;
 
 /// Smallest and largest accepted resolution (m per pixel).
 pub const RESOLUTION_RANGE: [f64; 2] = [0.001, 0.1];

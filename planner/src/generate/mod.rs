@@ -58,7 +58,8 @@ use serde_json::{json, Map, Value};
 
 use crate::error::PlannerError;
 use crate::robot::Robot;
-use crate::scenario::{Region, Scenario, TrunkPose};
+use crate::scenario::region::Region;
+use crate::scenario::{Scenario, TrunkPose};
 pub use heightmap::Heightmap;
 pub use params::{ParamKind, ParamSpec, ParamValue, Params, Resolved};
 pub use witness::{verify_witness, FOOT_MARGIN};

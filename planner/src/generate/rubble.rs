@@ -13,10 +13,11 @@
 use std::f64::consts::PI;
 
 use super::params::ParamSpec;
+use super::params::Resolved;
 use super::sections::{course, landing_half_width, robot_limit, Section};
 use super::stone::{merge, Stone, CLEARANCE};
 use super::witness::{FOOT_MARGIN, HEIGHT_SLACK};
-use super::{jitter, unif, Design, Geometry, Resolved, Rng};
+use super::{jitter, unif, Design, Geometry, Rng};
 use crate::error::PlannerError;
 use rand::RngExt;
 

@@ -8,9 +8,10 @@
 //! stay within the step height limit less 2 mm; the parameters are checked against that.
 
 use super::params::ParamSpec;
+use super::params::Resolved;
 use super::sections::{course, landing_half_width, robot_limit, Section};
 use super::witness::HEIGHT_SLACK;
-use super::{jitter, tilted_rect, Design, Geometry, Resolved, Rng};
+use super::{jitter, tilted_rect, Design, Geometry, Rng};
 use crate::error::PlannerError;
 
 /// Parameters of `slope`.

@@ -6,9 +6,10 @@
 //! stay below the robot's step height limit `dz` (S12) less 2 mm.
 
 use super::params::ParamSpec;
+use super::params::Resolved;
 use super::sections::{course, robot_limit, Section};
 use super::witness::HEIGHT_SLACK;
-use super::{jitter, rect, Design, Geometry, Resolved, Rng};
+use super::{jitter, rect, Design, Geometry, Rng};
 use crate::error::PlannerError;
 
 /// Parameters of `stairs`.

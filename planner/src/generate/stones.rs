@@ -14,10 +14,11 @@
 //! stay 1 cm inside its stone.
 
 use super::params::ParamSpec;
+use super::params::Resolved;
 use super::sections::{course, landing_half_width, robot_limit, Section};
 use super::stone::{merge, Stone, CLEARANCE};
 use super::witness::{search, Ground, FOOT_MARGIN, HEIGHT_SLACK};
-use super::{jitter, rect, straight_path, unif, Design, Geometry, Resolved, Rng};
+use super::{jitter, rect, straight_path, unif, Design, Geometry, Rng};
 use crate::error::PlannerError;
 use crate::robot::Robot;
 

@@ -12,9 +12,10 @@
 use std::f64::consts::PI;
 
 use super::params::ParamSpec;
+use super::params::Resolved;
 use super::sections::robot_limit;
 use super::witness::FOOT_MARGIN;
-use super::{jitter, unif, Design, Geometry, Resolved, Rng, PATH_STEP};
+use super::{jitter, unif, Design, Geometry, Rng, PATH_STEP};
 use crate::error::PlannerError;
 
 /// Parameters of `turn`.

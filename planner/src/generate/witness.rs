@@ -11,7 +11,8 @@
 
 use crate::error::PlannerError;
 use crate::robot::Robot;
-use crate::scenario::{Region, Scenario, TrunkPose};
+use crate::scenario::region::Region;
+use crate::scenario::{Scenario, TrunkPose};
 use std::f64::consts::PI;
 
 /// Smallest distance (m) of a witness foot from every edge of its region.

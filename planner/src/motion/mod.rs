@@ -3,10 +3,10 @@
 
 mod dynamics;
 pub mod parts;
-mod robust;
-mod trajectory;
-mod zmp;
-mod zmp_support;
+pub(crate) mod robust;
+pub(crate) mod trajectory;
+pub(crate) mod zmp;
+pub(crate) mod zmp_support;
 
 pub use parts::{MotionContext, MotionPart, MotionParts};
 pub use robust::MotionPlanner;

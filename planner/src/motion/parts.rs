@@ -37,7 +37,7 @@ use super::dynamics::{self, vec3, ComVars};
 use super::robust::{cone_at, dot6, params, wrench_exprs, SIGNS};
 pub use super::zmp::{AccelerationSquaresPart, ZmpTrackingPart};
 pub use super::zmp_support::{HeightBandPart, ZmpSupportPart};
-use crate::cwc::ConeCache;
+use crate::cwc::cache::ConeCache;
 use crate::error::PlannerError;
 use crate::part_list::PartList;
 use crate::scenario::Scenario;
@@ -162,7 +162,7 @@ impl<'a> MotionContext<'a> {
         ))
     }
     /// The contact wrench cone of sample `k`.
-    pub fn cone(&self, k: usize) -> Result<&crate::cwc::WrenchCone, PlannerError> {
+    pub fn cone(&self, k: usize) -> Result<&crate::cwc::cone::WrenchCone, PlannerError> {
         cone_at(self.cache, self.cone_idx[k])
     }
     /// The height `h_c` of the nominal CoM `r̄_k` above the mean height of sample `k`'s stance

@@ -13,9 +13,11 @@
 use super::dynamics::ComVars;
 use super::parts::MotionParts;
 use super::trajectory::{ContactPoint, MotionPlan, MotionSample};
-use crate::cwc::{
-    required_wrench_with_gravity, required_wrench_zero_cam_with_gravity, ConeCache, MarginParams,
-    WrenchCone, DEFAULT_EQ_TOL,
+use crate::cwc::cache::ConeCache;
+use crate::cwc::cone::WrenchCone;
+use crate::cwc::margin::{
+    required_wrench_with_gravity, required_wrench_zero_cam_with_gravity, MarginParams,
+    DEFAULT_EQ_TOL,
 };
 use crate::error::PlannerError;
 use crate::scenario::Scenario;
@@ -70,7 +72,7 @@ pub(crate) fn cones_of(
                 cone.rank()
             )));
         }
-        let key = crate::cwc::StanceKey::new(&s.contacts, scenario.friction_edges());
+        let key = crate::cwc::cache::StanceKey::new(&s.contacts, scenario.friction_edges());
         idx.push(
             cache
                 .index_of(&key)
@@ -83,7 +85,11 @@ pub(crate) fn cones_of(
 }
 
 /// `FL (x, y, z), FR (x, y, z), …` for the stance legs of a sample.
-fn feet_of(scenario: &Scenario, stance: &[usize], contacts: &[crate::cwc::Contact]) -> String {
+fn feet_of(
+    scenario: &Scenario,
+    stance: &[usize],
+    contacts: &[crate::cwc::rays::Contact],
+) -> String {
     stance
         .iter()
         .zip(contacts)

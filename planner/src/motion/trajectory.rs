@@ -2,7 +2,7 @@
 //! the shape of PLAN_FORMAT.md's `motion.samples`, and the weighted norm of the centroidal angular
 //! momentum the robust planner bounds (FORMULATION.md §4.3).
 
-use crate::scenario::MotionSettings;
+use crate::scenario::settings::MotionSettings;
 use serde::{Deserialize, Serialize};
 
 /// ‖k‖_{w,1} = Σₐ wₐ·|kₐ|: the weighted L1 norm of a centroidal angular momentum `k` that the

@@ -13,12 +13,12 @@
 //! `shortfall` says why replanning stopped (a stall, or the horizon ran out), where the trunk got
 //! to and which regions near the way no foot reached.
 
-use crate::contact::{ContactPlan, ContactSolve, Footstep, Phase};
+use crate::contact::plan::{ContactPlan, ContactSolve, Footstep, Phase};
 
 mod validate;
 use crate::error::PlannerError;
 use crate::limits;
-use crate::motion::MotionPlan;
+use crate::motion::trajectory::MotionPlan;
 use crate::scenario::Scenario;
 use crate::swing::SwingPath;
 use serde::{Deserialize, Serialize};

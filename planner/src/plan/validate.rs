@@ -5,13 +5,15 @@
 //! and motion (CoM and k_O integration, the k_G bound of §4.3, CWC margins recomputed).
 
 use super::{Plan, PLAN_FORMAT};
-use crate::contact::ContactPlan;
-use crate::cwc::{
-    required_wrench_with_gravity, required_wrench_zero_cam_with_gravity, Contact, MarginParams,
-    WrenchCone, DEFAULT_EQ_TOL,
+use crate::contact::plan::ContactPlan;
+use crate::cwc::cone::WrenchCone;
+use crate::cwc::margin::{
+    required_wrench_with_gravity, required_wrench_zero_cam_with_gravity, MarginParams,
+    DEFAULT_EQ_TOL,
 };
+use crate::cwc::rays::Contact;
 use crate::limits;
-use crate::motion::{MotionPlan, MotionSample};
+use crate::motion::trajectory::{MotionPlan, MotionSample};
 use crate::scenario::Scenario;
 use crate::schedule::Schedule;
 use crate::swing;
@@ -441,7 +443,7 @@ fn check_momentum(label: &str, mp: &MotionPlan, scenario: &Scenario, v: &mut Vec
             ));
         }
         if let Some(bound) = s.momentum_bound {
-            let norm = crate::motion::weighted_momentum_norm(&w, &kg.into());
+            let norm = crate::motion::trajectory::weighted_momentum_norm(&w, &kg.into());
             if norm > bound + 1e-5 * (1.0 + bound.abs()) {
                 v.push(format!(
                     "{label}.samples[{k}]: ‖k_G‖_w,1 = {norm:.6} exceeds the momentum bound {bound:.6}"
@@ -456,7 +458,7 @@ fn recompute_margin(
     scenario: &Scenario,
     mass: f64,
     zero_cam: bool,
-) -> Result<f64, crate::PlannerError> {
+) -> Result<f64, crate::error::PlannerError> {
     let contacts: Vec<Contact> = s
         .contacts
         .iter()

@@ -27,8 +27,8 @@
 //! feet outside every region. No input makes the loader panic.
 
 pub(crate) mod json;
-mod region;
-mod settings;
+pub(crate) mod region;
+pub(crate) mod settings;
 #[cfg(test)]
 mod tests;
 

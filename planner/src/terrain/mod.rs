@@ -36,7 +36,7 @@ use serde_json::Value;
 
 use crate::error::PlannerError;
 use crate::scenario::json::{self as js, Obj};
-use crate::scenario::Region;
+use crate::scenario::region::Region;
 
 pub use heightmap::{HeightMap, MAX_PIXELS};
 

@@ -114,7 +114,7 @@ fn run(inject: Inject, options: &Options) -> Result<Solution, Box<dyn std::error
                 .rounding(false)
                 .repair(false)
                 .diving(0, 0)
-                .child_order(super::ChildOrder::Down),
+                .child_order(super::settings::ChildOrder::Down),
         )
         .solve(&m, options)?;
     if s.has_point() {

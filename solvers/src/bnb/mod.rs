@@ -51,7 +51,7 @@ mod tests;
 
 pub use settings::{BnbSettings, BranchingRule, ChildOrder, DiveRule};
 
-use crate::clarabel_backend::ClarabelRelaxations;
+use crate::clarabel_backend::relaxation::ClarabelRelaxations;
 use crate::relaxation::RelaxationFactory;
 use modeling::{Capabilities, Model, Options, Solution, SolveError, Solver};
 

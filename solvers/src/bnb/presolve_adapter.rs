@@ -4,7 +4,8 @@
 //! variable space, so a presolved point needs no mapping back; incumbents are still checked in
 //! the original model.
 
-use crate::presolve::{self, PresolveReport, PresolveSettings, Propagator};
+use crate::presolve::propagator::Propagator;
+use crate::presolve::{self, PresolveReport, PresolveSettings};
 use modeling::Lowered;
 
 /// The root presolve result.

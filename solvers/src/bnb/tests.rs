@@ -3,8 +3,8 @@
 //! `Model::check` on every answer.
 
 use super::*;
+use crate::clarabel_backend::Clarabel;
 use crate::relaxation::Relaxation;
-use crate::Clarabel;
 use modeling::ProblemClass;
 use modeling::{
     lower, square, Activation, LinExpr, Lowered, ModelError, Segment, SegmentFormulation, Status,

@@ -34,7 +34,7 @@
 //! [`HighsRelaxations`](crate::highs::HighsRelaxations) is beside HiGHS) builds the
 //! branch-and-bound relaxations on Clarabel, updated in place between nodes.
 
-mod relaxation;
+pub(crate) mod relaxation;
 mod translate;
 
 pub use relaxation::{ClarabelRelaxation, ClarabelRelaxations};

@@ -641,7 +641,7 @@ pub(crate) fn relax_status(s: SolverStatus) -> (RelaxStatus, bool) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Clarabel;
+    use crate::clarabel_backend::Clarabel;
     use modeling::{lower, square, LinExpr, Model, ModelError, Options, Solver, Status};
 
     /// A small MISOCP-ish model with a QP objective, equalities, a cone and a general integer

@@ -84,7 +84,11 @@ pub(crate) fn unsupported(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{BranchAndBound, Clarabel, GoodLp, Highs, OuterApproximation};
+    use crate::bnb::BranchAndBound;
+    use crate::clarabel_backend::Clarabel;
+    use crate::good_lp_backend::GoodLp;
+    use crate::highs::Highs;
+    use crate::oa::OuterApproximation;
 
     /// Every backend of the crate, with the type name a user writes.
     fn catalogue() -> Vec<(&'static str, Box<dyn Solver>)> {

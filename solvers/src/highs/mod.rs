@@ -35,10 +35,10 @@
 //! relaxations via [`HighsRelaxations`]) can add rows, change bounds and warm-start re-solves;
 //! `status` maps HiGHS statuses.
 
-mod ffi;
+pub(crate) mod ffi;
 mod options;
 mod relaxation;
-mod status;
+pub(crate) mod status;
 
 pub use ffi::{CallStatus, HighsError, HighsModel, NewCol, NewRow};
 pub use relaxation::HighsRelaxations;

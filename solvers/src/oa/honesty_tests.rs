@@ -3,7 +3,7 @@
 //! it guards.
 
 use super::*;
-use crate::highs::ModelStatus;
+use crate::highs::status::ModelStatus;
 use modeling::{square, Activation, LinExpr, Model, Status, Var};
 
 /// A pure-binary MIQP: x ∈ [−3, 3]², z ∈ {0,1}⁵, min Σ (x·aₖ + z·bₖ − cₖ)² + Σ dⱼzⱼ,

@@ -11,8 +11,9 @@
 //! lower bound of the original problem because every cut is valid.
 
 use super::Cut;
-use crate::highs::{HighsModel, ModelStatus};
-use crate::Highs;
+use crate::highs::ffi::HighsModel;
+use crate::highs::status::ModelStatus;
+use crate::highs::Highs;
 use modeling::{Lowered, MilpForm, Options, SolveError};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
@@ -310,7 +311,7 @@ pub(crate) fn clean(c: &Cut, lo: &[f64], hi: &[f64]) -> Option<Cut> {
 /// mocked HiGHS answer, e.g. an unexpected `kUnknown`).
 #[cfg(test)]
 pub(crate) mod hook {
-    use crate::highs::ModelStatus;
+    use crate::highs::status::ModelStatus;
     use std::cell::Cell;
 
     thread_local! {

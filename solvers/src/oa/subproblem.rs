@@ -8,7 +8,7 @@
 //!
 //! whose minimiser gives cuts that cut `ŷ` off the master (Fletcher–Leyffer).
 
-use crate::Clarabel;
+use crate::clarabel_backend::Clarabel;
 use modeling::lower::{AffineRow, Column};
 use modeling::{ConicForm, Lowered, Options, SolveError, Status, VarKind};
 

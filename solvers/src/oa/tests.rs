@@ -3,7 +3,8 @@
 //! limits, and `Model::check` on every answer.
 
 use super::*;
-use crate::{Clarabel, Highs};
+use crate::clarabel_backend::Clarabel;
+use crate::highs::Highs;
 use modeling::{square, Activation, Cone, LinExpr, Model, ObjectiveSense, Status, Var};
 
 /// Deterministic SplitMix64.

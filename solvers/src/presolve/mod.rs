@@ -28,7 +28,7 @@
 mod coefficients;
 mod numerics;
 mod probing;
-mod propagator;
+pub(crate) mod propagator;
 #[cfg(test)]
 mod tests;
 

@@ -7,7 +7,7 @@ use crate::contact::model::{ContactFormulation, GaitEncoding};
 use crate::contact::symmetry::FirstPhaseRule;
 use crate::error::PlannerError;
 use crate::robot::Robot;
-use crate::scenario::ContactSettings;
+use crate::scenario::settings::ContactSettings;
 use modeling::{square, sum, LinExpr, Model, QuadExpr, Var};
 
 /// The gait variables a [`GaitPart`] declared.

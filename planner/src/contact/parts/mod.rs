@@ -29,7 +29,7 @@
 //! that part was removed or runs later — never a panic.
 
 mod footholds;
-mod gait;
+pub(crate) mod gait;
 mod objective;
 mod regions;
 mod terrain;
