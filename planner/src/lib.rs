@@ -36,6 +36,7 @@ pub mod plan;
 pub mod robot;
 pub mod scenario;
 pub mod schedule;
+pub mod stance;
 pub mod swing;
 pub mod terrain;
 

@@ -34,6 +34,8 @@ use crate::scenario::Scenario;
 use crate::schedule::Schedule;
 use modeling::{Options, Solver};
 
+pub use crate::stance::trunk_of;
+
 /// Which ZMP baselines a pipeline run plans (each scored by the CWC margin, §4.5).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum ZmpBaselines {
@@ -168,15 +170,6 @@ pub struct GoalTracker {
     stance: Vec<[f64; 3]>,
     reason: Option<StopReason>,
     plans: usize,
-}
-
-/// The trunk position of a stance: its centroid in the plane (S7).
-pub fn trunk_of(stance: &[[f64; 3]]) -> [f64; 2] {
-    let n = stance.len().max(1) as f64;
-    let (x, y) = stance
-        .iter()
-        .fold((0.0, 0.0), |(x, y), p| (x + p[0], y + p[1]));
-    [x / n, y / n]
 }
 
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {

@@ -12,7 +12,7 @@
 //! README "Replanning"), and no warm start from the previous replan.
 
 use super::plan::ContactPlan;
-use super::ContactPlanner;
+use super::planner::ContactPlanner;
 use crate::error::PlannerError;
 use crate::scenario::{Horizon, Scenario, Start, TrunkPose};
 use std::time::Instant;
@@ -64,7 +64,7 @@ impl Replanner<'_> {
         let t0 = Instant::now();
         let start = Start {
             pose: TrunkPose {
-                position: crate::pipeline::trunk_of(stance),
+                position: crate::stance::trunk_of(stance),
                 yaw,
             },
             feet: Some(stance.to_vec()),

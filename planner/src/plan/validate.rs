@@ -272,8 +272,8 @@ impl Plan {
         let n = scenario.robot().legs.len();
         let last = &self.footsteps[self.footsteps.len() - n..];
         let positions: Vec<[f64; 3]> = last.iter().map(|f| f.position).collect();
-        let trunk = crate::pipeline::trunk_of(&positions);
-        let goal = crate::pipeline::trunk_of(&scenario.goal_stance());
+        let trunk = crate::stance::trunk_of(&positions);
+        let goal = crate::stance::trunk_of(&scenario.goal_stance());
         let d = (trunk[0] - goal[0]).hypot(trunk[1] - goal[1]);
         if !self.goal_reached && d <= limits::GOAL_TOLERANCE {
             v.push(format!(

@@ -1,10 +1,11 @@
 //! The outer-approximation loop (see the module documentation of [`super`]): presolve, root
 //! relaxations, master solves, cuts, fixed-integer subproblems, incumbents and termination.
 
+use super::cut::Cut;
 use super::master::{Master, MasterOutcome};
 use super::nonlinear::Nonlinear;
+use super::settings::{OaSettings, NAME};
 use super::subproblem::{self, SubStatus};
-use super::{Cut, OaSettings, NAME};
 use crate::clarabel_backend::Clarabel;
 use crate::common::fixing;
 use crate::common::incumbent::Incumbents;

@@ -10,7 +10,7 @@
 //! loaded model; the incumbent is offered with `Highs_setSolution`). Its dual bound is a valid
 //! lower bound of the original problem because every cut is valid.
 
-use super::Cut;
+use super::cut::Cut;
 use crate::highs::ffi::HighsModel;
 use crate::highs::status::ModelStatus;
 use crate::highs::Highs;
@@ -57,7 +57,7 @@ pub(crate) struct Master {
 
 fn backend(e: impl std::fmt::Display) -> SolveError {
     SolveError::Backend {
-        backend: super::NAME.to_string(),
+        backend: super::settings::NAME.to_string(),
         message: format!("master: {e}"),
     }
 }

@@ -44,73 +44,21 @@
 //! [`Status::IterationLimit`]: modeling::Status::IterationLimit
 //! [`Status::TimeLimit`]: modeling::Status::TimeLimit
 
+mod cut;
 mod engine;
 #[cfg(test)]
 mod honesty_tests;
 mod master;
 mod nonlinear;
+mod settings;
 mod subproblem;
 #[cfg(test)]
 mod tests;
 
+pub use settings::{OaSettings, NAME};
+
 use crate::presolve::PresolveSettings;
 use modeling::{Capabilities, Model, Options, Solution, SolveError, Solver};
-
-/// Backend name.
-pub const NAME: &str = "outer-approximation";
-
-/// A linear cut `lo ≤ Σ aⱼ xⱼ ≤ hi` over master columns.
-#[derive(Clone, Debug, PartialEq)]
-pub(crate) struct Cut {
-    pub coeffs: Vec<(usize, f64)>,
-    pub lo: f64,
-    pub hi: f64,
-}
-
-/// Settings of [`OuterApproximation`], the default documented on each field and checked once by
-/// [`OaSettings::validate`] when a solve starts. Gaps, limits and verbosity come from
-/// [`Options`].
-#[derive(Clone, Debug, PartialEq)]
-pub struct OaSettings {
-    /// Presolve before building the master ([`PresolveSettings::off`] disables it).
-    pub presolve: PresolveSettings,
-    /// Master iterations when `Options::iteration_limit` is not set. Default 500.
-    pub iteration_limit: u64,
-    /// A nonlinear term violated by more than this (relative) at the master point gets a cut
-    /// (finite, ≥ 0). Default 1e-7.
-    pub cut_tol: f64,
-    /// Tolerance of [`Model::check`] for incumbents (in `[1e-12, 1e-2]`). Default 1e-6.
-    pub check_tol: f64,
-    /// Linearise squares of one integer column with at most this many integer steps exactly by
-    /// secants (0 = never). Default 64.
-    pub max_secants: usize,
-    /// Cones with at most this many entries get the axis cuts `±eᵢ ≤ t` up front. Default 8.
-    pub axis_cut_dim: usize,
-    /// Also solve the relaxation before presolve (for `Stats::root_bound`). Default true.
-    pub root_bound_before_presolve: bool,
-    /// Clarabel tolerance of the subproblems (in `[1e-12, 1e-3]`). Default 1e-9.
-    pub subproblem_tol: f64,
-    /// Keep HiGHS's MIP heuristics (RINS, RENS, root reduced cost, feasibility jump) on in the
-    /// master. Default false: incumbents come from the subproblems, and on small masters these
-    /// heuristics cost more than half of each solve.
-    pub master_heuristics: bool,
-}
-
-impl Default for OaSettings {
-    fn default() -> Self {
-        OaSettings {
-            presolve: PresolveSettings::default(),
-            iteration_limit: 500,
-            cut_tol: 1e-7,
-            check_tol: 1e-6,
-            max_secants: 64,
-            axis_cut_dim: 8,
-            root_bound_before_presolve: true,
-            subproblem_tol: 1e-9,
-            master_heuristics: false,
-        }
-    }
-}
 
 /// The outer-approximation backend: MILP, MIQP, MISOCP; continuous models (LP, QP, SOCP) are
 /// accepted too and solved by one Clarabel solve.
@@ -131,23 +79,6 @@ impl Default for OaSettings {
 pub struct OuterApproximation {
     /// Engine settings.
     pub settings: OaSettings,
-}
-
-impl OaSettings {
-    /// Checks the fields with a range (`cut_tol`, `check_tol`, `subproblem_tol`); the error
-    /// names the field. Called once at the start of every solve.
-    pub fn validate(&self) -> Result<(), SolveError> {
-        let owner = "OaSettings";
-        let t = self.cut_tol;
-        let ok = t.is_finite() && t >= 0.0;
-        SolveError::check_setting(ok, owner, "cut_tol", t, "a finite number ≥ 0")?;
-        let t = self.check_tol;
-        let ok = (1e-12..=1e-2).contains(&t);
-        SolveError::check_setting(ok, owner, "check_tol", t, "in [1e-12, 1e-2]")?;
-        let t = self.subproblem_tol;
-        let ok = (1e-12..=1e-3).contains(&t);
-        SolveError::check_setting(ok, owner, "subproblem_tol", t, "in [1e-12, 1e-3]")
-    }
 }
 
 impl OuterApproximation {

@@ -20,7 +20,7 @@
 //! gives the valid cut `(ê/‖ê‖)·e(x) ≤ t(x)`. Initially `t(x) ≥ 0` and, for small cones, the
 //! axis cuts `±eᵢ(x) ≤ t(x)` keep the first master bounded.
 
-use super::Cut;
+use super::cut::Cut;
 use modeling::lower::AffineRow;
 use modeling::Lowered;
 use std::collections::BTreeMap;
