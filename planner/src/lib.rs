@@ -27,6 +27,7 @@
 pub mod contact;
 pub mod cwc;
 pub mod error;
+pub mod estimate;
 pub mod generate;
 pub mod limits;
 pub mod motion;

@@ -19,9 +19,9 @@
 //! distance (in the plane) to the segment from the trunk to the goal, then by their distance to
 //! the nearest foot.
 
-use crate::contact::model::ContactFormulation;
-use crate::contact::parts::ContactParts;
-use crate::contact::{ContactPlanner, ProgressFn};
+use crate::contact::formulation::ContactFormulation;
+use crate::contact::parts::list::ContactParts;
+use crate::contact::planner::{ContactPlanner, ProgressFn};
 use crate::error::PlannerError;
 use crate::limits;
 use crate::motion::parts::MotionParts;

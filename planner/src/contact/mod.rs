@@ -5,16 +5,22 @@
 //! answer with `Model::check` in the original model, and merges the plans into a [`ContactPlan`]:
 //! each later plan starts from the last stance of the one before, with its yaw.
 
+pub(crate) mod formulation;
+pub(crate) mod gait_vars;
+pub(crate) mod input;
 pub(crate) mod model;
 pub mod parts;
+pub(crate) mod patterns;
 pub(crate) mod plan;
-mod planner;
+pub(crate) mod planner;
 mod reachability;
 mod replan;
 mod symmetry;
 mod yaw;
 
-pub use model::{ContactFormulation, ContactModel, GaitEncoding, PlanInput};
+pub use formulation::{ContactFormulation, FirstSwing, GaitEncoding};
+pub use input::PlanInput;
+pub use model::ContactModel;
 pub use parts::{
     swing_patterns, ContactContext, ContactPart, ContactParts, GaitVars, MAX_PATTERNS,
 };
@@ -22,5 +28,5 @@ pub use plan::{ContactPlan, ContactSolve, Footstep, Phase};
 pub use planner::{ContactPlanner, CustomizeFn, ProgressFn, CHECK_TOLERANCE};
 pub use reachability::{Interval, Reachability, StepReach, REACH_TOL};
 pub use replan::{Replan, Replanner};
-pub use symmetry::{mirror_legs, mirror_symmetry, FirstPhaseRule, FirstSwing};
+pub use symmetry::{mirror_legs, mirror_symmetry, FirstPhaseRule};
 pub use yaw::YawGrid;

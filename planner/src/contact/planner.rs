@@ -3,8 +3,10 @@
 //! plans into a [`ContactPlan`] (FORMULATION.md §2.6). Replanning from a measured stance is in
 //! `replan.rs`.
 
-use super::model::{ContactFormulation, ContactModel, GaitEncoding, PlanInput};
-use super::parts::ContactParts;
+use super::formulation::{ContactFormulation, GaitEncoding};
+use super::input::PlanInput;
+use super::model::ContactModel;
+use super::parts::list::ContactParts;
 use super::plan::{ContactPlan, ContactSolve, Footstep, Phase};
 use crate::error::PlannerError;
 use crate::scenario::Scenario;
@@ -115,7 +117,7 @@ impl<'s> ContactPlanner<'s> {
     fn build(&self, input: &PlanInput, plan: usize) -> Result<ContactModel, PlannerError> {
         // Bound the model before declaring it (planner::limits).
         let edges: Vec<usize> = input.regions.iter().map(|r| r.halfspaces().len()).collect();
-        crate::limits::ContactModelSize::estimate(
+        crate::estimate::ContactModelSize::estimate(
             input.robot,
             &edges,
             input.steps,

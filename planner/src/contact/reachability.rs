@@ -39,7 +39,7 @@
 //! lines) and the point-to-polygon distance of the error message are a few lines each; no geometry
 //! crate is a dependency of `planner`.
 
-use super::model::PlanInput;
+use super::input::PlanInput;
 use super::yaw::YawGrid;
 use crate::error::PlannerError;
 use crate::scenario::region::Region;

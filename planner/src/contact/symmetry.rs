@@ -18,24 +18,11 @@
 //! symmetry nothing is added. [`FirstSwing::FirstLeg`] keeps the paper's `T₁₁ = 1` as an explicit,
 //! possibly cutting choice, and [`FirstSwing::Free`] adds nothing.
 
-use super::model::PlanInput;
+use super::formulation::FirstSwing;
+use super::input::PlanInput;
 
 /// Tolerance of the symmetry test (m and rad).
 const TOL: f64 = 1e-9;
-
-/// How the first plan restricts the first phase (see the module docs).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum FirstSwing {
-    /// `T[m(0), 1] ≤ T[0, 1]` when the plan is mirror-symmetric, nothing otherwise (valid: never
-    /// cuts off the optimum).
-    #[default]
-    Auto,
-    /// The paper's `T₁₁ = 1`: leg 0 swings in phase 1 (may cut off the optimum on asymmetric
-    /// terrain).
-    FirstLeg,
-    /// No restriction.
-    Free,
-}
 
 /// The first-phase rule a first plan gets.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

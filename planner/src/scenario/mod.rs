@@ -850,10 +850,17 @@ fn check_work(
 ) -> Result<(), PlannerError> {
     let edges: Vec<usize> = regions.iter().map(|r| r.halfspaces().len()).collect();
     for matrix in [false, true] {
-        limits::ContactModelSize::estimate(robot, &edges, h.steps, contact.octagon_sides, matrix)
-            .check(h.steps, regions.len())?;
+        crate::estimate::ContactModelSize::estimate(
+            robot,
+            &edges,
+            h.steps,
+            contact.octagon_sides,
+            matrix,
+        )
+        .check(h.steps, regions.len())?;
     }
-    let samples = limits::max_samples_estimate(robot, motion, h.steps.saturating_mul(h.plans));
+    let samples =
+        crate::estimate::max_samples_estimate(robot, motion, h.steps.saturating_mul(h.plans));
     if !(samples <= limits::MAX_SAMPLES as f64) {
         return Err(json::invalid(
             "horizon",

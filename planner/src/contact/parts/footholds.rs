@@ -2,7 +2,7 @@
 //! analysis, the foot variables with their bounds (FORMULATION.md S1), the trunk position of
 //! every step (S7) and the shape and reach boxes about the nominal feet (S8–S10).
 
-use super::{ContactContext, ContactPart};
+use super::context::{ContactContext, ContactPart};
 use crate::contact::reachability::Reachability;
 use crate::error::PlannerError;
 

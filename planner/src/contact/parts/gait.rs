@@ -2,77 +2,15 @@
 //! as the paper's transition matrix `T` or as per-block swing patterns (Decision 8); both give
 //! the same feasible gaits and the same optimum.
 
-use super::{ContactContext, ContactPart};
-use crate::contact::model::{ContactFormulation, GaitEncoding};
+use super::context::{ContactContext, ContactPart};
+use crate::contact::formulation::{ContactFormulation, GaitEncoding};
+use crate::contact::gait_vars::GaitVars;
+use crate::contact::patterns::{swing_patterns, MAX_PATTERNS};
 use crate::contact::symmetry::FirstPhaseRule;
 use crate::error::PlannerError;
 use crate::robot::Robot;
 use crate::scenario::settings::ContactSettings;
 use modeling::{square, sum, LinExpr, Model, QuadExpr, Var};
-
-/// The gait variables a [`GaitPart`] declared.
-#[derive(Clone, Debug, PartialEq)]
-pub enum GaitVars {
-    /// The transition matrix: `t[i][k−1]` is `T[n+i, k]` (movable step `i` swings in phase `k`),
-    /// `None` outside the step's phase window.
-    Matrix {
-        /// `T`, one row per movable step, one column per phase.
-        t: Vec<Vec<Option<Var>>>,
-    },
-    /// Swing patterns: per movable block its start phase `S[b]` and one selection binary per
-    /// admissible pattern (`None` where the first-phase rule excludes the pattern).
-    Patterns {
-        /// Start phase `S` of each movable block.
-        start: Vec<Var>,
-        /// Selection binaries `P[b, p]` per block and pattern.
-        select: Vec<Vec<Option<Var>>>,
-        /// The patterns: ordered partitions of the legs into swing groups.
-        patterns: Vec<Vec<Vec<usize>>>,
-    },
-}
-
-impl GaitVars {
-    /// Patterns: the affine expression (a sum of selection binaries) that is 1 exactly when
-    /// movable steps `i` and `i2` swing in the same phase (0 for steps of different blocks).
-    /// `None` for the matrix, where "same phase" is not affine: use
-    /// [`GaitVars::same_phase_rows`].
-    pub fn together(&self, legs: usize, i: usize, i2: usize) -> Option<LinExpr> {
-        match self {
-            GaitVars::Matrix { .. } => None,
-            GaitVars::Patterns {
-                select, patterns, ..
-            } => {
-                let (blk, a, b) = (i / legs, i % legs, i2 % legs);
-                if i2 / legs != blk {
-                    return Some(LinExpr::new());
-                }
-                Some(sum(patterns.iter().zip(&select[blk]).filter_map(
-                    |(pat, v)| {
-                        let joint = pat.iter().any(|g| g.contains(&a) && g.contains(&b));
-                        if joint {
-                            *v
-                        } else {
-                            None
-                        }
-                    },
-                )))
-            }
-        }
-    }
-
-    /// For the matrix: the pairs `(T[i,k], T[i2,k])` over the phases where both exist (steps
-    /// `i`, `i2` swing together iff one pair is `(1, 1)`); empty for patterns.
-    pub fn same_phase_rows(&self, i: usize, i2: usize) -> Vec<(Var, Var)> {
-        match self {
-            GaitVars::Matrix { t } => t[i]
-                .iter()
-                .zip(&t[i2])
-                .filter_map(|(a, b)| Some(((*a)?, (*b)?)))
-                .collect(),
-            GaitVars::Patterns { .. } => Vec::new(),
-        }
-    }
-}
 
 /// S14–S16, S18 and the terrain term, with the encoding and switches of a
 /// [`ContactFormulation`] (`gait`, `phase_windows`, `no_empty_phases`, `beta_sum_equality`,
@@ -430,62 +368,6 @@ fn matrix_terrain_cost(
     }
     Ok(cost)
 }
-
-/// Admissible ordered partitions of the legs into swing groups (each group a singleton or allowed
-/// to swing together), at most `limit` of them; `None` when there are more.
-pub fn swing_patterns(robot: &Robot, limit: usize) -> Option<Vec<Vec<Vec<usize>>>> {
-    fn rec(
-        robot: &Robot,
-        left: &mut [usize],
-        cur: &mut Vec<Vec<usize>>,
-        out: &mut Vec<Vec<Vec<usize>>>,
-        limit: usize,
-    ) -> bool {
-        if left.is_empty() {
-            out.push(cur.clone());
-            return out.len() <= limit;
-        }
-        // Every non-empty subset of the remaining legs that may swing together, as the next group.
-        let k = left.len();
-        for mask in 1u32..(1u32 << k) {
-            let group: Vec<usize> = (0..k)
-                .filter(|b| mask & (1 << b) != 0)
-                .map(|b| left[b])
-                .collect();
-            if group.len() > 1 && !robot.can_swing_together(&group) {
-                continue;
-            }
-            let rest: Vec<usize> = (0..k)
-                .filter(|b| mask & (1 << b) == 0)
-                .map(|b| left[b])
-                .collect();
-            let mut rest = rest;
-            cur.push(group);
-            let ok = rec(robot, &mut rest, cur, out, limit);
-            cur.pop();
-            if !ok {
-                return false;
-            }
-        }
-        true
-    }
-    let n = robot.legs.len();
-    if n > 16 {
-        return None;
-    }
-    let mut out = Vec::new();
-    let ok = rec(
-        robot,
-        &mut (0..n).collect::<Vec<usize>>(),
-        &mut Vec::new(),
-        &mut out,
-        limit,
-    );
-    ok.then_some(out)
-}
-
-/// Most patterns per block the pattern encoding accepts.
-pub const MAX_PATTERNS: usize = 2000;
 
 /// The per-block swing-pattern encoding (Decision 8): one binary per movable block and admissible
 /// ordered partition of its legs into swing groups. A step's phase is its block's start phase

@@ -2,7 +2,7 @@
 //! relative terms (trunk motion `p_j − p_{j−n}` with the `trunk` part's `p`, feet about their
 //! nominal points, yaw change), `q_t Σ t` and the gait part's terrain term.
 
-use super::{ContactContext, ContactPart};
+use super::context::{ContactContext, ContactPart};
 use crate::error::PlannerError;
 use modeling::{square, sum, QuadExpr};
 

@@ -1,7 +1,7 @@
 //! The `regions` part: every movable foot on one safe region (FORMULATION.md S13), by `modeling`
 //! implications on region binaries `H[j,r]`, and the `region_box` valid rows of region pruning.
 
-use super::{ContactContext, ContactPart};
+use super::context::{ContactContext, ContactPart};
 use crate::error::PlannerError;
 use modeling::{sum, Activation, LinExpr};
 

@@ -2,7 +2,7 @@
 //! indicators of the terrain heuristic (FORMULATION.md S12, S17), and the `height_link` valid
 //! rows of region pruning.
 
-use super::{ContactContext, ContactPart};
+use super::context::{ContactContext, ContactPart};
 use crate::contact::reachability::{Interval, REACH_TOL};
 use crate::error::PlannerError;
 use modeling::{sum, Activation, LinExpr};

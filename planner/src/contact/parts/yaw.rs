@@ -1,7 +1,7 @@
 //! The `yaw` part: one yaw per movable block with its piecewise-linear sin/cos (FORMULATION.md
 //! S2, S3), sector consistency (S4), the octagon (S6) and the yaw rate (S11).
 
-use super::{ContactContext, ContactPart};
+use super::context::{ContactContext, ContactPart};
 use crate::contact::yaw::YawGrid;
 use crate::error::PlannerError;
 use modeling::{sum, SegmentFormulation};
