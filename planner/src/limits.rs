@@ -32,6 +32,8 @@ pub const MAX_REGIONS: usize = 2000;
 pub const MAX_VERTICES: usize = 1000;
 /// Most edges of the linearised friction cone (`friction_edges`).
 pub const MAX_FRICTION_EDGES: usize = 16;
+/// Largest accepted friction coefficient.
+pub const MAX_FRICTION: f64 = 100.0;
 /// Most sides of the yaw polygon (`contact.octagon_sides`).
 pub const MAX_OCTAGON_SIDES: usize = 64;
 /// Most samples of a motion schedule (stage 2, and each trajectory of a plan file).

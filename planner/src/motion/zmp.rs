@@ -12,13 +12,14 @@
 //! `zmp_tracking`, `acceleration_squares`; [`super::parts`]); [`ZmpPlanner::with_parts`] plans
 //! with a list where parts were replaced, removed or added by name.
 
-use super::parts::{MotionContext, MotionPart, MotionParts};
-use super::robust::{check_solution, cones_of, samples_of};
+use super::parts::MotionParts;
+use super::readback::{check_solution, samples_of};
 use super::trajectory::MotionPlan;
+use super::wrench::cones_of;
 use crate::error::PlannerError;
 use crate::scenario::Scenario;
 use crate::schedule::Schedule;
-use modeling::{square, Model, Options, Solver};
+use modeling::{Model, Options, Solver};
 use std::time::Instant;
 
 /// The ZMP baseline planner.
@@ -103,41 +104,5 @@ impl ZeroMomentumPlanning<'_> {
             momentum_norm_weights: scenario.motion().momentum_norm_weights,
             samples,
         })
-    }
-}
-
-/// The tracking term `w_z Σ_k ‖z_k − p_{d,xy}(t_k)‖²` (`motion.zmp_weight`), `z_k` of
-/// [`MotionContext::zmp`].
-pub struct ZmpTrackingPart;
-
-impl MotionPart for ZmpTrackingPart {
-    fn name(&self) -> &str {
-        "zmp_tracking"
-    }
-    fn sample_rows(&self, cx: &mut MotionContext, k: usize) -> Result<(), PlannerError> {
-        let w = cx.scenario.motion().zmp_weight;
-        let p_d = cx.schedule.samples[k].p_d;
-        for (ax, z) in cx.zmp(k)?.into_iter().enumerate() {
-            cx.add_objective(w * square(z - p_d[ax]));
-        }
-        Ok(())
-    }
-}
-
-/// The acceleration term of both ZMP baselines, `w_a Σ_k ‖r̈_k‖²`
-/// (`motion.zmp_acceleration_weight`).
-pub struct AccelerationSquaresPart;
-
-impl MotionPart for AccelerationSquaresPart {
-    fn name(&self) -> &str {
-        "acceleration_squares"
-    }
-    fn sample_rows(&self, cx: &mut MotionContext, k: usize) -> Result<(), PlannerError> {
-        let w = cx.scenario.motion().zmp_acceleration_weight;
-        let (_, _, rdd) = cx.com(k)?;
-        for v in rdd {
-            cx.add_objective(w * square(v));
-        }
-        Ok(())
     }
 }

@@ -42,6 +42,7 @@ use crate::limits;
 use crate::robot::Robot;
 use json::Obj;
 
+pub use crate::limits::MAX_FRICTION;
 pub use region::{Halfspace, Region, CONTAINS_TOL, PLANARITY_TOL};
 pub use settings::{ContactSettings, MotionSettings};
 
@@ -734,9 +735,6 @@ fn optional_string(obj: &Obj<'_>, key: &str) -> Result<Option<String>, PlannerEr
         .map(|v| json::string(v, &obj.path_of(key)).map(str::to_owned))
         .transpose()
 }
-
-/// Largest accepted friction coefficient.
-pub const MAX_FRICTION: f64 = 100.0;
 
 /// Largest accepted |yaw| (rad): the planner works with the yaw as a continuous angle, so a
 /// value of many turns is almost certainly a unit mistake.

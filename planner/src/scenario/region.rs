@@ -211,12 +211,12 @@ impl Region {
 /// Rejects a friction coefficient `mu` (at `path.friction`) that is not in `(0, MAX_FRICTION]`.
 fn check_friction(path: &str, mu: f64) -> Result<(), PlannerError> {
     js::check_positive(mu, &js::join(path, "friction"))?;
-    if mu > super::MAX_FRICTION {
+    if mu > crate::limits::MAX_FRICTION {
         return Err(js::invalid(
             &js::join(path, "friction"),
             format!(
                 "μ = {mu} is not a friction coefficient (0 < μ ≤ {})",
-                super::MAX_FRICTION
+                crate::limits::MAX_FRICTION
             ),
         ));
     }

@@ -21,7 +21,7 @@ use imageproc::region_labelling::{connected_components, Connectivity};
 use nalgebra::{Matrix3, Vector3};
 
 use super::heightmap::HeightMap;
-use super::TerrainSettings;
+use super::settings::TerrainSettings;
 
 /// The local plane fit of one cell.
 #[derive(Debug, Clone, Copy)]
