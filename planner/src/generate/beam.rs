@@ -6,11 +6,12 @@
 //! each shifted sideways by up to `lateral_jitter` and up or down by up to `height_jitter`. The
 //! widths must keep every nominal foot 1 cm inside its plank after the lateral shift.
 
+use super::design::{jitter, Design, Geometry, Rng};
 use super::params::ParamSpec;
 use super::params::Resolved;
 use super::sections::{course, robot_limit, Section};
+use super::shapes::rect;
 use super::witness::{FOOT_MARGIN, HEIGHT_SLACK};
-use super::{jitter, rect, Design, Geometry, Rng};
 use crate::error::PlannerError;
 
 /// Parameters of `beam`.

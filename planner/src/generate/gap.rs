@@ -9,11 +9,11 @@
 //! − 0.01 (room to stand between). LittleDog at σ = 0: width + jitter ≤ 0.065 m; the hexapod:
 //! 0.045 m. The far side's height change stays within the step height limit.
 
+use super::design::{jitter, Design, Geometry, Rng};
 use super::params::ParamSpec;
 use super::params::Resolved;
 use super::sections::{course, landing_half_width, robot_limit, Section};
 use super::witness::{FOOT_MARGIN, HEIGHT_SLACK};
-use super::{jitter, Design, Geometry, Rng};
 use crate::error::PlannerError;
 
 /// Parameters of `gap`.

@@ -4,9 +4,11 @@
 //! or rails) and rubble, built with that family's default parameters; heights carry over from one
 //! section to the next. The witness walk covers the whole course.
 
+use super::design::{Design, Geometry, Rng};
 use super::params::{ParamSpec, Params, Resolved};
 use super::sections::{end_landing, landing_half_width, robot_limit, start_landing_end, SectionFn};
-use super::{beam, gap, rect, rubble, slope, stairs, stones, straight_path, Design, Geometry, Rng};
+use super::shapes::{rect, straight_path};
+use super::{beam, gap, rubble, slope, stairs, stones};
 use crate::error::PlannerError;
 use rand::RngExt;
 

@@ -39,12 +39,14 @@
 //! stones, and the rasteriser. Randomness is `rand`'s ChaCha8, PNG encoding the `image` crate.
 
 mod beam;
+mod design;
 mod gap;
 pub mod heightmap;
 mod mixed;
 pub mod params;
 mod rubble;
 mod sections;
+mod shapes;
 mod slope;
 mod stairs;
 mod stone;
@@ -52,34 +54,17 @@ mod stones;
 mod turn;
 pub mod witness;
 
-use rand::rngs::ChaCha8Rng;
-use rand::{RngExt, SeedableRng};
+use rand::SeedableRng;
 use serde_json::{json, Map, Value};
 
 use crate::error::PlannerError;
 use crate::robot::Robot;
-use crate::scenario::region::Region;
 use crate::scenario::{Scenario, TrunkPose};
+pub use design::Geometry;
+use design::{Design, Rng};
 pub use heightmap::Heightmap;
 pub use params::{ParamKind, ParamSpec, ParamValue, Params, Resolved};
 pub use witness::{verify_witness, FOOT_MARGIN};
-
-/// The random source of every family (seeded once per scenario).
-pub(crate) type Rng = ChaCha8Rng;
-
-/// A uniform draw in `[lo, hi)`; `lo` when the interval is empty (a zero jitter).
-pub(crate) fn unif(rng: &mut Rng, lo: f64, hi: f64) -> f64 {
-    if hi > lo {
-        rng.random_range(lo..hi)
-    } else {
-        lo
-    }
-}
-
-/// A uniform draw in `[-a, a)` (0 for `a ≤ 0`).
-pub(crate) fn jitter(rng: &mut Rng, a: f64) -> f64 {
-    unif(rng, -a, a)
-}
 
 /// A generator family: its name, what it builds, its parameters and its builder.
 pub struct Family {
@@ -178,67 +163,6 @@ pub fn families() -> &'static [Family] {
 /// The family called `name`.
 pub fn family(name: &str) -> Option<&'static Family> {
     FAMILIES.iter().find(|f| f.name == name)
-}
-
-/// The robot constants the families design with (FORMULATION.md §1, planner/src/robot.rs).
-#[derive(Debug, Clone)]
-pub struct Geometry {
-    /// Half-length of the nominal stance along the trunk's x (largest |L cos φ|).
-    pub hx: f64,
-    /// Half-width of the nominal stance (largest |L sin φ|).
-    pub hy: f64,
-    /// Reach box half-side `l_bnd` (S10).
-    pub reach: f64,
-    /// Largest step height change `dz` (S12).
-    pub dz: f64,
-    /// Largest yaw change per block (S11).
-    pub yaw_step: f64,
-    /// Nominal foot offsets at yaw 0, in leg order.
-    pub offsets: Vec<[f64; 2]>,
-    /// The robot's name.
-    pub robot: String,
-    /// The robot itself.
-    pub model: Robot,
-}
-
-impl Geometry {
-    /// The design constants of `robot`.
-    pub fn of(robot: &Robot) -> Geometry {
-        let offsets: Vec<[f64; 2]> = robot.legs.iter().map(|l| l.nominal_offset(0.0)).collect();
-        let hx = offsets.iter().map(|o| o[0].abs()).fold(0.0, f64::max);
-        let hy = offsets.iter().map(|o| o[1].abs()).fold(0.0, f64::max);
-        Geometry {
-            hx,
-            hy,
-            reach: robot.reach_half_side,
-            dz: robot.max_step_height_change,
-            yaw_step: robot.max_yaw_change,
-            offsets,
-            robot: robot.name.clone(),
-            model: robot.clone(),
-        }
-    }
-
-    /// The longest straight advance per block the witness walk can take (reach less 5 mm).
-    pub fn stride(&self) -> f64 {
-        self.reach - witness::REACH_SLACK
-    }
-
-    /// The distinct lateral foot lines `y` (left positive) of the nominal stance at yaw 0.
-    pub fn lanes(&self) -> Vec<f64> {
-        let mut ys: Vec<f64> = self.offsets.iter().map(|o| o[1]).collect();
-        ys.sort_by(f64::total_cmp);
-        ys.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
-        ys
-    }
-}
-
-/// What a family builds: regions (name, CCW vertices), the trunk path the witness walk follows
-/// (dense `[x, y, yaw]` samples from the start pose to the goal pose) and a description.
-pub(crate) struct Design {
-    pub regions: Vec<(String, Vec<[f64; 3]>)>,
-    pub path: Vec<[f64; 3]>,
-    pub description: String,
 }
 
 /// A generated scenario: the JSON written to the file, the validated scenario, and the witness
@@ -520,81 +444,3 @@ impl ScenarioFile<'_> {
 // ---------------------------------------------------------------------------------------------
 // Geometry helpers shared by the families
 // ---------------------------------------------------------------------------------------------
-
-/// An axis-aligned rectangle `[x0, x1] × [y0, y1]` at height `z`, counter-clockwise.
-pub(crate) fn rect(x0: f64, x1: f64, y0: f64, y1: f64, z: f64) -> Vec<[f64; 3]> {
-    vec![[x0, y0, z], [x1, y0, z], [x1, y1, z], [x0, y1, z]]
-}
-
-/// A rectangle on the plane through `(xc, yc, zc)` with slopes `dz/dx = gx`, `dz/dy = gy`.
-pub(crate) fn tilted_rect(
-    x0: f64,
-    x1: f64,
-    y0: f64,
-    y1: f64,
-    (xc, yc, zc): (f64, f64, f64),
-    gx: f64,
-    gy: f64,
-) -> Vec<[f64; 3]> {
-    let z = |x: f64, y: f64| zc + gx * (x - xc) + gy * (y - yc);
-    vec![
-        [x0, y0, z(x0, y0)],
-        [x1, y0, z(x1, y0)],
-        [x1, y1, z(x1, y1)],
-        [x0, y1, z(x0, y1)],
-    ]
-}
-
-/// Convex hull of points in the plane, counter-clockwise, without collinear points (Andrew's
-/// monotone chain).
-pub(crate) fn convex_hull(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
-    let mut p: Vec<[f64; 2]> = points.to_vec();
-    p.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
-    p.dedup();
-    if p.len() < 3 {
-        return p;
-    }
-    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| {
-        (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-    };
-    let mut hull: Vec<[f64; 2]> = Vec::with_capacity(2 * p.len());
-    for pass in 0..2 {
-        let start = hull.len();
-        let iter: Box<dyn Iterator<Item = &[f64; 2]>> = if pass == 0 {
-            Box::new(p.iter())
-        } else {
-            Box::new(p.iter().rev())
-        };
-        for &q in iter {
-            while hull.len() >= start + 2
-                && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 1e-12
-            {
-                hull.pop();
-            }
-            hull.push(q);
-        }
-        hull.pop();
-    }
-    hull
-}
-
-/// A straight path along +x at `y = 0`, yaw 0, from `x0` to `x1`, sampled every 5 mm.
-pub(crate) fn straight_path(x0: f64, x1: f64) -> Vec<[f64; 3]> {
-    let n = (((x1 - x0) / PATH_STEP).ceil() as usize).max(1);
-    (0..=n)
-        .map(|i| [x0 + (x1 - x0) * i as f64 / n as f64, 0.0, 0.0])
-        .collect()
-}
-
-/// Spacing of path samples (m, or rad for a turn in place).
-pub(crate) const PATH_STEP: f64 = 0.005;
-
-/// Checks that `region`s can be built (a bug guard: families only make valid polygons).
-pub(crate) fn check_regions(
-    regions: &[(String, Vec<[f64; 3]>)],
-) -> Result<Vec<Region>, PlannerError> {
-    regions
-        .iter()
-        .map(|(n, v)| Region::new(n.clone(), v.clone(), None))
-        .collect()
-}

@@ -12,12 +12,12 @@
 
 use std::f64::consts::PI;
 
+use super::design::{jitter, unif, Design, Geometry, Rng};
 use super::params::ParamSpec;
 use super::params::Resolved;
 use super::sections::{course, landing_half_width, robot_limit, Section};
 use super::stone::{merge, Stone, CLEARANCE};
 use super::witness::{FOOT_MARGIN, HEIGHT_SLACK};
-use super::{jitter, unif, Design, Geometry, Rng};
 use crate::error::PlannerError;
 use rand::RngExt;
 

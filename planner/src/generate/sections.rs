@@ -3,8 +3,9 @@
 //! A section starts where the previous landing ends (`x0`, at height `z0`) and reports where the
 //! next landing starts (`x_end`) and at what height (`z_end`); it brings its own gaps.
 
+use super::design::{Design, Geometry, Rng};
 use super::params::Resolved;
-use super::{rect, straight_path, Design, Geometry, Rng};
+use super::shapes::{rect, straight_path};
 use crate::error::PlannerError;
 
 /// The regions of one section and where the next landing begins.

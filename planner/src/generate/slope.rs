@@ -7,11 +7,12 @@
 //! `2 hy tan(roll) + stride tan(pitch)` (stance half-width hy, the robot's longest step), which must
 //! stay within the step height limit less 2 mm; the parameters are checked against that.
 
+use super::design::{jitter, Design, Geometry, Rng};
 use super::params::ParamSpec;
 use super::params::Resolved;
 use super::sections::{course, landing_half_width, robot_limit, Section};
+use super::shapes::tilted_rect;
 use super::witness::HEIGHT_SLACK;
-use super::{jitter, tilted_rect, Design, Geometry, Rng};
 use crate::error::PlannerError;
 
 /// Parameters of `slope`.

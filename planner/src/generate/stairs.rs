@@ -5,11 +5,12 @@
 //! risers) and its rise over the one before `rise ± rise_jitter`. The rise plus its jitter must
 //! stay below the robot's step height limit `dz` (S12) less 2 mm.
 
+use super::design::{jitter, Design, Geometry, Rng};
 use super::params::ParamSpec;
 use super::params::Resolved;
 use super::sections::{course, robot_limit, Section};
+use super::shapes::rect;
 use super::witness::HEIGHT_SLACK;
-use super::{jitter, rect, Design, Geometry, Rng};
 use crate::error::PlannerError;
 
 /// Parameters of `stairs`.

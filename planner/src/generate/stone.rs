@@ -1,7 +1,7 @@
 //! Stones shared by the `stones` and `rubble` families: flat convex polygons that are merged
 //! into their convex hull when they come closer than 4 mm (so regions never overlap).
 
-use super::convex_hull;
+use super::shapes::convex_hull;
 
 /// Smallest clearance (m) between two stones that are kept apart.
 pub(crate) const CLEARANCE: f64 = 0.004;

@@ -13,12 +13,13 @@
 //! is removed). `2 height_jitter` must not exceed the step height limit less 2 mm; a foot must
 //! stay 1 cm inside its stone.
 
+use super::design::{jitter, unif, Design, Geometry, Rng};
 use super::params::ParamSpec;
 use super::params::Resolved;
 use super::sections::{course, landing_half_width, robot_limit, Section};
+use super::shapes::{rect, straight_path};
 use super::stone::{merge, Stone, CLEARANCE};
 use super::witness::{search, Ground, FOOT_MARGIN, HEIGHT_SLACK};
-use super::{jitter, rect, straight_path, unif, Design, Geometry, Rng};
 use crate::error::PlannerError;
 use crate::robot::Robot;
 

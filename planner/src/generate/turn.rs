@@ -11,11 +11,12 @@
 
 use std::f64::consts::PI;
 
+use super::design::{jitter, unif, Design, Geometry, Rng};
 use super::params::ParamSpec;
 use super::params::Resolved;
 use super::sections::robot_limit;
+use super::shapes::PATH_STEP;
 use super::witness::FOOT_MARGIN;
-use super::{jitter, unif, Design, Geometry, Rng, PATH_STEP};
 use crate::error::PlannerError;
 
 /// Parameters of `turn`.

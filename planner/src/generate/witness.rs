@@ -67,7 +67,7 @@ pub(crate) struct Ground {
 
 impl Ground {
     pub(crate) fn new(regions: &[(String, Vec<[f64; 3]>)]) -> Result<Ground, PlannerError> {
-        let regions = super::check_regions(regions)?;
+        let regions = super::shapes::check_regions(regions)?;
         Ok(Ground { regions })
     }
 
