@@ -6,7 +6,8 @@
 //! and products of degree above 2 raise `TypeError`; a quadratic constraint raises `ModelError`
 //! (use a cone). Python's `sum()` works (it starts from `0`).
 
-use crate::{backend, model_err, ModelError};
+use crate::backend;
+use crate::errors::{model_err, ModelError};
 use modeling::{
     Activation, Cone, LinExpr, LinearConstraint, QuadExpr, Segment, SegmentFormulation,
 };
@@ -583,7 +584,7 @@ impl Model {
                 let solver = backend::make(backend).map_err(|e| e.to_string())?;
                 solver.solve(model, &opts).map_err(|e| e.to_string())
             })
-            .map_err(crate::SolveError::new_err)?;
+            .map_err(crate::errors::SolveError::new_err)?;
         Ok(Solution {
             sol,
             model: self.id,

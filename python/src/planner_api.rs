@@ -6,7 +6,8 @@
 //! `strider export`: the contact model of receding plan `k` (`ContactPlanner::model_of_plan`,
 //! solving plans `0..k` first) or the motion model of the full stage-1 plan.
 
-use crate::{backend, model_err, planner_err, PlannerError};
+use crate::backend;
+use crate::errors::{model_err, planner_err, PlannerError};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use planner::contact::{ContactFormulation, ContactPlanner, GaitEncoding};
 use planner::motion::MotionPlanner;

@@ -11,8 +11,9 @@
 //! scenario was rejected), `panic` (a bug: the message is kept). The command exits 1 when any
 //! scenario ended in `check-failed` or `panic`, 0 otherwise.
 
+use super::args::SolveArgs;
 use super::commands::{contact_backend, formulation, options};
-use super::{CliError, SolveArgs};
+use super::error::CliError;
 use indicatif::{ProgressBar, ProgressStyle};
 use planner::scenario::Scenario;
 use planner::{Pipeline, Plan, PlannerError, ZmpBaselines};

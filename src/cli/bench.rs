@@ -10,10 +10,10 @@
 //! `--compare scip` ([`super::scip_compare`]) exports every stage-1 model as it is solved and
 //! times SCIP on the same models afterwards; stage 2 stays strider-only.
 
+use super::error::CliError;
 use super::scip_compare::{
     print_comparison, probe, run_scip, ComparedPlan, ComparedRow, Recorder, ScipExport, ScipSetup,
 };
-use super::CliError;
 use modeling::{ConicForm, Options, Solver};
 use planner::contact::{ContactFormulation, ContactPlanner, GaitEncoding};
 use planner::motion::{MotionPlanner, ZmpPlanner};

@@ -1,6 +1,7 @@
 //! The commands: plan, check, export, scenarios.
 
-use super::{Backend, CliError, Format, GaitArg, SolveArgs, Stage};
+use super::args::{Backend, Format, GaitArg, SolveArgs, Stage};
+use super::error::CliError;
 use modeling::{Options, Solver};
 use planner::contact::{ContactFormulation, ContactPlanner, ContactSolve, GaitEncoding};
 use planner::motion::MotionPlanner;

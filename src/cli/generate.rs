@@ -5,7 +5,7 @@
 //! 16-bit PNG beside it (same stem, `.png`), so both terrain inputs describe the same ground.
 //! `strider generate --list` prints every family with its parameters, defaults and ranges.
 
-use super::CliError;
+use super::error::CliError;
 use planner::generate::{families, generate, Params};
 use planner::robot::Robot;
 use std::path::Path;

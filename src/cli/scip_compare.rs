@@ -14,7 +14,7 @@
 //!
 //! Nothing here is needed by `make test`: the tests drive it with a stand-in interpreter.
 
-use super::CliError;
+use super::error::CliError;
 use modeling::{Capabilities, Model, Options, Solution, SolveError, Solver};
 use serde::Deserialize;
 use serde_json::json;

@@ -12,7 +12,7 @@
 //! line —, or a backend that does not handle the model's class); 1 no solution (infeasible,
 //! unbounded, a limit without incumbent, a backend failure); 0 otherwise.
 
-use super::CliError;
+use super::error::CliError;
 use clap::ValueEnum;
 use modeling::format::{read_model, FileFormat};
 use modeling::{Model, Options, ProblemClass, Solution, SolveError, Solver};

@@ -5,7 +5,7 @@
 //! it, and prints one line per region (name, vertices, area, plane height at its centre, slope).
 //! The scenario is validated first exactly as `strider plan` loads it.
 
-use super::CliError;
+use super::error::CliError;
 use planner::scenario::Scenario;
 use planner::terrain::{extract, regions_to_json, TerrainSpec};
 use std::path::Path;

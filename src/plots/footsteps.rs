@@ -7,11 +7,11 @@
 //! ranges, then the regions, the CoM path, the footholds, the region labels and the side panel
 //! (legend and colour bar) are drawn in that order.
 
+use super::chart::{leg_names, scenario_name, Area, Chart, DrawResult};
 use super::legend::{draw_entry, header, text_width, Entry};
 use super::series::{draw_curve, span, ticks};
 use super::style::{draw_marker, font, height_color, leg_color, leg_marker, tint, Marker, DARK};
 use super::style::{DESC_SIZE, LABEL_SIZE, LEGEND_SIZE, TITLE_H};
-use super::{leg_names, scenario_name, Area, Chart, DrawResult};
 use planner::contact::Footstep;
 use planner::Plan;
 use plotters::prelude::*;

@@ -2,8 +2,8 @@
 //! [`header`] draws a plot's title and one centred legend row; [`draw_entry`] draws one entry
 //! anywhere (the footstep map's side panel).
 
+use super::chart::{Area, DrawResult};
 use super::style::{draw_marker_px, font, Marker, LEGEND_H, LEGEND_SIZE, TITLE_H, TITLE_SIZE};
-use super::{Area, DrawResult};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::error::Error;

@@ -24,6 +24,7 @@
 //! plots, with the axis ranges, tick labels and curves the footstep map shares); [`legend`] draws
 //! titles and legends, [`style`] holds fonts, colours and markers.
 
+mod chart;
 mod footsteps;
 mod legend;
 mod phases;
@@ -32,11 +33,8 @@ mod style;
 
 pub(crate) use style::height_color;
 
+use chart::DrawResult;
 use planner::Plan;
-use plotters::coord::types::RangedCoordf64;
-use plotters::coord::Shift;
-use plotters::prelude::*;
-use std::error::Error;
 use std::path::{Path, PathBuf};
 
 /// The files [`write_plots`] writes, in order.
@@ -71,39 +69,6 @@ pub fn write_plots(plan: &Plan, dir: &Path) -> Result<Vec<PathBuf>, String> {
         }
     }
     Ok(written)
-}
-
-/// What drawing a plot returns.
-type DrawResult = Result<(), Box<dyn Error>>;
-/// An SVG drawing area in pixels.
-type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
-/// A chart with two f64 axes on an SVG drawing area.
-type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
-
-/// The plan's scenario name for titles (`plan` when it has none).
-fn scenario_name(plan: &Plan) -> String {
-    if plan.scenario.is_empty() {
-        "plan".to_string()
-    } else {
-        plan.scenario.clone()
-    }
-}
-
-/// Leg names: the robot's order, then any other name the plan mentions.
-fn leg_names(plan: &Plan) -> Vec<String> {
-    let mut names: Vec<String> = Vec::new();
-    let mentioned = plan
-        .robot
-        .legs
-        .iter()
-        .chain(plan.footsteps.iter().map(|f| &f.leg))
-        .chain(plan.phases.iter().flat_map(|p| p.swing.iter()));
-    for name in mentioned {
-        if !names.contains(name) {
-            names.push(name.clone());
-        }
-    }
-    names
 }
 
 #[cfg(test)]

@@ -2,9 +2,9 @@
 //! gait phase, a filled cell where that leg swings, and dashed lines where one receding stage-1
 //! plan hands over to the next.
 
+use super::chart::{leg_names, scenario_name, Area, Chart, DrawResult};
 use super::legend::{header, Entry};
 use super::style::{font, DARK, DESC_SIZE, GRID, LABEL_SIZE, LEGEND_H, LEGEND_SIZE, TITLE_H};
-use super::{leg_names, scenario_name, Area, Chart, DrawResult};
 use planner::Plan;
 use plotters::prelude::*;
 use std::error::Error;

@@ -1,10 +1,10 @@
 //! The time-series plots — `com.svg`, `margin.svg`, `momentum.svg` — and what they share with the
 //! footstep map: axis ranges ([`span`]), tick labels ([`ticks`]) and curves ([`draw_curve`]).
 
+use super::chart::{scenario_name, Area, Chart, DrawResult};
 use super::legend::{header, Entry};
 use super::style::{font, BOUND_FILL, DARK, DESC_SIZE, GRID, INFEASIBLE, LABEL_SIZE, LEGEND_H};
 use super::style::{ROBUST, TITLE_H, ZMP};
-use super::{scenario_name, Area, Chart, DrawResult};
 use planner::motion::MotionSample;
 use planner::Plan;
 use plotters::prelude::*;

@@ -1,7 +1,7 @@
 //! The plots' look: fonts and strip sizes, colours (series, legs, the height colour map) and the
 //! leg markers, with the two ways of drawing a marker (at a pixel, at a data point).
 
-use super::{Area, Chart, DrawResult};
+use super::chart::{Area, Chart, DrawResult};
 use plotters::prelude::*;
 
 /// The font family of every text (kept as SVG text: whatever displays the file picks the font).
