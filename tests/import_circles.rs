@@ -1,4 +1,5 @@
-//! No two files of any crate of the project import each other in a circle (issue 11's measure).
+//! No two files of any crate of the project import each other in a circle, and no function outside
+//! tests is longer than [`MAX_FUNCTION_LINES`] (issue 11's measures of a readable code base).
 //!
 //! The graph is `tests/support/import_graph.rs`'s: a `crate::` / `super::` / `self::` path, or a
 //! `use` through a declared child module, is an edge to the file of the longest module prefix it
@@ -9,7 +10,7 @@
 #[path = "support/import_graph.rs"]
 mod import_graph;
 
-use import_graph::{circles, collect, import_graph};
+use import_graph::{circles, collect, import_graph, long_functions, test_only_files};
 use std::path::Path;
 
 /// The crates: their `src/` under the repository root, and the crate-root file to leave out
@@ -23,6 +24,12 @@ const CRATES: &[(&str, Option<&str>)] = &[
     ("python/src", None),
     ("fuzz/src", None),
 ];
+
+/// The longest function allowed outside tests, in lines from `fn` to its closing brace.
+const MAX_FUNCTION_LINES: usize = 80;
+
+/// The other sources checked for long functions: examples, scripts in Rust, the fuzz targets.
+const OTHER_SOURCES: &[&str] = &["examples", "fuzz/fuzz_targets"];
 
 fn report(name: &str, files: &[(String, String)]) -> Vec<String> {
     let graph = import_graph(files);
@@ -104,4 +111,74 @@ fn the_check_names_every_circle() {
     ]
     .map(|(f, s)| (f.to_string(), s.to_string()));
     assert!(circles(&import_graph(&fixed)).is_empty());
+}
+
+#[test]
+fn no_function_outside_tests_is_over_80_lines() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut found = Vec::new();
+    let mut checked = 0;
+    let dirs = CRATES
+        .iter()
+        .map(|&(d, _)| d)
+        .chain(OTHER_SOURCES.iter().copied());
+    for dir in dirs {
+        let src = root.join(dir);
+        if !src.is_dir() {
+            continue;
+        }
+        let mut files = Vec::new();
+        collect(&src, &src, &mut files);
+        let tests = test_only_files(&files);
+        for (file, text) in files.iter().filter(|(f, _)| !tests.contains(f)) {
+            checked += 1;
+            for (name, line, lines) in long_functions(text, MAX_FUNCTION_LINES) {
+                found.push(format!("{dir}/{file}:{line}: fn {name} has {lines} lines"));
+            }
+        }
+    }
+    assert!(checked > 150, "only {checked} files checked");
+    assert!(
+        found.is_empty(),
+        "functions over {MAX_FUNCTION_LINES} lines:\n  {}",
+        found.join("\n  ")
+    );
+}
+
+#[test]
+fn the_length_check_measures_bodies_and_skips_tests() {
+    let body = |n: usize| format!("fn long() {{\n{}}}\n", "    let _ = 1;\n".repeat(n));
+    // `fn` line + n lines + closing brace.
+    assert!(long_functions(&body(78), 80).is_empty());
+    assert_eq!(long_functions(&body(79), 80), [("long".to_string(), 1, 81)]);
+    let in_tests = format!("#[cfg(test)]\nmod tests {{\n{}}}\n", body(200));
+    assert!(long_functions(&in_tests, 80).is_empty());
+    let trait_fn = "trait T { fn f(&self); }\n".to_string() + &body(10);
+    assert!(long_functions(&trait_fn, 80).is_empty());
+    let braces_in_strings = format!("fn s() {{ let x = \"}}}}\"; }}\n{}", body(90));
+    assert_eq!(long_functions(&braces_in_strings, 80)[0].0, "long");
+    // A test-only field ends at its comma; the function after it is still measured.
+    let field = format!(
+        "struct S {{\n    #[cfg(test)]\n    n: u64,\n}}\n{}",
+        body(90)
+    );
+    assert_eq!(long_functions(&field, 80), [("long".to_string(), 5, 92)]);
+    // Files declared under `#[cfg(test)]` are test files.
+    let files = [
+        (
+            "a/mod.rs",
+            "mod b;\n#[cfg(test)]\nmod tests;\n#[cfg(test)]\nmod c { }",
+        ),
+        ("lib.rs", "#[cfg(test)]\nmod t;"),
+    ]
+    .map(|(f, s)| (f.to_string(), s.to_string()));
+    let tests = test_only_files(&files);
+    assert!(
+        tests.contains("a/tests.rs") && tests.contains("t.rs"),
+        "{tests:?}"
+    );
+    assert!(
+        !tests.contains("a/b.rs") && !tests.contains("a/c.rs"),
+        "{tests:?}"
+    );
 }

@@ -27,9 +27,13 @@ pub fn module_path(file: &str) -> Vec<String> {
     parts
 }
 
-/// The source without comments, string and char literals (replaced by spaces).
+/// The source without comments, string and char literals (replaced by spaces, or `""`), with
+/// every line break kept so lines still count as in the file.
 pub fn strip(src: &str) -> String {
     let c: Vec<char> = src.chars().collect();
+    let breaks = |a: usize, b: usize| {
+        "\n".repeat(c[a..b.min(c.len())].iter().filter(|&&x| x == '\n').count())
+    };
     let mut out = String::with_capacity(src.len());
     let mut i = 0;
     while i < c.len() {
@@ -38,6 +42,7 @@ pub fn strip(src: &str) -> String {
                 i += 1;
             }
         } else if c[i] == '/' && c.get(i + 1) == Some(&'*') {
+            let from = i;
             let mut depth = 0;
             while i < c.len() {
                 if c[i] == '/' && c.get(i + 1) == Some(&'*') {
@@ -54,6 +59,7 @@ pub fn strip(src: &str) -> String {
                 }
             }
             out.push(' ');
+            out.push_str(&breaks(from, i));
         } else if c[i] == 'r'
             && (c.get(i + 1) == Some(&'"') || c.get(i + 1) == Some(&'#'))
             && (i == 0 || !(c[i - 1].is_alphanumeric() || c[i - 1] == '_'))
@@ -82,8 +88,10 @@ pub fn strip(src: &str) -> String {
                 j += 1;
             }
             out.push_str("\"\"");
+            out.push_str(&breaks(i, j));
             i = j;
         } else if c[i] == '"' {
+            let from = i;
             i += 1;
             while i < c.len() && c[i] != '"' {
                 if c[i] == '\\' {
@@ -93,6 +101,7 @@ pub fn strip(src: &str) -> String {
             }
             i += 1;
             out.push_str("\"\"");
+            out.push_str(&breaks(from, i));
         } else if c[i] == '\'' {
             // A char literal ('x', '\n', '\''), or a lifetime (kept).
             if c.get(i + 1) == Some(&'\\') {
@@ -117,37 +126,44 @@ pub fn strip(src: &str) -> String {
     out
 }
 
-/// Removes every item marked `#[cfg(test)]` (up to its matching `}` or its `;`).
+/// Blanks every item marked `#[cfg(test)]`, keeping its line breaks. The item ends at its first
+/// `;` or `,` outside brackets (a `mod x;`, a field, a statement), at the `}` that closes its
+/// first `{…}` block (a module, function or impl), or before the `}` of the block it is in.
 pub fn drop_test_items(src: &str) -> String {
+    const MARK: &str = "#[cfg(test)]";
     let mut s = src.to_string();
-    while let Some(at) = s.find("#[cfg(test)]") {
-        let rest = &s[at..];
-        let open = rest.find('{');
-        let semi = rest.find(';');
-        let end = match (open, semi) {
-            (Some(o), Some(sc)) if sc < o => at + sc + 1,
-            (Some(o), _) => {
-                let mut depth = 0;
-                let mut end = s.len();
-                for (k, ch) in s[at + o..].char_indices() {
-                    match ch {
-                        '{' => depth += 1,
-                        '}' => {
-                            depth -= 1;
-                            if depth == 0 {
-                                end = at + o + k + 1;
-                                break;
-                            }
-                        }
-                        _ => {}
+    while let Some(at) = s.find(MARK) {
+        let mut depth = 0i32;
+        let mut end = s.len();
+        for (k, ch) in s[at + MARK.len()..].char_indices() {
+            let here = at + MARK.len() + k;
+            match ch {
+                '(' | '[' | '{' => depth += 1,
+                ')' | ']' => depth -= 1,
+                '}' if depth == 0 => {
+                    end = here;
+                    break;
+                }
+                '}' => {
+                    depth -= 1;
+                    if depth == 0 {
+                        end = here + 1;
+                        break;
                     }
                 }
-                end
+                ';' | ',' if depth == 0 => {
+                    end = here + 1;
+                    break;
+                }
+                _ => {}
             }
-            (None, Some(sc)) => at + sc + 1,
-            (None, None) => s.len(),
-        };
-        s.replace_range(at..end, " ");
+        }
+        // Keep the line breaks, so lines still count as in the file.
+        let blank: String = s[at..end]
+            .chars()
+            .map(|c| if c == '\n' { '\n' } else { ' ' })
+            .collect();
+        s.replace_range(at..end, &blank);
     }
     s
 }
@@ -477,4 +493,86 @@ pub fn crate_files(src: &Path) -> Vec<(String, String)> {
     let mut files = Vec::new();
     collect(src, src, &mut files);
     files
+}
+
+/// Every function of `src` (comments, strings and test items removed) longer than `max_lines`,
+/// as `(name, first line, lines)`: from the line of `fn` to the line of its closing brace.
+pub fn long_functions(src: &str, max_lines: usize) -> Vec<(String, usize, usize)> {
+    let clean = drop_test_items(&strip(src));
+    let bytes = clean.as_bytes();
+    let line_of = |at: usize| clean[..at].matches('\n').count() + 1;
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < clean.len() {
+        if !clean.is_char_boundary(i) || !word_at(&clean, i, "fn") {
+            i += 1;
+            continue;
+        }
+        let name: String = clean[i + 2..]
+            .trim_start()
+            .chars()
+            .take_while(|&c| is_ident(c))
+            .collect();
+        // The body opens at the first `{` before any `;` (a trait method without a body ends at
+        // `;`); braces inside the signature (`impl Fn() -> {}`) do not occur in this code base.
+        let rest = &clean[i..];
+        let open = rest.find('{');
+        let semi = rest.find(';');
+        let Some(open) = open.filter(|&o| semi.is_none_or(|s| o < s)) else {
+            i += 2;
+            continue;
+        };
+        let mut depth = 0usize;
+        let mut end = clean.len();
+        for (k, &b) in bytes[i + open..].iter().enumerate() {
+            match b {
+                b'{' => depth += 1,
+                b'}' => {
+                    depth -= 1;
+                    if depth == 0 {
+                        end = i + open + k;
+                        break;
+                    }
+                }
+                _ => {}
+            }
+        }
+        let (first, last) = (line_of(i), line_of(end));
+        if last - first + 1 > max_lines {
+            out.push((name, first, last - first + 1));
+        }
+        // Nested functions are measured too: continue inside the body.
+        i += open + 1;
+    }
+    out
+}
+
+/// The files that are compiled only for tests: declared as `#[cfg(test)] mod name;` by their
+/// parent (`name.rs` or `name/mod.rs` beside a `mod.rs`/`lib.rs`/`main.rs`, or under `a/` for
+/// `a.rs`).
+pub fn test_only_files(files: &[(String, String)]) -> BTreeSet<String> {
+    let mut out = BTreeSet::new();
+    for (file, src) in files {
+        let clean = strip(src);
+        let dir = match file.rsplit_once('/') {
+            Some((d, "mod.rs")) => format!("{d}/"),
+            Some((d, f)) => format!("{d}/{}/", f.trim_end_matches(".rs")),
+            None if file == "lib.rs" || file == "main.rs" => String::new(),
+            None => format!("{}/", file.trim_end_matches(".rs")),
+        };
+        let mut from = 0;
+        while let Some(k) = clean[from..].find("#[cfg(test)]") {
+            let after = clean[from + k + "#[cfg(test)]".len()..].trim_start();
+            let after = after.strip_prefix("pub(crate) ").unwrap_or(after);
+            if let Some(rest) = after.strip_prefix("mod ") {
+                let name: String = rest.chars().take_while(|&c| is_ident(c)).collect();
+                if rest[name.len()..].trim_start().starts_with(';') {
+                    out.insert(format!("{dir}{name}.rs"));
+                    out.insert(format!("{dir}{name}/mod.rs"));
+                }
+            }
+            from += k + 1;
+        }
+    }
+    out
 }

@@ -69,7 +69,7 @@ impl<'s> ContactPlanner<'s> {
     }
     /// Declares every plan's model with these parts instead of the standard ones of the
     /// formulation (`ContactParts::from_formulation(&f).replace("yaw", ...)`, see
-    /// [`parts`]); the formulation's switches still size the model estimate.
+    /// [`parts`](super::parts)); the formulation's switches still size the model estimate.
     pub fn with_parts(mut self, parts: ContactParts) -> Self {
         self.parts = Some(parts);
         self

@@ -15,7 +15,7 @@ pub type ComTriple = ([Var; 3], [Var; 3], [Var; 3]);
 
 /// One named piece of the stage-2 model; every phase defaults to declaring nothing.
 pub trait MotionPart: Send + Sync {
-    /// The part's name in a [`MotionParts`] list.
+    /// The part's name in a [`MotionParts`](super::MotionParts) list.
     fn name(&self) -> &str;
     /// Whole-trajectory variables and rows (phase 1).
     fn declare(&self, _cx: &mut MotionContext) -> Result<(), PlannerError> {

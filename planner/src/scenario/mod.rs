@@ -285,151 +285,17 @@ impl Scenario {
         let name = json::name(top.req("name")?, "name")?;
         let description = optional_string(&top, "description")?;
         let source = optional_string(&top, "source")?;
-        let generator = top.opt("generator").cloned();
-        if let Some(g) = &generator {
-            if !g.is_object() {
-                return Err(json::invalid(
-                    "generator",
-                    format!(
-                        "expected an object (family, seed, params), found {}",
-                        json::describe(g)
-                    ),
-                ));
-            }
-        }
-
+        let generator = read_generator(&top)?;
         let (robot, robot_preset) = robot_from_value(top.req("robot")?, base_dir)?;
         limits::check_count("robot.legs", "legs", robot.num_legs(), limits::MAX_LEGS)?;
-        let friction = json::positive(top.req("friction")?, "friction")?;
-        if friction > MAX_FRICTION {
-            return Err(PlannerError::InvalidField {
-                field: "friction".into(),
-                message: format!(
-                    "μ = {friction} is not a friction coefficient (0 < μ ≤ {MAX_FRICTION})"
-                ),
-            });
-        }
-        let friction_edges = match top.opt("friction_edges") {
-            None => DEFAULT_FRICTION_EDGES,
-            Some(v) => {
-                let n = json::integer(v, "friction_edges")?;
-                if n < 3 {
-                    return Err(json::invalid(
-                        "friction_edges",
-                        format!("must be >= 3, found {n}"),
-                    ));
-                }
-                let n = usize::try_from(n).unwrap_or(usize::MAX);
-                limits::check_count(
-                    "friction_edges",
-                    "friction-cone edges",
-                    n,
-                    limits::MAX_FRICTION_EDGES,
-                )?;
-                n
-            }
-        };
-
-        let terrain = top.opt("terrain");
-        let regions_json = match (top.opt("regions"), terrain) {
-            (Some(v), _) => json::array(v, "regions")?,
-            (None, Some(_)) => &[],
-            (None, None) => {
-                return Err(json::invalid(
-                    "regions",
-                    "missing field (give \"regions\" or \"terrain\")",
-                ))
-            }
-        };
-        if regions_json.is_empty() && terrain.is_none() {
-            return Err(json::invalid("regions", "at least one region is required"));
-        }
-        limits::check_count(
-            "regions",
-            "regions",
-            regions_json.len(),
-            limits::MAX_REGIONS,
-        )?;
-        let mut regions: Vec<Region> = Vec::with_capacity(regions_json.len());
-        for (i, rv) in regions_json.iter().enumerate() {
-            let rpath = json::index("regions", i);
-            let r = Obj::new(rv, &rpath, &["name", "vertices", "friction"])?;
-            let rname = json::name(r.req("name")?, &r.path_of("name"))?;
-            if let Some(j) = regions.iter().position(|q| q.name() == rname) {
-                return Err(json::invalid(
-                    &r.path_of("name"),
-                    format!("duplicate region name {rname:?} (also regions[{j}])"),
-                ));
-            }
-            let vpath = r.path_of("vertices");
-            let vjson = json::array(r.req("vertices")?, &vpath)?;
-            limits::check_count(&vpath, "vertices", vjson.len(), limits::MAX_VERTICES)?;
-            let vertices = vjson
-                .iter()
-                .enumerate()
-                .map(|(k, v)| json::point::<3>(v, &json::index(&vpath, k)))
-                .collect::<Result<Vec<_>, _>>()?;
-            let rfriction = match r.opt("friction") {
-                None => None,
-                Some(v) => Some(json::positive(v, &r.path_of("friction"))?),
-            };
-            regions.push(Region::build(&rpath, rname, vertices, rfriction)?);
-        }
-        // A height map resolves into ordinary regions here (crate::terrain).
-        if let Some(tv) = terrain {
-            let spec = crate::terrain::TerrainSpec::from_value(tv, "terrain", base_dir)?;
-            for r in spec.regions()? {
-                if let Some(j) = regions.iter().position(|q| q.name() == r.name()) {
-                    return Err(json::invalid(
-                        &format!("regions[{j}].name"),
-                        format!(
-                            "{:?} is also the name of a region extracted from the terrain",
-                            r.name()
-                        ),
-                    ));
-                }
-                regions.push(r);
-            }
-        }
-
-        let s = Obj::new(top.req("start")?, "start", &["position", "yaw", "feet"])?;
-        let start_pose = pose(&s)?;
-        let feet = match s.opt("feet") {
-            None => None,
-            Some(v) => Some(explicit_feet(v, &s.path_of("feet"), &robot)?),
-        };
-        let start = Start {
-            pose: start_pose,
-            feet,
-        };
-
+        let (friction, friction_edges) = read_friction(&top)?;
+        let regions = read_regions(&top, base_dir)?;
+        let start = read_start(&top, &robot)?;
         let g = Obj::new(top.req("goal")?, "goal", &["position", "yaw"])?;
         let goal = pose(&g)?;
 
-        let h = Obj::new(top.req("horizon")?, "horizon", &["steps", "plans"])?;
-        let steps = json::integer(h.req("steps")?, "horizon.steps")?;
-        let plans = match h.opt("plans") {
-            None => 1,
-            Some(v) => json::integer(v, "horizon.plans")?,
-        };
-        // Saturate: anything beyond usize is beyond the limits checked next.
-        let to_usize = |n: u64| usize::try_from(n).unwrap_or(usize::MAX);
-        let horizon = Horizon {
-            steps: to_usize(steps),
-            plans: to_usize(plans),
-        };
-        check_horizon(&horizon, &robot)?;
-
-        let contact: ContactSettings = match top.opt("contact") {
-            None => ContactSettings::default(),
-            Some(v) => settings::from_value(v, "contact")?,
-        };
-        contact.validate("contact")?;
-        let motion: MotionSettings = match top.opt("motion") {
-            None => MotionSettings::default(),
-            Some(v) => settings::from_value(v, "motion")?,
-        };
-        motion.validate("motion")?;
+        let horizon = read_horizon(&top, &robot)?;
+        let (contact, motion) = read_settings(&top)?;
         check_work(&robot, &regions, &horizon, &contact, &motion)?;
 
         let (start_stance, start_regions) = resolve_start(&robot, &regions, &start)?;
@@ -728,6 +594,171 @@ impl<'de> Deserialize<'de> for Scenario {
         let value = Value::deserialize(deserializer)?;
         Scenario::from_json_value(&value).map_err(serde::de::Error::custom)
     }
+}
+
+/// `generator`: the object a generated scenario records (family, seed, params), if any.
+fn read_generator(top: &Obj<'_>) -> Result<Option<Value>, PlannerError> {
+    let generator = top.opt("generator").cloned();
+    if let Some(g) = &generator {
+        if !g.is_object() {
+            return Err(json::invalid(
+                "generator",
+                format!(
+                    "expected an object (family, seed, params), found {}",
+                    json::describe(g)
+                ),
+            ));
+        }
+    }
+    Ok(generator)
+}
+
+/// `friction` (0 < μ ≤ [`MAX_FRICTION`]) and `friction_edges` (3 to the limit).
+fn read_friction(top: &Obj<'_>) -> Result<(f64, usize), PlannerError> {
+    let friction = json::positive(top.req("friction")?, "friction")?;
+    if friction > MAX_FRICTION {
+        return Err(PlannerError::InvalidField {
+            field: "friction".into(),
+            message: format!(
+                "μ = {friction} is not a friction coefficient (0 < μ ≤ {MAX_FRICTION})"
+            ),
+        });
+    }
+    let friction_edges = match top.opt("friction_edges") {
+        None => DEFAULT_FRICTION_EDGES,
+        Some(v) => {
+            let n = json::integer(v, "friction_edges")?;
+            if n < 3 {
+                return Err(json::invalid(
+                    "friction_edges",
+                    format!("must be >= 3, found {n}"),
+                ));
+            }
+            let n = usize::try_from(n).unwrap_or(usize::MAX);
+            limits::check_count(
+                "friction_edges",
+                "friction-cone edges",
+                n,
+                limits::MAX_FRICTION_EDGES,
+            )?;
+            n
+        }
+    };
+    Ok((friction, friction_edges))
+}
+
+/// `regions` and the regions extracted from `terrain` (names unique across both).
+fn read_regions(top: &Obj<'_>, base_dir: Option<&Path>) -> Result<Vec<Region>, PlannerError> {
+    let terrain = top.opt("terrain");
+    let regions_json = match (top.opt("regions"), terrain) {
+        (Some(v), _) => json::array(v, "regions")?,
+        (None, Some(_)) => &[],
+        (None, None) => {
+            return Err(json::invalid(
+                "regions",
+                "missing field (give \"regions\" or \"terrain\")",
+            ))
+        }
+    };
+    if regions_json.is_empty() && terrain.is_none() {
+        return Err(json::invalid("regions", "at least one region is required"));
+    }
+    limits::check_count(
+        "regions",
+        "regions",
+        regions_json.len(),
+        limits::MAX_REGIONS,
+    )?;
+    let mut regions: Vec<Region> = Vec::with_capacity(regions_json.len());
+    for (i, rv) in regions_json.iter().enumerate() {
+        let rpath = json::index("regions", i);
+        let r = Obj::new(rv, &rpath, &["name", "vertices", "friction"])?;
+        let rname = json::name(r.req("name")?, &r.path_of("name"))?;
+        if let Some(j) = regions.iter().position(|q| q.name() == rname) {
+            return Err(json::invalid(
+                &r.path_of("name"),
+                format!("duplicate region name {rname:?} (also regions[{j}])"),
+            ));
+        }
+        let vpath = r.path_of("vertices");
+        let vjson = json::array(r.req("vertices")?, &vpath)?;
+        limits::check_count(&vpath, "vertices", vjson.len(), limits::MAX_VERTICES)?;
+        let vertices = vjson
+            .iter()
+            .enumerate()
+            .map(|(k, v)| json::point::<3>(v, &json::index(&vpath, k)))
+            .collect::<Result<Vec<_>, _>>()?;
+        let rfriction = match r.opt("friction") {
+            None => None,
+            Some(v) => Some(json::positive(v, &r.path_of("friction"))?),
+        };
+        regions.push(Region::build(&rpath, rname, vertices, rfriction)?);
+    }
+    // A height map resolves into ordinary regions here (crate::terrain).
+    if let Some(tv) = terrain {
+        let spec = crate::terrain::TerrainSpec::from_value(tv, "terrain", base_dir)?;
+        for r in spec.regions()? {
+            if let Some(j) = regions.iter().position(|q| q.name() == r.name()) {
+                return Err(json::invalid(
+                    &format!("regions[{j}].name"),
+                    format!(
+                        "{:?} is also the name of a region extracted from the terrain",
+                        r.name()
+                    ),
+                ));
+            }
+            regions.push(r);
+        }
+    }
+    Ok(regions)
+}
+
+/// `start`: the trunk pose and, if given, the feet.
+fn read_start(top: &Obj<'_>, robot: &Robot) -> Result<Start, PlannerError> {
+    let s = Obj::new(top.req("start")?, "start", &["position", "yaw", "feet"])?;
+    let start_pose = pose(&s)?;
+    let feet = match s.opt("feet") {
+        None => None,
+        Some(v) => Some(explicit_feet(v, &s.path_of("feet"), robot)?),
+    };
+    let start = Start {
+        pose: start_pose,
+        feet,
+    };
+    Ok(start)
+}
+
+/// `horizon`: steps per plan and plans, checked against the robot and the limits.
+fn read_horizon(top: &Obj<'_>, robot: &Robot) -> Result<Horizon, PlannerError> {
+    let h = Obj::new(top.req("horizon")?, "horizon", &["steps", "plans"])?;
+    let steps = json::integer(h.req("steps")?, "horizon.steps")?;
+    let plans = match h.opt("plans") {
+        None => 1,
+        Some(v) => json::integer(v, "horizon.plans")?,
+    };
+    // Saturate: anything beyond usize is beyond the limits checked next.
+    let to_usize = |n: u64| usize::try_from(n).unwrap_or(usize::MAX);
+    let horizon = Horizon {
+        steps: to_usize(steps),
+        plans: to_usize(plans),
+    };
+    check_horizon(&horizon, robot)?;
+    Ok(horizon)
+}
+
+/// `contact` and `motion`: the settings of both stages (defaults for missing keys), validated.
+fn read_settings(top: &Obj<'_>) -> Result<(ContactSettings, MotionSettings), PlannerError> {
+    let contact: ContactSettings = match top.opt("contact") {
+        None => ContactSettings::default(),
+        Some(v) => settings::from_value(v, "contact")?,
+    };
+    contact.validate("contact")?;
+    let motion: MotionSettings = match top.opt("motion") {
+        None => MotionSettings::default(),
+        Some(v) => settings::from_value(v, "motion")?,
+    };
+    motion.validate("motion")?;
+    Ok((contact, motion))
 }
 
 fn optional_string(obj: &Obj<'_>, key: &str) -> Result<Option<String>, PlannerError> {

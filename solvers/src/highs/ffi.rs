@@ -241,7 +241,7 @@ impl Compressed {
     }
 }
 
-/// One HiGHS instance and the model it holds. See the [module docs](self) for the conventions.
+/// One HiGHS instance and the model it holds. See the module docs of `highs/ffi.rs` for the conventions.
 ///
 /// ```
 /// use solvers::highs::{HighsModel, ModelStatus};

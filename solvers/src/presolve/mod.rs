@@ -140,7 +140,6 @@ pub fn presolve(
     settings: &PresolveSettings,
 ) -> Result<PresolveReport, Infeasible> {
     let mut report = PresolveReport::default();
-    let n = lowered.columns.len();
     let integral: Vec<bool> = lowered
         .columns
         .iter()
@@ -153,27 +152,7 @@ pub fn presolve(
         .collect();
     let lo0: Vec<f64> = lowered.columns.iter().map(|c| c.lo).collect();
     let hi0: Vec<f64> = lowered.columns.iter().map(|c| c.hi).collect();
-    let (mut lo, mut hi) = (lo0.clone(), hi0.clone());
-    for j in 0..n {
-        if integral[j] {
-            (lo[j], hi[j]) = round_integral(lo[j], hi[j]);
-        }
-        if lo[j].is_nan() || hi[j].is_nan() || lo[j] > hi[j] {
-            return Err(Infeasible {
-                reason: format!(
-                    "column `{}` has empty bounds [{}, {}]",
-                    lowered.columns[j].name, lo[j], hi[j]
-                ),
-            });
-        }
-    }
-    for r in &lowered.rows {
-        if r.lo > r.hi || r.lo.is_nan() || r.hi.is_nan() {
-            return Err(Infeasible {
-                reason: format!("row `{}` has sides [{}, {}]", r.origin, r.lo, r.hi),
-            });
-        }
-    }
+    let (mut lo, mut hi) = rounded_bounds(lowered, &integral)?;
     let prop = Propagator::new(lowered);
     let budget = settings.budget(prop.nnz());
     let mut work = 0usize;
@@ -209,7 +188,59 @@ pub fn presolve(
     report.rounds = rounds;
     report.work = work;
 
-    // Write the bounds back.
+    write_back(lowered, (&lo, &hi), (&lo0, &hi0), &binary, &mut report);
+    if settings.coefficient_tightening {
+        for r in &mut lowered.rows {
+            report.coefficients_tightened += coefficients::tighten_row(r, &lo, &hi, &integral);
+        }
+    }
+
+    if settings.remove_redundant {
+        drop_redundant_sides(lowered, &lo, &hi, &mut report);
+    }
+    Ok(report)
+}
+
+/// The column bounds, integral ones rounded inward; [`Infeasible`] for an empty or NaN column
+/// range or row sides.
+fn rounded_bounds(
+    lowered: &Lowered,
+    integral: &[bool],
+) -> Result<(Vec<f64>, Vec<f64>), Infeasible> {
+    let mut lo: Vec<f64> = lowered.columns.iter().map(|c| c.lo).collect();
+    let mut hi: Vec<f64> = lowered.columns.iter().map(|c| c.hi).collect();
+    for j in 0..lo.len() {
+        if integral[j] {
+            (lo[j], hi[j]) = round_integral(lo[j], hi[j]);
+        }
+        if lo[j].is_nan() || hi[j].is_nan() || lo[j] > hi[j] {
+            return Err(Infeasible {
+                reason: format!(
+                    "column `{}` has empty bounds [{}, {}]",
+                    lowered.columns[j].name, lo[j], hi[j]
+                ),
+            });
+        }
+    }
+    for r in &lowered.rows {
+        if r.lo > r.hi || r.lo.is_nan() || r.hi.is_nan() {
+            return Err(Infeasible {
+                reason: format!("row `{}` has sides [{}, {}]", r.origin, r.lo, r.hi),
+            });
+        }
+    }
+    Ok((lo, hi))
+}
+
+/// Writes the propagated bounds `(lo, hi)` into the columns and counts what changed against the
+/// original `(lo0, hi0)`.
+fn write_back(
+    lowered: &mut Lowered,
+    (lo, hi): (&[f64], &[f64]),
+    (lo0, hi0): (&[f64], &[f64]),
+    binary: &[bool],
+    report: &mut PresolveReport,
+) {
     for (j, c) in lowered.columns.iter_mut().enumerate() {
         if lo[j] > lo0[j] {
             report.bounds_tightened += 1;
@@ -223,36 +254,35 @@ pub fn presolve(
         c.lo = lo[j];
         c.hi = hi[j];
     }
+}
 
-    if settings.coefficient_tightening {
-        for r in &mut lowered.rows {
-            report.coefficients_tightened += coefficients::tighten_row(r, &lo, &hi, &integral);
+/// Drops the row sides the bounds `(lo, hi)` imply, and the rows left with none.
+fn drop_redundant_sides(
+    lowered: &mut Lowered,
+    lo: &[f64],
+    hi: &[f64],
+    report: &mut PresolveReport,
+) {
+    let mut kept = Vec::with_capacity(lowered.rows.len());
+    for mut r in std::mem::take(&mut lowered.rows) {
+        let cols: Vec<usize> = r.coeffs.iter().map(|&(j, _)| j).collect();
+        let vals: Vec<f64> = r.coeffs.iter().map(|&(_, a)| a).collect();
+        let act = propagator::activity(&cols, &vals, lo, hi);
+        let mut dropped = 0;
+        if r.lo.is_finite() && act.min_activity() >= r.lo {
+            r.lo = f64::NEG_INFINITY;
+            dropped += 1;
+        }
+        if r.hi.is_finite() && act.max_activity() <= r.hi {
+            r.hi = f64::INFINITY;
+            dropped += 1;
+        }
+        if r.lo == f64::NEG_INFINITY && r.hi == f64::INFINITY {
+            report.rows_redundant += 1;
+        } else {
+            report.sides_dropped += dropped;
+            kept.push(r);
         }
     }
-
-    if settings.remove_redundant {
-        let mut kept = Vec::with_capacity(lowered.rows.len());
-        for mut r in std::mem::take(&mut lowered.rows) {
-            let cols: Vec<usize> = r.coeffs.iter().map(|&(j, _)| j).collect();
-            let vals: Vec<f64> = r.coeffs.iter().map(|&(_, a)| a).collect();
-            let act = propagator::activity(&cols, &vals, &lo, &hi);
-            let mut dropped = 0;
-            if r.lo.is_finite() && act.min_activity() >= r.lo {
-                r.lo = f64::NEG_INFINITY;
-                dropped += 1;
-            }
-            if r.hi.is_finite() && act.max_activity() <= r.hi {
-                r.hi = f64::INFINITY;
-                dropped += 1;
-            }
-            if r.lo == f64::NEG_INFINITY && r.hi == f64::INFINITY {
-                report.rows_redundant += 1;
-            } else {
-                report.sides_dropped += dropped;
-                kept.push(r);
-            }
-        }
-        lowered.rows = kept;
-    }
-    Ok(report)
+    lowered.rows = kept;
 }

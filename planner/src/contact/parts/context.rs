@@ -10,7 +10,7 @@ use modeling::{sum, LinExpr, Model, QuadExpr, Var};
 
 /// One named piece of the stage-1 model.
 pub trait ContactPart: Send + Sync {
-    /// The part's name in a [`ContactParts`] list (`yaw`, `gait`, ...).
+    /// The part's name in a [`ContactParts`](super::ContactParts) list (`yaw`, `gait`, ...).
     fn name(&self) -> &str;
     /// Declares the part's variables, constraints and objective terms into `cx`.
     fn declare(&self, cx: &mut ContactContext) -> Result<(), PlannerError>;

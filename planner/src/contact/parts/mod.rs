@@ -3,7 +3,7 @@
 //! A [`ContactPart`] declares one piece of the model of FORMULATION.md §2.3–§2.4 into a
 //! [`ContactContext`], which holds the model and every variable the parts declared so far, with
 //! typed accessors (`cos(b)`, `trunk_at(j)`, `nominal_foot(b, l)`, `dz(i)`, `gait()`, ...). A
-//! [`ContactParts`] is the ordered list of parts that builds a [`ContactModel`]; a user replaces,
+//! [`ContactParts`] is the ordered list of parts that builds a [`ContactModel`](super::ContactModel); a user replaces,
 //! removes or inserts parts by name, so writing a new formulation means writing the one part that
 //! differs, not copying the model.
 //!
@@ -23,9 +23,9 @@
 //! | `gait` | [`GaitPart`] | S14–S16, S18 and the terrain term of J₁ (matrix or patterns) |
 //! | `objective` | [`ObjectivePart`] | J₁: goal, relative, `q_t Σ t`, the terrain term; minimise |
 //!
-//! Today's switches of [`ContactFormulation`] (σ² exact, Σβ = δ, phase windows, segment
+//! Today's switches of [`ContactFormulation`](super::ContactFormulation) (σ² exact, Σβ = δ, phase windows, segment
 //! formulation, gait encoding, pruning) are the settings of these parts. A part that needs a
-//! variable another part declares gets a [`PlannerError::InvalidField`] naming both parts when
+//! variable another part declares gets a [`PlannerError::InvalidField`](crate::PlannerError::InvalidField) naming both parts when
 //! that part was removed or runs later — never a panic.
 
 mod context;
