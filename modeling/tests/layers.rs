@@ -3,8 +3,8 @@
 //! other in a circle.
 //!
 //! The import graph is `tests/support/import_graph.rs`'s (shared with the workspace-wide
-//! `tests/import_circles.rs`): an import is any `crate::…`, `super::…` or `self::…` path, and a
-//! path through a child module the file declares; outside `#[cfg(test)]` items, comments and
+//! `tests/import_circles.rs`): an import is any `crate::…`, `super::…` or `self::…` path, and
+//! a path through a child module the file declares; outside `#[cfg(test)]` items, comments and
 //! string literals. A path resolves to the file of the longest module prefix it names, so
 //! importing an item that a `mod.rs` re-exports is an import of that `mod.rs` (and a child that
 //! imports its parent's re-exports is a circle).

@@ -15,7 +15,8 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
-/// Module path of a file: `lib.rs` / `main.rs` → [], `a.rs` / `a/mod.rs` → [a], `a/b.rs` → [a, b].
+/// Module path of a file: `lib.rs` / `main.rs` → [], `a.rs` / `a/mod.rs` → [a],
+/// `a/b.rs` → [a, b].
 pub fn module_path(file: &str) -> Vec<String> {
     let no_ext = file.trim_end_matches(".rs");
     let mut parts: Vec<String> = no_ext.split('/').map(str::to_string).collect();

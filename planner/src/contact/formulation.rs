@@ -23,9 +23,9 @@ pub struct ContactFormulation {
     pub no_empty_phases: bool,
     /// Formulation of the sin/cos segment selections.
     pub segments: SegmentFormulation,
-    /// Per-step region pruning by reachability ([`Reachability`](super::Reachability)): a step gets a region binary
-    /// only for the regions it can reach within the horizon (none when one is left), and its
-    /// position bounds come from those regions. Exact (same feasible plans); off = every step gets
+    /// Per-step region pruning by reachability ([`Reachability`](super::Reachability)): a step
+    /// gets a region binary only for the regions it can reach within the horizon (none when one
+    /// is left), and its position bounds come from those regions. Exact (same feasible plans); off = every step gets
     /// a binary for every region and the bounds of the whole map.
     /// It assumes the reach, shape, yaw-rate and step-height rows (S9–S12) stay in the model: a
     /// customization that removes them must turn pruning off.

@@ -6,8 +6,8 @@ use modeling::SolveError;
 /// Backend name.
 pub const NAME: &str = "outer-approximation";
 
-/// Settings of [`OuterApproximation`](super::OuterApproximation), the default documented on each field and checked once by
-/// [`OaSettings::validate`] when a solve starts. Gaps, limits and verbosity come from
+/// Settings of [`OuterApproximation`](super::OuterApproximation), the default documented on
+/// each field and checked once by [`OaSettings::validate`] when a solve starts. Gaps, limits and verbosity come from
 /// [`Options`](modeling::Options).
 #[derive(Clone, Debug, PartialEq)]
 pub struct OaSettings {
@@ -18,7 +18,8 @@ pub struct OaSettings {
     /// A nonlinear term violated by more than this (relative) at the master point gets a cut
     /// (finite, ≥ 0). Default 1e-7.
     pub cut_tol: f64,
-    /// Tolerance of [`Model::check`](modeling::Model::check) for incumbents (in `[1e-12, 1e-2]`). Default 1e-6.
+    /// Tolerance of [`Model::check`](modeling::Model::check) for incumbents (in
+    /// `[1e-12, 1e-2]`). Default 1e-6.
     pub check_tol: f64,
     /// Linearise squares of one integer column with at most this many integer steps exactly by
     /// secants (0 = never). Default 64.
