@@ -46,8 +46,9 @@
 //!   [`Implication`] (big-M derived one-sidedly from bounds), [`SegmentSelection`] (big-M or
 //!   convex-combination formulation), [`Product`] (exact `binary × binary`, `binary × bounded`),
 //!   [`IntegerSquare`] (exact `e²` of an integer-valued `e` by secant rows). A new one is one
-//!   file there and one registration: a [`ConstraintKind`] variant and its arm in
-//!   [`ConstraintKind::view`].
+//!   file implementing [`Reformulation`] — in `reform/` or in your own crate, its rows marked
+//!   [`Pass::Other`] — and one registration, [`Model::add_reformulation`], which creates its
+//!   auxiliary variables in the [`VarStore`] (see `tests/reformulations/custom.rs`, `t = |x|`).
 //! - Lowering (`lower/`): [`Lowered`] rows/cones with [`Provenance`], then [`MilpForm`] (HiGHS
 //!   shape) or [`ConicForm`] (Clarabel shape).
 //! - Canonical text dumps ([`Model::dump`], [`MilpForm::dump`], [`ConicForm::dump`]) for snapshot

@@ -57,9 +57,10 @@ impl VarStore {
         }
     }
 
-    /// Adds a variable created by `origin` (`None` for the user's own). Binary bounds are
-    /// intersected with [0, 1]; integer bounds are rounded inward.
-    pub(crate) fn add(
+    /// Adds a variable created by `origin` (`None` for the user's own; a reformulation's
+    /// auxiliary variable names its declaration). Binary bounds are intersected with [0, 1];
+    /// integer bounds are rounded inward. Fails on a duplicate or empty name and on bad bounds.
+    pub fn add(
         &mut self,
         name: String,
         kind: VarKind,
@@ -174,8 +175,9 @@ impl VarStore {
             .unwrap_or((f64::NAN, f64::NAN))
     }
 
-    /// Fails unless `v` is a variable of this store.
-    pub(crate) fn own(&self, v: Var, context: &str) -> Result<()> {
+    /// Fails unless `v` is a variable of this store ([`ModelError::ForeignVariable`] naming
+    /// `context`).
+    pub fn own(&self, v: Var, context: &str) -> Result<()> {
         if v.model != self.id || v.index() >= self.vars.len() {
             return Err(ModelError::ForeignVariable {
                 context: context.to_string(),

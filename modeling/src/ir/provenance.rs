@@ -22,6 +22,10 @@ pub enum Pass {
     Bound,
     /// A cone constraint.
     Cone,
+    /// A reformulation declared outside this crate ([`Model::add_reformulation`]), by its name.
+    ///
+    /// [`Model::add_reformulation`]: crate::Model::add_reformulation
+    Other(&'static str),
 }
 
 impl Pass {
@@ -35,6 +39,7 @@ impl Pass {
             Pass::IntegerSquare => "integer-square",
             Pass::Bound => "bound",
             Pass::Cone => "cone",
+            Pass::Other(name) => name,
         }
     }
 }

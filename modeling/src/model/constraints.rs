@@ -7,11 +7,12 @@
 //! arms of [`ConstraintView`] only, so they never name a reformulation.
 
 use crate::algebra::constraint::{Cone, LinearConstraint};
+use crate::reform::custom::Custom;
 use crate::reform::implication::Implication;
 use crate::reform::integer_square::IntegerSquare;
 use crate::reform::product::Product;
+use crate::reform::reformulation::Reformulation;
 use crate::reform::segment::SegmentSelection;
-use crate::reform::Reformulation;
 
 /// Handle of a constraint in its model.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -39,6 +40,10 @@ pub enum ConstraintKind {
     Product(Product),
     /// `τ = e²` for an integer-valued `e`, by exact secant rows.
     IntegerSquare(IntegerSquare),
+    /// A reformulation declared outside this crate ([`Model::add_reformulation`]).
+    ///
+    /// [`Model::add_reformulation`]: crate::Model::add_reformulation
+    Custom(Custom),
 }
 
 /// A constraint seen by what every consumer needs to tell apart: a linear range, a cone, or a
@@ -63,6 +68,7 @@ impl ConstraintKind {
             ConstraintKind::Segment(r) => ConstraintView::Reformulation(r),
             ConstraintKind::Product(r) => ConstraintView::Reformulation(r),
             ConstraintKind::IntegerSquare(r) => ConstraintView::Reformulation(r),
+            ConstraintKind::Custom(r) => ConstraintView::Reformulation(r),
         }
     }
     /// The reformulation, if the constraint is one.

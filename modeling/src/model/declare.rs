@@ -9,9 +9,11 @@ use crate::algebra::constraint::{Cone, LinearConstraint};
 use crate::algebra::expr::LinExpr;
 use crate::algebra::variable::Var;
 use crate::error::{ModelError, Result};
+use crate::reform::custom::Custom;
 use crate::reform::implication::{Activation, Implication};
 use crate::reform::integer_square::IntegerSquare;
 use crate::reform::product::Product;
+use crate::reform::reformulation::Reformulation;
 use crate::reform::segment::{Segment, SegmentFormulation, SegmentSelection};
 use crate::store::{check_name, VarStore};
 
@@ -159,6 +161,27 @@ impl Model {
             |imp| ConstraintKind::Implication(imp.clone()),
         )
         .map(|(id, _)| id)
+    }
+
+    /// A reformulation of your own: `build` validates the declaration, creates its auxiliary
+    /// variables in the store (with [`VarStore::add`], origin = `name`) and returns it; the
+    /// model then lowers, checks and dumps it through its [`Reformulation`] implementation, like
+    /// the built-in ones. Its rows carry [`Pass::Other`](crate::Pass::Other) (or whatever
+    /// [`Reformulation::pass`] says). When `build` fails, the variables it created are removed
+    /// again. Returns the constraint and (a clone of) the reformulation.
+    ///
+    /// [`VarStore::add`]: crate::VarStore::add
+    pub fn add_reformulation<R>(
+        &mut self,
+        name: impl Into<String>,
+        build: impl FnOnce(&mut VarStore, &str) -> Result<R>,
+    ) -> Result<(ConstraintId, R)>
+    where
+        R: Reformulation + Clone + std::fmt::Debug + Send + Sync + 'static,
+    {
+        self.declare(name.into(), build, |r| {
+            ConstraintKind::Custom(Custom::new(r.clone()))
+        })
     }
 
     /// A piecewise-linear function `y = m_k x + n_k` on segment `k`, with one binary per segment

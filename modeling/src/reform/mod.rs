@@ -12,17 +12,21 @@
 //! | [`product`] | `w = a·b`, `a` binary, `b` binary or bounded | AND rows / McCormick rows |
 //! | [`integer_square`] | `τ = e²`, `e` integer-valued in `[L, U]` | secant rows |
 //!
-//! A new reformulation is one more file here and one registration: a variant of
-//! [`ConstraintKind`](crate::ConstraintKind) and its arm in `ConstraintKind::view` (and a
-//! [`Pass`] variant naming it in provenance).
+//! A new reformulation is one file implementing [`Reformulation`] (here or in the user's own
+//! crate, with [`Pass::Other`](crate::Pass::Other) naming it in provenance) and one
+//! registration: [`Model::add_reformulation`](crate::Model::add_reformulation), which creates
+//! its auxiliary variables and keeps it as a [`custom::Custom`]. The built-in bridges above
+//! also have a variant of [`ConstraintKind`](crate::ConstraintKind) (for their typed accessors)
+//! and a [`Pass`] of their own.
 //!
 //! [`Pass`]: crate::Pass
 
+pub mod custom;
 pub mod implication;
 pub mod integer_square;
 mod interval;
 pub mod product;
-mod reformulation;
+pub(crate) mod reformulation;
 pub mod segment;
 
 pub use reformulation::Reformulation;

@@ -3,6 +3,7 @@
 //! out as text, compared with an inline expected string; then the reformulation's own
 //! `violation` through `Model::check` at points that keep and break the declared meaning.
 
+mod custom;
 mod implication;
 mod integer_square;
 mod product;
