@@ -55,7 +55,7 @@ use std::error::Error;
 
 #[path = "paper_eq7/comparison.rs"]
 pub mod comparison;
-pub use comparison::{export, run};
+pub use comparison::{export, run, run_with_steps};
 
 fn invalid(message: String) -> PlannerError {
     PlannerError::InvalidField {

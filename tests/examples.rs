@@ -297,7 +297,8 @@ mod paper_eq7;
 /// both gait encodings (same optimum); the standard S7 trunk does not, and the optimum moves.
 #[test]
 fn paper_eq7_trunk_is_the_mean_of_the_support_feet() {
-    let s = paper_eq7::run().expect("paper_eq7 runs");
+    // One block of 4 movable steps (the example itself and the README's table use 8).
+    let s = paper_eq7::run_with_steps(4).expect("paper_eq7 runs");
     let labels: Vec<&str> = s.variants.iter().map(|v| v.label.as_str()).collect();
     assert_eq!(
         labels,
@@ -312,7 +313,7 @@ fn paper_eq7_trunk_is_the_mean_of_the_support_feet() {
     );
     for v in &s.variants {
         assert_eq!(v.violations, 0, "{}", v.label);
-        assert_eq!(v.trunk_vs_support.len(), 8, "{}", v.label);
+        assert_eq!(v.trunk_vs_support.len(), 4, "{}", v.label);
         if v.eq7 {
             assert!(v.products > 0, "{}", v.label);
             for (j, (p, mean)) in v.trunk_vs_support.iter().enumerate() {

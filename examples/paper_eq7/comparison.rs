@@ -62,8 +62,13 @@ fn gait_of(cm: &ContactModel, sol: &modeling::Solution, legs: &[String]) -> Stri
     groups.join(" ")
 }
 
-fn solve(name: &str, gait: GaitEncoding, eq7: bool) -> Result<Variant, Box<dyn Error>> {
-    let s = scenario(name, 8)?;
+fn solve(
+    name: &str,
+    steps: usize,
+    gait: GaitEncoding,
+    eq7: bool,
+) -> Result<Variant, Box<dyn Error>> {
+    let s = scenario(name, steps)?;
     let fm = formulation(gait);
     let parts = if eq7 {
         paper_eq7_parts(&fm)?
@@ -116,6 +121,12 @@ fn solve(name: &str, gait: GaitEncoding, eq7: bool) -> Result<Variant, Box<dyn E
 
 /// Solves the six variants.
 pub fn run() -> Result<Summary, Box<dyn Error>> {
+    run_with_steps(8)
+}
+
+/// [`run`] with `steps` movable steps (a multiple of 4) instead of 8: `make test` uses 4, where
+/// each eq. 7 model solves in a fraction of the 8-step time.
+pub fn run_with_steps(steps: usize) -> Result<Summary, Box<dyn Error>> {
     let mut variants = Vec::new();
     for (name, gait) in [
         ("flat", GaitEncoding::Patterns),
@@ -123,7 +134,7 @@ pub fn run() -> Result<Summary, Box<dyn Error>> {
         ("steps", GaitEncoding::Patterns),
     ] {
         for eq7 in [false, true] {
-            variants.push(solve(name, gait, eq7)?);
+            variants.push(solve(name, steps, gait, eq7)?);
         }
     }
     Ok(Summary { variants })
