@@ -6,7 +6,7 @@ SHELL := /bin/bash
 CARGO ?= cargo
 PACKAGES := cmake libclang-dev g++
 
-.PHONY: test demo deps lint bench campaign viewer test-viewer viewer-check chromium test-python python-check python-env tools test-setup campaign-ray scip-env
+.PHONY: test cargo-test demo deps lint bench campaign viewer test-viewer viewer-check chromium test-python python-check python-env tools test-setup campaign-ray scip-env
 
 deps:
 	@missing=""; \
@@ -36,8 +36,13 @@ deps:
 # the Python package (pytest, including the Ray campaign on a local two-CPU Ray instance).
 # `viewer` runs first so that the strider binary the tests build embeds the 3-D viewer.
 test: deps tools viewer chromium
+	$(MAKE) --no-print-directory -j2 --output-sync=target cargo-test python-env
+	$(MAKE) --no-print-directory -j2 --output-sync=target viewer-check python-check
+
+# The Rust tests of `make test`. The Python environment (downloads) is set up beside them, and the
+# viewer's and the Python package's checks run side by side after them (2 jobs).
+cargo-test:
 	$(CARGO) test --workspace --release
-	$(MAKE) --no-print-directory viewer-check python-check
 
 demo: deps
 	$(CARGO) run --release -- plan scenarios/steps.json --out out/steps
