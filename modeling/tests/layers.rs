@@ -12,7 +12,7 @@
 #[path = "../../tests/support/import_graph.rs"]
 mod import_graph;
 
-use import_graph::{collect, find_cycle, import_graph};
+use import_graph::{circles, collect, import_graph};
 use std::path::Path;
 
 /// The layer of every file, by path prefix under `src/` (first match wins). A file that is in no
@@ -59,8 +59,10 @@ fn problems(files: &[(String, String)]) -> Vec<String> {
             }
         }
     }
-    if let Some(c) = find_cycle(&graph) {
-        let c: Vec<String> = c.iter().map(|f| format!("src/{f}")).collect();
+    for c in circles(&graph) {
+        // The files of a circle (sorted), the first repeated at the end.
+        let mut c: Vec<String> = c.iter().map(|f| format!("src/{f}")).collect();
+        c.push(c[0].clone());
         out.push(format!("import circle: {}", c.join(" → ")));
     }
     out

@@ -362,47 +362,6 @@ pub fn import_graph(files: &[(String, String)]) -> BTreeMap<String, BTreeSet<Str
     graph
 }
 
-/// A circle of imports, if any, as `a → b → … → a`.
-pub fn find_cycle(graph: &BTreeMap<String, BTreeSet<String>>) -> Option<Vec<String>> {
-    fn visit(
-        n: &str,
-        graph: &BTreeMap<String, BTreeSet<String>>,
-        state: &mut BTreeMap<String, u8>,
-        stack: &mut Vec<String>,
-    ) -> Option<Vec<String>> {
-        state.insert(n.to_string(), 1);
-        stack.push(n.to_string());
-        for d in graph.get(n).into_iter().flatten() {
-            match state.get(d.as_str()).copied().unwrap_or(0) {
-                1 => {
-                    let start = stack.iter().position(|s| s == d).unwrap_or(0);
-                    let mut cycle = stack[start..].to_vec();
-                    cycle.push(d.clone());
-                    return Some(cycle);
-                }
-                0 => {
-                    if let Some(c) = visit(d, graph, state, stack) {
-                        return Some(c);
-                    }
-                }
-                _ => {}
-            }
-        }
-        stack.pop();
-        state.insert(n.to_string(), 2);
-        None
-    }
-    let mut state = BTreeMap::new();
-    for n in graph.keys() {
-        if state.get(n.as_str()).copied().unwrap_or(0) == 0 {
-            if let Some(c) = visit(n, graph, &mut state, &mut Vec::new()) {
-                return Some(c);
-            }
-        }
-    }
-    None
-}
-
 /// Every `.rs` file under `dir`, as (path relative to `base` with `/`, source), sorted by path.
 pub fn collect(dir: &Path, base: &Path, out: &mut Vec<(String, String)>) {
     let mut entries: Vec<_> = std::fs::read_dir(dir)
