@@ -2,7 +2,7 @@
 //! scenario, a stalling one and a malformed one gives one summary row each with the right status,
 //! both ZMP baselines scored, every planned plan accepted by `strider check`; `--zmp
 //! support-polygon` writes a plan whose ZMP lies in the shrunk support polygon at every sample,
-//! re-evaluated here from the trajectory. Run with `cargo test --release --test batch_cli`.
+//! re-evaluated here from the trajectory. Run with `cargo test --release --test integration batch_cli::`.
 
 use serde_json::Value;
 use std::path::{Path, PathBuf};

@@ -10,7 +10,7 @@
 //!   any timing.
 //!
 //! Unix only (the stand-ins are `/bin/sh` scripts). Run with
-//! `cargo test --release --test bench_compare`.
+//! `cargo test --release --test integration bench_compare::`.
 #![cfg(unix)]
 
 use std::path::{Path, PathBuf};

@@ -3,7 +3,7 @@
 //! and pass the plan check with its motion (`planned`, or `stalled` with the partial plan
 //! checked), or end with no plan and a message naming the stage and the plan — never a panic, a
 //! rejected generated file or a failed check. The full campaign (208 scenarios) is
-//! `make campaign` (scripts/campaign.sh). Run with `cargo test --release --test campaign`.
+//! `make campaign` (scripts/campaign.sh). Run with `cargo test --release --test integration campaign::`.
 
 use serde_json::Value;
 use std::path::PathBuf;

@@ -12,7 +12,7 @@
 //! Each full planning run happens once per process (`OnceLock`) and is shared by the tests that
 //! read its output. Everything is written under `std::env::temp_dir()` in directories named after
 //! the test and the process id, and removed afterwards. Run with
-//! `cargo test --release --test cli`.
+//! `cargo test --release --test integration cli::`.
 
 use serde_json::{json, Value};
 use std::ffi::OsStr;

@@ -2,7 +2,7 @@
 //! plans end to end (`plan` + `check`); `--heightmap` writes the `"terrain"` scenario and a
 //! decodable 16-bit PNG beside it; bad input exits 2 with a message naming the parameter, the
 //! family or the option; `--list` documents every family. Run with
-//! `cargo test --release --test generate_cli`.
+//! `cargo test --release --test integration generate_cli::`.
 
 use planner::scenario::Scenario;
 use serde_json::Value;

@@ -9,7 +9,7 @@
 //!   flagged `goal_reached: false`, and `strider check` accepts it;
 //! - replanning stops once the goal is reached (`tests/data/near_goal.json`: 1 of 5 plans solved).
 //!
-//! Run with `cargo test --release --test limits`.
+//! Run with `cargo test --release --test integration limits::`.
 
 use serde_json::{json, Value};
 use std::ffi::OsStr;

@@ -11,7 +11,7 @@
 //!   stage 1 through the epigraph cone on outer approximation).
 //!
 //! Files are written under `std::env::temp_dir()` and removed afterwards. Run with
-//! `cargo test --release --test solve_cli`.
+//! `cargo test --release --test integration solve_cli::`.
 
 use modeling::format::{read_model, FileFormat};
 use modeling::{Options, Solver, Status};

@@ -161,7 +161,7 @@ fn mirror_row_keeps_the_optimum_on_symmetric_plans() {
 /// The search behind the hand-made ledges: generated terrains (seven family settings × both robots
 /// × 8 seeds) planned with and without `T₁₁ = 1`; prints the cases whose optima differ (none
 /// were found when this was written: trot's two diagonal orders cost the same unless a diagonal
-/// pair both change height). Slow (≈ 90 s): `cargo test --release --test first_swing -- --ignored`.
+/// pair both change height). Slow (≈ 90 s): `cargo test --release -p planner --test integration first_swing:: -- --ignored`.
 #[test]
 #[ignore]
 fn generated_terrains_where_the_first_leg_rule_matters() {

@@ -4,7 +4,7 @@
 //! its range or the valid keys; a few small scenarios are planned end to end (stage 1 + 2) and the
 //! plans pass `Plan::validate`; height maps decode to the region heights.
 //!
-//! Run with `cargo test --release -p planner --test generate`.
+//! Run with `cargo test --release -p planner --test integration generate::`.
 
 use planner::generate::{families, generate, verify_witness, Params};
 use planner::robot::Robot;

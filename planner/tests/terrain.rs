@@ -4,7 +4,7 @@
 //! of the true shrunk areas, no region across a step edge — and the PNG / `.npy` / CSV loaders,
 //! the scenario's `"terrain"` field and its errors.
 
-mod terrain_maps;
+use crate::terrain_maps;
 
 use planner::scenario::{Region, Scenario};
 use planner::terrain::{extract, HeightMap, TerrainSettings, TerrainSpec};

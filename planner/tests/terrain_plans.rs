@@ -4,7 +4,7 @@
 //! (PLAN_FORMAT's `regions`), and every foothold's z matches the height map under the foot
 //! within 1 cm. Plans are kept small (8 steps, one plan, goal close) so this runs in seconds.
 
-mod terrain_maps;
+use crate::terrain_maps;
 
 use planner::scenario::Scenario;
 use planner::{Pipeline, Plan};

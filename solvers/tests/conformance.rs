@@ -20,7 +20,7 @@
 //!
 //! `library.rs` checks the library itself, without any backend.
 
-mod problems;
+use crate::problems;
 
 use modeling::{ObjectiveSense, Options, ProblemClass, SolveError, Solver, Status};
 use problems::{library, Expect, Problem};

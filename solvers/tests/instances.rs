@@ -17,7 +17,7 @@
 //!   the epigraph cone) and, without cones, an LP round trip with identical lowered forms; the
 //!   read-back models solve to the library's known optimum.
 
-mod problems;
+use crate::problems;
 
 use modeling::format::cbf::read_cbf;
 use modeling::format::lp::read_lp;

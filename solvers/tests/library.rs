@@ -7,7 +7,7 @@
 //! subproblem at fixed integers); the unbounded problem carries a feasible witness far along its
 //! improving ray; the tags agree with the models and every required class and feature is covered.
 
-mod problems;
+use crate::problems;
 
 use modeling::{Activation, ConstraintKind, ObjectiveSense};
 use problems::{library, random::Rng, Expect, Problem, Tag};

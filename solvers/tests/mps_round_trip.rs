@@ -13,7 +13,7 @@
 //!   stored minimisation form;
 //! - the read-back `MilpForm`, rebuilt as a `Model`, also solves to the same optimum.
 
-mod problems;
+use crate::problems;
 
 use modeling::format::mps::{read_mps, write_mps};
 use modeling::{

@@ -19,7 +19,7 @@
 //! `Model::check(&sol, 1e-6)`. A test collects all mismatches before failing, so its message
 //! lists every disagreeing instance.
 
-mod problems;
+use crate::problems;
 
 use modeling::{Model, Options, Solution, Solver, Status};
 use problems::random::{self, Instance};

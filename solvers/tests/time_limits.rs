@@ -10,7 +10,7 @@
 //! rows over 30 binaries with coefficients in 0..99, right-hand side half the row sum: hard for
 //! LP-based branch and bound) for HiGHS and branch-and-bound.
 
-mod problems;
+use crate::problems;
 
 use modeling::{Model, Options, Solver, Status};
 use problems::random;
