@@ -90,16 +90,24 @@ fn main() -> Result<(), Box<dyn Error>> {
             .root_bound_before_presolve(false)
             .presolve(false),
     );
+    // Nodes on HiGHS (stage 1 is an MIQP: no cones): one instance kept per worker, a node only
+    // changes column bounds, so HiGHS restarts from the previous node's answer.
+    let highs_nodes = || Box::new(solvers::highs::HighsRelaxations::new());
+    let bnb_highs = solvers::BranchAndBound::with_relaxation(highs_nodes());
+    let bnb_highs_fast = solvers::BranchAndBound::with_relaxation(highs_nodes())
+        .with_settings(solvers::bnb::BnbSettings::default().root_bound_before_presolve(false));
     let oa = solvers::OuterApproximation::new();
     println!("{replans} replans, flat.json, N_f = 8, stance advanced every {advance}");
     println!(
         "{:<22} {:>9} {:>9} {:>9} {:>9} {:>12}",
         "backend", "median ms", "p90 ms", "p99 ms", "max ms", "outside solve"
     );
-    let runs: [(&str, &dyn Solver); 4] = [
+    let runs: [(&str, &dyn Solver); 6] = [
         ("branch-and-bound", &bnb),
         ("  no root bound", &bnb_fast),
         ("  … and no presolve", &bnb_nopre),
+        ("  HiGHS nodes", &bnb_highs),
+        ("  HiGHS, no root bound", &bnb_highs_fast),
         ("outer-approximation", &oa),
     ];
     for (label, solver) in runs {

@@ -262,22 +262,34 @@ fn formulation_parts_replace_the_yaw_and_extend_the_gait() {
 #[path = "../examples/replan_latency.rs"]
 mod replan_latency;
 
-/// The replanning benchmark's loop on both backends: the same goals and stances give the same
-/// optima (to the 1e-4 gap), every latency is measured, the backend's solve is part of it.
+/// The replanning benchmark's loop on three backends (branch-and-bound on Clarabel nodes and on
+/// HiGHS nodes, outer approximation): the same goals and stances give the same optima (to the
+/// 1e-4 gap), every latency is measured, the backend's solve is part of it.
 #[test]
 fn replan_latency_loops_agree_across_backends() {
     let bnb = solvers::BranchAndBound::new();
+    let bnb_highs =
+        solvers::BranchAndBound::with_relaxation(Box::new(solvers::highs::HighsRelaxations::new()));
     let oa = solvers::OuterApproximation::new();
     let a = replan_latency::run(&bnb, 12, 4).expect("branch-and-bound loop");
     let b = replan_latency::run(&oa, 12, 4).expect("outer-approximation loop");
+    let c = replan_latency::run(&bnb_highs, 12, 4).expect("branch-and-bound on HiGHS loop");
     assert_eq!(a.objective.len(), 12);
-    for (k, (x, y)) in a.objective.iter().zip(&b.objective).enumerate() {
-        assert!(
-            (x - y).abs() <= 2e-4 * x.abs().max(1.0),
-            "replan {k}: {x} vs {y}"
-        );
+    for (k, ((x, y), z)) in a
+        .objective
+        .iter()
+        .zip(&b.objective)
+        .zip(&c.objective)
+        .enumerate()
+    {
+        for other in [y, z] {
+            assert!(
+                (x - other).abs() <= 2e-4 * x.abs().max(1.0),
+                "replan {k}: {x} vs {other}"
+            );
+        }
     }
-    for l in [&a, &b] {
+    for l in [&a, &b, &c] {
         assert!(l
             .total
             .iter()

@@ -19,7 +19,9 @@ pub struct Options {
     pub rel_gap: f64,
     /// Absolute optimality gap for mixed-integer solves (finite, ≥ 0). Default `1e-6`.
     pub abs_gap: f64,
-    /// Threads (≥ 1; 1 = deterministic). Default `1`.
+    /// Threads (≥ 1). Default `1`. HiGHS (and outer approximation's HiGHS masters) gets them as
+    /// its `threads` option; our branch-and-bound solves strong-branching probes on this many
+    /// threads and stays deterministic; Clarabel solves always run on one.
     pub threads: usize,
     /// Print solver progress. Default `false`.
     pub verbose: bool,

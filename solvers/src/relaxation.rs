@@ -47,8 +47,10 @@ pub struct RelaxResult {
     pub iterations: u64,
 }
 
-/// A continuous relaxation that can be re-solved with new column bounds.
-pub trait Relaxation {
+/// A continuous relaxation that can be re-solved with new column bounds. `Send`, so that
+/// branch-and-bound can solve strong-branching probes on several instances at once
+/// (`Options::threads` > 1); one instance is never used from two threads at the same time.
+pub trait Relaxation: Send {
     /// Solves the relaxation with column bounds `lo`, `hi` (one entry per column).
     fn solve(&mut self, lo: &[f64], hi: &[f64]) -> RelaxResult;
     /// Every later solve stops by `deadline` (`None`: no deadline); a solve stopped by it

@@ -151,6 +151,46 @@ pub(crate) fn most_fractional(cands: &[Candidate]) -> usize {
     best
 }
 
+/// The candidates strong branching probes, in probing order (indices into `cands`): the
+/// `strong` most fractional ones whose pseudocosts are not yet reliable (`eta` observations per
+/// side). [`select`] probes each one's down child, then its up child, in this order, and may stop
+/// early; [`strong_probes`] lists the same solves in advance.
+fn strong_order(cands: &[Candidate], pc: &Pseudocosts, eta: u32, strong: usize) -> Vec<usize> {
+    let mut unreliable: Vec<usize> = (0..cands.len())
+        .filter(|&i| !pc.reliable(cands[i].col, eta))
+        .collect();
+    // Most fractional first; stable sort keeps column order on ties.
+    unreliable.sort_by(|&a, &b| {
+        cands[b]
+            .fractionality()
+            .total_cmp(&cands[a].fractionality())
+    });
+    unreliable.truncate(strong);
+    unreliable
+}
+
+/// Every child solve [`select`] may ask for under `rule`, in its order: `(candidate index, up)`
+/// pairs, empty when the rule does not probe. `select` stops early once a child proves
+/// infeasible, so it may use only a prefix; the parallel probe pool solves them all up front.
+pub(crate) fn strong_probes(
+    rule: BranchingRule,
+    cands: &[Candidate],
+    pc: &Pseudocosts,
+) -> Vec<(usize, bool)> {
+    match rule {
+        BranchingRule::Pseudocost {
+            reliability,
+            strong_candidates,
+        } if strong_candidates > 0 && !cands.is_empty() => {
+            strong_order(cands, pc, reliability.max(1), strong_candidates)
+                .into_iter()
+                .flat_map(|i| [(i, false), (i, true)])
+                .collect()
+        }
+        _ => Vec::new(),
+    }
+}
+
 /// Chooses the branching candidate (non-empty `cands`, in column order). `probe(candidate, up)`
 /// solves one child for strong branching; it is only called when the rule asks for it.
 pub(crate) fn select(
@@ -173,16 +213,7 @@ pub(crate) fn select(
     // Strong branching on the most fractional unreliable candidates.
     let mut scores: Vec<Option<f64>> = vec![None; cands.len()];
     if strong > 0 {
-        let mut unreliable: Vec<usize> = (0..cands.len())
-            .filter(|&i| !pc.reliable(cands[i].col, eta))
-            .collect();
-        // Most fractional first; stable sort keeps column order on ties.
-        unreliable.sort_by(|&a, &b| {
-            cands[b]
-                .fractionality()
-                .total_cmp(&cands[a].fractionality())
-        });
-        for &i in unreliable.iter().take(strong) {
+        for i in strong_order(cands, pc, eta, strong) {
             let c = &cands[i];
             let down = probe(c, false);
             let up = probe(c, true);

@@ -27,6 +27,7 @@
 //!   diving.
 //! - `presolve_adapter.rs` — the single call site of [`crate::presolve`] (root presolve, node
 //!   propagation).
+//! - `probe_pool.rs` — strong-branching probes on several threads (`Options::threads`).
 //! - `search.rs` — the loop; `stats.rs` — counters and the progress log.
 //!
 //! Every incumbent is checked with [`Model::check_point`] in the original model (tolerance
@@ -34,11 +35,16 @@
 //! repaired (integers fixed, continuous part re-solved) or rejected. Gaps, node and time limits
 //! and verbosity come from [`Options`]; limits return the best incumbent with
 //! `NodeLimit`/`TimeLimit` ([`Options::node_limit`], the deadline; or no point without one) and an honest `best_bound`. The search is
-//! single-threaded and deterministic (`Options::threads` is ignored: one worker).
+//! deterministic. With `Options::threads` = k > 1 it keeps k relaxations and solves
+//! strong-branching probes k at a time on k threads (`probe_pool.rs`: two threads solve a
+//! candidate's down and up child together); everything else runs on one thread. Which relaxation
+//! solves which probe depends only on k, and Clarabel's relaxations start every solve cold, so
+//! the answer and the tree are those of one thread (tested).
 
 mod branching;
 mod heuristics;
 mod presolve_adapter;
+mod probe_pool;
 mod search;
 mod settings;
 mod stats;

@@ -45,7 +45,8 @@
 use super::branching::{self, Candidate, Choice, Probe, Pseudocosts};
 use super::heuristics;
 use super::presolve_adapter::{self, NodePropagator, RootPresolve};
-use super::settings::{BnbSettings, ChildOrder};
+use super::probe_pool::{ProbePool, ProbeRequest};
+use super::settings::{BnbSettings, BranchingRule, ChildOrder};
 use super::stats::{Counters, Progress};
 use super::tree::{self, BoundChange, Branch, Node, OpenNodes};
 use crate::common::incumbent::Incumbents;
@@ -65,6 +66,8 @@ struct Search<'a> {
     root_lo: Vec<f64>,
     root_hi: Vec<f64>,
     relax: Box<dyn Relaxation>,
+    /// Extra relaxations for strong-branching probes (`Options::threads` > 1).
+    pool: Option<ProbePool>,
     propagator: Option<NodePropagator>,
     pc: Pseudocosts,
     incumbents: Incumbents<'a>,
@@ -108,6 +111,7 @@ pub(crate) fn solve(
     let mut relax = factory.build(&work)?;
     relax.set_deadline(deadline);
     let integer_cols = integer_columns(&work);
+    let pool = probe_pool(factory, &work, options, settings, deadline)?;
     let propagator = if settings.node_propagation && !integer_cols.is_empty() {
         NodePropagator::new(&work, settings.propagation_rounds)
     } else {
@@ -132,6 +136,7 @@ pub(crate) fn solve(
         original,
         integer_cols,
         relax,
+        pool,
         propagator,
         pc: Pseudocosts::new(n),
         incumbents,
@@ -153,6 +158,31 @@ pub(crate) fn solve(
         return settle_unbounded(sol, model, options, settings, factory, start, deadline);
     }
     Ok(sol)
+}
+
+/// The probe pool of a search with `options.threads` > 1 and strong branching: one extra
+/// relaxation per further thread, at most one per probe of a node beyond the first.
+fn probe_pool(
+    factory: &dyn RelaxationFactory,
+    work: &Lowered,
+    options: &Options,
+    settings: &BnbSettings,
+    deadline: Option<Instant>,
+) -> Result<Option<ProbePool>, SolveError> {
+    let probes = match settings.branching {
+        BranchingRule::Pseudocost {
+            strong_candidates, ..
+        } => 2 * strong_candidates,
+        BranchingRule::MostFractional => 0,
+    };
+    let extra = options
+        .threads
+        .saturating_sub(1)
+        .min(probes.saturating_sub(1));
+    if extra == 0 || !work.columns.iter().any(|c| c.kind.is_integral()) {
+        return Ok(None);
+    }
+    ProbePool::build(factory, work, extra, deadline).map(Some)
 }
 
 /// The integral columns of `work`, in order.
@@ -636,6 +666,12 @@ impl Search<'_> {
         let mut failed = 0u64;
         let mut almost = false;
         let deadline = self.deadline;
+        // With a probe pool, the children the rule may ask for are solved in rounds of one per
+        // thread, in the rule's order (two threads: a candidate's down and up child at once).
+        let (requests, wanted) = self.probe_requests(cands, lo, hi);
+        let mut answers: Vec<Option<RelaxResult>> = vec![None; requests.len()];
+        let mut pool = self.pool.as_mut();
+        let mut pool_solves = 0u64;
         let relax = self.relax.as_mut();
         let mut seen: Vec<(usize, bool, ChildProbe)> = Vec::new();
         let mut probe = |c: &Candidate, up: bool| {
@@ -643,15 +679,36 @@ impl Search<'_> {
                 // No probe after the deadline: the rule falls back on what it knows.
                 return Probe::Failed;
             }
-            let (l0, h0) = (lo[c.col], hi[c.col]);
-            if up {
-                lo[c.col] = c.value.ceil();
-            } else {
-                hi[c.col] = c.value.floor();
-            }
-            let r = relax.solve(lo, hi);
-            lo[c.col] = l0;
-            hi[c.col] = h0;
+            let j = wanted.iter().position(|&(col, u)| col == c.col && u == up);
+            let pooled = match (j, pool.as_deref_mut()) {
+                (Some(j), Some(pool)) => {
+                    if answers[j].is_none() {
+                        let end = (j + pool.threads()).min(requests.len());
+                        let round = pool.solve_all(relax, lo, hi, &requests[j..end], deadline);
+                        for (slot, a) in answers[j..end].iter_mut().zip(round) {
+                            pool_solves += u64::from(a.is_some());
+                            *slot = a;
+                        }
+                    }
+                    answers[j].take()
+                }
+                _ => None,
+            };
+            let r = match pooled {
+                Some(r) => r,
+                None => {
+                    let (l0, h0) = (lo[c.col], hi[c.col]);
+                    if up {
+                        lo[c.col] = c.value.ceil();
+                    } else {
+                        hi[c.col] = c.value.floor();
+                    }
+                    let r = relax.solve(lo, hi);
+                    lo[c.col] = l0;
+                    hi[c.col] = h0;
+                    r
+                }
+            };
             solves += 1;
             iters += r.iterations;
             let child = if r.bound.is_nan() {
@@ -681,6 +738,12 @@ impl Search<'_> {
             &mut self.pc,
             &mut probe,
         );
+        // Pool solves the rule did not read are still work done.
+        for r in answers.iter().flatten() {
+            solves += 1;
+            iters += r.iterations;
+        }
+        self.counters.pool_probes += pool_solves;
         self.counters.relaxations += solves;
         self.counters.iterations += iters;
         self.counters.failed += failed;
@@ -696,6 +759,41 @@ impl Search<'_> {
             }
         }
         Some((cand, probes))
+    }
+
+    /// The strong-branching children `choose` may ask for at this node, as pool requests and as
+    /// `(column, up)` in the same order; both empty without a probe pool.
+    fn probe_requests(
+        &self,
+        cands: &[Candidate],
+        lo: &[f64],
+        hi: &[f64],
+    ) -> (Vec<ProbeRequest>, Vec<(usize, bool)>) {
+        if self.pool.is_none() {
+            return (Vec::new(), Vec::new());
+        }
+        let wanted = branching::strong_probes(self.settings.branching, cands, &self.pc);
+        let requests = wanted
+            .iter()
+            .map(|&(i, up)| {
+                let c = &cands[i];
+                if up {
+                    ProbeRequest {
+                        col: c.col,
+                        lo: c.value.ceil(),
+                        hi: hi[c.col],
+                    }
+                } else {
+                    ProbeRequest {
+                        col: c.col,
+                        lo: lo[c.col],
+                        hi: c.value.floor(),
+                    }
+                }
+            })
+            .collect();
+        let wanted = wanted.iter().map(|&(i, up)| (cands[i].col, up)).collect();
+        (requests, wanted)
     }
 
     /// Creates the children of `node` on `cand`: a child strong branching proved infeasible
@@ -893,7 +991,7 @@ impl Search<'_> {
         let msg = format!(
             "{}: {} nodes, {} relaxations, {} incumbents, {} dives, {} pruned by propagation, \
              {} strong-branching solves reused, {} children pruned by strong branching, \
-             {} failed, {} almost, {} rejected, {:.3}s",
+             {} probes on {} threads, {} failed, {} almost, {} rejected, {:.3}s",
             status,
             c.nodes,
             c.relaxations,
@@ -902,6 +1000,8 @@ impl Search<'_> {
             c.propagation_pruned,
             c.probes_reused,
             c.probe_pruned,
+            c.pool_probes,
+            self.pool.as_ref().map_or(1, |p| p.threads()),
             c.failed,
             c.almost,
             c.rejected,

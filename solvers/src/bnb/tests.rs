@@ -10,8 +10,8 @@ use modeling::{
     lower, square, Activation, LinExpr, Lowered, ModelError, Segment, SegmentFormulation, Status,
     Var, VarKind,
 };
-use std::cell::Cell;
-use std::rc::Rc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// A small deterministic generator (64-bit LCG), so the tests need no `rand`.
 struct Lcg(u64);
@@ -474,21 +474,30 @@ fn branching_rules_and_settings_agree() -> TestResult {
     Ok(())
 }
 
-/// A factory that counts builds and solves, wrapping the Clarabel relaxation (stands in for a
-/// HiGHS relaxation plugged through `with_relaxation`).
+/// A factory that counts builds and solves, and records the threads that solved, wrapping the
+/// Clarabel relaxation (stands in for a HiGHS relaxation plugged through `with_relaxation`).
+#[derive(Default)]
 struct Counting {
-    builds: Rc<Cell<u32>>,
-    solves: Rc<Cell<u64>>,
+    builds: Arc<AtomicU64>,
+    solves: Arc<AtomicU64>,
+    threads: Arc<Mutex<Vec<std::thread::ThreadId>>>,
 }
 
 struct CountingRelax {
     inner: Box<dyn Relaxation>,
-    solves: Rc<Cell<u64>>,
+    solves: Arc<AtomicU64>,
+    threads: Arc<Mutex<Vec<std::thread::ThreadId>>>,
 }
 
 impl Relaxation for CountingRelax {
     fn solve(&mut self, lo: &[f64], hi: &[f64]) -> crate::relaxation::RelaxResult {
-        self.solves.set(self.solves.get() + 1);
+        self.solves.fetch_add(1, Ordering::Relaxed);
+        let id = std::thread::current().id();
+        if let Ok(mut seen) = self.threads.lock() {
+            if !seen.contains(&id) {
+                seen.push(id);
+            }
+        }
         self.inner.solve(lo, hi)
     }
 }
@@ -498,10 +507,11 @@ impl RelaxationFactory for Counting {
         "counting"
     }
     fn build(&self, lowered: &Lowered) -> Result<Box<dyn Relaxation>, SolveError> {
-        self.builds.set(self.builds.get() + 1);
+        self.builds.fetch_add(1, Ordering::Relaxed);
         Ok(Box::new(CountingRelax {
             inner: ClarabelRelaxations::default().build(lowered)?,
             solves: self.solves.clone(),
+            threads: self.threads.clone(),
         }))
     }
 }
@@ -509,19 +519,84 @@ impl RelaxationFactory for Counting {
 #[test]
 fn pluggable_relaxation_is_built_once() -> TestResult {
     let (m, _) = hard_miqp()?;
-    let builds = Rc::new(Cell::new(0));
-    let solves = Rc::new(Cell::new(0));
-    let b = BranchAndBound::with_relaxation(Box::new(Counting {
-        builds: builds.clone(),
-        solves: solves.clone(),
-    }))
-    .with_settings(BnbSettings::default().root_bound_before_presolve(false));
+    let counting = Counting::default();
+    let (builds, solves) = (counting.builds.clone(), counting.solves.clone());
+    let b = BranchAndBound::with_relaxation(Box::new(counting))
+        .with_settings(BnbSettings::default().root_bound_before_presolve(false));
     assert_eq!(b.relaxation_name(), "counting");
     let s = b.solve(&m, &Options::default())?;
     assert_eq!(s.status, Status::Optimal);
-    assert_eq!(builds.get(), 1);
-    assert_eq!(solves.get(), s.stats.relaxations);
+    assert_eq!(builds.load(Ordering::Relaxed), 1);
+    assert_eq!(solves.load(Ordering::Relaxed), s.stats.relaxations);
     assert_eq!(s.objective, solve(&m).objective);
+    Ok(())
+}
+
+/// `Options::threads = 2` solves strong-branching probes on a second relaxation, in another
+/// thread, and changes nothing else: Clarabel's relaxations start every solve cold, so the
+/// answer, the tree and the number of relaxations are those of one thread (pairs of probes, no
+/// solve wasted), on MIQPs and MISOCPs that need a tree.
+#[test]
+fn two_threads_probe_in_parallel_and_change_nothing_else() -> TestResult {
+    let settings = BnbSettings::default().root_bound_before_presolve(false);
+    let mut parallel_solves = 0;
+    for (seed, cone) in [(1234u64, false), (5, false), (14, true), (11, true)] {
+        let (m, ints) = random_miqp(seed, 10, cone)?;
+        let run = |threads: usize| -> Result<(Solution, Counting), SolveError> {
+            let counting = Counting::default();
+            let probe = Counting {
+                builds: counting.builds.clone(),
+                solves: counting.solves.clone(),
+                threads: counting.threads.clone(),
+            };
+            let s = BranchAndBound::with_relaxation(Box::new(probe))
+                .with_settings(settings.clone())
+                .solve(&m, &Options::default().threads(threads))?;
+            Ok((s, counting))
+        };
+        let (one, c1) = run(1)?;
+        let (two, c2) = run(2)?;
+        assert_eq!(one.status, Status::Optimal, "seed {seed}");
+        assert_eq!(two.status, one.status, "seed {seed}");
+        assert_eq!(two.values, one.values, "seed {seed}");
+        assert_eq!(two.objective, one.objective, "seed {seed}");
+        assert_eq!(two.stats.nodes, one.stats.nodes, "seed {seed}");
+        assert_eq!(two.stats.relaxations, one.stats.relaxations, "seed {seed}");
+        assert_eq!(c1.builds.load(Ordering::Relaxed), 1);
+        assert_eq!(c2.builds.load(Ordering::Relaxed), 2, "one extra relaxation");
+        assert_eq!(c2.solves.load(Ordering::Relaxed), two.stats.relaxations);
+        assert_eq!(c1.threads.lock().map(|t| t.len()).unwrap_or(0), 1);
+        let used = c2.threads.lock().map(|t| t.len()).unwrap_or(0);
+        parallel_solves += usize::from(used > 1);
+        assert_matches_enumeration(&m, &ints, &two);
+    }
+    assert!(parallel_solves > 0, "no search probed on a second thread");
+    Ok(())
+}
+
+/// Under a time or node limit, two threads still return an honest answer: a limit status, a
+/// bound below the optimum (or none) and, if there is a point, one that passes the check.
+#[test]
+fn two_threads_respect_the_time_limit() -> TestResult {
+    let (m, _) = hard_miqp()?;
+    let full = solve(&m);
+    for limit in [0.0, 0.005] {
+        let s = bnb().solve(&m, &Options::default().threads(2).time_limit(limit))?;
+        assert!(
+            matches!(s.status, Status::TimeLimit | Status::Optimal),
+            "{:?}",
+            s.status
+        );
+        // NaN: nothing was solved, no bound is known.
+        assert!(s.best_bound.is_nan() || s.best_bound <= full.objective + 1e-6);
+        if s.has_point() {
+            assert_checked(&m, &s);
+        }
+    }
+    let s = bnb().solve(&m, &Options::default().threads(2).node_limit(2))?;
+    assert_eq!(s.status, Status::NodeLimit);
+    assert_eq!(s.stats.nodes, 2);
+    assert!(s.best_bound <= full.objective + 1e-6);
     Ok(())
 }
 
