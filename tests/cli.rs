@@ -1858,3 +1858,48 @@ fn robot_override_by_name_and_file() {
     .expect_code(2)
     .stderr_has(&["robot: ", "spider.json", "not found"]);
 }
+
+/// The branch-and-bound rows of `strider bench --runs 1 --only "flat N_f=16" --threads N` (11
+/// nodes, so strong branching runs): `(formulation, nodes, objective)` per row.
+fn bench_bnb_rows(threads: &str) -> (String, Vec<(String, String, String)>) {
+    let r = strider([
+        "bench",
+        "--runs",
+        "1",
+        "--only",
+        "flat N_f=16",
+        "--threads",
+        threads,
+    ]);
+    r.expect_code(0);
+    let rows = r
+        .stdout
+        .lines()
+        .filter(|l| l.contains(" branch-and-bound "))
+        .map(|l| {
+            let c: Vec<&str> = l.split_whitespace().collect();
+            // flat N_f=8 branch-and-bound <formulation> <plan> <s> <nodes> <integers> <J> <status>
+            (c[3].to_string(), c[6].to_string(), c[8].to_string())
+        })
+        .collect();
+    (r.stdout, rows)
+}
+
+/// `strider bench --threads 2`: the header says so, and branch-and-bound (probes on two threads)
+/// reports the nodes and objectives of one thread; `--threads 0` is bad input.
+#[test]
+fn bench_threads_keep_branch_and_bound_answers() {
+    let (one_out, one) = bench_bnb_rows("1");
+    let (two_out, two) = bench_bnb_rows("2");
+    assert!(one_out.contains("1 thread(s)"), "{one_out}");
+    assert!(two_out.contains("2 thread(s)"), "{two_out}");
+    assert_eq!(one.len(), 2, "patterns and matrix:\n{one_out}");
+    assert!(
+        one.iter().all(|(_, nodes, _)| nodes != "1"),
+        "a tree:\n{one_out}"
+    );
+    assert_eq!(one, two, "\n{one_out}\n{two_out}");
+    let bad = strider(["bench", "--quick", "--threads", "0"]);
+    bad.expect_code(2);
+    assert!(bad.stderr.contains("--threads"), "{}", bad.describe());
+}

@@ -297,6 +297,10 @@ pub struct BenchCli {
     /// Only the stage-1 cases whose label contains this (e.g. `grid`); skips stage 2.
     #[arg(long)]
     pub only: Option<String>,
+    /// Threads of the stage-1 backends (≥ 1): branch-and-bound solves its strong-branching
+    /// probes on them, outer approximation gives them to HiGHS's masters.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u16).range(1..))]
+    pub threads: u16,
     /// Also time another solver on every stage-1 model strider solved (each receding plan's
     /// exact model, exported as MPS after strider solved it), one thread, the scenario's
     /// relative gap and the bench's time limit; prints both times, the ratio and whether the

@@ -258,6 +258,8 @@ pub struct BenchArgs<'a> {
     pub dir: &'a Path,
     /// Keep the stage-1 cases whose label contains this; skip stage 2.
     pub only: Option<&'a str>,
+    /// Threads of the stage-1 backends (`Options::threads`).
+    pub threads: usize,
     /// `--compare scip`: time SCIP on every stage-1 model too.
     pub scip: Option<ScipSetup>,
 }
@@ -408,8 +410,11 @@ fn contact_rows(
 }
 
 /// Prints the stage-1 table: one line per receding plan, the total of multi-plan rows.
-fn print_contact_table(rows: &[ContactRow], runs: usize) {
-    out!("stage 1 (contacts and gait), median of {runs} run(s), seconds per receding plan");
+fn print_contact_table(rows: &[ContactRow], runs: usize, threads: usize) {
+    out!(
+        "stage 1 (contacts and gait), median of {runs} run(s), seconds per receding plan, \
+         {threads} thread(s)"
+    );
     out!(
         "{:<12} {:<20} {:<24} {:>5} {:>9} {:>7} {:>8} {:>14}  status",
         "case",
@@ -595,7 +600,9 @@ fn motion_row(
 /// models after it), then stage 2 unless `only` is given.
 pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     let time_limit = if args.quick { 30.0 } else { 120.0 };
-    let limit = Options::default().time_limit(time_limit);
+    let limit = Options::default()
+        .time_limit(time_limit)
+        .threads(args.threads);
     let mut export = match &args.scip {
         Some(setup) => {
             let version = probe(setup)?;
@@ -605,7 +612,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         None => None,
     };
     let rows = contact_rows(args, &limit, export.as_mut())?;
-    print_contact_table(&rows, args.runs);
+    print_contact_table(&rows, args.runs, args.threads);
     if let (Some(setup), Some(export)) = (&args.scip, &export) {
         compare_with_scip(setup, export, &rows, args, time_limit)?;
     }

@@ -81,6 +81,7 @@ fn bench(a: BenchCli) -> Result<(), CliError> {
         runs: a.runs.max(1),
         dir: &a.dir,
         only: a.only.as_deref(),
+        threads: usize::from(a.threads),
         scip: a.compare.map(|CompareWith::Scip| scip_compare::ScipSetup {
             python: a.scip_python.unwrap_or_else(scip_compare::default_python),
             dir: a.scip_dir,
