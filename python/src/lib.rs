@@ -2,8 +2,8 @@
 //!
 //! Bindings only (pyo3 + rust-numpy, hand-written because they are the thin glue between the
 //! crates' APIs and Python): the planner (`Scenario`, `plan`, `Plan`, `check`, `export`) in
-//! [`planner_api`] and the modeling DSL (`Model`, `Var`, `Expr`, `Constraint`, `Solution`) in
-//! [`dsl`]. Every solve runs with the GIL released (`Python::allow_threads`), so other Python
+//! `planner_api.rs` and the modeling DSL (`Model`, `Var`, `Expr`, `Constraint`, `Solution`) in
+//! `dsl.rs`. Every solve runs with the GIL released (`Python::allow_threads`), so other Python
 //! threads keep running. Errors of the crates become Python exceptions with the crates' messages:
 //! `ModelError` (modeling), `SolveError` (a backend), `PlannerError` (scenario, plan, stages),
 //! all subclasses of `StriderError`; wrong argument values raise `ValueError`.
