@@ -12,7 +12,7 @@
 //! Each full planning run happens once per process (`OnceLock`) and is shared by the tests that
 //! read its output. Everything is written under `std::env::temp_dir()` in directories named after
 //! the test and the process id, and removed afterwards. Run with
-//! `cargo test --release --test integration cli::`.
+//! `cargo test --release --test integration cli:: -- --skip _cli::` (the filter is a substring).
 
 use serde_json::{json, Value};
 use std::ffi::OsStr;
@@ -1878,7 +1878,7 @@ fn bench_bnb_rows(threads: &str) -> (String, Vec<(String, String, String)>) {
         .filter(|l| l.contains(" branch-and-bound "))
         .map(|l| {
             let c: Vec<&str> = l.split_whitespace().collect();
-            // flat N_f=8 branch-and-bound <formulation> <plan> <s> <nodes> <integers> <J> <status>
+            // flat N_f=16 branch-and-bound <formulation> <plan> <s> <nodes> <integers> <J> <status>
             (c[3].to_string(), c[6].to_string(), c[8].to_string())
         })
         .collect();

@@ -20,8 +20,9 @@ pub struct Options {
     /// Absolute optimality gap for mixed-integer solves (finite, ≥ 0). Default `1e-6`.
     pub abs_gap: f64,
     /// Threads (≥ 1). Default `1`. HiGHS (and outer approximation's HiGHS masters) gets them as
-    /// its `threads` option; our branch-and-bound solves strong-branching probes on this many
-    /// threads and stays deterministic; Clarabel solves always run on one.
+    /// its `threads` option; our branch-and-bound solves strong-branching probes on up to this
+    /// many threads (at most two per strong-branching candidate) and stays deterministic;
+    /// Clarabel solves always run on one.
     pub threads: usize,
     /// Print solver progress. Default `false`.
     pub verbose: bool,

@@ -171,7 +171,7 @@ fn strong_order(cands: &[Candidate], pc: &Pseudocosts, eta: u32, strong: usize) 
 
 /// Every child solve [`select`] may ask for under `rule`, in its order: `(candidate index, up)`
 /// pairs, empty when the rule does not probe. `select` stops early once a child proves
-/// infeasible, so it may use only a prefix; the parallel probe pool solves them all up front.
+/// infeasible, so it may use only a prefix; the probe pool solves them in rounds, in this order.
 pub(crate) fn strong_probes(
     rule: BranchingRule,
     cands: &[Candidate],

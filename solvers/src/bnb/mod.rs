@@ -35,11 +35,12 @@
 //! repaired (integers fixed, continuous part re-solved) or rejected. Gaps, node and time limits
 //! and verbosity come from [`Options`]; limits return the best incumbent with
 //! `NodeLimit`/`TimeLimit` ([`Options::node_limit`], the deadline; or no point without one) and an honest `best_bound`. The search is
-//! deterministic. With `Options::threads` = k > 1 it keeps k relaxations and solves
-//! strong-branching probes k at a time on k threads (`probe_pool.rs`: two threads solve a
-//! candidate's down and up child together); everything else runs on one thread. Which relaxation
-//! solves which probe depends only on k, and Clarabel's relaxations start every solve cold, so
-//! the answer and the tree are those of one thread (tested).
+//! deterministic. With `Options::threads` = k > 1 and strong branching (the default
+//! rule), it keeps k relaxations (at most two per strong-branching candidate) and solves the
+//! probes k at a time on k threads (`probe_pool.rs`: two threads solve a candidate's down and up
+//! child together); everything else runs on one thread. Which relaxation solves which probe
+//! depends only on k. With two threads on Clarabel's relaxations the tested searches have the
+//! trees and answers of one thread (measured, not guaranteed: see `probe_pool.rs`).
 
 mod branching;
 mod heuristics;

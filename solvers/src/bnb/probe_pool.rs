@@ -3,16 +3,20 @@
 //! At a node, strong branching solves the down child (`x_j ≤ ⌊x̂_j⌋`) and the up child
 //! (`x_j ≥ ⌈x̂_j⌉`) of its few most fractional unreliable candidates. Which children it may ask
 //! for is known before the first one is solved ([`strong_probes`]), and each is a solve of the
-//! node's relaxation with one column bound changed, so the pool solves them all at once: the
-//! node's own relaxation takes requests `0, k, 2k, …`, extra relaxation `w` takes `w, w + k, …`
-//! (`k` solvers), each in order. The branching rule then reads the answers in its own order, as
-//! if it had solved them one by one; answers it does not read (it stops early once a child
-//! proves infeasible) are work spent for nothing, and are counted as relaxations all the same.
+//! node's relaxation with one column bound changed. So when the rule asks for a child that is
+//! not solved yet, the search solves a round of `k` (one per solver: the node's own relaxation
+//! and `k − 1` from this pool) starting with that child, in the rule's order; the rule reads the
+//! answers as if it had solved them one by one. The rule stops after the first candidate with an
+//! infeasible child, and it always asks for both children of a candidate, so with `k = 2` a
+//! round is exactly one candidate's pair and nothing is wasted; with `k > 2` a round may run past
+//! the candidate the rule stops at, and those answers (still counted as relaxations) are unread.
 //!
-//! Which solver solves which request depends only on the request list and the number of
-//! threads, never on timing, so a search with a given `threads` is deterministic. With a
-//! relaxation that keeps no state between solves (Clarabel's: every solve starts cold) the
-//! answers, and so the whole search, are those of one thread.
+//! Which solver solves which request depends only on the request list and `k`, never on timing,
+//! so a search with a given `threads` is deterministic. Whether it equals the one-thread search
+//! depends on the relaxation: Clarabel's start every solve cold, but an instance keeps the bound
+//! rows it has needed so far, so two instances can solve the same box with different rows (the
+//! same optimum, other iterates). With two threads the tests and the planner's runs found the
+//! same trees, relaxation counts and answers as with one; that is measured, not guaranteed.
 //!
 //! [`strong_probes`]: super::branching::strong_probes
 //! [`Options::threads`]: modeling::Options::threads
