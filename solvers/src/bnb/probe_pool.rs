@@ -21,6 +21,7 @@
 //! [`strong_probes`]: super::branching::strong_probes
 //! [`Options::threads`]: modeling::Options::threads
 
+use super::branching::Candidate;
 use crate::relaxation::{RelaxResult, Relaxation, RelaxationFactory};
 use modeling::{Lowered, SolveError};
 use std::time::Instant;
@@ -30,10 +31,29 @@ use std::time::Instant;
 pub(crate) struct ProbeRequest {
     /// The branched column.
     pub col: usize,
+    /// The up child (`x_col ≥ ⌈x̂⌉`), else the down child (`x_col ≤ ⌊x̂⌋`).
+    pub up: bool,
     /// Its lower bound in the child.
     pub lo: f64,
     /// Its upper bound in the child.
     pub hi: f64,
+}
+
+impl ProbeRequest {
+    /// The down or up child of candidate `c` in the node's box `lo`, `hi`.
+    pub fn child(c: &Candidate, up: bool, lo: &[f64], hi: &[f64]) -> Self {
+        let (l, h) = if up {
+            (c.value.ceil(), hi[c.col])
+        } else {
+            (lo[c.col], c.value.floor())
+        };
+        ProbeRequest {
+            col: c.col,
+            up,
+            lo: l,
+            hi: h,
+        }
+    }
 }
 
 /// The extra relaxations (one per thread beyond the first).

@@ -111,7 +111,11 @@ pub(crate) fn solve(
     let mut relax = factory.build(&work)?;
     relax.set_deadline(deadline);
     let integer_cols = integer_columns(&work);
-    let pool = probe_pool(factory, &work, options, settings, deadline)?;
+    let pool = if integer_cols.is_empty() {
+        None
+    } else {
+        probe_pool(factory, &work, options, settings, deadline)?
+    };
     let propagator = if settings.node_propagation && !integer_cols.is_empty() {
         NodePropagator::new(&work, settings.propagation_rounds)
     } else {
@@ -160,8 +164,8 @@ pub(crate) fn solve(
     Ok(sol)
 }
 
-/// The probe pool of a search with `options.threads` > 1 and strong branching: one extra
-/// relaxation per further thread, at most one per probe of a node beyond the first.
+/// The probe pool of a search with integers, `options.threads` > 1 and strong branching: one
+/// extra relaxation per further thread, at most one per probe of a node beyond the first.
 fn probe_pool(
     factory: &dyn RelaxationFactory,
     work: &Lowered,
@@ -179,7 +183,7 @@ fn probe_pool(
         .threads
         .saturating_sub(1)
         .min(probes.saturating_sub(1));
-    if extra == 0 || !work.columns.iter().any(|c| c.kind.is_integral()) {
+    if extra == 0 {
         return Ok(None);
     }
     ProbePool::build(factory, work, extra, deadline).map(Some)
@@ -668,7 +672,7 @@ impl Search<'_> {
         let deadline = self.deadline;
         // With a probe pool, the children the rule may ask for are solved in rounds of one per
         // thread, in the rule's order (two threads: a candidate's down and up child at once).
-        let (requests, wanted) = self.probe_requests(cands, lo, hi);
+        let requests = self.probe_requests(cands, lo, hi);
         let mut answers: Vec<Option<RelaxResult>> = vec![None; requests.len()];
         let mut pool = self.pool.as_mut();
         let mut pool_solves = 0u64;
@@ -679,7 +683,7 @@ impl Search<'_> {
                 // No probe after the deadline: the rule falls back on what it knows.
                 return Probe::Failed;
             }
-            let j = wanted.iter().position(|&(col, u)| col == c.col && u == up);
+            let j = requests.iter().position(|q| q.col == c.col && q.up == up);
             let pooled = match (j, pool.as_deref_mut()) {
                 (Some(j), Some(pool)) => {
                     if answers[j].is_none() {
@@ -697,12 +701,10 @@ impl Search<'_> {
             let r = match pooled {
                 Some(r) => r,
                 None => {
+                    let q = ProbeRequest::child(c, up, lo, hi);
                     let (l0, h0) = (lo[c.col], hi[c.col]);
-                    if up {
-                        lo[c.col] = c.value.ceil();
-                    } else {
-                        hi[c.col] = c.value.floor();
-                    }
+                    lo[c.col] = q.lo;
+                    hi[c.col] = q.hi;
                     let r = relax.solve(lo, hi);
                     lo[c.col] = l0;
                     hi[c.col] = h0;
@@ -761,39 +763,16 @@ impl Search<'_> {
         Some((cand, probes))
     }
 
-    /// The strong-branching children `choose` may ask for at this node, as pool requests and as
-    /// `(column, up)` in the same order; both empty without a probe pool.
-    fn probe_requests(
-        &self,
-        cands: &[Candidate],
-        lo: &[f64],
-        hi: &[f64],
-    ) -> (Vec<ProbeRequest>, Vec<(usize, bool)>) {
+    /// The strong-branching children `choose` may ask for at this node, in its order; empty
+    /// without a probe pool.
+    fn probe_requests(&self, cands: &[Candidate], lo: &[f64], hi: &[f64]) -> Vec<ProbeRequest> {
         if self.pool.is_none() {
-            return (Vec::new(), Vec::new());
+            return Vec::new();
         }
-        let wanted = branching::strong_probes(self.settings.branching, cands, &self.pc);
-        let requests = wanted
-            .iter()
-            .map(|&(i, up)| {
-                let c = &cands[i];
-                if up {
-                    ProbeRequest {
-                        col: c.col,
-                        lo: c.value.ceil(),
-                        hi: hi[c.col],
-                    }
-                } else {
-                    ProbeRequest {
-                        col: c.col,
-                        lo: lo[c.col],
-                        hi: c.value.floor(),
-                    }
-                }
-            })
-            .collect();
-        let wanted = wanted.iter().map(|&(i, up)| (cands[i].col, up)).collect();
-        (requests, wanted)
+        branching::strong_probes(self.settings.branching, cands, &self.pc)
+            .into_iter()
+            .map(|(i, up)| ProbeRequest::child(&cands[i], up, lo, hi))
+            .collect()
     }
 
     /// Creates the children of `node` on `cand`: a child strong branching proved infeasible
