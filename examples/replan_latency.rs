@@ -3,7 +3,8 @@
 //!
 //! The goal starts 3 m ahead and moves 1 mm sideways per replan; every `advance` replans the
 //! robot "executes" the plan's first cycle (the stance becomes the plan's first block of four
-//! footsteps). Prints the median, p90, p99 and largest latency per backend, and the share of a
+//! footsteps). Each backend runs with the replanner's warm start (every call starts from the
+//! previous answer) and, marked `cold`, without it. Prints the median, p90, p99 and largest latency per backend, and the share of a
 //! replan spent outside the backend's solve (validation, declaration, check).
 //!
 //! `cargo run --release --example replan_latency -- [REPLANS] [ADVANCE]` (defaults 1000, 50).
@@ -36,16 +37,20 @@ pub fn quantile(v: &[f64], q: f64) -> f64 {
     s[k]
 }
 
-/// Runs `replans` consecutive replans on `solver`, advancing the stance every `advance` calls.
+/// Runs `replans` consecutive replans on `solver`, advancing the stance every `advance` calls,
+/// each call starting from the previous answer when `warm` ([`Replanner::with_warm_start`]).
 pub fn run(
     solver: &dyn Solver,
     replans: usize,
     advance: usize,
+    warm: bool,
 ) -> Result<Latencies, Box<dyn Error>> {
     let mut scenario =
         Scenario::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/flat.json"))?;
     scenario.set_horizon(Horizon { steps: 8, plans: 1 })?;
-    let mut replanner: Replanner<'_> = ContactPlanner::new(solver).replanner(&scenario)?;
+    let mut replanner: Replanner<'_> = ContactPlanner::new(solver)
+        .replanner(&scenario)?
+        .with_warm_start(warm);
     let mut stance = scenario.start_stance();
     let mut yaw = scenario.start().pose.yaw;
     let legs = stance.len();
@@ -102,16 +107,20 @@ fn main() -> Result<(), Box<dyn Error>> {
         "{:<22} {:>9} {:>9} {:>9} {:>9} {:>12}",
         "backend", "median ms", "p90 ms", "p99 ms", "max ms", "outside solve"
     );
-    let runs: [(&str, &dyn Solver); 6] = [
-        ("branch-and-bound", &bnb),
-        ("  no root bound", &bnb_fast),
-        ("  … and no presolve", &bnb_nopre),
-        ("  HiGHS nodes", &bnb_highs),
-        ("  HiGHS, no root bound", &bnb_highs_fast),
-        ("outer-approximation", &oa),
+    let runs: [(&str, &dyn Solver, bool); 10] = [
+        ("branch-and-bound", &bnb, true),
+        ("  cold", &bnb, false),
+        ("  no root bound", &bnb_fast, true),
+        ("  no root bound, cold", &bnb_fast, false),
+        ("  … and no presolve", &bnb_nopre, true),
+        ("  HiGHS nodes", &bnb_highs, true),
+        ("  HiGHS, no root bound", &bnb_highs_fast, true),
+        ("  HiGHS, … cold", &bnb_highs_fast, false),
+        ("outer-approximation", &oa, true),
+        ("  cold", &oa, false),
     ];
-    for (label, solver) in runs {
-        let mut l = run(solver, replans, advance)?;
+    for (label, solver, warm) in runs {
+        let mut l = run(solver, replans, advance, warm)?;
         l.backend = label.to_string();
         let ms = |q: f64| 1e3 * quantile(&l.total, q);
         let outside: f64 = l

@@ -157,3 +157,37 @@ fn bad_stances_and_goals_are_errors_naming_the_field() {
     // The replanner still works after the errors.
     assert!(r.replan(&good, 0.0, goal).is_ok());
 }
+
+#[test]
+fn warm_replans_give_the_cold_answers() {
+    // Each call starts from the previous answer (default); the answers must be those of a
+    // replanner without warm start, for a goal moving 1 cm per call and then a moved stance.
+    let s = flat(8);
+    let solver = bnb();
+    let mut warm = ContactPlanner::new(&solver).replanner(&s).unwrap();
+    let mut cold = ContactPlanner::new(&solver)
+        .replanner(&s)
+        .unwrap()
+        .with_warm_start(false);
+    for k in 0..5 {
+        let stance: Vec<[f64; 3]> = s
+            .start_stance()
+            .iter()
+            .map(|p| [p[0] + if k >= 3 { 0.03 } else { 0.0 }, p[1], p[2]])
+            .collect();
+        let goal = TrunkPose {
+            position: [3.0, 0.01 * k as f64],
+            yaw: 0.0,
+        };
+        let a = warm.replan(&stance, 0.0, goal).unwrap();
+        let b = cold.replan(&stance, 0.0, goal).unwrap();
+        let (x, y) = (a.plan.solves[0].objective, b.plan.solves[0].objective);
+        // Both within the scenario's relative gap (1e-4) of the optimum.
+        assert!(
+            (x - y).abs() <= 2e-4 * y.abs().max(1.0),
+            "call {k}: {x} vs {y}"
+        );
+        assert_eq!(a.plan.solves[0].status, "optimal", "call {k}");
+    }
+    assert_eq!(warm.replans(), 5);
+}

@@ -10,4 +10,5 @@ mod instances;
 mod library;
 mod mps_round_trip;
 mod random_cross_check;
+mod start_values;
 mod time_limits;

@@ -9,6 +9,7 @@ mod constraints;
 mod convexity;
 mod declare;
 mod objective;
+mod start;
 
 pub use class::ProblemClass;
 pub use constraints::{
@@ -32,6 +33,8 @@ pub struct Model {
     constraints: Vec<ConstraintEntry>,
     constraint_names: IndexMap<String, usize>,
     objective: Objective,
+    /// Start values by variable index (`start.rs`).
+    starts: IndexMap<usize, f64>,
 }
 
 impl Default for Model {
@@ -55,6 +58,7 @@ impl Model {
             constraints: Vec::new(),
             constraint_names: IndexMap::new(),
             objective: Objective::default(),
+            starts: IndexMap::new(),
         }
     }
 

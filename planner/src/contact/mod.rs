@@ -25,7 +25,7 @@ pub use parts::{
     swing_patterns, ContactContext, ContactPart, ContactParts, GaitVars, MAX_PATTERNS,
 };
 pub use plan::{ContactPlan, ContactSolve, Footstep, Phase};
-pub use planner::{ContactPlanner, CustomizeFn, ProgressFn, CHECK_TOLERANCE};
+pub use planner::{ContactPlanner, CustomizeFn, ProgressFn, StartValues, CHECK_TOLERANCE};
 pub use reachability::{Interval, Reachability, StepReach, REACH_TOL};
 pub use replan::{Replan, Replanner};
 pub use symmetry::{mirror_legs, mirror_symmetry, FirstPhaseRule};

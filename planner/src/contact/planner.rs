@@ -10,6 +10,7 @@ use super::parts::list::ContactParts;
 use super::plan::{ContactPlan, ContactSolve, Footstep, Phase};
 use crate::error::PlannerError;
 use crate::scenario::Scenario;
+use indexmap::IndexMap;
 use modeling::{Options, Solution, Solver, Status};
 
 /// Tolerance of the independent check of every stage-1 solution.
@@ -22,6 +23,10 @@ pub type ProgressFn = dyn Fn(&ContactSolve, usize);
 /// it is solved, so a user can add variables, constraints or objective terms with the DSL without
 /// touching the planner (see `examples/custom_formulation.rs`).
 pub type CustomizeFn = dyn Fn(&mut ContactModel, usize) -> Result<(), PlannerError>;
+
+/// Values of a solved stage-1 model by variable name: the start values of the next model
+/// ([`modeling::Model::set_start`]), matched by name (see [`Replanner`](super::Replanner)).
+pub type StartValues = IndexMap<String, f64>;
 
 /// Plans footsteps, gait and yaw for a scenario (stage 1).
 pub struct ContactPlanner<'s> {
@@ -105,7 +110,7 @@ impl<'s> ContactPlanner<'s> {
     ) -> Result<ContactModel, PlannerError> {
         let mut input = self.first_input(scenario);
         for p in 0..k {
-            let (cm, sol) = self.solve_one(&input, p)?;
+            let (cm, sol) = self.solve_one(&input, p, None)?;
             let (stance, yaw, swing) = last_stance(&cm, &sol);
             input.start = stance;
             input.start_yaw = yaw;
@@ -151,12 +156,22 @@ impl<'s> ContactPlanner<'s> {
         Ok(cm)
     }
 
+    /// Builds and solves receding plan `plan`; with `seed`, every variable named there starts
+    /// at that value (the backend checks or repairs the point, see `Model::set_start`).
     fn solve_one(
         &self,
         input: &PlanInput,
         plan: usize,
+        seed: Option<&StartValues>,
     ) -> Result<(ContactModel, Solution), PlannerError> {
-        let cm = self.build(input, plan)?;
+        let mut cm = self.build(input, plan)?;
+        if let Some(seed) = seed {
+            for (name, &value) in seed {
+                if let Ok(v) = cm.model.var_by_name(name) {
+                    cm.model.set_start(v, value)?;
+                }
+            }
+        }
         // The relative gap is the scenario's `contact.mip_gap` (Decision 7: 1e-4 by default).
         let mut options = self.options.clone();
         options.rel_gap = input.settings.mip_gap;
@@ -201,6 +216,19 @@ impl<'s> ContactPlanner<'s> {
         scenario: &Scenario,
         keep_going: &mut dyn FnMut(usize, &[[f64; 3]]) -> bool,
     ) -> Result<ContactPlan, PlannerError> {
+        self.plan_seeded(scenario, keep_going, None)
+            .map(|(plan, _)| plan)
+    }
+
+    /// [`ContactPlanner::plan_until`] with `seed` as the start values of the first receding
+    /// plan's model; also returns the last solved plan's values by name.
+    pub(crate) fn plan_seeded(
+        &self,
+        scenario: &Scenario,
+        keep_going: &mut dyn FnMut(usize, &[[f64; 3]]) -> bool,
+        seed: Option<&StartValues>,
+    ) -> Result<(ContactPlan, StartValues), PlannerError> {
+        let mut last_values = StartValues::new();
         let robot = scenario.robot();
         let legs: Vec<String> = robot.legs.iter().map(|l| l.name.clone()).collect();
         let mut footsteps = start_footsteps(scenario, &legs);
@@ -208,7 +236,12 @@ impl<'s> ContactPlanner<'s> {
         let mut solves = Vec::new();
         let mut input = self.first_input(scenario);
         for plan in 0..scenario.horizon().plans {
-            let (cm, sol) = self.solve_one(&input, plan)?;
+            let (cm, sol) = self.solve_one(&input, plan, seed.filter(|_| plan == 0))?;
+            last_values = cm
+                .model
+                .vars()
+                .map(|v| (cm.model.var_name(v).to_string(), sol.value(v)))
+                .collect();
             append_plan(
                 &cm,
                 &sol,
@@ -231,12 +264,13 @@ impl<'s> ContactPlanner<'s> {
                 break;
             }
         }
-        Ok(ContactPlan {
+        let plan = ContactPlan {
             legs,
             footsteps,
             phases,
             solves,
-        })
+        };
+        Ok((plan, last_values))
     }
 }
 

@@ -7,12 +7,20 @@
 //! backend, formulation and parts. Every answer is verified in the original model, as in
 //! [`ContactPlanner::plan`].
 //!
+//! Warm start: every call after the first gives the new model the previous answer's values as
+//! start values, matched by variable name ([`StartValues`], `modeling::Model::set_start`). Same
+//! stance and a nearby goal: the previous point is still feasible (the goal is only a cost term),
+//! so the backend starts with it as incumbent; a new stance: the backend fixes the previous
+//! integer assignment (gait, yaw pieces, regions) and solves the rest, and keeps the result only
+//! if it passes the model's check. Answers are those of a cold solve up to the gap.
+//! [`Replanner::with_warm_start`] turns it off.
+//!
 //! What it does **not** do yet: it keeps no model or solver state between calls (the model is
 //! declared anew — on flat ground with `N_f = 8` that is about a tenth of a replan's time, see
-//! README "Replanning"), and no warm start from the previous replan.
+//! README "Replanning").
 
 use super::plan::ContactPlan;
-use super::planner::ContactPlanner;
+use super::planner::{ContactPlanner, StartValues};
 use crate::error::PlannerError;
 use crate::scenario::{Horizon, Scenario, Start, TrunkPose};
 use std::time::Instant;
@@ -22,6 +30,9 @@ pub struct Replanner<'s> {
     planner: ContactPlanner<'s>,
     scenario: Scenario,
     replans: usize,
+    /// The previous answer's values by name, and whether to use them.
+    last: Option<StartValues>,
+    warm_start: bool,
 }
 
 /// The answer of one [`Replanner::replan`] call.
@@ -48,11 +59,19 @@ impl<'s> ContactPlanner<'s> {
             planner: self,
             scenario,
             replans: 0,
+            last: None,
+            warm_start: true,
         })
     }
 }
 
 impl Replanner<'_> {
+    /// Whether each call starts from the previous answer (default `true`, see the module docs).
+    pub fn with_warm_start(mut self, on: bool) -> Self {
+        self.warm_start = on;
+        self
+    }
+
     /// Plans from `stance` (one `[x, y, z]` per leg, in the robot's leg order, each inside a
     /// region) with trunk yaw `yaw` towards `goal`.
     pub fn replan(
@@ -70,7 +89,11 @@ impl Replanner<'_> {
             feet: Some(stance.to_vec()),
         };
         let scenario = self.scenario.retarget(&start, &goal)?;
-        let plan = self.planner.plan(&scenario)?;
+        let seed = self.last.as_ref().filter(|_| self.warm_start);
+        let (plan, values) = self
+            .planner
+            .plan_seeded(&scenario, &mut |_, _| true, seed)?;
+        self.last = Some(values);
         self.replans += 1;
         let solve_seconds = plan.solves.iter().map(|s| s.seconds).sum();
         Ok(Replan {

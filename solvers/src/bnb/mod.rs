@@ -30,6 +30,10 @@
 //! - `probe_pool.rs` — strong-branching probes on several threads (`Options::threads`).
 //! - `search.rs` — the loop; `stats.rs` — counters and the progress log.
 //!
+//! The model's start values ([`Model::set_start`]) are tried before the root: the start point
+//! is checked (integers rounded) and, when it fails, repaired by fixing its integers and solving
+//! the continuous part; a point that passes is the first incumbent.
+//!
 //! Every incumbent is checked with [`Model::check_point`] in the original model (tolerance
 //! `BnbSettings::check_tol`, 1e-6) after its integer values are rounded; a failing point is
 //! repaired (integers fixed, continuous part re-solved) or rejected. Gaps, node and time limits

@@ -2,7 +2,8 @@
 //! restored only in the returned [`Solution`]).
 //!
 //! ```text
-//! lower(model) ─► presolve (optional) ─► relaxation (built once) ─► root node
+//! lower(model) ─► presolve (optional) ─► relaxation (built once)
+//!       ─► the model's start point (Model::set_start), checked or repaired ─► root node
 //! loop: pick node (DFS until the first incumbent, then best bound)
 //!       stop on time / node limit; prune if bound ≥ incumbent − gap
 //!       box = root box ∩ bound changes; propagate the branched column (optional; may prune)
@@ -156,6 +157,16 @@ pub(crate) fn solve(
         root_objective: None,
         root_almost: false,
     };
+    if let Some(x) = model.start_point() {
+        // The model's start values (`Model::set_start`): checked, else repaired with the
+        // integers fixed; a point that passes is the first incumbent.
+        let accepted = search.try_point(&x, "start", true);
+        let msg = format!(
+            "start point {}",
+            if accepted { "accepted" } else { "rejected" }
+        );
+        search.progress.message(&msg);
+    }
     let outcome = search.run();
     let sol = search.finish(outcome, unpresolved_root, presolve_ran);
     if sol.status == Status::InfeasibleOrUnbounded {

@@ -154,6 +154,7 @@ pub(crate) fn run(
     }
     // 3. Master, 4. the loop.
     let mut state = Loop::new(&mut run, lowered, &root, clarabel, settings)?;
+    state.try_start(&mut run)?;
     let status = loop {
         if let ControlFlow::Break(status) = state.iterate(&mut run)? {
             break status;
@@ -278,6 +279,48 @@ impl<'s> Loop<'s> {
             lb: f64::NEG_INFINITY,
             relaxation_unbounded: root.status == SubStatus::Unbounded,
         })
+    }
+
+    /// The model's start point (`Model::set_start`), as the first incumbent: offered as given
+    /// (integers rounded), else its integer assignment's subproblem `NLP(ŷ)` is solved and that
+    /// solution offered. The cuts at an accepted point go to the master, and `ŷ` counts as
+    /// visited.
+    fn try_start(&mut self, run: &mut Run<'_>) -> Result<(), SolveError> {
+        let Some(x) = run.model.start_point() else {
+            return Ok(());
+        };
+        let mut point = None;
+        if run.offer(x.clone()) {
+            point = run.incumbents.best().map(|b| b.x.clone());
+        } else {
+            let fixed = fixing::fixed_copy(&self.lowered, &x);
+            let sub = subproblem::solve(&fixed, &self.clarabel, run.time_left())?;
+            run.stats.relaxations += 1;
+            if let SubStatus::Optimal { .. } = sub.status {
+                let mut y = sub.x;
+                for &j in &self.int_cols {
+                    y[j] = fixed.columns[j].lo;
+                }
+                if run.offer(y.clone()) {
+                    point = Some(y);
+                }
+            }
+        }
+        if run.options.verbose {
+            let verdict = if point.is_some() {
+                "accepted"
+            } else {
+                "rejected"
+            };
+            eprintln!("[{NAME}] start point {verdict}");
+        }
+        if let Some(y) = point {
+            let key: Vec<i64> = self.int_cols.iter().map(|&j| y[j].round() as i64).collect();
+            self.visited.insert(key);
+            let cuts = self.nl.cuts_at(&y, ACTIVE_TOL);
+            run.stats.cuts += self.master.add_cuts(&cuts)? as u64;
+        }
+        Ok(())
     }
 
     /// One master iteration: limits, master solve, cuts at its point, the subproblem, the

@@ -7,6 +7,9 @@
 //! 2. The continuous relaxation is solved on Clarabel (before and after presolve: the root
 //!    bounds of the statistics); its optimum `x_r` is where the first cuts are taken, which by
 //!    the KKT conditions makes the first master bounded with the relaxation's value.
+//! 2. (b) The model's start values ([`Model::set_start`]): the start point is offered as the
+//!    first incumbent (integers rounded), else its integer assignment's `NLP(ŷ)` is solved and
+//!    that solution offered; the cuts at an accepted point go to the first master.
 //! 3. The **master** (HiGHS MILP) replaces each square `wₖ(lₖ·x)²` of the factorised objective by
 //!    an epigraph column `ηₖ` and each cone by its cuts (see `nonlinear.rs`):
 //!    `min cᵀx + Σηₖ` s.t. the linear rows and all cuts so far. Its dual bound is a valid lower
