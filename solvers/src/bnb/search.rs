@@ -157,16 +157,7 @@ pub(crate) fn solve(
         root_objective: None,
         root_almost: false,
     };
-    if let Some(x) = model.start_point() {
-        // The model's start values (`Model::set_start`): checked, else repaired with the
-        // integers fixed; a point that passes is the first incumbent.
-        let accepted = search.try_point(&x, "start", true);
-        let msg = format!(
-            "start point {}",
-            if accepted { "accepted" } else { "rejected" }
-        );
-        search.progress.message(&msg);
-    }
+    search.try_start(model);
     let outcome = search.run();
     let sol = search.finish(outcome, unpresolved_root, presolve_ran);
     if sol.status == Status::InfeasibleOrUnbounded {
@@ -439,6 +430,16 @@ impl Search<'_> {
             }
         }
         false
+    }
+
+    /// The model's start values (`Model::set_start`): checked, else repaired with the integers
+    /// fixed; a point that passes is the first incumbent.
+    fn try_start(&mut self, model: &Model) {
+        if let Some(x) = model.start_point() {
+            let accepted = self.try_point(&x, "start", true);
+            let verdict = if accepted { "accepted" } else { "rejected" };
+            self.progress.message(&format!("start point {verdict}"));
+        }
     }
 
     /// Rounding (+ repair) and diving from a node's relaxation point.
