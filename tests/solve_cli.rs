@@ -6,6 +6,8 @@
 //! - `--backend` picks any backend; one that does not handle the class, a malformed file (the
 //!   message names the format and line), an unknown extension and a bad `--gap` exit 2; an
 //!   infeasible model exits 1 and says so;
+//! - `--start` takes an earlier `-o` file as start values (accepted by branch-and-bound and
+//!   outer approximation, same optimum); bad start files exit 2 naming the entry;
 //! - the planner's stage-2 SOCP (flat.json) and stage-1 MIQP (flat.json, 4 steps) exported as CBF
 //!   solve, through `strider solve`, to the optimum of the in-process model (stage 2 on Clarabel,
 //!   stage 1 through the epigraph cone on outer approximation).
@@ -367,4 +369,74 @@ fn stage_one_miqp_exported_as_cbf_solves_to_the_same_optimum() {
         r.objective(),
         direct.objective
     );
+}
+
+/// `--start FILE`: the `-o` output of one solve is the start of the next — branch-and-bound and
+/// outer approximation accept it (their logs say so) and end at the same optimum; a start naming
+/// a variable the model lacks, a value that is not a number, or a file without `values` exits 2
+/// with a message naming the file and the entry.
+#[test]
+fn a_solution_file_is_the_start_of_the_next_solve() {
+    let tmp = Tmp::new("start");
+    let path = instance("mps/flugpl.mps");
+    let sol = tmp.join("flugpl.json");
+    let first = strider([
+        "solve".as_ref(),
+        path.as_os_str(),
+        "--backend".as_ref(),
+        "branch-and-bound".as_ref(),
+        "-o".as_ref(),
+        sol.as_os_str(),
+    ]);
+    assert_eq!(first.code, Some(0), "{}", first.describe());
+    for backend in ["branch-and-bound", "outer-approximation"] {
+        let r = strider([
+            "solve".as_ref(),
+            path.as_os_str(),
+            "--backend".as_ref(),
+            backend.as_ref(),
+            "--start".as_ref(),
+            sol.as_os_str(),
+            "--verbose".as_ref(),
+        ]);
+        assert_eq!(r.code, Some(0), "{backend}: {}", r.describe());
+        assert!(
+            r.stdout.contains("start      18 value(s)"),
+            "{}",
+            r.describe()
+        );
+        assert!(
+            r.stderr.contains("start point accepted"),
+            "{}",
+            r.describe()
+        );
+        assert_eq!(r.field("status"), "optimal", "{backend}");
+        assert!(close(r.objective(), 1201500.0, 1e-6), "{}", r.describe());
+    }
+    let bad = [
+        (
+            "unknown.json",
+            r#"{"values": {"STM1": 60, "nope": 1}}"#,
+            "no variable `nope`",
+        ),
+        ("text.json", r#"{"values": {"STM1": "sixty"}}"#, "`STM1`"),
+        ("list.json", "[1, 2]", "`values`"),
+        ("broken.json", "{\"values\": ", "--start"),
+    ];
+    for (name, text, needle) in bad {
+        let f = tmp.join(name);
+        std::fs::write(&f, text).expect("write start file");
+        let r = strider([
+            "solve".as_ref(),
+            path.as_os_str(),
+            "--start".as_ref(),
+            f.as_os_str(),
+        ]);
+        assert_eq!(r.code, Some(2), "{name}: {}", r.describe());
+        assert!(
+            r.stderr.contains(needle) && r.stderr.contains(name),
+            "{name}: {}",
+            r.describe()
+        );
+    }
 }

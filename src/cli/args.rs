@@ -280,6 +280,11 @@ pub struct SolveFile {
     /// Write the solution (values by variable name) as JSON.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
+    /// Start values (a MIP start): a JSON file with `"values": {"name": number, ...}`, such as
+    /// the `-o` output of an earlier solve. Branch-and-bound and outer approximation try the
+    /// point first (repairing it with its integers fixed); the other backends ignore it.
+    #[arg(long, value_name = "FILE")]
+    pub start: Option<PathBuf>,
 }
 
 /// The arguments of `strider bench`.

@@ -71,6 +71,7 @@ fn solve_file(a: SolveFile) -> Result<(), CliError> {
         threads: usize::from(a.threads),
         verbose: a.verbose,
         output: a.output.as_deref(),
+        start: a.start.as_deref(),
     })
 }
 

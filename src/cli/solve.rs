@@ -6,7 +6,8 @@
 //! approximation for MIQP and MISOCP. The answer is re-checked in the model that was read
 //! (`Model::check`, tolerance 1e-6) and printed as `key value` lines — file, class, backend,
 //! status, objective, bound, gap, nodes, time, check — and, with `-o sol.json`, written as JSON
-//! with the values by variable name.
+//! with the values by variable name. `--start FILE` sets start values from such a file
+//! (`Model::set_start`; branch-and-bound and outer approximation use them).
 //!
 //! Exit codes: 2 bad input (unreadable or malformed file — the message names the format and
 //! line —, or a backend that does not handle the model's class); 1 no solution (infeasible,
@@ -93,6 +94,8 @@ pub struct SolveCommand<'a> {
     pub verbose: bool,
     /// Where to write the solution JSON.
     pub output: Option<&'a Path>,
+    /// A start-values file (`--start`).
+    pub start: Option<&'a Path>,
 }
 
 /// Reads a model file (format by `format`, else by extension).
@@ -136,7 +139,11 @@ fn fmt_value(v: f64) -> String {
 
 /// `strider solve`.
 pub fn run(cmd: &SolveCommand<'_>) -> Result<(), CliError> {
-    let (model, format) = read_file(cmd.file, cmd.format)?;
+    let (mut model, format) = read_file(cmd.file, cmd.format)?;
+    let starts = match cmd.start {
+        Some(path) => Some(set_starts(&mut model, path)?),
+        None => None,
+    };
     let class = model.class();
     let backend = cmd.backend.unwrap_or_else(|| default_backend(class));
     let solver = solver(backend);
@@ -161,6 +168,9 @@ pub fn run(cmd: &SolveCommand<'_>) -> Result<(), CliError> {
     );
     out!("class      {class}");
     out!("backend    {}", solver.name());
+    if let (Some(n), Some(path)) = (starts, cmd.start) {
+        out!("start      {n} value(s) from {}", path.display());
+    }
     let sol = match solver.solve(&model, &options) {
         Ok(s) => s,
         Err(e @ SolveError::Unsupported { .. }) => return Err(CliError::input(e.to_string())),
@@ -205,6 +215,35 @@ pub fn run(cmd: &SolveCommand<'_>) -> Result<(), CliError> {
         )));
     }
     Ok(())
+}
+
+/// Sets the start values of `--start FILE`: an object whose `values` maps variable names to
+/// numbers (`null` entries, which `-o` writes for a non-finite value, are skipped). Errors name
+/// the file and, for a name the model does not have or a value that is not a number, the entry.
+/// Returns how many values were set.
+fn set_starts(model: &mut Model, path: &Path) -> Result<usize, CliError> {
+    let at = |m: String| CliError::input(format!("--start {}: {m}", path.display()));
+    let text = std::fs::read_to_string(path).map_err(|e| at(e.to_string()))?;
+    let json: serde_json::Value = serde_json::from_str(&text).map_err(|e| at(e.to_string()))?;
+    let values = json
+        .get("values")
+        .and_then(serde_json::Value::as_object)
+        .ok_or_else(|| at("expected an object with a `values` object (name → number)".into()))?;
+    let mut set = 0;
+    for (name, v) in values {
+        if v.is_null() {
+            continue;
+        }
+        let x = v
+            .as_f64()
+            .ok_or_else(|| at(format!("`{name}`: {v} is not a number")))?;
+        let var = model
+            .var_by_name(name)
+            .map_err(|_| at(format!("the model has no variable `{name}`")))?;
+        model.set_start(var, x).map_err(|e| at(e.to_string()))?;
+        set += 1;
+    }
+    Ok(set)
 }
 
 fn json_num(v: f64) -> String {
