@@ -157,7 +157,8 @@ impl<'s> ContactPlanner<'s> {
     }
 
     /// Builds and solves receding plan `plan`; with `seed`, every variable named there starts
-    /// at that value (the backend checks or repairs the point, see `Model::set_start`).
+    /// at that value (the backend checks or repairs the point, see `Model::set_start`). Names the
+    /// new model does not have (a region binary pruned away this time) are skipped.
     fn solve_one(
         &self,
         input: &PlanInput,
@@ -228,7 +229,7 @@ impl<'s> ContactPlanner<'s> {
         keep_going: &mut dyn FnMut(usize, &[[f64; 3]]) -> bool,
         seed: Option<&StartValues>,
     ) -> Result<(ContactPlan, StartValues), PlannerError> {
-        let mut last_values = StartValues::new();
+        let mut last: Option<(ContactModel, Solution)> = None;
         let robot = scenario.robot();
         let legs: Vec<String> = robot.legs.iter().map(|l| l.name.clone()).collect();
         let mut footsteps = start_footsteps(scenario, &legs);
@@ -237,11 +238,6 @@ impl<'s> ContactPlanner<'s> {
         let mut input = self.first_input(scenario);
         for plan in 0..scenario.horizon().plans {
             let (cm, sol) = self.solve_one(&input, plan, seed.filter(|_| plan == 0))?;
-            last_values = cm
-                .model
-                .vars()
-                .map(|v| (cm.model.var_name(v).to_string(), sol.value(v)))
-                .collect();
             append_plan(
                 &cm,
                 &sol,
@@ -260,10 +256,17 @@ impl<'s> ContactPlanner<'s> {
             input.start = stance;
             input.start_yaw = yaw;
             input.last_swing = swing;
+            last = Some((cm, sol));
             if !more {
                 break;
             }
         }
+        let last_values = last.map_or_else(StartValues::new, |(cm, sol)| {
+            cm.model
+                .vars()
+                .map(|v| (cm.model.var_name(v).to_string(), sol.value(v)))
+                .collect()
+        });
         let plan = ContactPlan {
             legs,
             footsteps,

@@ -281,6 +281,30 @@ impl<'s> Loop<'s> {
         })
     }
 
+    /// The integer assignment of `x` (its integer columns, rounded): the key of `visited`.
+    fn assignment(&self, x: &[f64]) -> Vec<i64> {
+        self.int_cols.iter().map(|&j| x[j].round() as i64).collect()
+    }
+
+    /// `NLP(ŷ)`: the presolved model with the integers fixed at their values in `x`, solved on
+    /// Clarabel; an optimal point carries the fixed integer values exactly. Returns the fixed
+    /// model too (for infeasibility cuts).
+    fn solve_fixed(
+        &self,
+        run: &mut Run<'_>,
+        x: &[f64],
+    ) -> Result<(Lowered, subproblem::SubResult), SolveError> {
+        let fixed = fixing::fixed_copy(&self.lowered, x);
+        let mut sub = subproblem::solve(&fixed, &self.clarabel, run.time_left())?;
+        run.stats.relaxations += 1;
+        if matches!(sub.status, SubStatus::Optimal { .. }) {
+            for &j in &self.int_cols {
+                sub.x[j] = fixed.columns[j].lo;
+            }
+        }
+        Ok((fixed, sub))
+    }
+
     /// The model's start point (`Model::set_start`), as the first incumbent: offered as given
     /// (integers rounded), else its integer assignment's subproblem `NLP(ŷ)` is solved and that
     /// solution offered. The cuts at an accepted point go to the master, and `ŷ` counts as
@@ -293,17 +317,9 @@ impl<'s> Loop<'s> {
         if run.offer(x.clone()) {
             point = run.incumbents.best().map(|b| b.x.clone());
         } else {
-            let fixed = fixing::fixed_copy(&self.lowered, &x);
-            let sub = subproblem::solve(&fixed, &self.clarabel, run.time_left())?;
-            run.stats.relaxations += 1;
-            if let SubStatus::Optimal { .. } = sub.status {
-                let mut y = sub.x;
-                for &j in &self.int_cols {
-                    y[j] = fixed.columns[j].lo;
-                }
-                if run.offer(y.clone()) {
-                    point = Some(y);
-                }
+            let (_, sub) = self.solve_fixed(run, &x)?;
+            if matches!(sub.status, SubStatus::Optimal { .. }) && run.offer(sub.x.clone()) {
+                point = Some(sub.x);
             }
         }
         if run.options.verbose {
@@ -315,8 +331,7 @@ impl<'s> Loop<'s> {
             eprintln!("[{NAME}] start point {verdict}");
         }
         if let Some(y) = point {
-            let key: Vec<i64> = self.int_cols.iter().map(|&j| y[j].round() as i64).collect();
-            self.visited.insert(key);
+            self.visited.insert(self.assignment(&y));
             let cuts = self.nl.cuts_at(&y, ACTIVE_TOL);
             run.stats.cuts += self.master.add_cuts(&cuts)? as u64;
         }
@@ -452,27 +467,16 @@ impl<'s> Loop<'s> {
         if new_cuts.is_empty() {
             accepted = run.offer(xn.clone());
         }
-        let key: Vec<i64> = self
-            .int_cols
-            .iter()
-            .map(|&j| xn[j].round() as i64)
-            .collect();
-        let fresh = self.visited.insert(key);
+        let fresh = self.visited.insert(self.assignment(&xn));
         // A MILP master point accepted as incumbent needs no subproblem.
         if !fresh || (self.nl.is_empty() && accepted) {
             return Ok(ControlFlow::Continue(new_cuts));
         }
-        let fixed = fixing::fixed_copy(&self.lowered, &xn);
-        let sub = subproblem::solve(&fixed, &self.clarabel, run.time_left())?;
-        run.stats.relaxations += 1;
+        let (fixed, sub) = self.solve_fixed(run, &xn)?;
         match sub.status {
             SubStatus::Optimal { .. } => {
-                let mut x = sub.x;
-                for &j in &self.int_cols {
-                    x[j] = fixed.columns[j].lo;
-                }
-                new_cuts.extend(self.nl.cuts_at(&x, ACTIVE_TOL));
-                run.offer(x);
+                new_cuts.extend(self.nl.cuts_at(&sub.x, ACTIVE_TOL));
+                run.offer(sub.x);
             }
             SubStatus::Infeasible => {
                 new_cuts.extend(infeasible_cuts(&self.nl, &fixed, &self.clarabel, run)?);
