@@ -6,11 +6,12 @@ use pyo3::PyResult;
 use std::time::Duration;
 
 /// The backend names `solve(backend=...)` and `plan(backend=...)` accept.
-pub(crate) const NAMES: [&str; 5] = [
+pub(crate) const NAMES: [&str; 6] = [
     "highs",
     "clarabel",
     "branch-and-bound",
     "outer-approximation",
+    "lp-branch-and-bound",
     "good-lp",
 ];
 
@@ -21,6 +22,7 @@ pub(crate) fn make(name: &str) -> Result<Box<dyn Solver>, String> {
         "clarabel" => Box::new(solvers::Clarabel::new()),
         "branch-and-bound" => Box::new(solvers::BranchAndBound::new()),
         "outer-approximation" => Box::new(solvers::OuterApproximation::new()),
+        "lp-branch-and-bound" => Box::new(solvers::BranchAndBound::lp_nlp()),
         "good-lp" => Box::new(solvers::GoodLp::new()),
         other => {
             return Err(format!(

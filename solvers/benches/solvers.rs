@@ -156,10 +156,11 @@ fn main() {
 
     let bnb = solvers::BranchAndBound::new();
     let oa = solvers::OuterApproximation::new();
+    let lp_bnb = solvers::BranchAndBound::lp_nlp();
     let highs = solvers::Highs::new();
     let good = solvers::GoodLp::new();
-    let mixed: [&dyn Solver; 2] = [&bnb, &oa];
-    let linear: [&dyn Solver; 3] = [&highs, &good, &bnb];
+    let mixed: [&dyn Solver; 3] = [&bnb, &oa, &lp_bnb];
+    let linear: [&dyn Solver; 4] = [&highs, &good, &bnb, &lp_bnb];
 
     type Family = (&'static str, Vec<usize>, fn(usize) -> Model, bool);
     let families: Vec<Family> = vec![
@@ -270,10 +271,12 @@ fn time_limit_table(bench_mode: bool) {
     let split = random::market_split(4, 30, 3).expect("market split");
     let bnb = solvers::BranchAndBound::new();
     let oa = solvers::OuterApproximation::new();
+    let lp_bnb = solvers::BranchAndBound::lp_nlp();
     let highs = solvers::Highs::new();
-    let cases: [(&Model, &dyn Solver); 4] = [
+    let cases: [(&Model, &dyn Solver); 5] = [
         (&miqp, &bnb),
         (&miqp, &oa),
+        (&miqp, &lp_bnb),
         (&split, &highs),
         (&split, &bnb),
     ];

@@ -40,8 +40,10 @@
 //!
 //! [`presolve`] (bound tightening, big-M coefficient tightening, node propagation) is shared by
 //! the two mixed-integer engines. [`relaxation`] is the interface between branch-and-bound and the
-//! continuous solver it runs on; its two implementations live beside their backends:
-//! [`clarabel_backend::ClarabelRelaxations`] and [`highs::HighsRelaxations`].
+//! continuous solver it runs on; its implementations live beside their backends:
+//! [`clarabel_backend::ClarabelRelaxations`], [`highs::HighsRelaxations`] and
+//! [`oa::OuterRelaxations`] (LP/NLP-based branch-and-bound: HiGHS LPs over the
+//! outer-approximation cuts, [`BranchAndBound::lp_nlp`]).
 //!
 //! ## Written once
 //!
@@ -69,4 +71,4 @@ pub use bnb::BranchAndBound;
 pub use clarabel_backend::Clarabel;
 pub use good_lp_backend::GoodLp;
 pub use highs::Highs;
-pub use oa::OuterApproximation;
+pub use oa::{OuterApproximation, OuterRelaxations};

@@ -262,6 +262,15 @@ fn branch_and_bound_conforms() {
     assert_conforms(&solvers::BranchAndBound::new(), &[Milp, Miqp, Misocp]);
 }
 
+/// LP/NLP-based branch-and-bound (HiGHS LPs over outer-approximation cuts) answers every
+/// library problem as exactly as the other engines: its LP bounds are valid and its integral
+/// nodes are made exact by cut rounds or Clarabel.
+#[test]
+fn lp_nlp_branch_and_bound_conforms() {
+    use ProblemClass::*;
+    assert_conforms(&solvers::BranchAndBound::lp_nlp(), &[Milp, Miqp, Misocp]);
+}
+
 #[test]
 fn outer_approximation_conforms() {
     use ProblemClass::*;

@@ -151,14 +151,16 @@ fn finish(what: &str, fails: &[String], summary: String) {
     );
 }
 
-/// Runs B&B and OA on `instances` against enumeration.
+/// Runs B&B (on Clarabel and on LP outer approximations) and OA on `instances` against
+/// enumeration.
 fn mixed_integer_family(what: &str, instances: Vec<Instance>) {
     let bnb = solvers::BranchAndBound::new();
     let oa = solvers::OuterApproximation::new();
-    let engines: [&dyn Solver; 2] = [&bnb, &oa];
+    let lp_bnb = solvers::BranchAndBound::lp_nlp();
+    let engines: [&dyn Solver; 3] = [&bnb, &oa, &lp_bnb];
     let mut fails = Vec::new();
-    let mut seconds = [0.0f64; 2];
-    let mut nodes = [0u64; 2];
+    let mut seconds = [0.0f64; 3];
+    let mut nodes = [0u64; 3];
     let mut leaves = 0u64;
     let t0 = Instant::now();
     for inst in &instances {
@@ -190,13 +192,15 @@ fn mixed_integer_family(what: &str, instances: Vec<Instance>) {
         what,
         &fails,
         format!(
-            "{} instances, {leaves} Clarabel leaves, {:.1}s total; branch-and-bound {:.2}s / {} nodes, outer approximation {:.2}s / {} nodes",
+            "{} instances, {leaves} Clarabel leaves, {:.1}s total; branch-and-bound {:.2}s / {} nodes, outer approximation {:.2}s / {} nodes, LP/NLP branch-and-bound {:.2}s / {} nodes",
             instances.len(),
             t0.elapsed().as_secs_f64(),
             seconds[0],
             nodes[0],
             seconds[1],
-            nodes[1]
+            nodes[1],
+            seconds[2],
+            nodes[2]
         ),
     );
 }

@@ -23,6 +23,9 @@ pub enum Backend {
     BranchAndBound,
     /// Our outer approximation: HiGHS MILP master, Clarabel subproblems.
     OuterApproximation,
+    /// Our LP/NLP-based branch-and-bound: warm-started HiGHS LPs over outer-approximation
+    /// cuts, Clarabel only where an LP cannot be made exact (fastest measured on steps.json).
+    LpBranchAndBound,
 }
 
 /// Gait encoding of the stage-1 model.

@@ -380,8 +380,12 @@ fn contact_rows(
 ) -> Result<Vec<ContactRow>, CliError> {
     let bnb = solvers::BranchAndBound::new();
     let oa = solvers::OuterApproximation::new();
-    let backends: [(&str, &dyn Solver); 2] =
-        [("outer-approximation", &oa), ("branch-and-bound", &bnb)];
+    let lp_bnb = solvers::BranchAndBound::lp_nlp();
+    let backends: [(&str, &dyn Solver); 3] = [
+        ("outer-approximation", &oa),
+        ("branch-and-bound", &bnb),
+        ("lp-branch-and-bound", &lp_bnb),
+    ];
     let mut rows: Vec<ContactRow> = Vec::new();
     for case in cases(args.quick, args.only) {
         let s = case_scenario(&case, args.dir)?;
@@ -390,8 +394,9 @@ fn contact_rows(
             Variants::Pruning => pruning_variants(),
         };
         for (bname, solver) in backends {
-            // The many-region terrains run on the outer approximation only (branch-and-bound on
-            // Clarabel relaxations takes minutes per plan there).
+            // The many-region terrains run on the outer approximation only: branch-and-bound
+            // takes minutes per plan there on Clarabel relaxations, and on LP relaxations hit
+            // the 30 s limit on grid80 and grid160 (solvers/BENCHMARKS.md).
             if matches!(case.which, Variants::Pruning) && bname != "outer-approximation" {
                 continue;
             }

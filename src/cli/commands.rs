@@ -57,6 +57,7 @@ pub fn contact_backend(b: Backend) -> Box<dyn Solver> {
     match b {
         Backend::BranchAndBound => Box::new(solvers::BranchAndBound::new()),
         Backend::OuterApproximation => Box::new(solvers::OuterApproximation::new()),
+        Backend::LpBranchAndBound => Box::new(solvers::BranchAndBound::lp_nlp()),
     }
 }
 

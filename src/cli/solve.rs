@@ -31,6 +31,8 @@ pub enum SolveBackend {
     BranchAndBound,
     /// Our outer approximation: HiGHS master, Clarabel subproblems (every class).
     OuterApproximation,
+    /// Our LP/NLP-based branch-and-bound: HiGHS LPs over outer-approximation cuts (every class).
+    LpBranchAndBound,
     /// good_lp with microlp (LP, MILP).
     GoodLp,
 }
@@ -72,6 +74,7 @@ pub fn solver(b: SolveBackend) -> Box<dyn Solver> {
         SolveBackend::Clarabel => Box::new(solvers::Clarabel::new()),
         SolveBackend::BranchAndBound => Box::new(solvers::BranchAndBound::new()),
         SolveBackend::OuterApproximation => Box::new(solvers::OuterApproximation::new()),
+        SolveBackend::LpBranchAndBound => Box::new(solvers::BranchAndBound::lp_nlp()),
         SolveBackend::GoodLp => Box::new(solvers::GoodLp::new()),
     }
 }

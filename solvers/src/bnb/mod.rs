@@ -1,9 +1,10 @@
 //! [`BranchAndBound`]: our branch-and-bound for MILP, MIQP and MISOCP (continuous models are
 //! accepted too: the root is the answer), on continuous relaxations behind the
 //! [`RelaxationFactory`] trait — Clarabel by default ([`ClarabelRelaxations`]), HiGHS
-//! ([`HighsRelaxations`]) or any other solver through [`BranchAndBound::with_relaxation`]. The
-//! relaxations live beside their backends: `clarabel_backend/relaxation.rs` and
-//! `highs/relaxation.rs`.
+//! ([`HighsRelaxations`]), LP outer approximations on HiGHS ([`BranchAndBound::lp_nlp`], the
+//! LP/NLP-based variant) or any other solver through [`BranchAndBound::with_relaxation`]. The
+//! relaxations live beside their backends: `clarabel_backend/relaxation.rs`,
+//! `highs/relaxation.rs` and `oa/relaxation.rs`.
 //!
 //! [`HighsRelaxations`]: crate::highs::HighsRelaxations
 //!
@@ -62,6 +63,9 @@ mod tests;
 
 pub use settings::{BnbSettings, BranchingRule, ChildOrder, DiveRule};
 
+/// The name of [`BranchAndBound::lp_nlp`].
+pub const LP_NLP_NAME: &str = "lp-branch-and-bound";
+
 use crate::clarabel_backend::relaxation::ClarabelRelaxations;
 use crate::relaxation::RelaxationFactory;
 use modeling::{Capabilities, Model, Options, Solution, SolveError, Solver};
@@ -84,6 +88,8 @@ use modeling::{Capabilities, Model, Options, Solution, SolveError, Solver};
 pub struct BranchAndBound {
     factory: Box<dyn RelaxationFactory>,
     settings: BnbSettings,
+    /// What [`Solver::name`] and the solutions report.
+    name: &'static str,
 }
 
 impl Default for BranchAndBound {
@@ -107,11 +113,23 @@ impl BranchAndBound {
         Self::with_relaxation(Box::new(ClarabelRelaxations::default()))
     }
 
+    /// LP/NLP-based branch-and-bound (Quesada–Grossmann): nodes are warm-started HiGHS LPs over
+    /// the outer-approximation cuts of the objective's squares and the cones, one cut pool for
+    /// the whole tree, Clarabel only for the first solve and where the LP cannot be made exact
+    /// ([`OuterRelaxations`](crate::OuterRelaxations)). Relaxation name `highs-outer`.
+    /// It reports itself as `lp-branch-and-bound` ([`Solver::name`], `Solution::backend`).
+    pub fn lp_nlp() -> Self {
+        let mut b = Self::with_relaxation(Box::new(crate::oa::OuterRelaxations::default()));
+        b.name = LP_NLP_NAME;
+        b
+    }
+
     /// Branch-and-bound on relaxations built by `factory` (e.g. HiGHS LP/QP relaxations).
     pub fn with_relaxation(factory: Box<dyn RelaxationFactory>) -> Self {
         BranchAndBound {
             factory,
             settings: BnbSettings::default(),
+            name: search::NAME,
         }
     }
 
@@ -134,7 +152,7 @@ impl BranchAndBound {
 
 impl Solver for BranchAndBound {
     fn name(&self) -> &str {
-        search::NAME
+        self.name
     }
 
     fn capabilities(&self) -> Capabilities {
@@ -142,6 +160,8 @@ impl Solver for BranchAndBound {
     }
 
     fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError> {
-        search::solve(model, options, &self.settings, self.factory.as_ref())
+        let mut sol = search::solve(model, options, &self.settings, self.factory.as_ref())?;
+        sol.backend = self.name.to_string();
+        Ok(sol)
     }
 }

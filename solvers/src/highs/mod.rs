@@ -36,7 +36,7 @@
 //! `status` maps HiGHS statuses.
 
 pub(crate) mod ffi;
-mod options;
+pub(crate) mod options;
 mod relaxation;
 pub(crate) mod status;
 

@@ -53,11 +53,13 @@ mod engine;
 mod honesty_tests;
 mod master;
 mod nonlinear;
+mod relaxation;
 mod settings;
 mod subproblem;
 #[cfg(test)]
 mod tests;
 
+pub use relaxation::{OuterRelaxation, OuterRelaxations};
 pub use settings::{OaSettings, NAME};
 
 use crate::presolve::PresolveSettings;
