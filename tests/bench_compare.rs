@@ -102,8 +102,9 @@ fn every_row_shows_both_times_the_ratio_and_agreement() {
     let stdout = text(&out.stdout);
     assert!(out.status.success(), "{stdout}\n{}", text(&out.stderr));
     let rows = comparison_rows(&stdout);
-    // flat N_f=8: outer approximation and branch-and-bound, patterns and matrix, one plan each.
-    assert_eq!(rows.len(), 4, "{stdout}");
+    // flat N_f=8: outer approximation and branch-and-bound on Clarabel and on LP relaxations,
+    // patterns and matrix, one plan each.
+    assert_eq!(rows.len(), 6, "{stdout}");
     for r in &rows {
         // flat N_f=8 <backend> <formulation> plan strider-s SCIP-s ratio J J agree status
         let n = r.len();
@@ -167,8 +168,8 @@ fn disagreement_and_scip_errors_are_shown_per_row() {
     let stdout = text(&out.stdout);
     assert!(out.status.success(), "{stdout}\n{}", text(&out.stderr));
     let rows = comparison_rows(&stdout);
-    assert_eq!(rows.len(), 4, "{stdout}");
-    // m0 is the patterns model (first solved), m1 the matrix one; both backends share them.
+    assert_eq!(rows.len(), 6, "{stdout}");
+    // m0 is the patterns model (first solved), m1 the matrix one; the three backends share them.
     for r in &rows {
         let n = r.len();
         if r[3] == "patterns" {

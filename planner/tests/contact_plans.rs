@@ -289,6 +289,26 @@ fn steps_first_plan_changes_gait_at_height_changes() {
     }
 }
 
+/// LP/NLP-based branch-and-bound (HiGHS LPs over outer-approximation cuts) reaches outer
+/// approximation's optimum on the first steps.json plan, with footholds that pass the geometry
+/// checks.
+#[test]
+fn lp_nlp_branch_and_bound_agrees_on_the_first_steps_plan() {
+    let s = with_horizon(scenario("steps"), 12, 1);
+    let oa = solvers::OuterApproximation::new();
+    let lp = solvers::BranchAndBound::lp_nlp();
+    let want = plan_with(&s, &oa, ContactFormulation::default());
+    let got = plan_with(&s, &lp, ContactFormulation::default());
+    assert_feasible_geometry(&s, &got);
+    let (a, b) = (got.solves[0].objective, want.solves[0].objective);
+    assert_eq!(got.solves[0].status, "optimal");
+    assert_eq!(got.solves[0].backend, "lp-branch-and-bound");
+    assert!(
+        (a - b).abs() <= 1e-4 * b.abs().max(1.0),
+        "lp-branch-and-bound {a} vs outer approximation {b}"
+    );
+}
+
 /// steps.json as shipped (4 plans of 12): §10 rough (a)–(d).
 #[test]
 fn steps_full_footholds_and_gait_follow_the_terrain() {

@@ -35,6 +35,12 @@
 //!   solved on Clarabel instead ([`ClarabelRelaxations`]), an exact answer, and the cuts at
 //!   Clarabel's point join the pool.
 //!
+//! **Pool aging.** A cut found later (a tangent or cone cut, not a model row or an initial cut:
+//! the exact secants of integer squares are never re-derived) that was slack at `pool_age`
+//! consecutive LP points is dropped, checked every `pool_age` runs. Only slack rows go, whose
+//! slacks are basic, so the basis stays valid and the warm start survives; a dropped cut that
+//! is needed again is re-derived where it is violated.
+//!
 //! The first solve of each relaxation (the root, or a worker's first probe) is a Clarabel solve
 //! too: the cuts at the relaxation's optimum make the LP exact there (the KKT conditions of the
 //! convex relaxation are the LP's), so later nodes start from the root bound instead of an LP
@@ -42,9 +48,10 @@
 //! node's). A result's `objective` and `bound` are the LP value (minimisation form, offset
 //! included); `x` holds the model columns of the LP point.
 //!
-//! The LP runs with HiGHS's scaling off and Devex dual pricing: on the stage-1 models the
-//! default (scaling, dual steepest edge, whose weights are recomputed at each run) cost 1.5–2×
-//! the time (solvers/BENCHMARKS.md).
+//! The LP runs with HiGHS's scaling off and Devex dual pricing. The defaults here were chosen by
+//! measurement on the planner's steps.json (solvers/BENCHMARKS.md): HiGHS's default scaling and
+//! dual steepest edge cost 1.5–2× the time; cut rounds at fractional points, or keeping their
+//! cuts, give fewer nodes but larger, slower LPs; aging at 20 took 4 plans from 1.8 s to 1.3 s.
 
 use super::cut::Cut;
 use super::master::clean;
@@ -84,6 +91,9 @@ pub struct OuterRelaxations {
     pub keep_fractional_cuts: bool,
     /// Cut rounds at an integral LP point before the node goes to Clarabel. Default `20`.
     pub integral_rounds: usize,
+    /// A pooled cut slack at this many consecutive LP points is dropped (checked every as
+    /// many runs; 0 = never). Default `20`.
+    pub pool_age: u32,
     /// An LP point whose integer columns are all within this of an integer gets cut rounds
     /// until it is exact (in `(0, 0.5)`). It must be at least the branch-and-bound's
     /// `integrality_tol` (which calls such a point integral and prunes its node). Default
@@ -101,6 +111,7 @@ impl Default for OuterRelaxations {
             min_gain: 1e-6,
             keep_fractional_cuts: false,
             integral_rounds: 20,
+            pool_age: 20,
             integrality_tol: 1e-4,
             clarabel: ClarabelRelaxations::default(),
         }
@@ -169,9 +180,14 @@ impl RelaxationFactory for OuterRelaxations {
             exact: None,
             deadline: None,
             seeded: false,
+            kept_rows: 0,
+            pool: Vec::new(),
+            runs_since_aging: 0,
         };
         let initial = relaxation.nl.initial_cuts(AXIS_CUT_DIM);
         relaxation.add_cuts(&initial)?;
+        relaxation.kept_rows = relaxation.h.num_rows();
+        relaxation.pool.clear();
         Ok(Box::new(relaxation))
     }
 }
@@ -192,6 +208,14 @@ pub struct OuterRelaxation {
     deadline: Option<Instant>,
     /// True once an exact solve has put its cuts into the pool.
     seeded: bool,
+    /// Rows that are never dropped: the model's rows and the initial cuts (the exact secants
+    /// among them are not re-derived by `violated_cuts`).
+    kept_rows: usize,
+    /// Per pooled cut (row `kept_rows + i`): its upper side and how many LP points in a row
+    /// left it slack.
+    pool: Vec<(f64, u32)>,
+    /// LP runs since the pool was last aged.
+    runs_since_aging: usize,
 }
 
 /// One LP run: an optimal point (all LP columns) with its value, or the status to act on.
@@ -215,7 +239,49 @@ impl OuterRelaxation {
             .map(|c| (c.lo, c.hi, c.coeffs.as_slice()))
             .collect();
         self.h.add_rows(&rows)?;
+        self.pool.extend(cleaned.iter().map(|c| (c.hi, 0)));
         Ok(cleaned.len())
+    }
+
+    /// Ages the pool at an LP point with row activities `rows`; every
+    /// [`OuterRelaxations::pool_age`] runs, drops the cuts that were slack at that many
+    /// consecutive LP points (a slack row's slack is basic, so the basis stays valid and the
+    /// warm start survives). Dropping only weakens later LPs: every bound stays valid.
+    fn age_pool(&mut self, rows: &[f64]) {
+        let age = self.settings.pool_age;
+        if age == 0 {
+            return;
+        }
+        for (i, (hi, slack)) in self.pool.iter_mut().enumerate() {
+            let Some(&activity) = rows.get(self.kept_rows + i) else {
+                break;
+            };
+            if activity < *hi - 1e-7 * (1.0 + hi.abs()) {
+                *slack = slack.saturating_add(1);
+            } else {
+                *slack = 0;
+            }
+        }
+        self.runs_since_aging += 1;
+        if self.runs_since_aging < age as usize {
+            return;
+        }
+        self.runs_since_aging = 0;
+        let drop: Vec<usize> = (0..self.pool.len())
+            .filter(|&i| self.pool[i].1 >= age)
+            .collect();
+        if drop.is_empty() {
+            return;
+        }
+        let rows: Vec<usize> = drop.iter().map(|&i| self.kept_rows + i).collect();
+        if self.h.delete_rows(&rows).is_ok() {
+            let mut k = 0;
+            self.pool.retain(|_| {
+                let keep = drop.binary_search(&k).is_err();
+                k += 1;
+                keep
+            });
+        }
     }
 
     /// Every integer column within `integrality_tol` of an integer.
@@ -232,7 +298,11 @@ impl OuterRelaxation {
         *iterations += self.h.iteration_count();
         match status {
             Ok(ModelStatus::Optimal) => match self.h.primal_solution() {
-                Ok((x, _)) if x.len() >= self.total => LpRun::Point(x, self.h.objective_value()),
+                Ok((x, rows)) if x.len() >= self.total => {
+                    let value = self.h.objective_value();
+                    self.age_pool(&rows);
+                    LpRun::Point(x, value)
+                }
                 _ => LpRun::Failed,
             },
             Ok(ModelStatus::Infeasible) => LpRun::Infeasible,
@@ -463,6 +533,46 @@ mod tests {
             );
             assert_eq!(got.x.len(), l.columns.len());
             assert!((got.x[z] - v).abs() <= 1e-9);
+        }
+        Ok(())
+    }
+
+    /// Dropping slack cuts after every run never makes a bound invalid or an integral node
+    /// inexact: the pool re-derives what it needs.
+    #[test]
+    fn aging_keeps_bounds_valid() -> Result<(), Box<dyn std::error::Error>> {
+        let l = miqp()?;
+        let (lo, hi) = bounds(&l);
+        let mut exact = ClarabelRelaxations::default().build(&l)?;
+        let settings = OuterRelaxations {
+            pool_age: 1,
+            ..OuterRelaxations::default()
+        };
+        let mut outer = settings.build(&l)?;
+        assert_eq!(outer.solve(&lo, &hi).status, RelaxStatus::Optimal);
+        for k in 0..12 {
+            let (mut l2, mut h2) = (lo.clone(), hi.clone());
+            // x boxed ever tighter from alternating sides, z fixed every other time.
+            if k % 2 == 0 {
+                l2[0] = -1.0 + 0.3 * k as f64;
+            } else {
+                h2[0] = 4.0 - 0.3 * k as f64;
+            }
+            if k % 4 < 2 {
+                let v = (k % 3 == 0) as i32 as f64;
+                l2[2] = v;
+                h2[2] = v;
+            }
+            let got = outer.solve(&l2, &h2);
+            let want = exact.solve(&l2, &h2);
+            assert_eq!(got.status, want.status, "box {k}");
+            if want.status == RelaxStatus::Optimal {
+                let tol = 1e-5 * want.objective.abs().max(1.0);
+                assert!(got.bound <= want.objective + tol, "box {k}: {got:?} vs {want:?}");
+                if l2[2] == h2[2] {
+                    assert!(got.bound >= want.objective - tol, "box {k}: {got:?} vs {want:?}");
+                }
+            }
         }
         Ok(())
     }
