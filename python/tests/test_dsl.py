@@ -21,11 +21,11 @@ def small_miqp():
     return m, x, y, z
 
 
-def test_miqp_on_two_backends_agree_and_check():
+def test_miqp_on_three_backends_agree_and_check():
     # z = 0 forces y = 0, so x >= 6 and the objective is (6-4)^2 = 4;
     # z = 1 gives x <= 3: x = 3, y = 3, objective 1 + 3 + 0.5 = 4.5. Optimum 4 at x=6, y=0, z=0.
     results = {}
-    for backend in ["branch-and-bound", "outer-approximation"]:
+    for backend in ["branch-and-bound", "outer-approximation", "lp-branch-and-bound"]:
         m, x, y, z = small_miqp()
         sol = m.solve(backend=backend)
         assert sol.status == "optimal", backend
@@ -38,6 +38,7 @@ def test_miqp_on_two_backends_agree_and_check():
         assert sol.value(strider.square(x - 4) + y + 0.5 * z) == pytest.approx(sol.objective, abs=1e-6)
         results[backend] = sol.objective
     assert results["branch-and-bound"] == pytest.approx(results["outer-approximation"], abs=1e-6)
+    assert results["lp-branch-and-bound"] == pytest.approx(results["outer-approximation"], abs=1e-6)
 
 
 def test_milp_on_highs_and_good_lp():
