@@ -568,9 +568,15 @@ mod tests {
             assert_eq!(got.status, want.status, "box {k}");
             if want.status == RelaxStatus::Optimal {
                 let tol = 1e-5 * want.objective.abs().max(1.0);
-                assert!(got.bound <= want.objective + tol, "box {k}: {got:?} vs {want:?}");
+                assert!(
+                    got.bound <= want.objective + tol,
+                    "box {k}: {got:?} vs {want:?}"
+                );
                 if l2[2] == h2[2] {
-                    assert!(got.bound >= want.objective - tol, "box {k}: {got:?} vs {want:?}");
+                    assert!(
+                        got.bound >= want.objective - tol,
+                        "box {k}: {got:?} vs {want:?}"
+                    );
                 }
             }
         }
