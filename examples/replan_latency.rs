@@ -101,13 +101,17 @@ fn main() -> Result<(), Box<dyn Error>> {
     let bnb_highs = solvers::BranchAndBound::with_relaxation(highs_nodes());
     let bnb_highs_fast = solvers::BranchAndBound::with_relaxation(highs_nodes())
         .with_settings(solvers::bnb::BnbSettings::default().root_bound_before_presolve(false));
+    // LP/NLP-based: nodes are HiGHS LPs over outer-approximation cuts (Clarabel for the first
+    // solve of each model and to polish integral points).
+    let bnb_lp = solvers::BranchAndBound::lp_nlp()
+        .with_settings(solvers::bnb::BnbSettings::default().root_bound_before_presolve(false));
     let oa = solvers::OuterApproximation::new();
     println!("{replans} replans, flat.json, N_f = 8, stance advanced every {advance}");
     println!(
         "{:<22} {:>9} {:>9} {:>9} {:>9} {:>12}",
         "backend", "median ms", "p90 ms", "p99 ms", "max ms", "outside solve"
     );
-    let runs: [(&str, &dyn Solver, bool); 10] = [
+    let runs: [(&str, &dyn Solver, bool); 12] = [
         ("branch-and-bound", &bnb, true),
         ("  cold", &bnb, false),
         ("  no root bound", &bnb_fast, true),
@@ -116,6 +120,8 @@ fn main() -> Result<(), Box<dyn Error>> {
         ("  HiGHS nodes", &bnb_highs, true),
         ("  HiGHS, no root bound", &bnb_highs_fast, true),
         ("  HiGHS, … cold", &bnb_highs_fast, false),
+        ("lp-branch-and-bound", &bnb_lp, true),
+        ("  cold", &bnb_lp, false),
         ("outer-approximation", &oa, true),
         ("  cold", &oa, false),
     ];
