@@ -47,6 +47,20 @@ pub struct RelaxResult {
     pub iterations: u64,
 }
 
+impl RelaxResult {
+    /// A failed solve: `Failed(message)`, no point, NaN objective and bound.
+    pub fn failed(message: String, iterations: u64) -> Self {
+        RelaxResult {
+            status: RelaxStatus::Failed(message),
+            x: Vec::new(),
+            objective: f64::NAN,
+            bound: f64::NAN,
+            almost: false,
+            iterations,
+        }
+    }
+}
+
 /// A continuous relaxation that can be re-solved with new column bounds. `Send`, so that
 /// branch-and-bound can solve strong-branching probes on several instances at once
 /// (`Options::threads` > 1); one instance is never used from two threads at the same time.

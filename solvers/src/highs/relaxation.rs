@@ -61,14 +61,7 @@ struct HighsRelaxation {
 
 impl HighsRelaxation {
     fn failed(message: String) -> RelaxResult {
-        RelaxResult {
-            status: RelaxStatus::Failed(message),
-            x: Vec::new(),
-            objective: f64::NAN,
-            bound: f64::NAN,
-            almost: false,
-            iterations: 0,
-        }
+        RelaxResult::failed(message, 0)
     }
 }
 

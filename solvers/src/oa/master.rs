@@ -127,26 +127,13 @@ impl Master {
 
     /// Appends cuts as rows (cleaned first, see [`clean`]); returns how many were added.
     pub fn add_cuts(&mut self, cuts: &[Cut]) -> Result<usize, SolveError> {
-        let cleaned: Vec<Cut> = cuts
-            .iter()
-            .filter_map(|c| clean(c, &self.col_lo, &self.col_hi))
-            .collect();
-        if cleaned.is_empty() {
-            return Ok(0);
-        }
-        let rows: Vec<RowSpec<'_>> = cleaned
-            .iter()
-            .map(|c| (c.lo, c.hi, c.coeffs.as_slice()))
-            .collect();
-        self.model()?.add_rows(&rows).map_err(backend)?;
-        Ok(cleaned.len())
+        let added = append_cuts(loaded(&mut self.h)?, cuts, &self.col_lo, &self.col_hi)?;
+        Ok(added.len())
     }
 
     /// The loaded model, or an error once a solve was abandoned.
     fn model(&mut self) -> Result<&mut HighsModel, SolveError> {
-        self.h
-            .as_mut()
-            .ok_or_else(|| backend("abandoned at the time limit by an earlier solve"))
+        loaded(&mut self.h)
     }
 
     /// Solves the master by `deadline`, offering `start` (a full master point) as the
@@ -261,6 +248,33 @@ fn run_master(
         bound,
         nodes: h.mip_node_count(),
     })
+}
+
+/// The loaded model in `h`, or an error once a solve was abandoned (and took it).
+fn loaded(h: &mut Option<HighsModel>) -> Result<&mut HighsModel, SolveError> {
+    h.as_mut()
+        .ok_or_else(|| backend("abandoned at the time limit by an earlier solve"))
+}
+
+/// Appends `cuts` to `h` as rows, each cleaned first over the column bounds `lo`, `hi`
+/// ([`clean`]; dropped cuts are not added); returns the cuts as added. Shared by the master and
+/// the LP relaxations of `relaxation.rs`.
+pub(crate) fn append_cuts(
+    h: &mut HighsModel,
+    cuts: &[Cut],
+    lo: &[f64],
+    hi: &[f64],
+) -> Result<Vec<Cut>, SolveError> {
+    let cleaned: Vec<Cut> = cuts.iter().filter_map(|c| clean(c, lo, hi)).collect();
+    if cleaned.is_empty() {
+        return Ok(cleaned);
+    }
+    let rows: Vec<RowSpec<'_>> = cleaned
+        .iter()
+        .map(|c| (c.lo, c.hi, c.coeffs.as_slice()))
+        .collect();
+    h.add_rows(&rows).map_err(backend)?;
+    Ok(cleaned)
 }
 
 /// A cut safe to hand to HiGHS: non-finite data drops the cut; a coefficient below

@@ -54,10 +54,10 @@
 //! cuts, give fewer nodes but larger, slower LPs; aging at 20 took 4 plans from 1.8 s to 1.3 s.
 
 use super::cut::Cut;
-use super::master::clean;
+use super::master::append_cuts;
 use super::nonlinear::Nonlinear;
 use crate::clarabel_backend::ClarabelRelaxations;
-use crate::highs::ffi::{HighsModel, NewCol, NewRow};
+use crate::highs::ffi::{HighsModel, NewCol};
 use crate::highs::options::configure;
 use crate::highs::status::ModelStatus;
 use crate::relaxation::{RelaxResult, RelaxStatus, Relaxation, RelaxationFactory};
@@ -169,11 +169,17 @@ impl RelaxationFactory for OuterRelaxations {
         let integer_cols = (0..n)
             .filter(|&j| lowered.columns[j].kind.is_integral())
             .collect();
+        let mut col_lo: Vec<f64> = lowered.columns.iter().map(|c| c.lo).collect();
+        let mut col_hi: Vec<f64> = lowered.columns.iter().map(|c| c.hi).collect();
+        col_lo.resize(total, 0.0);
+        col_hi.resize(total, f64::INFINITY);
         let mut relaxation = OuterRelaxation {
             h,
             nl,
             n,
             total,
+            col_lo,
+            col_hi,
             integer_cols,
             settings: self.clone(),
             lowered: lowered.clone(),
@@ -200,6 +206,10 @@ pub struct OuterRelaxation {
     n: usize,
     /// LP columns (model columns, then epigraphs).
     total: usize,
+    /// The model's column bounds (valid at every node) and the epigraphs' `[0, ∞)`: what
+    /// [`clean`](super::master::clean) may move a tiny coefficient's contribution over.
+    col_lo: Vec<f64>,
+    col_hi: Vec<f64>,
     integer_cols: Vec<usize>,
     settings: OuterRelaxations,
     lowered: Lowered,
@@ -226,21 +236,11 @@ enum LpRun {
 }
 
 impl OuterRelaxation {
-    /// Appends `cuts` (cleaned, see [`clean`]) to the pool; returns how many were added.
+    /// Appends `cuts` (cleaned, see [`append_cuts`]) to the pool; returns how many were added.
     fn add_cuts(&mut self, cuts: &[Cut]) -> Result<usize, SolveError> {
-        let lo = vec![f64::NEG_INFINITY; self.total];
-        let hi = vec![f64::INFINITY; self.total];
-        let cleaned: Vec<Cut> = cuts.iter().filter_map(|c| clean(c, &lo, &hi)).collect();
-        if cleaned.is_empty() {
-            return Ok(0);
-        }
-        let rows: Vec<NewRow<'_>> = cleaned
-            .iter()
-            .map(|c| (c.lo, c.hi, c.coeffs.as_slice()))
-            .collect();
-        self.h.add_rows(&rows)?;
-        self.pool.extend(cleaned.iter().map(|c| (c.hi, 0)));
-        Ok(cleaned.len())
+        let added = append_cuts(&mut self.h, cuts, &self.col_lo, &self.col_hi)?;
+        self.pool.extend(added.iter().map(|c| (c.hi, 0)));
+        Ok(added.len())
     }
 
     /// Ages the pool at an LP point with row activities `rows`; every
@@ -380,14 +380,7 @@ impl OuterRelaxation {
 
 /// A failed solve with `message`.
 fn failed(message: String, iterations: u64) -> RelaxResult {
-    RelaxResult {
-        status: RelaxStatus::Failed(message),
-        x: Vec::new(),
-        objective: f64::NAN,
-        bound: f64::NAN,
-        almost: false,
-        iterations,
-    }
+    RelaxResult::failed(message, iterations)
 }
 
 impl Relaxation for OuterRelaxation {
