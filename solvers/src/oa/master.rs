@@ -71,10 +71,7 @@ impl Master {
         options: &Options,
         heuristics: bool,
     ) -> Result<Self, SolveError> {
-        let mut lin = lowered.clone();
-        lin.cones.clear();
-        lin.objective.q.clear();
-        let form = MilpForm::from_lowered(&lin)?;
+        let form = linear_form(lowered)?;
         let mut h = HighsModel::new().map_err(backend)?;
         // The master is solved to a tighter gap than the outer loop's so its bound is sharp.
         let mut o = options.clone();
@@ -84,7 +81,7 @@ impl Master {
         o.rel_gap = (options.rel_gap * 0.1).clamp(1e-9, 1e-4);
         o.abs_gap = (options.abs_gap * 0.1).clamp(1e-10, 1e-6);
         Highs::configure(&mut h, &o).map_err(backend)?;
-        h.pass_form(&form, true).map_err(backend)?;
+        let (col_lo, col_hi) = load_outer_lp(&mut h, &form, epigraphs, true).map_err(backend)?;
         if !heuristics {
             // The incumbents come from the subproblems: HiGHS's sub-MIP heuristics (RINS, RENS)
             // and its root heuristics would cost most of each master solve on small models.
@@ -98,17 +95,8 @@ impl Master {
                 let _ = h.set_bool_option(name, false);
             }
         }
-        let empty: &[(usize, f64)] = &[];
-        let eps: Vec<ColSpec<'_>> = (0..epigraphs)
-            .map(|_| (1.0, 0.0, f64::INFINITY, empty))
-            .collect();
-        h.add_cols(&eps).map_err(backend)?;
         let cols = h.num_cols();
         let integers = form.has_integers();
-        let mut col_lo = form.col_lo.clone();
-        let mut col_hi = form.col_hi.clone();
-        col_lo.resize(cols, 0.0);
-        col_hi.resize(cols, f64::INFINITY);
         Ok(Master {
             h: Some(h),
             cols,
@@ -248,6 +236,38 @@ fn run_master(
         bound,
         nodes: h.mip_node_count(),
     })
+}
+
+/// The linear part of `lowered` as a MILP form: its cones and quadratic objective dropped.
+pub(crate) fn linear_form(lowered: &Lowered) -> modeling::Result<MilpForm> {
+    let mut lin = lowered.clone();
+    lin.cones.clear();
+    lin.objective.q.clear();
+    MilpForm::from_lowered(&lin)
+}
+
+/// Loads `form` into a configured `h` (integrality kept when `integrality`) and appends
+/// `epigraphs` columns with cost 1 and bounds `[0, ∞)`; returns the bounds of every column
+/// (model columns, then epigraphs). The master and the LP relaxations of `relaxation.rs` are
+/// both built on it.
+pub(crate) fn load_outer_lp(
+    h: &mut HighsModel,
+    form: &MilpForm,
+    epigraphs: usize,
+    integrality: bool,
+) -> Result<(Vec<f64>, Vec<f64>), crate::highs::ffi::HighsError> {
+    h.pass_form(form, integrality)?;
+    let empty: &[(usize, f64)] = &[];
+    let eps: Vec<ColSpec<'_>> = (0..epigraphs)
+        .map(|_| (1.0, 0.0, f64::INFINITY, empty))
+        .collect();
+    h.add_cols(&eps)?;
+    let cols = h.num_cols();
+    let mut col_lo = form.col_lo.clone();
+    let mut col_hi = form.col_hi.clone();
+    col_lo.resize(cols, 0.0);
+    col_hi.resize(cols, f64::INFINITY);
+    Ok((col_lo, col_hi))
 }
 
 /// The loaded model in `h`, or an error once a solve was abandoned (and took it).

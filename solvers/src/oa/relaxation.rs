@@ -54,14 +54,14 @@
 //! cuts, give fewer nodes but larger, slower LPs; aging at 20 took 4 plans from 1.8 s to 1.3 s.
 
 use super::cut::Cut;
-use super::master::append_cuts;
+use super::master::{append_cuts, linear_form, load_outer_lp};
 use super::nonlinear::Nonlinear;
 use crate::clarabel_backend::ClarabelRelaxations;
-use crate::highs::ffi::{HighsModel, NewCol};
+use crate::highs::ffi::HighsModel;
 use crate::highs::options::configure;
 use crate::highs::status::ModelStatus;
 use crate::relaxation::{RelaxResult, RelaxStatus, Relaxation, RelaxationFactory};
-use modeling::{Lowered, MilpForm, Options, SolveError};
+use modeling::{Lowered, Options, SolveError};
 use std::time::Instant;
 
 /// Integer squares spanning at most this many steps are linearised exactly by secants.
@@ -148,32 +148,23 @@ impl RelaxationFactory for OuterRelaxations {
         self.validate()?;
         let n = lowered.columns.len();
         let nl = Nonlinear::build(lowered, n, MAX_SECANTS);
-        let mut lin = lowered.clone();
-        lin.cones.clear();
-        lin.objective.q.clear();
-        let form = MilpForm::from_lowered(&lin)?;
+        let form = linear_form(lowered)?;
         let mut h = HighsModel::new()?;
         configure(&mut h, &Options::default())?;
-        h.pass_form(&form, false)?;
+        let (col_lo, col_hi) = load_outer_lp(&mut h, &form, nl.squares.len(), false)?;
         // Warm starts: a node changes bounds and appends rows; nothing is presolved.
         h.set_string_option("presolve", "off")?;
         // Tuning only (measured, module docs): an option this HiGHS lacks is not an error.
         let _ = h.set_int_option("simplex_scale_strategy", 0);
         let _ = h.set_int_option("simplex_dual_edge_weight_strategy", 1);
-        let empty: &[(usize, f64)] = &[];
-        let eps: Vec<NewCol<'_>> = (0..nl.squares.len())
-            .map(|_| (1.0, 0.0, f64::INFINITY, empty))
-            .collect();
-        h.add_cols(&eps)?;
+        // The initial cuts (the exact secants among them) are never dropped.
+        append_cuts(&mut h, &nl.initial_cuts(AXIS_CUT_DIM), &col_lo, &col_hi)?;
         let total = h.num_cols();
+        let kept_rows = h.num_rows();
         let integer_cols = (0..n)
             .filter(|&j| lowered.columns[j].kind.is_integral())
             .collect();
-        let mut col_lo: Vec<f64> = lowered.columns.iter().map(|c| c.lo).collect();
-        let mut col_hi: Vec<f64> = lowered.columns.iter().map(|c| c.hi).collect();
-        col_lo.resize(total, 0.0);
-        col_hi.resize(total, f64::INFINITY);
-        let mut relaxation = OuterRelaxation {
+        Ok(Box::new(OuterRelaxation {
             h,
             nl,
             n,
@@ -186,15 +177,10 @@ impl RelaxationFactory for OuterRelaxations {
             exact: None,
             deadline: None,
             seeded: false,
-            kept_rows: 0,
+            kept_rows,
             pool: Vec::new(),
             runs_since_aging: 0,
-        };
-        let initial = relaxation.nl.initial_cuts(AXIS_CUT_DIM);
-        relaxation.add_cuts(&initial)?;
-        relaxation.kept_rows = relaxation.h.num_rows();
-        relaxation.pool.clear();
-        Ok(Box::new(relaxation))
+        }))
     }
 }
 
@@ -318,11 +304,11 @@ impl OuterRelaxation {
                     r.set_deadline(self.deadline);
                     self.exact = Some(r);
                 }
-                Err(e) => return failed(e.to_string(), iterations),
+                Err(e) => return RelaxResult::failed(e.to_string(), iterations),
             }
         }
         let Some(exact) = self.exact.as_mut() else {
-            return failed("no exact relaxation".into(), iterations);
+            return RelaxResult::failed("no exact relaxation".into(), iterations);
         };
         let mut r = exact.solve(lo, hi);
         r.iterations += iterations;
@@ -378,11 +364,6 @@ impl OuterRelaxation {
     }
 }
 
-/// A failed solve with `message`.
-fn failed(message: String, iterations: u64) -> RelaxResult {
-    RelaxResult::failed(message, iterations)
-}
-
 impl Relaxation for OuterRelaxation {
     fn solve(&mut self, lo: &[f64], hi: &[f64]) -> RelaxResult {
         if !self.seeded || lo.len() != self.n || hi.len() != self.n {
@@ -393,7 +374,7 @@ impl Relaxation for OuterRelaxation {
         col_lo.resize(self.total, 0.0);
         col_hi.resize(self.total, f64::INFINITY);
         if let Err(e) = self.h.set_all_col_bounds(&col_lo, &col_hi) {
-            return failed(e.to_string(), 0);
+            return RelaxResult::failed(e.to_string(), 0);
         }
         let mut iterations = 0;
         let mut previous = f64::NEG_INFINITY;
