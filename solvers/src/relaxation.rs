@@ -7,7 +7,8 @@
 //! `AlmostUnbounded` (never proofs: branch-and-bound keeps such a node's parent bound in its
 //! global bound). `bound` is a valid lower bound of the node — the dual objective, which for a
 //! reduced-accuracy solve may lie below the primal `objective` — and is what the engine prunes
-//! and reports with.
+//! and reports with. `CutOff` is a proof too, of a bound at or above the cutoff the engine set
+//! ([`Relaxation::set_cutoff`]): the node cannot improve the incumbent.
 
 use modeling::{Lowered, SolveError};
 
@@ -24,6 +25,10 @@ pub enum RelaxStatus {
     AlmostInfeasible,
     /// Unbounded to reduced accuracy only (Clarabel's `AlmostDualInfeasible`): not a proof.
     AlmostUnbounded,
+    /// The solve stopped once it proved the relaxation's value at or above the cutoff set by
+    /// [`Relaxation::set_cutoff`]: a proof that the node cannot improve the incumbent. `bound`
+    /// is the proven lower bound (≥ the cutoff); there is no point.
+    CutOff,
     /// Numerical failure or anything else; the message says what.
     Failed(String),
 }
@@ -71,6 +76,12 @@ pub trait Relaxation: Send {
     /// returns `Failed`. The default ignores the deadline (for solvers without a time limit).
     fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {
         let _ = deadline;
+    }
+    /// Later solves may stop as soon as they prove the relaxation's value at or above `cutoff`
+    /// (minimisation form; `+∞`: never) and return [`RelaxStatus::CutOff`]. A solve that ends
+    /// first still answers as usual. The default ignores the cutoff.
+    fn set_cutoff(&mut self, cutoff: f64) {
+        let _ = cutoff;
     }
 }
 

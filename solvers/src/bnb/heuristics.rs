@@ -105,9 +105,14 @@ pub(crate) fn fractional_dive(relax: &mut dyn Relaxation, p: &DiveParams<'_>) ->
             let r = relax.solve(&lo, &hi);
             out.solves += 1;
             out.iterations += r.iterations;
-            if r.status == RelaxStatus::Optimal {
-                next = Some(r);
-                break;
+            match r.status {
+                RelaxStatus::Optimal => {
+                    next = Some(r);
+                    break;
+                }
+                // At or above the cutoff: the dive cannot find an improving point.
+                RelaxStatus::CutOff => return out,
+                _ => {}
             }
         }
         match next {

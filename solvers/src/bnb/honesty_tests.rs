@@ -54,6 +54,9 @@ impl Relaxation for InjectingRelax {
         }
         r
     }
+    fn set_cutoff(&mut self, cutoff: f64) {
+        self.inner.set_cutoff(cutoff);
+    }
 }
 
 impl RelaxationFactory for Injecting {

@@ -84,16 +84,22 @@ impl ProbePool {
     }
 
     /// Solves every request in the box `lo`, `hi` on `main` and the pool's relaxations (see the
-    /// module docs for who solves what). A request reached after `deadline` is not solved
-    /// (`None`). A panic in a worker is resumed on the calling thread.
+    /// module docs for who solves what), each with `cutoff` ([`Relaxation::set_cutoff`]). A
+    /// request reached after `deadline` is not solved (`None`). A panic in a worker is resumed
+    /// on the calling thread.
     pub fn solve_all(
         &mut self,
         main: &mut dyn Relaxation,
         lo: &[f64],
         hi: &[f64],
         requests: &[ProbeRequest],
+        cutoff: f64,
         deadline: Option<Instant>,
     ) -> Vec<Option<RelaxResult>> {
+        main.set_cutoff(cutoff);
+        for w in &mut self.workers {
+            w.set_cutoff(cutoff);
+        }
         let k = 1 + self.workers.len();
         let mut out: Vec<Option<RelaxResult>> = vec![None; requests.len()];
         std::thread::scope(|s| {

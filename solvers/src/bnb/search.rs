@@ -7,7 +7,9 @@
 //! loop: pick node (DFS until the first incumbent, then best bound)
 //!       stop on time / node limit; prune if bound ≥ incumbent − gap
 //!       box = root box ∩ bound changes; propagate the branched column (optional; may prune)
-//!       solve relaxation ─► infeasible: prune │ failed: split the first free integer
+//!       solve relaxation (with the cutoff incumbent − gap: a relaxation may stop once its
+//!                 bound passes it, `CutOff`) ─► infeasible or cut off: prune │ failed: split
+//!                 the first free integer
 //!       bound ≥ incumbent − gap: prune
 //!       integral: round, Model::check in the original model (repair by re-solving with the
 //!                 integers fixed), accept or drop
@@ -26,7 +28,9 @@
 //!
 //! What is a proof and what is not:
 //!
-//! - `Infeasible` relaxations are pruned; `AlmostInfeasible` (reduced accuracy) and
+//! - `Infeasible` and `CutOff` relaxations are pruned (a cut-off node records its proven bound
+//!   as the branching's pseudocost gain, a lower estimate; strong-branching probes and dives get
+//!   the cutoff too, repairs and the start point never); `AlmostInfeasible` (reduced accuracy) and
 //!   `AlmostUnbounded` ones are not proofs: like a failed relaxation the node is split on its
 //!   first free integer, and with none left dropped with its parent's bound, which stays in the
 //!   global bound.
@@ -349,8 +353,20 @@ impl Search<'_> {
         self.next_id
     }
 
+    /// Solves the relaxation in the box `lo`, `hi` to the end (no cutoff): repairs and start
+    /// points need the completion's value whether or not it improves the incumbent.
     fn solve_relaxation(&mut self, lo: &[f64], hi: &[f64]) -> RelaxResult {
+        self.solve_relaxation_below(lo, hi, f64::INFINITY)
+    }
+
+    /// Solves the relaxation in the box `lo`, `hi`; the solve may stop with
+    /// [`RelaxStatus::CutOff`] once it proves a value at or above `cutoff`.
+    fn solve_relaxation_below(&mut self, lo: &[f64], hi: &[f64], cutoff: f64) -> RelaxResult {
+        self.relax.set_cutoff(cutoff);
         let r = self.relax.solve(lo, hi);
+        if r.status == RelaxStatus::CutOff {
+            self.counters.cut_off += 1;
+        }
         self.counters.relaxations += 1;
         self.counters.iterations += r.iterations;
         if r.almost {
@@ -460,6 +476,7 @@ impl Search<'_> {
                 deadline: self.options.time_limit.map(|t| self.start + t),
                 rule: self.settings.dive_rule,
             };
+            self.relax.set_cutoff(cutoff);
             let out = heuristics::fractional_dive(self.relax.as_mut(), &params);
             self.counters.dives += 1;
             self.counters.relaxations += out.solves;
@@ -559,7 +576,8 @@ impl Search<'_> {
         status: &RelaxStatus,
     ) -> Option<Outcome> {
         match status {
-            RelaxStatus::Optimal | RelaxStatus::Infeasible => None,
+            // Cut off: its bound proves the node cannot improve the incumbent.
+            RelaxStatus::Optimal | RelaxStatus::Infeasible | RelaxStatus::CutOff => None,
             RelaxStatus::Unbounded => Some(Outcome::Unbounded),
             RelaxStatus::AlmostInfeasible => {
                 let msg = format!("node {}: infeasible to reduced accuracy only", node.id);
@@ -598,9 +616,19 @@ impl Search<'_> {
                 self.counters.probes_reused += 1;
                 *p
             }
-            _ => self.solve_relaxation(lo, hi),
+            _ => {
+                let cutoff = self.cutoff();
+                self.solve_relaxation_below(lo, hi, cutoff)
+            }
         };
         let is_root = node.depth == 0;
+        if r.status == RelaxStatus::CutOff {
+            // The proven bound is a lower estimate of the branching's gain.
+            if let Some(b) = node.branch.filter(|b| !b.probed) {
+                let gain = (r.bound - b.parent_objective).max(0.0);
+                self.pc.record(b.col, b.up, gain / b.delta.max(1e-6));
+            }
+        }
         if r.status != RelaxStatus::Optimal {
             return self.not_optimal(node, link, lo, hi, &r.status);
         }
@@ -688,7 +716,9 @@ impl Search<'_> {
         let mut answers: Vec<Option<RelaxResult>> = vec![None; requests.len()];
         let mut pool = self.pool.as_mut();
         let mut pool_solves = 0u64;
+        let mut cut_off = 0u64;
         let relax = self.relax.as_mut();
+        relax.set_cutoff(cutoff);
         let mut seen: Vec<(usize, bool, ChildProbe)> = Vec::new();
         let mut probe = |c: &Candidate, up: bool| {
             if deadline.is_some_and(|d| Instant::now() >= d) {
@@ -700,7 +730,8 @@ impl Search<'_> {
                 (Some(j), Some(pool)) => {
                     if answers[j].is_none() {
                         let end = (j + pool.threads()).min(requests.len());
-                        let round = pool.solve_all(relax, lo, hi, &requests[j..end], deadline);
+                        let round =
+                            pool.solve_all(relax, lo, hi, &requests[j..end], cutoff, deadline);
                         for (slot, a) in answers[j..end].iter_mut().zip(round) {
                             pool_solves += u64::from(a.is_some());
                             *slot = a;
@@ -737,6 +768,10 @@ impl Search<'_> {
                 }
                 RelaxStatus::Optimal => (Probe::Objective(child), ChildProbe::Solved(Box::new(r))),
                 RelaxStatus::Infeasible => (Probe::Infeasible, ChildProbe::Pruned),
+                RelaxStatus::CutOff => {
+                    cut_off += 1;
+                    (Probe::Infeasible, ChildProbe::Pruned)
+                }
                 _ => {
                     failed += 1;
                     (Probe::Failed, ChildProbe::Unknown)
@@ -761,6 +796,7 @@ impl Search<'_> {
         self.counters.relaxations += solves;
         self.counters.iterations += iters;
         self.counters.failed += failed;
+        self.counters.cut_off += cut_off;
         self.uncertain |= almost;
         let cand = match choice {
             Choice::Branch(i) => cands.get(i).copied()?,
@@ -982,7 +1018,7 @@ impl Search<'_> {
         let msg = format!(
             "{}: {} nodes, {} relaxations, {} incumbents, {} dives, {} pruned by propagation, \
              {} strong-branching solves reused, {} children pruned by strong branching, \
-             {} probes on {} threads, {} failed, {} almost, {} rejected, {:.3}s",
+             {} probes on {} threads, {} cut off, {} failed, {} almost, {} rejected, {:.3}s",
             status,
             c.nodes,
             c.relaxations,
@@ -993,6 +1029,7 @@ impl Search<'_> {
             c.probe_pruned,
             c.pool_probes,
             self.pool.as_ref().map_or(1, |p| p.threads()),
+            c.cut_off,
             c.failed,
             c.almost,
             c.rejected,

@@ -33,6 +33,10 @@ pub(crate) struct Counters {
     /// Branchings that created one child only: strong branching proved the other infeasible
     /// or above the cutoff.
     pub probe_pruned: u64,
+    /// Relaxations stopped at the cutoff ([`RelaxStatus::CutOff`]): nodes and strong-branching probes.
+    ///
+    /// [`RelaxStatus::CutOff`]: crate::relaxation::RelaxStatus::CutOff
+    pub cut_off: u64,
     /// Strong-branching solves done on the probe pool (`Options::threads` > 1), read or not.
     pub pool_probes: u64,
 }

@@ -500,6 +500,9 @@ impl Relaxation for CountingRelax {
         }
         self.inner.solve(lo, hi)
     }
+    fn set_cutoff(&mut self, cutoff: f64) {
+        self.inner.set_cutoff(cutoff);
+    }
 }
 
 impl RelaxationFactory for Counting {

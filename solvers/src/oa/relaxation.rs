@@ -48,6 +48,12 @@
 //! node's). A result's `objective` and `bound` are the LP value (minimisation form, offset
 //! included); `x` holds the model columns of the LP point.
 //!
+//! **Cutoff.** With a cutoff (`Relaxation::set_cutoff`: the incumbent less the gap, set by
+//! branch-and-bound for node and strong-branching solves), the LP holds it as HiGHS's
+//! `objective_bound`: dual simplex stops once its exact dual objective passes it (model status
+//! `ObjectiveBound`), and an LP point at or above it ends the solve before any cut round or
+//! polish (cut rounds only raise the value). Either is `CutOff` with the proven bound.
+//!
 //! The LP runs with HiGHS's scaling off and Devex dual pricing. The defaults here were chosen by
 //! measurement on the planner's steps.json (solvers/BENCHMARKS.md): HiGHS's default scaling and
 //! dual steepest edge cost 1.5–2× the time; cut rounds at fractional points, or keeping their
@@ -180,6 +186,8 @@ impl RelaxationFactory for OuterRelaxations {
             kept_rows,
             pool: Vec::new(),
             runs_since_aging: 0,
+            cutoff: f64::INFINITY,
+            lp_cutoff: f64::INFINITY,
         }))
     }
 }
@@ -212,12 +220,18 @@ pub struct OuterRelaxation {
     pool: Vec<(f64, u32)>,
     /// LP runs since the pool was last aged.
     runs_since_aging: usize,
+    /// The cutoff of later solves ([`Relaxation::set_cutoff`]).
+    cutoff: f64,
+    /// The cutoff the LP holds as HiGHS's `objective_bound`.
+    lp_cutoff: f64,
 }
 
 /// One LP run: an optimal point (all LP columns) with its value, or the status to act on.
 enum LpRun {
     Point(Vec<f64>, f64),
     Infeasible,
+    /// Dual simplex proved the LP value above `objective_bound` (the cutoff).
+    CutOff,
     Failed,
 }
 
@@ -292,6 +306,7 @@ impl OuterRelaxation {
                 _ => LpRun::Failed,
             },
             Ok(ModelStatus::Infeasible) => LpRun::Infeasible,
+            Ok(ModelStatus::ObjectiveBound) => LpRun::CutOff,
             _ => LpRun::Failed,
         }
     }
@@ -376,11 +391,24 @@ impl Relaxation for OuterRelaxation {
         if let Err(e) = self.h.set_all_col_bounds(&col_lo, &col_hi) {
             return RelaxResult::failed(e.to_string(), 0);
         }
+        if self.lp_cutoff != self.cutoff {
+            // Dual simplex stops once its (exact) dual objective passes the cutoff.
+            if self
+                .h
+                .set_double_option("objective_bound", self.cutoff)
+                .is_ok()
+            {
+                self.lp_cutoff = self.cutoff;
+            }
+        }
         let mut iterations = 0;
         let mut previous = f64::NEG_INFINITY;
         let mut round = 0usize;
         loop {
             let (x, value) = match self.run_lp(&mut iterations) {
+                // Cut rounds only raise the value: a point at the cutoff is already a proof.
+                LpRun::Point(_, v) if v >= self.cutoff => return cut_off(v, iterations),
+                LpRun::CutOff => return cut_off(self.cutoff, iterations),
                 LpRun::Point(x, v) => (x, v),
                 LpRun::Infeasible => {
                     return RelaxResult {
@@ -431,6 +459,15 @@ impl Relaxation for OuterRelaxation {
         }
     }
 
+    fn set_cutoff(&mut self, cutoff: f64) {
+        // NaN would compare false everywhere: treat it as no cutoff.
+        self.cutoff = if cutoff.is_nan() {
+            f64::INFINITY
+        } else {
+            cutoff
+        };
+    }
+
     fn set_deadline(&mut self, deadline: Option<Instant>) {
         self.deadline = deadline;
         // A failure to install the callback only loses the deadline, never the answer.
@@ -438,6 +475,18 @@ impl Relaxation for OuterRelaxation {
         if let Some(r) = self.exact.as_mut() {
             r.set_deadline(deadline);
         }
+    }
+}
+
+/// A solve stopped at the cutoff with the proven bound `bound`.
+fn cut_off(bound: f64, iterations: u64) -> RelaxResult {
+    RelaxResult {
+        status: RelaxStatus::CutOff,
+        x: Vec::new(),
+        objective: bound,
+        bound,
+        almost: false,
+        iterations,
     }
 }
 
@@ -554,6 +603,60 @@ mod tests {
                 }
             }
         }
+        Ok(())
+    }
+
+    /// A node whose value is above the cutoff stops with a proof; one below answers as without
+    /// a cutoff.
+    #[test]
+    fn the_cutoff_stops_a_node_with_a_valid_bound() -> Result<(), Box<dyn std::error::Error>> {
+        let l = miqp()?;
+        let (lo, hi) = bounds(&l);
+        let mut exact = ClarabelRelaxations::default().build(&l)?;
+        let mut outer = OuterRelaxations::default().build(&l)?;
+        assert_eq!(outer.solve(&lo, &hi).status, RelaxStatus::Optimal);
+        let z = 2;
+        let side = |v: f64| {
+            let (mut l2, mut h2) = (lo.clone(), hi.clone());
+            l2[z] = v;
+            h2[z] = v;
+            (l2, h2)
+        };
+        let values: Vec<f64> = [0.0, 1.0]
+            .iter()
+            .map(|&v| {
+                let (l2, h2) = side(v);
+                exact.solve(&l2, &h2).objective
+            })
+            .collect();
+        let (low, high) = if values[0] < values[1] {
+            (0.0, 1.0)
+        } else {
+            (1.0, 0.0)
+        };
+        let (v_low, v_high) = (values[0].min(values[1]), values[0].max(values[1]));
+        assert!(v_high - v_low > 0.1, "{values:?}");
+        let cutoff = 0.5 * (v_low + v_high);
+        outer.set_cutoff(cutoff);
+        let (l2, h2) = side(high);
+        let got = outer.solve(&l2, &h2);
+        assert_eq!(got.status, RelaxStatus::CutOff, "{got:?}");
+        assert!(
+            got.bound >= cutoff && got.bound <= v_high + 1e-6,
+            "{got:?} vs {v_high}"
+        );
+        assert!(got.x.is_empty());
+        let (l2, h2) = side(low);
+        let got = outer.solve(&l2, &h2);
+        assert_eq!(got.status, RelaxStatus::Optimal, "{got:?}");
+        assert!(
+            (got.objective - v_low).abs() <= 1e-5 * v_low.abs().max(1.0),
+            "{got:?}"
+        );
+        // NaN is no cutoff.
+        outer.set_cutoff(f64::NAN);
+        let (l2, h2) = side(high);
+        assert_eq!(outer.solve(&l2, &h2).status, RelaxStatus::Optimal);
         Ok(())
     }
 
