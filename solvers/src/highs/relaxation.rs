@@ -5,7 +5,9 @@
 //! kept: a node only changes column bounds ([`HighsModel::set_all_col_bounds`]) before the next
 //! run, so HiGHS restarts dual simplex from the previous optimal basis (warm start). Simplex
 //! answers are exact (`bound = objective`); a deadline ([`Relaxation::set_deadline`]) interrupts
-//! a run through HiGHS's callback and gives `Failed`.
+//! a run through HiGHS's callback and gives `Failed`. A cutoff ([`Relaxation::set_cutoff`]) is
+//! HiGHS's `objective_bound`: dual simplex stops once its exact dual objective passes it
+//! (`CutOff`, bound = the cutoff); HiGHS's QP solver does not use it.
 
 use super::ffi::HighsModel;
 use super::options::configure;
@@ -50,13 +52,21 @@ impl RelaxationFactory for HighsRelaxations {
         let mut h = HighsModel::new()?;
         configure(&mut h, &self.options)?;
         h.pass_form(&form, false)?;
-        Ok(Box::new(HighsRelaxation { h }))
+        Ok(Box::new(HighsRelaxation {
+            h,
+            cutoff: f64::INFINITY,
+            lp_cutoff: f64::INFINITY,
+        }))
     }
 }
 
 /// One HiGHS instance holding the relaxation; re-solved with new column bounds.
 struct HighsRelaxation {
     h: HighsModel,
+    /// The cutoff of later solves.
+    cutoff: f64,
+    /// The cutoff HiGHS holds as `objective_bound`.
+    lp_cutoff: f64,
 }
 
 impl HighsRelaxation {
@@ -69,6 +79,12 @@ impl Relaxation for HighsRelaxation {
     fn solve(&mut self, lo: &[f64], hi: &[f64]) -> RelaxResult {
         if let Err(e) = self.h.set_all_col_bounds(lo, hi) {
             return Self::failed(e.to_string());
+        }
+        if self.lp_cutoff != self.cutoff {
+            if let Err(e) = self.h.set_double_option("objective_bound", self.cutoff) {
+                return Self::failed(e.to_string());
+            }
+            self.lp_cutoff = self.cutoff;
         }
         let mut status = match self.h.run() {
             Ok(s) => s,
@@ -125,10 +141,26 @@ impl Relaxation for HighsRelaxation {
                 almost: false,
                 iterations: 0,
             },
+            ModelStatus::ObjectiveBound => RelaxResult {
+                status: RelaxStatus::CutOff,
+                x: Vec::new(),
+                objective: self.cutoff,
+                bound: self.cutoff,
+                almost: false,
+                iterations: 0,
+            },
             other => Self::failed(format!("HiGHS relaxation ended with status {other}")),
         };
         out.iterations = iterations;
         out
+    }
+
+    fn set_cutoff(&mut self, cutoff: f64) {
+        self.cutoff = if cutoff.is_nan() {
+            f64::INFINITY
+        } else {
+            cutoff
+        };
     }
 
     fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {

@@ -645,3 +645,73 @@ fn deadline_callback_interrupts_a_mip() -> Result<(), Box<dyn std::error::Error>
     assert!(secs < 2.0, "{secs}");
     Ok(())
 }
+
+/// A 24-item, 3-row multi-knapsack relaxation (maximised, so its minimisation form is
+/// `−Σ v x`), deterministic coefficients.
+fn knapsack() -> modeling::Lowered {
+    let mut m = Model::new("knapsack");
+    let n = 24;
+    let x: Vec<_> = (0..n)
+        .map(|j| m.continuous(&format!("x{j}"), 0.0, 1.0).unwrap())
+        .collect();
+    for r in 0..3 {
+        let mut row = LinExpr::from(0.0);
+        for (j, &v) in x.iter().enumerate() {
+            row = row + ((7 * j + 11 * r) % 13 + 1) as f64 * v;
+        }
+        m.add_constraint(&format!("cap{r}"), row.leq(40.0)).unwrap();
+    }
+    let mut value = LinExpr::from(0.0);
+    for (j, &v) in x.iter().enumerate() {
+        value = value + ((5 * j) % 17 + 2) as f64 * v;
+    }
+    m.maximize(value).unwrap();
+    modeling::lower(&m).unwrap()
+}
+
+/// With a cutoff, a node whose value is above it is cut off with a bound in `[cutoff,
+/// value]`, and one below it answers exactly as without a cutoff.
+#[test]
+fn relaxations_stop_at_the_cutoff_with_a_valid_bound() {
+    use crate::relaxation::RelaxStatus;
+    let l = knapsack();
+    let n = l.columns.len();
+    let mut plain = HighsRelaxations::new().build(&l).unwrap();
+    let mut cut = HighsRelaxations::new().build(&l).unwrap();
+    let (lo, hi) = (vec![0.0; n], vec![1.0; n]);
+    let root = plain.solve(&lo, &hi);
+    assert_eq!(root.status, RelaxStatus::Optimal);
+    assert_eq!(cut.solve(&lo, &hi).status, RelaxStatus::Optimal);
+    let mut cut_off = 0;
+    for k in 0..12 {
+        // Flip two items of the root's answer: a node above the root.
+        let (mut l2, mut h2) = (lo.clone(), hi.clone());
+        for j in [(3 * k) % n, (3 * k + 7) % n] {
+            if root.x[j] > 0.5 {
+                h2[j] = 0.0;
+            } else {
+                l2[j] = 1.0;
+            }
+        }
+        let want = plain.solve(&l2, &h2);
+        assert_eq!(want.status, RelaxStatus::Optimal, "box {k}");
+        // Half-way between the root and the node: the node is above the cutoff.
+        let cutoff = if k % 2 == 0 {
+            0.5 * (root.objective + want.objective)
+        } else {
+            want.objective + 1.0
+        };
+        cut.set_cutoff(cutoff);
+        let got = cut.solve(&l2, &h2);
+        match got.status {
+            RelaxStatus::CutOff => {
+                assert!(want.objective > cutoff, "box {k}: cut off below the cutoff");
+                assert!(got.bound >= cutoff && got.bound <= want.objective + 1e-9);
+                cut_off += 1;
+            }
+            RelaxStatus::Optimal => assert!(close(got.objective, want.objective), "box {k}"),
+            ref s => panic!("box {k}: {s:?}"),
+        }
+    }
+    assert!(cut_off > 0, "no node was cut off");
+}
