@@ -652,18 +652,18 @@ fn knapsack() -> modeling::Lowered {
     let mut m = Model::new("knapsack");
     let n = 24;
     let x: Vec<_> = (0..n)
-        .map(|j| m.continuous(&format!("x{j}"), 0.0, 1.0).unwrap())
+        .map(|j| m.continuous(format!("x{j}"), 0.0, 1.0).unwrap())
         .collect();
     for r in 0..3 {
         let mut row = LinExpr::from(0.0);
         for (j, &v) in x.iter().enumerate() {
-            row = row + ((7 * j + 11 * r) % 13 + 1) as f64 * v;
+            row += ((7 * j + 11 * r) % 13 + 1) as f64 * v;
         }
-        m.add_constraint(&format!("cap{r}"), row.leq(40.0)).unwrap();
+        m.add_constraint(format!("cap{r}"), row.leq(40.0)).unwrap();
     }
     let mut value = LinExpr::from(0.0);
     for (j, &v) in x.iter().enumerate() {
-        value = value + ((5 * j) % 17 + 2) as f64 * v;
+        value += ((5 * j) % 17 + 2) as f64 * v;
     }
     m.maximize(value).unwrap();
     modeling::lower(&m).unwrap()
