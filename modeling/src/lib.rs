@@ -100,8 +100,8 @@ pub use reform::product::Product;
 pub use reform::segment::{Segment, SegmentFormulation, SegmentSelection};
 pub use reform::Reformulation;
 pub use solver::{
-    gap_closed, gap_tolerance, relative_gap, Capabilities, Options, Solution, SolveError, Solver,
-    Stats, Status,
+    gap_closed, gap_tolerance, relative_gap, Capabilities, Interrupt, Options, Solution,
+    SolveError, Solver, Stats, Status,
 };
 pub use store::VarStore;
 pub use text::unique::UniqueNames;

@@ -6,8 +6,37 @@
 use crate::algebra::variable::Var;
 use crate::error::ModelError;
 use crate::model::{Model, ProblemClass};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 use std::time::Duration;
 use thiserror::Error;
+
+/// A flag another thread raises to stop a running solve ([`Options::interrupt`]), like
+/// Gurobi's `terminate` or HiGHS's user interrupt. Clones share the flag; two handles are equal
+/// when they are the same flag.
+#[derive(Clone, Debug, Default)]
+pub struct Interrupt(Arc<AtomicBool>);
+
+impl Interrupt {
+    /// A fresh, lowered flag.
+    pub fn new() -> Self {
+        Self::default()
+    }
+    /// Raises the flag: every solve holding it stops soon after.
+    pub fn interrupt(&self) {
+        self.0.store(true, Ordering::Relaxed);
+    }
+    /// True once the flag was raised.
+    pub fn is_interrupted(&self) -> bool {
+        self.0.load(Ordering::Relaxed)
+    }
+}
+
+impl PartialEq for Interrupt {
+    fn eq(&self, other: &Self) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
+}
 
 /// Settings every backend accepts. Each field documents its default ([`Options::default`]);
 /// [`Options::validate`] checks them once, at the start of a solve.
@@ -38,6 +67,12 @@ pub struct Options {
     /// Solve the continuous relaxation (integrality dropped) instead of refusing integers.
     /// Default `false`.
     pub relax_integrality: bool,
+    /// Stops the solve once raised ([`Interrupt::interrupt`], from another thread): it ends as
+    /// at a limit, with [`Status::Interrupted`], its incumbent and its honest bound. Honoured
+    /// by branch-and-bound (between nodes), outer approximation (between iterations and inside
+    /// its HiGHS masters) and HiGHS (its interrupt callback); a continuous Clarabel solve runs
+    /// to its end. Default: none.
+    pub interrupt: Option<Interrupt>,
 }
 
 impl Default for Options {
@@ -52,6 +87,7 @@ impl Default for Options {
             iteration_limit: None,
             seed: 0,
             relax_integrality: false,
+            interrupt: None,
         }
     }
 }
@@ -119,6 +155,17 @@ impl Options {
         self.iteration_limit = Some(n);
         self
     }
+    /// Sets the interrupt flag.
+    pub fn interrupt(mut self, flag: Interrupt) -> Self {
+        self.interrupt = Some(flag);
+        self
+    }
+    /// True once the interrupt flag (if any) was raised.
+    pub fn interrupted(&self) -> bool {
+        self.interrupt
+            .as_ref()
+            .is_some_and(Interrupt::is_interrupted)
+    }
     /// Asks for the continuous relaxation.
     pub fn relax_integrality(mut self, r: bool) -> Self {
         self.relax_integrality = r;
@@ -152,6 +199,9 @@ pub enum Status {
     /// Stopped by an iteration limit: interior-point or simplex iterations (Clarabel's
     /// `MaxIterations`, HiGHS's `kIterationLimit`) or outer-approximation master iterations.
     IterationLimit,
+    /// Stopped by the interrupt flag ([`Options::interrupt`]); like a limit, the solution
+    /// carries the incumbent if one was found, and the honest bound.
+    Interrupted,
     /// Stopped for numerical reasons.
     NumericalError,
     /// Anything else the backend reported.
@@ -171,6 +221,7 @@ impl Status {
             Status::TimeLimit => "time-limit",
             Status::NodeLimit => "node-limit",
             Status::IterationLimit => "iteration-limit",
+            Status::Interrupted => "interrupted",
             Status::NumericalError => "numerical-error",
             Status::Other => "other",
         }
@@ -178,12 +229,12 @@ impl Status {
 }
 
 impl Status {
-    /// True when a limit (time, nodes, iterations) stopped the solve: the solution carries the
-    /// incumbent if one was found, and the honest bound.
+    /// True when a limit (time, nodes, iterations) or the interrupt flag stopped the solve: the
+    /// solution carries the incumbent if one was found, and the honest bound.
     pub fn is_limit(self) -> bool {
         matches!(
             self,
-            Status::TimeLimit | Status::NodeLimit | Status::IterationLimit
+            Status::TimeLimit | Status::NodeLimit | Status::IterationLimit | Status::Interrupted
         )
     }
 }

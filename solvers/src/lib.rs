@@ -9,6 +9,7 @@
 //! | [`BranchAndBound`] | MILP, MIQP, MISOCP (continuous classes: the root) | ours, on Clarabel (or HiGHS) relaxations |
 //! | [`OuterApproximation`] | MILP, MIQP, MISOCP (continuous classes: one Clarabel solve) | ours: HiGHS MILP master + tangent / SOC cuts, Clarabel subproblems |
 //! | [`GoodLp`] | LP, MILP | good_lp with the pure-Rust microlp solver: an independent check |
+//! | [`Portfolio`] | what its members solve | engines racing on threads (`Options::threads` ≥ 2): LP/NLP branch-and-bound against outer approximation by default; the first conclusive answer wins |
 //!
 //! ## Statuses and the gap
 //!
@@ -25,7 +26,7 @@
 //! | `Infeasible` / `Unbounded` | proven (for B&B, an unbounded relaxation without incumbent is settled by a feasibility solve) |
 //! | `AlmostInfeasible` | infeasible to reduced accuracy only (Clarabel's `AlmostPrimalInfeasible`; B&B when only such nodes remained) |
 //! | `InfeasibleOrUnbounded` | one of the two, not told apart |
-//! | `TimeLimit` / `NodeLimit` / `IterationLimit` | a limit stopped the search (wall clock; branch-and-bound nodes; interior-point, simplex or outer-approximation master iterations); the incumbent (if any) and the honest bound are returned ([`modeling::Status::is_limit`]) |
+//! | `TimeLimit` / `NodeLimit` / `IterationLimit` / `Interrupted` | a limit or the caller's interrupt flag (`Options::interrupt`) stopped the search (wall clock; branch-and-bound nodes; interior-point, simplex or outer-approximation master iterations); the incumbent (if any) and the honest bound are returned ([`modeling::Status::is_limit`]) |
 //! | `NumericalError` | the gap could not be closed for numerical reasons (failed or almost-unbounded nodes, a stalled outer approximation, an unexpected master status); the incumbent and the honest bound are returned |
 //!
 //! `AlmostPrimalInfeasible` and `AlmostDualInfeasible` relaxations are never proofs: B&B keeps
@@ -64,6 +65,7 @@ mod common;
 pub mod good_lp_backend;
 pub mod highs;
 pub mod oa;
+pub mod portfolio;
 pub mod presolve;
 pub mod relaxation;
 
@@ -72,3 +74,4 @@ pub use clarabel_backend::Clarabel;
 pub use good_lp_backend::GoodLp;
 pub use highs::Highs;
 pub use oa::{OuterApproximation, OuterRelaxations};
+pub use portfolio::Portfolio;

@@ -7,6 +7,7 @@ mod problems;
 
 mod conformance;
 mod instances;
+mod interrupts;
 mod library;
 mod mps_round_trip;
 mod random_cross_check;

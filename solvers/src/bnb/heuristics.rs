@@ -13,6 +13,7 @@
 use super::branching::candidates;
 pub use super::settings::DiveRule;
 use crate::relaxation::{RelaxStatus, Relaxation};
+use modeling::Interrupt;
 use std::time::Instant;
 
 /// `x` with its integer columns rounded to the nearest integer.
@@ -57,6 +58,8 @@ pub(crate) struct DiveParams<'a> {
     pub cutoff: f64,
     /// No new solve starts after this instant.
     pub deadline: Option<Instant>,
+    /// No new solve starts once this flag is raised.
+    pub interrupt: Option<&'a Interrupt>,
     /// The variable rule (`BnbSettings::dive_rule`).
     pub rule: DiveRule,
 }
@@ -68,7 +71,11 @@ pub(crate) fn fractional_dive(relax: &mut dyn Relaxation, p: &DiveParams<'_>) ->
     let mut out = DiveOutcome::default();
     let (mut lo, mut hi) = (p.lo.to_vec(), p.hi.to_vec());
     let mut x = p.x.to_vec();
-    while (out.solves as usize) < max_solves && deadline.is_none_or(|d| Instant::now() < d) {
+    let raised = || p.interrupt.is_some_and(Interrupt::is_interrupted);
+    while (out.solves as usize) < max_solves
+        && deadline.is_none_or(|d| Instant::now() < d)
+        && !raised()
+    {
         for ((v, &l), &h) in x.iter_mut().zip(lo.iter()).zip(hi.iter()) {
             *v = v.max(l).min(h);
         }
@@ -183,6 +190,7 @@ mod tests {
             max_solves,
             cutoff,
             deadline: None,
+            interrupt: None,
             rule: DiveRule::Fractional,
         }
     }

@@ -57,7 +57,7 @@ use super::tree::{self, BoundChange, Branch, Node, OpenNodes};
 use crate::common::incumbent::Incumbents;
 use crate::common::termination::{self, Limit};
 use crate::relaxation::{RelaxResult, RelaxStatus, Relaxation, RelaxationFactory};
-use modeling::{Lowered, Model, Options, Solution, SolveError, Stats, Status};
+use modeling::{Interrupt, Lowered, Model, Options, Solution, SolveError, Stats, Status};
 use std::time::Instant;
 
 /// Backend name.
@@ -474,6 +474,7 @@ impl Search<'_> {
                 max_solves: self.settings.dive_max_solves,
                 cutoff,
                 deadline: self.options.time_limit.map(|t| self.start + t),
+                interrupt: self.options.interrupt.as_ref(),
                 rule: self.settings.dive_rule,
             };
             self.relax.set_cutoff(cutoff);
@@ -511,7 +512,9 @@ impl Search<'_> {
             if self.prunable(node.bound) {
                 continue;
             }
-            let stop = if self.time_up() {
+            let stop = if self.options.interrupted() {
+                Some(Limit::Interrupt)
+            } else if self.time_up() {
                 Some(Limit::Time)
             } else if self
                 .options
@@ -710,6 +713,7 @@ impl Search<'_> {
         let mut failed = 0u64;
         let mut almost = false;
         let deadline = self.deadline;
+        let interrupt = self.options.interrupt.clone();
         // With a probe pool, the children the rule may ask for are solved in rounds of one per
         // thread, in the rule's order (two threads: a candidate's down and up child at once).
         let requests = self.probe_requests(cands, lo, hi);
@@ -721,8 +725,10 @@ impl Search<'_> {
         relax.set_cutoff(cutoff);
         let mut seen: Vec<(usize, bool, ChildProbe)> = Vec::new();
         let mut probe = |c: &Candidate, up: bool| {
-            if deadline.is_some_and(|d| Instant::now() >= d) {
-                // No probe after the deadline: the rule falls back on what it knows.
+            let raised = interrupt.as_ref().is_some_and(Interrupt::is_interrupted);
+            if raised || deadline.is_some_and(|d| Instant::now() >= d) {
+                // No probe after the deadline or the flag: the rule falls back on what it
+                // knows (the node loop then stops).
                 return Probe::Failed;
             }
             let j = requests.iter().position(|q| q.col == c.col && q.up == up);

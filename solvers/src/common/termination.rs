@@ -30,6 +30,8 @@ pub(crate) enum Limit {
     Nodes,
     /// `Options::iteration_limit` (outer-approximation master iterations).
     Iterations,
+    /// `Options::interrupt`, raised.
+    Interrupt,
 }
 
 impl Limit {
@@ -39,6 +41,7 @@ impl Limit {
             Limit::Time => Status::TimeLimit,
             Limit::Nodes => Status::NodeLimit,
             Limit::Iterations => Status::IterationLimit,
+            Limit::Interrupt => Status::Interrupted,
         }
     }
 }

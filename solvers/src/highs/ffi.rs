@@ -33,13 +33,15 @@
 //! `user_interrupt` once the wall clock passes the deadline; the run then ends with
 //! `kHighsModelStatusInterrupt` ([`ModelStatus::Interrupt`]) and keeps its incumbent. Unlike
 //! HiGHS's `time_limit` option this is measured on our clock, so a caller's limit holds across
-//! re-solves and set-up work. The deadline lives in a heap cell owned by the instance (its
-//! address is what HiGHS holds), so moving a `HighsModel` keeps the pointer valid.
+//! re-solves and set-up work. [`HighsModel::set_interrupt`] hands the same callback an
+//! interrupt flag (`modeling::Interrupt`): a raised flag interrupts the run the same way. Both
+//! live in a heap cell owned by the instance (its address is what HiGHS holds), so moving a
+//! `HighsModel` keeps the pointer valid.
 
 use super::status::ModelStatus;
 use highs_sys as sys;
-use modeling::MilpForm;
-use std::cell::Cell;
+use modeling::{Interrupt, MilpForm};
+use std::cell::{Cell, RefCell};
 use std::ffi::{c_void, CString};
 use std::path::Path;
 use std::ptr::{self, NonNull};
@@ -265,8 +267,8 @@ impl Compressed {
 pub struct HighsModel {
     ptr: NonNull<c_void>,
     inf: f64,
-    /// The deadline read by the interrupt callback (boxed: HiGHS holds its address).
-    deadline: Box<Cell<Option<Instant>>>,
+    /// The deadline and flag read by the interrupt callback (boxed: HiGHS holds its address).
+    stop: Box<StopData>,
     /// True once the callback is installed.
     callback_set: bool,
     threads: i32,
@@ -274,8 +276,15 @@ pub struct HighsModel {
     max_rows: usize,
 }
 
-/// The interrupt callback of [`HighsModel::set_deadline`]: sets `user_interrupt` once the
-/// deadline in `data` has passed.
+/// What the interrupt callback reads: the deadline and the interrupt flag.
+#[derive(Default)]
+struct StopData {
+    deadline: Cell<Option<Instant>>,
+    interrupt: RefCell<Option<Interrupt>>,
+}
+
+/// The interrupt callback of [`HighsModel::set_deadline`] and [`HighsModel::set_interrupt`]:
+/// sets `user_interrupt` once the deadline in `data` has passed or its flag is raised.
 unsafe extern "C" fn deadline_callback(
     _callback_type: std::os::raw::c_int,
     _message: *const std::os::raw::c_char,
@@ -286,10 +295,14 @@ unsafe extern "C" fn deadline_callback(
     if data.is_null() || data_in.is_null() {
         return;
     }
-    // SAFETY: `data` is the `Cell<Option<Instant>>` registered by `set_deadline`, alive for the
-    // instance's lifetime; it is only read here.
-    let deadline = unsafe { (*(data as *const Cell<Option<Instant>>)).get() };
-    if deadline.is_some_and(|d| Instant::now() >= d) {
+    // SAFETY: `data` is the `StopData` registered by `install_callback`, alive for the
+    // instance's lifetime; it is only read here (runs are synchronous: no borrow is held).
+    let stop = unsafe { &*(data as *const StopData) };
+    let raised = stop
+        .interrupt
+        .try_borrow()
+        .is_ok_and(|i| i.as_ref().is_some_and(Interrupt::is_interrupted));
+    if raised || stop.deadline.get().is_some_and(|d| Instant::now() >= d) {
         // SAFETY: HiGHS passes a valid, writable `HighsCallbackDataIn` to interrupt callbacks.
         unsafe { (*data_in).user_interrupt = 1 };
     }
@@ -329,7 +342,7 @@ impl HighsModel {
         let mut h = HighsModel {
             ptr,
             inf,
-            deadline: Box::new(Cell::new(None)),
+            stop: Box::default(),
             callback_set: false,
             threads: 0,
             max_cols: 0,
@@ -928,11 +941,30 @@ impl HighsModel {
     /// Every later run is interrupted once the wall clock passes `deadline` (`None`: no
     /// deadline); an interrupted run ends with [`ModelStatus::Interrupt`]. See the module docs.
     pub fn set_deadline(&mut self, deadline: Option<Instant>) -> Result<(), HighsError> {
-        self.deadline.set(deadline);
-        if deadline.is_none() || self.callback_set {
+        self.stop.deadline.set(deadline);
+        if deadline.is_none() {
             return Ok(());
         }
-        let data: *const Cell<Option<Instant>> = &*self.deadline;
+        self.install_callback()
+    }
+
+    /// Every later run is interrupted once `flag` is raised (`None`: no flag); an interrupted
+    /// run ends with [`ModelStatus::Interrupt`].
+    pub fn set_interrupt(&mut self, flag: Option<Interrupt>) -> Result<(), HighsError> {
+        let some = flag.is_some();
+        *self.stop.interrupt.borrow_mut() = flag;
+        if !some {
+            return Ok(());
+        }
+        self.install_callback()
+    }
+
+    /// Installs the interrupt callback once.
+    fn install_callback(&mut self) -> Result<(), HighsError> {
+        if self.callback_set {
+            return Ok(());
+        }
+        let data: *const StopData = &*self.stop;
         // SAFETY: valid instance; `data` points into a box owned by `self` that lives as long
         // as the instance (dropped after `Highs_destroy` in `Drop`, never reallocated), and the
         // callback only reads it through a shared reference on the calling thread (runs are

@@ -132,6 +132,7 @@ impl Highs {
         }
         let deadline = options.time_limit.and_then(|t| start.checked_add(t));
         h.set_deadline(deadline)?;
+        h.set_interrupt(options.interrupt.clone())?;
         let status = interrupted_is_time_limit(h.run()?, deadline);
         if status == ModelStatus::UnboundedOrInfeasible {
             return Ok(finish(
@@ -139,7 +140,7 @@ impl Highs {
                 start,
             ));
         }
-        extract(&h, status, false, integral, options, start)
+        extract(&h, status, false, integral, options, start).map(|s| flagged(s, status, options))
     }
 }
 
@@ -173,6 +174,14 @@ fn interrupted_is_time_limit(status: ModelStatus, deadline: Option<Instant>) -> 
         (ModelStatus::Interrupt, Some(d)) if Instant::now() >= d => ModelStatus::TimeLimit,
         _ => status,
     }
+}
+
+/// A run our callback interrupted because the caller's flag was raised is `Interrupted`.
+fn flagged(mut sol: Solution, status: ModelStatus, options: &Options) -> Solution {
+    if status == ModelStatus::Interrupt && options.interrupted() {
+        sol.status = Status::Interrupted;
+    }
+    sol
 }
 
 /// Reads status, point, objective, bound and statistics of the last run of `h`.
@@ -314,6 +323,7 @@ impl Highs {
         Highs::configure(&mut h, options)?;
         let deadline = options.time_limit.and_then(|t| start.checked_add(t));
         h.set_deadline(deadline)?;
+        h.set_interrupt(options.interrupt.clone())?;
         h.pass_form(form, integral)?;
         let status = interrupted_is_time_limit(h.run()?, deadline);
         if status == ModelStatus::UnboundedOrInfeasible {
@@ -324,6 +334,7 @@ impl Highs {
             return Ok(finish(s, start));
         }
         extract(&h, status, form.negated, integral, options, start)
+            .map(|s| flagged(s, status, options))
     }
 }
 

@@ -344,6 +344,9 @@ impl<'s> Loop<'s> {
         if run.stats.master_iterations >= self.max_iter {
             return Ok(ControlFlow::Break(Limit::Iterations.status()));
         }
+        if run.options.interrupted() {
+            return Ok(ControlFlow::Break(Limit::Interrupt.status()));
+        }
         if run.out_of_time() {
             return Ok(ControlFlow::Break(Limit::Time.status()));
         }
@@ -353,7 +356,11 @@ impl<'s> Loop<'s> {
             .best()
             .map(|b| self.nl.extend_point(&b.x, self.total));
         let t_master = Instant::now();
-        let out = match self.master.solve(run.deadline, warm.as_deref()) {
+        let out = match self.master.solve(
+            run.deadline,
+            run.options.interrupt.as_ref(),
+            warm.as_deref(),
+        ) {
             Ok(out) => out,
             // A failed master keeps the incumbent (and the bound so far).
             Err(e) if run.incumbents.is_some() => {
@@ -427,6 +434,14 @@ impl<'s> Loop<'s> {
                     run.offer(x[..self.n].to_vec());
                 }
                 Limit::Time.status()
+            }
+            // Our callback stopped the master because the caller's flag was raised.
+            ModelStatus::Interrupt if run.options.interrupted() => {
+                self.lb = self.lb.max(out.bound);
+                if let Some(x) = &out.x {
+                    run.offer(x[..self.n].to_vec());
+                }
+                Limit::Interrupt.status()
             }
             other if run.incumbents.is_some() => {
                 // An unexpected answer: stop honestly, keeping the incumbent and the bound.

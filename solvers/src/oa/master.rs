@@ -14,7 +14,7 @@ use super::cut::Cut;
 use crate::highs::ffi::HighsModel;
 use crate::highs::status::ModelStatus;
 use crate::highs::Highs;
-use modeling::{Lowered, MilpForm, Options, SolveError};
+use modeling::{Interrupt, Lowered, MilpForm, Options, SolveError};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
@@ -134,6 +134,7 @@ impl Master {
     pub fn solve(
         &mut self,
         deadline: Option<Instant>,
+        interrupt: Option<&Interrupt>,
         start: Option<&[f64]>,
     ) -> Result<MasterOutcome, SolveError> {
         #[cfg(test)]
@@ -151,8 +152,9 @@ impl Master {
         let integers = self.integers;
         let cols = self.cols;
         let Some(deadline) = deadline else {
-            return run_master(self.model()?, integers, cols, None, start);
+            return run_master(self.model()?, integers, cols, None, interrupt, start);
         };
+        let interrupt = interrupt.cloned();
         let mut h = self
             .h
             .take()
@@ -162,7 +164,14 @@ impl Master {
         std::thread::Builder::new()
             .name("oa-master".into())
             .spawn(move || {
-                let out = run_master(&mut h, integers, cols, Some(deadline), start.as_deref());
+                let out = run_master(
+                    &mut h,
+                    integers,
+                    cols,
+                    Some(deadline),
+                    interrupt.as_ref(),
+                    start.as_deref(),
+                );
                 // The receiver is gone when the solve was abandoned: then `h` is dropped here.
                 let _ = tx.send((h, out));
             })
@@ -192,6 +201,7 @@ fn run_master(
     integers: bool,
     cols: usize,
     deadline: Option<Instant>,
+    interrupt: Option<&Interrupt>,
     start: Option<&[f64]>,
 ) -> Result<MasterOutcome, SolveError> {
     let time_left = deadline.map(|d| d.saturating_duration_since(Instant::now()).as_secs_f64());
@@ -199,6 +209,7 @@ fn run_master(
     let limit = time_left.map_or(f64::INFINITY, |t| h.run_time().max(0.0) + t.max(0.0));
     h.set_double_option("time_limit", limit).map_err(backend)?;
     h.set_deadline(deadline).map_err(backend)?;
+    h.set_interrupt(interrupt.cloned()).map_err(backend)?;
     if let Some(x) = start {
         if x.len() == cols {
             // A rejected start only costs the warm start.
