@@ -168,6 +168,8 @@ fn any_backend_by_flag_and_clear_errors() {
         "highs",
         "branch-and-bound",
         "outer-approximation",
+        "lp-branch-and-bound",
+        "portfolio",
         "good-lp",
     ] {
         let r = strider(
@@ -183,6 +185,18 @@ fn any_backend_by_flag_and_clear_errors() {
             r.describe()
         );
     }
+    // The portfolio on two threads: whoever wins, the optimum.
+    let r = strider([
+        "solve".to_string(),
+        "--backend".into(),
+        "portfolio".into(),
+        "--threads".into(),
+        "2".into(),
+        instance("mps/flugpl.mps").display().to_string(),
+    ]);
+    assert_eq!(r.code, Some(0), "portfolio: {}", r.describe());
+    assert!(close(r.objective(), 1201500.0, 1e-6), "{}", r.describe());
+    assert_eq!(r.field("check"), "ok", "{}", r.describe());
     // A backend that does not handle the class: exit 2, naming the alternatives.
     let r = strider([
         "solve".to_string(),

@@ -6,12 +6,13 @@ use pyo3::PyResult;
 use std::time::Duration;
 
 /// The backend names `solve(backend=...)` and `plan(backend=...)` accept.
-pub(crate) const NAMES: [&str; 6] = [
+pub(crate) const NAMES: [&str; 7] = [
     "highs",
     "clarabel",
     "branch-and-bound",
     "outer-approximation",
     "lp-branch-and-bound",
+    "portfolio",
     "good-lp",
 ];
 
@@ -23,6 +24,7 @@ pub(crate) fn make(name: &str) -> Result<Box<dyn Solver>, String> {
         "branch-and-bound" => Box::new(solvers::BranchAndBound::new()),
         "outer-approximation" => Box::new(solvers::OuterApproximation::new()),
         "lp-branch-and-bound" => Box::new(solvers::BranchAndBound::lp_nlp()),
+        "portfolio" => Box::new(solvers::Portfolio::mixed_integer()),
         "good-lp" => Box::new(solvers::GoodLp::new()),
         other => {
             return Err(format!(

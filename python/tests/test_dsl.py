@@ -41,6 +41,14 @@ def test_miqp_on_three_backends_agree_and_check():
     assert results["lp-branch-and-bound"] == pytest.approx(results["outer-approximation"], abs=1e-6)
 
 
+def test_the_portfolio_races_two_engines():
+    m, x, y, z = small_miqp()
+    sol = m.solve(backend="portfolio", threads=2)
+    assert sol.status == "optimal"
+    assert sol.objective == pytest.approx(4.0, abs=1e-5)
+    assert m.check(sol) == []
+
+
 def test_milp_on_highs_and_good_lp():
     for backend in ["highs", "good-lp"]:
         m = strider.Model("milp")

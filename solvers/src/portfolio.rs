@@ -66,10 +66,10 @@ impl Portfolio {
     pub fn mixed_integer() -> Self {
         Portfolio::new()
             .with(crate::bnb::LP_NLP_NAME, || {
-                Box::new(crate::BranchAndBound::lp_nlp())
+                Box::new(crate::bnb::BranchAndBound::lp_nlp())
             })
             .with(crate::oa::NAME, || {
-                Box::new(crate::OuterApproximation::new())
+                Box::new(crate::oa::OuterApproximation::new())
             })
     }
 

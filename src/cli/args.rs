@@ -26,6 +26,10 @@ pub enum Backend {
     /// Our LP/NLP-based branch-and-bound: warm-started HiGHS LPs over outer-approximation
     /// cuts, Clarabel only where an LP cannot be made exact (fastest measured on steps.json).
     LpBranchAndBound,
+    /// LP/NLP branch-and-bound and outer approximation racing on two threads (with `--threads
+    /// 2` or more; on one thread LP/NLP branch-and-bound alone): the first conclusive answer
+    /// wins.
+    Portfolio,
 }
 
 /// Gait encoding of the stage-1 model.
@@ -306,7 +310,8 @@ pub struct BenchCli {
     #[arg(long)]
     pub only: Option<String>,
     /// Threads of the stage-1 backends (≥ 1): branch-and-bound solves its strong-branching
-    /// probes on them, outer approximation gives them to HiGHS's masters.
+    /// probes on them, outer approximation gives them to HiGHS's masters; with 2 or more the
+    /// `portfolio` rows (LP/NLP branch-and-bound racing outer approximation) are added.
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u16).range(1..))]
     pub threads: u16,
     /// Also time another solver on every stage-1 model strider solved (each receding plan's

@@ -381,11 +381,16 @@ fn contact_rows(
     let bnb = solvers::BranchAndBound::new();
     let oa = solvers::OuterApproximation::new();
     let lp_bnb = solvers::BranchAndBound::lp_nlp();
-    let backends: [(&str, &dyn Solver); 3] = [
+    let portfolio = solvers::Portfolio::mixed_integer();
+    let mut backends: Vec<(&str, &dyn Solver)> = vec![
         ("outer-approximation", &oa),
         ("branch-and-bound", &bnb),
         ("lp-branch-and-bound", &lp_bnb),
     ];
+    // The portfolio races only with two threads or more (on one it is its first member).
+    if args.threads >= 2 {
+        backends.push(("portfolio", &portfolio));
+    }
     let mut rows: Vec<ContactRow> = Vec::new();
     for case in cases(args.quick, args.only) {
         let s = case_scenario(&case, args.dir)?;
@@ -393,11 +398,13 @@ fn contact_rows(
             Variants::Encodings(all) => variants(all),
             Variants::Pruning => pruning_variants(),
         };
-        for (bname, solver) in backends {
+        for &(bname, solver) in &backends {
             // The many-region terrains run on the outer approximation only: branch-and-bound
             // takes minutes per plan there on Clarabel relaxations, and on LP relaxations hit
             // the 30 s limit on grid80 and grid160 (solvers/BENCHMARKS.md).
-            if matches!(case.which, Variants::Pruning) && bname != "outer-approximation" {
+            // The portfolio (with two threads) races outer approximation there.
+            let grids_ok = matches!(bname, "outer-approximation" | "portfolio");
+            if matches!(case.which, Variants::Pruning) && !grids_ok {
                 continue;
             }
             for &(fname, f) in &vs {

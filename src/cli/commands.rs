@@ -58,6 +58,7 @@ pub fn contact_backend(b: Backend) -> Box<dyn Solver> {
         Backend::BranchAndBound => Box::new(solvers::BranchAndBound::new()),
         Backend::OuterApproximation => Box::new(solvers::OuterApproximation::new()),
         Backend::LpBranchAndBound => Box::new(solvers::BranchAndBound::lp_nlp()),
+        Backend::Portfolio => Box::new(solvers::Portfolio::mixed_integer()),
     }
 }
 
@@ -144,8 +145,16 @@ pub fn view(dir: &Path) -> Result<(), CliError> {
 
 /// The summary table printed after `plan`.
 pub fn print_summary(plan: &Plan, total: f64) {
+    // As wide as the longest backend name (a portfolio's is `portfolio/<winner>`).
+    let w = plan
+        .contact_solves
+        .iter()
+        .map(|s| s.backend.len())
+        .max()
+        .unwrap_or(0)
+        .max(20);
     out!(
-        "{:<6} {:<20} {:<10} {:>14} {:>8} {:>9}",
+        "{:<6} {:<w$} {:<10} {:>14} {:>8} {:>9}",
         "plan",
         "backend",
         "status",
@@ -155,7 +164,7 @@ pub fn print_summary(plan: &Plan, total: f64) {
     );
     for s in &plan.contact_solves {
         out!(
-            "{:<6} {:<20} {:<10} {:>14.4} {:>8} {:>9.3}",
+            "{:<6} {:<w$} {:<10} {:>14.4} {:>8} {:>9.3}",
             s.plan,
             s.backend,
             s.status,

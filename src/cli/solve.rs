@@ -33,6 +33,8 @@ pub enum SolveBackend {
     OuterApproximation,
     /// Our LP/NLP-based branch-and-bound: HiGHS LPs over outer-approximation cuts (every class).
     LpBranchAndBound,
+    /// LP/NLP branch-and-bound racing outer approximation (with `--threads` ≥ 2; every class).
+    Portfolio,
     /// good_lp with microlp (LP, MILP).
     GoodLp,
 }
@@ -75,6 +77,7 @@ pub fn solver(b: SolveBackend) -> Box<dyn Solver> {
         SolveBackend::BranchAndBound => Box::new(solvers::BranchAndBound::new()),
         SolveBackend::OuterApproximation => Box::new(solvers::OuterApproximation::new()),
         SolveBackend::LpBranchAndBound => Box::new(solvers::BranchAndBound::lp_nlp()),
+        SolveBackend::Portfolio => Box::new(solvers::Portfolio::mixed_integer()),
         SolveBackend::GoodLp => Box::new(solvers::GoodLp::new()),
     }
 }

@@ -608,6 +608,15 @@ impl Search<'_> {
         }
     }
 
+    /// Records the pseudocost of the branching that created `node` (unless strong branching
+    /// already did) from its relaxation value `value`.
+    fn record_gain(&mut self, node: &Node, value: f64) {
+        if let Some(b) = node.branch.filter(|b| !b.probed) {
+            let gain = (value - b.parent_objective).max(0.0);
+            self.pc.record(b.col, b.up, gain / b.delta.max(1e-6));
+        }
+    }
+
     /// Processes one node; `Some` ends the search.
     fn process(&mut self, mut node: Node, lo: &mut Vec<f64>, hi: &mut Vec<f64>) -> Option<Outcome> {
         tree::apply(&node.link, &self.root_lo, &self.root_hi, lo, hi);
@@ -619,18 +628,12 @@ impl Search<'_> {
                 self.counters.probes_reused += 1;
                 *p
             }
-            _ => {
-                let cutoff = self.cutoff();
-                self.solve_relaxation_below(lo, hi, cutoff)
-            }
+            _ => self.solve_relaxation_below(lo, hi, self.cutoff()),
         };
         let is_root = node.depth == 0;
         if r.status == RelaxStatus::CutOff {
             // The proven bound is a lower estimate of the branching's gain.
-            if let Some(b) = node.branch.filter(|b| !b.probed) {
-                let gain = (r.bound - b.parent_objective).max(0.0);
-                self.pc.record(b.col, b.up, gain / b.delta.max(1e-6));
-            }
+            self.record_gain(&node, r.bound);
         }
         if r.status != RelaxStatus::Optimal {
             return self.not_optimal(node, link, lo, hi, &r.status);
@@ -654,10 +657,7 @@ impl Search<'_> {
             self.root_objective = Some(r.objective);
             self.root_almost = r.almost;
         }
-        if let Some(b) = node.branch.filter(|b| !b.probed) {
-            let gain = (r.objective - b.parent_objective).max(0.0);
-            self.pc.record(b.col, b.up, gain / b.delta.max(1e-6));
-        }
+        self.record_gain(&node, r.objective);
         if self.prunable(bound) {
             return None;
         }
