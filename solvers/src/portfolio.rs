@@ -7,8 +7,8 @@
 //! reduced-accuracy forms) — wins: the flag is raised, the others stop at their next check
 //! (branch-and-bound between nodes, outer approximation between iterations and inside its
 //! HiGHS masters) and the winner's solution is returned, its `backend` prefixed
-//! `portfolio/`. A member that fails (an error, such as a class it does not handle) leaves the
-//! race to the others.
+//! `portfolio/`. A member that fails (an error, such as a class it does not handle, or a
+//! panic) leaves the race to the others.
 //!
 //! When nobody wins (every member stopped at the time limit, or by the caller's own
 //! interrupt), the answers are merged, which is where members share: the best incumbent of
@@ -148,7 +148,14 @@ impl Solver for Portfolio {
                 let tx = tx.clone();
                 let opts = member_options.clone();
                 scope.spawn(move || {
-                    let r = make().solve(model, &opts);
+                    // A member that panics is a failed member, not a failed race.
+                    let run = std::panic::AssertUnwindSafe(|| make().solve(model, &opts));
+                    let r = std::panic::catch_unwind(run).unwrap_or_else(|_| {
+                        Err(SolveError::Backend {
+                            backend: NAME.into(),
+                            message: "a portfolio member panicked".into(),
+                        })
+                    });
                     // The receiver outlives every member (the scope joins them first).
                     let _ = tx.send((i, r));
                 });

@@ -117,6 +117,31 @@ fn a_member_that_fails_leaves_the_race_to_the_others() {
     assert_eq!(s.backend, "portfolio/outer-approximation");
     // On one thread the portfolio is Clarabel alone, which refuses.
     assert!(portfolio.solve(&m, &Options::default()).is_err());
+    // A member that panics is a failed member too.
+    let portfolio = solvers::Portfolio::new()
+        .with("panics", || Box::new(Panics))
+        .with("outer-approximation", || {
+            Box::new(solvers::OuterApproximation::new())
+        });
+    let s = portfolio
+        .solve(&m, &Options::default().threads(2))
+        .expect("the other member answers");
+    assert_eq!(s.backend, "portfolio/outer-approximation");
+}
+
+/// A backend that panics (a bug in a member must not take the race down).
+struct Panics;
+
+impl Solver for Panics {
+    fn name(&self) -> &str {
+        "panics"
+    }
+    fn capabilities(&self) -> modeling::Capabilities {
+        modeling::Capabilities::all()
+    }
+    fn solve(&self, _: &Model, _: &Options) -> Result<modeling::Solution, modeling::SolveError> {
+        panic!("a deliberate panic in a test member")
+    }
 }
 
 #[test]
