@@ -9,7 +9,8 @@
 //! - (a) a small capacitated facility-location MILP written with the DSL, on `Highs`, `GoodLp`,
 //!   `BranchAndBound` and `OuterApproximation`;
 //! - (b) the stage-1 contact model of `scenarios/flat.json` with 8 movable steps (an MIQP), on
-//!   `BranchAndBound` and `OuterApproximation`, and on `Highs` to show its `Unsupported` message;
+//!   `BranchAndBound`, `OuterApproximation`, `BranchAndBound::lp_nlp()` and a `Portfolio` racing
+//!   the last two on two threads, and on `Highs` to show its `Unsupported` message;
 //! - (c) the stage-2 robust motion model (an SOCP) of that plan, on `Clarabel`, on the two
 //!   mixed-integer engines (which solve a continuous model with one Clarabel solve), and on
 //!   `Highs`, which refuses cones.
@@ -143,7 +144,7 @@ fn facility_location() -> Result<Model, ModelError> {
 
 fn print_table(rows: &[Row]) {
     println!(
-        "{:<9} {:<20} {:<6} {:<12} {:>14} {:>9} {:>7}  check",
+        "{:<9} {:<30} {:<6} {:<12} {:>14} {:>9} {:>7}  check",
         "model", "backend", "class", "status", "objective", "seconds", "nodes"
     );
     println!("{}", "-".repeat(92));
@@ -159,7 +160,7 @@ fn print_table(rows: &[Row]) {
             None => "-".to_string(),
         };
         println!(
-            "{:<9} {:<20} {:<6} {:<12} {:>14} {:>9.3} {:>7}  {}",
+            "{:<9} {:<30} {:<6} {:<12} {:>14} {:>9.3} {:>7}  {}",
             r.model, r.backend, r.class, r.status, objective, r.seconds, r.nodes, check
         );
     }
@@ -201,6 +202,13 @@ pub fn run() -> Result<Summary, Box<dyn Error>> {
     for solver in [&bnb as &dyn Solver, &oa, &highs] {
         rows.push(solve_on("contact", solver, &contact.model, &options));
     }
+    // The LP/NLP engine, and the portfolio racing it against outer approximation on two
+    // threads (its row is named after the winner: `portfolio/…`).
+    let lp_bnb = solvers::BranchAndBound::lp_nlp();
+    rows.push(solve_on("contact", &lp_bnb, &contact.model, &options));
+    let portfolio = solvers::Portfolio::mixed_integer();
+    let two = options.clone().threads(2);
+    rows.push(solve_on("contact", &portfolio, &contact.model, &two));
 
     // (c) Stage 2 of the same plan: the robust motion SOCP (the contact plan is solved by the
     // planner itself, with the one backend handed to it).

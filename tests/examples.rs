@@ -84,9 +84,23 @@ fn swap_backend_agrees_across_backends() {
     );
     agree(
         "contact",
-        &["branch-and-bound", "outer-approximation"],
+        &[
+            "branch-and-bound",
+            "outer-approximation",
+            "lp-branch-and-bound",
+        ],
         2e-4,
     );
+    // The portfolio's row is named after its winner.
+    let reference = rows("contact")[0].objective;
+    let raced: Vec<_> = rows("contact")
+        .into_iter()
+        .filter(|r| r.backend.starts_with("portfolio/"))
+        .collect();
+    assert_eq!(raced.len(), 1, "{:?}", rows("contact"));
+    assert_eq!(raced[0].status, "optimal");
+    assert_eq!(raced[0].violations, Some(0));
+    assert!((raced[0].objective - reference).abs() <= 2e-4 * reference.abs().max(1.0));
     agree(
         "motion",
         &["clarabel", "branch-and-bound", "outer-approximation"],
