@@ -193,15 +193,14 @@ impl Solver for Portfolio {
 /// No member ended conclusively: the best incumbent, the best bound, and the status they
 /// earn together (module docs). Every member failing returns the first member's error.
 fn merge(
-    results: Vec<(usize, Result<Solution, SolveError>)>,
+    mut results: Vec<(usize, Result<Solution, SolveError>)>,
     maximize: bool,
     options: &Options,
 ) -> Result<Solution, SolveError> {
-    let mut ordered = results;
-    ordered.sort_by_key(|(i, _)| *i);
+    results.sort_by_key(|(i, _)| *i);
     let mut first_error = None;
     let mut answers = Vec::new();
-    for (_, r) in ordered {
+    for (_, r) in results {
         match r {
             Ok(s) => answers.push(s),
             Err(e) => {
@@ -222,7 +221,7 @@ fn merge(
         .filter(|(_, s)| s.has_point())
         .min_by(|a, b| (sign * a.1.objective).total_cmp(&(sign * b.1.objective)))
         .map(|(i, _)| i)
-        .or(if answers.is_empty() { None } else { Some(0) });
+        .or((!answers.is_empty()).then_some(0));
     let Some(i) = pick else {
         return Err(first_error.unwrap_or_else(|| SolveError::Backend {
             backend: NAME.into(),

@@ -53,6 +53,19 @@ pub struct RelaxResult {
 }
 
 impl RelaxResult {
+    /// A solve stopped at the cutoff: `CutOff` with the proven bound `bound` (also its
+    /// `objective`), no point.
+    pub fn cut_off(bound: f64, iterations: u64) -> Self {
+        RelaxResult {
+            status: RelaxStatus::CutOff,
+            x: Vec::new(),
+            objective: bound,
+            bound,
+            almost: false,
+            iterations,
+        }
+    }
+
     /// A failed solve: `Failed(message)`, no point, NaN objective and bound.
     pub fn failed(message: String, iterations: u64) -> Self {
         RelaxResult {
@@ -82,6 +95,16 @@ pub trait Relaxation: Send {
     /// first still answers as usual. The default ignores the cutoff.
     fn set_cutoff(&mut self, cutoff: f64) {
         let _ = cutoff;
+    }
+}
+
+/// The cutoff a relaxation holds for `cutoff` as given to [`Relaxation::set_cutoff`]: NaN,
+/// which would compare false everywhere, means no cutoff (`+∞`).
+pub(crate) fn held_cutoff(cutoff: f64) -> f64 {
+    if cutoff.is_nan() {
+        f64::INFINITY
+    } else {
+        cutoff
     }
 }
 

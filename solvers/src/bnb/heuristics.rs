@@ -54,7 +54,7 @@ pub(crate) struct DiveParams<'a> {
     /// Relaxations the dive may solve (`BnbSettings::dive_max_solves`).
     pub max_solves: usize,
     /// The incumbent value less the gap (minimisation form): a relaxation value at or above it
-    /// ends the dive.
+    /// ends the dive; the dive's solves get it as their cutoff.
     pub cutoff: f64,
     /// No new solve starts after this instant.
     pub deadline: Option<Instant>,
@@ -69,6 +69,8 @@ pub(crate) fn fractional_dive(relax: &mut dyn Relaxation, p: &DiveParams<'_>) ->
     let (integer_cols, tol, max_solves) = (p.integer_cols, p.integrality_tol, p.max_solves);
     let (cutoff, deadline, rule) = (p.cutoff, p.deadline, p.rule);
     let mut out = DiveOutcome::default();
+    // A relaxation may stop at the cutoff (`CutOff`): such a point could not improve anyway.
+    relax.set_cutoff(cutoff);
     let (mut lo, mut hi) = (p.lo.to_vec(), p.hi.to_vec());
     let mut x = p.x.to_vec();
     let raised = || p.interrupt.is_some_and(Interrupt::is_interrupted);

@@ -477,7 +477,6 @@ impl Search<'_> {
                 interrupt: self.options.interrupt.as_ref(),
                 rule: self.settings.dive_rule,
             };
-            self.relax.set_cutoff(cutoff);
             let out = heuristics::fractional_dive(self.relax.as_mut(), &params);
             self.counters.dives += 1;
             self.counters.relaxations += out.solves;

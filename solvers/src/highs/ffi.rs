@@ -269,6 +269,8 @@ pub struct HighsModel {
     inf: f64,
     /// The deadline and flag read by the interrupt callback (boxed: HiGHS holds its address).
     stop: Box<StopData>,
+    /// The `objective_bound` option last set by [`HighsModel::set_objective_bound`].
+    objective_bound: f64,
     /// True once the callback is installed.
     callback_set: bool,
     threads: i32,
@@ -343,6 +345,7 @@ impl HighsModel {
             ptr,
             inf,
             stop: Box::default(),
+            objective_bound: f64::INFINITY,
             callback_set: false,
             threads: 0,
             max_cols: 0,
@@ -937,6 +940,16 @@ impl HighsModel {
     }
 
     // ------------------------------------------------------------------ solving
+
+    /// Sets HiGHS's `objective_bound` (dual simplex stops once its exact dual objective passes
+    /// it, model status [`ModelStatus::ObjectiveBound`]; `+∞`: never), only when it changes.
+    pub fn set_objective_bound(&mut self, bound: f64) -> Result<(), HighsError> {
+        if bound != self.objective_bound {
+            self.set_double_option("objective_bound", bound)?;
+            self.objective_bound = bound;
+        }
+        Ok(())
+    }
 
     /// Every later run is interrupted once the wall clock passes `deadline` (`None`: no
     /// deadline); an interrupted run ends with [`ModelStatus::Interrupt`]. See the module docs.

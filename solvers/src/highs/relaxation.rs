@@ -55,7 +55,6 @@ impl RelaxationFactory for HighsRelaxations {
         Ok(Box::new(HighsRelaxation {
             h,
             cutoff: f64::INFINITY,
-            lp_cutoff: f64::INFINITY,
         }))
     }
 }
@@ -63,10 +62,8 @@ impl RelaxationFactory for HighsRelaxations {
 /// One HiGHS instance holding the relaxation; re-solved with new column bounds.
 struct HighsRelaxation {
     h: HighsModel,
-    /// The cutoff of later solves.
+    /// The cutoff of later solves (HiGHS's `objective_bound`).
     cutoff: f64,
-    /// The cutoff HiGHS holds as `objective_bound`.
-    lp_cutoff: f64,
 }
 
 impl HighsRelaxation {
@@ -80,11 +77,8 @@ impl Relaxation for HighsRelaxation {
         if let Err(e) = self.h.set_all_col_bounds(lo, hi) {
             return Self::failed(e.to_string());
         }
-        if self.lp_cutoff != self.cutoff {
-            if let Err(e) = self.h.set_double_option("objective_bound", self.cutoff) {
-                return Self::failed(e.to_string());
-            }
-            self.lp_cutoff = self.cutoff;
+        if let Err(e) = self.h.set_objective_bound(self.cutoff) {
+            return Self::failed(e.to_string());
         }
         let mut status = match self.h.run() {
             Ok(s) => s,
@@ -141,14 +135,7 @@ impl Relaxation for HighsRelaxation {
                 almost: false,
                 iterations: 0,
             },
-            ModelStatus::ObjectiveBound => RelaxResult {
-                status: RelaxStatus::CutOff,
-                x: Vec::new(),
-                objective: self.cutoff,
-                bound: self.cutoff,
-                almost: false,
-                iterations: 0,
-            },
+            ModelStatus::ObjectiveBound => RelaxResult::cut_off(self.cutoff, 0),
             other => Self::failed(format!("HiGHS relaxation ended with status {other}")),
         };
         out.iterations = iterations;
@@ -156,11 +143,7 @@ impl Relaxation for HighsRelaxation {
     }
 
     fn set_cutoff(&mut self, cutoff: f64) {
-        self.cutoff = if cutoff.is_nan() {
-            f64::INFINITY
-        } else {
-            cutoff
-        };
+        self.cutoff = crate::relaxation::held_cutoff(cutoff);
     }
 
     fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {

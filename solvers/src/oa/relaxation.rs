@@ -187,7 +187,6 @@ impl RelaxationFactory for OuterRelaxations {
             pool: Vec::new(),
             runs_since_aging: 0,
             cutoff: f64::INFINITY,
-            lp_cutoff: f64::INFINITY,
         }))
     }
 }
@@ -220,10 +219,9 @@ pub struct OuterRelaxation {
     pool: Vec<(f64, u32)>,
     /// LP runs since the pool was last aged.
     runs_since_aging: usize,
-    /// The cutoff of later solves ([`Relaxation::set_cutoff`]).
+    /// The cutoff of later solves ([`Relaxation::set_cutoff`]), held by the LP as HiGHS's
+    /// `objective_bound`.
     cutoff: f64,
-    /// The cutoff the LP holds as HiGHS's `objective_bound`.
-    lp_cutoff: f64,
 }
 
 /// One LP run: an optimal point (all LP columns) with its value, or the status to act on.
@@ -391,24 +389,19 @@ impl Relaxation for OuterRelaxation {
         if let Err(e) = self.h.set_all_col_bounds(&col_lo, &col_hi) {
             return RelaxResult::failed(e.to_string(), 0);
         }
-        if self.lp_cutoff != self.cutoff {
-            // Dual simplex stops once its (exact) dual objective passes the cutoff.
-            if self
-                .h
-                .set_double_option("objective_bound", self.cutoff)
-                .is_ok()
-            {
-                self.lp_cutoff = self.cutoff;
-            }
-        }
+        // Dual simplex stops once its (exact) dual objective passes the cutoff; an LP that
+        // refuses the option only loses the early stop.
+        let _ = self.h.set_objective_bound(self.cutoff);
         let mut iterations = 0;
         let mut previous = f64::NEG_INFINITY;
         let mut round = 0usize;
         loop {
             let (x, value) = match self.run_lp(&mut iterations) {
                 // Cut rounds only raise the value: a point at the cutoff is already a proof.
-                LpRun::Point(_, v) if v >= self.cutoff => return cut_off(v, iterations),
-                LpRun::CutOff => return cut_off(self.cutoff, iterations),
+                LpRun::Point(_, v) if v >= self.cutoff => {
+                    return RelaxResult::cut_off(v, iterations)
+                }
+                LpRun::CutOff => return RelaxResult::cut_off(self.cutoff, iterations),
                 LpRun::Point(x, v) => (x, v),
                 LpRun::Infeasible => {
                     return RelaxResult {
@@ -460,12 +453,7 @@ impl Relaxation for OuterRelaxation {
     }
 
     fn set_cutoff(&mut self, cutoff: f64) {
-        // NaN would compare false everywhere: treat it as no cutoff.
-        self.cutoff = if cutoff.is_nan() {
-            f64::INFINITY
-        } else {
-            cutoff
-        };
+        self.cutoff = crate::relaxation::held_cutoff(cutoff);
     }
 
     fn set_deadline(&mut self, deadline: Option<Instant>) {
@@ -475,18 +463,6 @@ impl Relaxation for OuterRelaxation {
         if let Some(r) = self.exact.as_mut() {
             r.set_deadline(deadline);
         }
-    }
-}
-
-/// A solve stopped at the cutoff with the proven bound `bound`.
-fn cut_off(bound: f64, iterations: u64) -> RelaxResult {
-    RelaxResult {
-        status: RelaxStatus::CutOff,
-        x: Vec::new(),
-        objective: bound,
-        bound,
-        almost: false,
-        iterations,
     }
 }
 
