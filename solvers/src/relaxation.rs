@@ -50,6 +50,13 @@ pub struct RelaxResult {
     pub almost: bool,
     /// Solver iterations.
     pub iterations: u64,
+    /// Reduced costs `d` of the model columns that go with `bound` (empty: not known). For every
+    /// point `x` of the node's box that is feasible for the relaxation, its objective is at
+    /// least `bound + Σ_{d_j > 0} d_j·(x_j − lo_j) + Σ_{d_j < 0} d_j·(x_j − hi_j)`: the
+    /// Lagrangian bound of an LP (or convex) relaxation's dual point. Branch-and-bound uses them
+    /// to fix integer columns whose move off their bound would pass the cutoff (reduced-cost
+    /// fixing).
+    pub reduced_costs: Vec<f64>,
 }
 
 impl RelaxResult {
@@ -63,6 +70,20 @@ impl RelaxResult {
             bound,
             almost: false,
             iterations,
+            reduced_costs: Vec::new(),
+        }
+    }
+
+    /// A proof of infeasibility: `Infeasible`, no point, objective and bound `+∞`.
+    pub fn infeasible(iterations: u64) -> Self {
+        RelaxResult {
+            status: RelaxStatus::Infeasible,
+            x: Vec::new(),
+            objective: f64::INFINITY,
+            bound: f64::INFINITY,
+            almost: false,
+            iterations,
+            reduced_costs: Vec::new(),
         }
     }
 
@@ -75,6 +96,7 @@ impl RelaxResult {
             bound: f64::NAN,
             almost: false,
             iterations,
+            reduced_costs: Vec::new(),
         }
     }
 }

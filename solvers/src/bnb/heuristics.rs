@@ -152,6 +152,7 @@ mod tests {
                     bound: f64::NAN,
                     almost: false,
                     iterations: 1,
+                    reduced_costs: Vec::new(),
                 };
             }
             for j in 0..x.len() {
@@ -166,6 +167,7 @@ mod tests {
                 x,
                 almost: false,
                 iterations: 1,
+                reduced_costs: Vec::new(),
             }
         }
     }

@@ -35,6 +35,7 @@ impl Relaxation for InjectingRelax {
             bound: f64::NAN,
             almost: true,
             iterations: 1,
+            reduced_costs: Vec::new(),
         };
         let mut r = self.inner.solve(lo, hi);
         let at_one = |c: usize, r: &RelaxResult| r.x.get(c).is_some_and(|&v| v > 0.5);

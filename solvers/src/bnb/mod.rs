@@ -29,6 +29,7 @@
 //! - `presolve_adapter.rs` — the single call site of [`crate::presolve`] (root presolve, node
 //!   propagation).
 //! - `probe_pool.rs` — strong-branching probes on several threads (`Options::threads`).
+//! - `reduced_cost.rs` — reduced-cost fixing from an LP relaxation's dual point.
 //! - `search.rs` — the loop; `stats.rs` — counters and the progress log.
 //!
 //! The model's start values ([`Model::set_start`]) are tried before the root: the start point
@@ -51,6 +52,7 @@ mod branching;
 mod heuristics;
 mod presolve_adapter;
 mod probe_pool;
+mod reduced_cost;
 mod search;
 mod settings;
 mod stats;
@@ -118,9 +120,17 @@ impl BranchAndBound {
     /// the whole tree, Clarabel only for the first solve and where the LP cannot be made exact
     /// ([`OuterRelaxations`](crate::OuterRelaxations)). Relaxation name `highs-outer`.
     /// It reports itself as `lp-branch-and-bound` ([`Solver::name`], `Solution::backend`).
+    /// Its settings differ from the default in two places: no un-presolved root solve
+    /// ([`BnbSettings::root_bound_before_presolve`] off), so `Stats::root_bound` is the
+    /// presolved root's bound (the extra solve cost 4 % of the steps.json plans), and plunging
+    /// ([`BnbSettings::plunge_quotient`] 0.03: the next node's LP starts from the last one's
+    /// basis).
     pub fn lp_nlp() -> Self {
         let mut b = Self::with_relaxation(Box::new(crate::oa::OuterRelaxations::default()));
         b.name = LP_NLP_NAME;
+        b.settings = BnbSettings::default()
+            .root_bound_before_presolve(false)
+            .plunge_quotient(0.03);
         b
     }
 

@@ -51,6 +51,7 @@ use super::branching::{self, Candidate, Choice, Probe, Pseudocosts};
 use super::heuristics;
 use super::presolve_adapter::{self, NodePropagator, RootPresolve};
 use super::probe_pool::{ProbePool, ProbeRequest};
+use super::reduced_cost;
 use super::settings::{BnbSettings, BranchingRule, ChildOrder};
 use super::stats::{Counters, Progress};
 use super::tree::{self, BoundChange, Branch, Node, OpenNodes};
@@ -507,7 +508,10 @@ impl Search<'_> {
         self.open.push(root);
         let (mut lo, mut hi) = (Vec::new(), Vec::new());
         self.log(true, f64::INFINITY);
-        while let Some(node) = self.open.pop() {
+        while let Some(node) = self
+            .open
+            .pop_plunging(self.settings.plunge_quotient, self.cutoff())
+        {
             if self.prunable(node.bound) {
                 continue;
             }
@@ -660,6 +664,7 @@ impl Search<'_> {
         if self.prunable(bound) {
             return None;
         }
+        let link = self.fix_by_reduced_costs(link, &r, lo, hi);
         let cands = branching::candidates(&r.x, &self.integer_cols, self.settings.integrality_tol);
         if cands.is_empty() {
             if !self.try_point(&r.x, "relaxation", true) {
@@ -694,6 +699,32 @@ impl Search<'_> {
         let (cand, probes) = self.choose(&cands, r.objective, bound, lo, hi)?;
         self.branch(&node, link, bound, r.objective, cand, probes);
         None
+    }
+
+    /// Reduced-cost fixing at a node ([`reduced_cost::fix`], when on and the relaxation gave
+    /// reduced costs): the node's chain extended by the fixings, which tighten `lo`, `hi`.
+    fn fix_by_reduced_costs(
+        &mut self,
+        link: Option<std::rc::Rc<tree::Link>>,
+        r: &RelaxResult,
+        lo: &mut [f64],
+        hi: &mut [f64],
+    ) -> Option<std::rc::Rc<tree::Link>> {
+        if !self.settings.reduced_cost_fixing || r.reduced_costs.is_empty() {
+            return link;
+        }
+        let cutoff = self.cutoff();
+        let changes = reduced_cost::fix(
+            &r.reduced_costs,
+            &r.x,
+            &self.integer_cols,
+            r.bound,
+            cutoff,
+            lo,
+            hi,
+        );
+        self.counters.reduced_cost_fixed += changes.len() as u64;
+        tree::extend(&link, changes)
     }
 
     /// Selects the branching candidate (`None`: strong branching proved the node infeasible),
@@ -899,7 +930,7 @@ impl Search<'_> {
             self.open.push(n);
         }
         if let Some(n) = preferred {
-            self.open.push(n);
+            self.open.push_preferred(n);
         }
     }
 
@@ -1023,7 +1054,7 @@ impl Search<'_> {
         let msg = format!(
             "{}: {} nodes, {} relaxations, {} incumbents, {} dives, {} pruned by propagation, \
              {} strong-branching solves reused, {} children pruned by strong branching, \
-             {} probes on {} threads, {} cut off, {} failed, {} almost, {} rejected, {:.3}s",
+             {} probes on {} threads, {} cut off, {} fixed by reduced costs, {} failed, {} almost, {} rejected, {:.3}s",
             status,
             c.nodes,
             c.relaxations,
@@ -1035,6 +1066,7 @@ impl Search<'_> {
             c.pool_probes,
             self.pool.as_ref().map_or(1, |p| p.threads()),
             c.cut_off,
+            c.reduced_cost_fixed,
             c.failed,
             c.almost,
             c.rejected,

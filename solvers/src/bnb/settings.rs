@@ -106,6 +106,17 @@ pub struct BnbSettings {
     /// Propagation rounds per node (round 1: rows of the branched column; later rounds: rows of
     /// the columns the previous round tightened). Default `1`.
     pub propagation_rounds: usize,
+    /// Reduced-cost fixing: at a node whose relaxation gives reduced costs (LP relaxations),
+    /// tighten every integer column whose move off its bound would raise the bound past the
+    /// cutoff, for the node's whole subtree. Default `true`.
+    pub reduced_cost_fixing: bool,
+    /// Plunging after the first incumbent: the preferred child of a branching is the next node
+    /// while its bound is at most `best + plunge_quotient·(cutoff − best)` (`best` the smallest
+    /// open bound; in `[0, 1]`, 0 = pure best bound). Default `0`; [`BranchAndBound::lp_nlp`]
+    /// uses `0.03`, where the next node's LP starts from the last one's basis.
+    ///
+    /// [`BranchAndBound::lp_nlp`]: crate::BranchAndBound::lp_nlp
+    pub plunge_quotient: f64,
     /// Also solve the un-presolved root relaxation to report `Stats::root_bound` when presolve
     /// changed the model. Default `true`.
     pub root_bound_before_presolve: bool,
@@ -136,6 +147,8 @@ impl Default for BnbSettings {
             presolve_settings: PresolveSettings::default(),
             node_propagation: true,
             propagation_rounds: 1,
+            reduced_cost_fixing: true,
+            plunge_quotient: 0.0,
             root_bound_before_presolve: true,
             rounding: true,
             repair: true,
@@ -148,7 +161,8 @@ impl Default for BnbSettings {
 }
 
 impl BnbSettings {
-    /// Checks the fields with a range (`integrality_tol`, `check_tol`, `log_interval`); the
+    /// Checks the fields with a range (`integrality_tol`, `check_tol`, `plunge_quotient`,
+    /// `log_interval`); the
     /// error names the field. Called once at the start of every solve.
     pub fn validate(&self) -> Result<(), SolveError> {
         let owner = "BnbSettings";
@@ -158,6 +172,9 @@ impl BnbSettings {
         let t = self.check_tol;
         let ok = (1e-12..=1e-2).contains(&t);
         SolveError::check_setting(ok, owner, "check_tol", t, "in [1e-12, 1e-2]")?;
+        let q = self.plunge_quotient;
+        let ok = (0.0..=1.0).contains(&q);
+        SolveError::check_setting(ok, owner, "plunge_quotient", q, "in [0, 1]")?;
         let t = self.log_interval;
         let ok = t.is_finite() && t > 0.0;
         SolveError::check_setting(ok, owner, "log_interval", t, "a finite number > 0")
@@ -200,6 +217,16 @@ impl BnbSettings {
     /// Sets the propagation rounds per node (0 turns node propagation off).
     pub fn propagation_rounds(mut self, rounds: usize) -> Self {
         self.propagation_rounds = rounds;
+        self
+    }
+    /// Sets the plunging quotient (see the field).
+    pub fn plunge_quotient(mut self, quotient: f64) -> Self {
+        self.plunge_quotient = quotient;
+        self
+    }
+    /// Turns reduced-cost fixing on or off.
+    pub fn reduced_cost_fixing(mut self, on: bool) -> Self {
+        self.reduced_cost_fixing = on;
         self
     }
     /// Turns the un-presolved root solve (for `Stats::root_bound`) on or off.
@@ -282,6 +309,15 @@ mod tests {
             e.contains("BnbSettings") && e.contains("`check_tol`"),
             "{e}"
         );
+        for q in [-0.1, 1.5, f64::NAN] {
+            let e = BnbSettings::default()
+                .plunge_quotient(q)
+                .validate()
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("`plunge_quotient`"), "{e}");
+        }
+        assert!(s.reduced_cost_fixing && s.plunge_quotient == 0.0);
     }
 
     #[test]

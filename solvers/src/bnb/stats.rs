@@ -37,6 +37,8 @@ pub(crate) struct Counters {
     ///
     /// [`RelaxStatus::CutOff`]: crate::relaxation::RelaxStatus::CutOff
     pub cut_off: u64,
+    /// Integer columns tightened by reduced-cost fixing (summed over nodes).
+    pub reduced_cost_fixed: u64,
     /// Strong-branching solves done on the probe pool (`Options::threads` > 1), read or not.
     pub pool_probes: u64,
 }

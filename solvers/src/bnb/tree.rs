@@ -131,11 +131,15 @@ impl Ord for HeapNode {
     }
 }
 
-/// Open nodes: a depth-first stack until the first incumbent, a best-bound heap after.
+/// Open nodes: a depth-first stack until the first incumbent, a best-bound heap after (with
+/// plunging: the preferred child of the last branching is taken next while its bound stays near
+/// the best, [`OpenNodes::pop_plunging`]).
 #[derive(Default)]
 pub(crate) struct OpenNodes {
     stack: Vec<Node>,
     heap: BinaryHeap<HeapNode>,
+    /// The preferred child of the last branching, in best-bound mode.
+    plunge: Option<Node>,
     best_bound_mode: bool,
 }
 
@@ -149,8 +153,39 @@ impl OpenNodes {
         }
     }
 
+    /// Adds the preferred child of a branching: in best-bound mode it is the plunging candidate
+    /// of the next [`OpenNodes::pop_plunging`] (a candidate still held goes to the heap).
+    pub fn push_preferred(&mut self, node: Node) {
+        if self.best_bound_mode {
+            if let Some(old) = self.plunge.replace(node) {
+                self.heap.push(HeapNode(old));
+            }
+        } else {
+            self.stack.push(node);
+        }
+    }
+
+    /// The next node: the plunging candidate when its bound is at most
+    /// `best + quotient·(cutoff − best)` (`best` the smallest open bound; `quotient` 0 never
+    /// plunges), else the heap's best (or the stack's top before the first incumbent). SCIP's
+    /// plunging rule; it keeps the LP's warm start near the last node.
+    pub fn pop_plunging(&mut self, quotient: f64, cutoff: f64) -> Option<Node> {
+        if let Some(n) = self.plunge.take() {
+            let best = self.heap.peek().map_or(n.bound, |h| h.0.bound.min(n.bound));
+            let room = cutoff - best;
+            if quotient > 0.0 && room.is_finite() && n.bound <= best + quotient * room {
+                return Some(n);
+            }
+            self.heap.push(HeapNode(n));
+        }
+        self.pop()
+    }
+
     /// The next node to process.
     pub fn pop(&mut self) -> Option<Node> {
+        if let Some(n) = self.plunge.take() {
+            self.heap.push(HeapNode(n));
+        }
         if self.best_bound_mode {
             self.heap.pop().map(|h| h.0)
         } else {
@@ -170,12 +205,13 @@ impl OpenNodes {
 
     /// Number of open nodes.
     pub fn len(&self) -> usize {
-        self.stack.len() + self.heap.len()
+        self.stack.len() + self.heap.len() + usize::from(self.plunge.is_some())
     }
 
     /// The smallest bound of an open node (+∞ when empty).
     pub fn min_bound(&self) -> f64 {
         let h = self.heap.peek().map_or(f64::INFINITY, |n| n.0.bound);
+        let h = self.plunge.as_ref().map_or(h, |n| h.min(n.bound));
         self.stack.iter().map(|n| n.bound).fold(h, f64::min)
     }
 }
@@ -253,5 +289,31 @@ mod tests {
         // bound 1, then the bound-3 nodes deepest first (older first at equal depth), then 5.
         assert_eq!(order, vec![6, 4, 5, 2, 1]);
         assert_eq!(q.min_bound(), f64::INFINITY);
+    }
+
+    #[test]
+    fn plunging_takes_the_preferred_child_while_its_bound_is_near_the_best() {
+        let mut q = OpenNodes::default();
+        q.switch_to_best_bound();
+        q.push(node(1, 1, 10.0));
+        // Cutoff 20, best 10: quotient 0.25 plunges up to bound 12.5.
+        q.push_preferred(node(2, 2, 12.0));
+        assert_eq!(q.len(), 2);
+        assert_eq!(q.min_bound(), 10.0);
+        assert_eq!(q.pop_plunging(0.25, 20.0).map(|n| n.id), Some(2));
+        q.push_preferred(node(3, 3, 13.0));
+        assert_eq!(q.pop_plunging(0.25, 20.0).map(|n| n.id), Some(1));
+        // The candidate left for the heap is still open, and quotient 0 is pure best bound.
+        q.push(node(4, 1, 14.0));
+        q.push_preferred(node(5, 4, 13.5));
+        assert_eq!(q.pop_plunging(0.0, 20.0).map(|n| n.id), Some(3));
+        let order: Vec<u64> =
+            std::iter::from_fn(|| q.pop_plunging(0.0, 20.0).map(|n| n.id)).collect();
+        assert_eq!(order, vec![5, 4]);
+        // Before the first incumbent the preferred child is the stack's top.
+        let mut dfs = OpenNodes::default();
+        dfs.push(node(6, 1, 1.0));
+        dfs.push_preferred(node(7, 2, 9.0));
+        assert_eq!(dfs.pop_plunging(0.25, f64::INFINITY).map(|n| n.id), Some(7));
     }
 }

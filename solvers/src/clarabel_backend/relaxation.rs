@@ -366,6 +366,7 @@ impl ClarabelRelaxation {
             bound: objective,
             almost: false,
             iterations,
+            reduced_costs: Vec::new(),
         }
     }
 
@@ -592,6 +593,7 @@ fn solved_result(
         bound,
         almost,
         iterations,
+        reduced_costs: Vec::new(),
     }
 }
 

@@ -1132,30 +1132,65 @@ impl HighsModel {
         u64::try_from(v).unwrap_or(0)
     }
 
+    /// Column duals (reduced costs `c − Aᵀy`, HiGHS's sign convention for the model's sense) of
+    /// the last run. Fails when HiGHS holds no dual point.
+    pub fn reduced_costs(&self) -> Result<Vec<f64>, HighsError> {
+        let n = self.num_cols();
+        let mut d = vec![0.0; self.max_cols.max(n)];
+        self.solution_into(None, Some(&mut d), None, "no dual solution available")?;
+        d.truncate(n);
+        Ok(d)
+    }
+
     /// Column values and row activities of the last run: `(x, Ax)`. Fails when HiGHS holds no
     /// primal point.
     pub fn primal_solution(&self) -> Result<(Vec<f64>, Vec<f64>), HighsError> {
-        const CALL: &str = "Highs_getSolution";
         let (n, m) = (self.num_cols(), self.num_rows());
-        // Buffers as large as any model this instance ever held: HiGHS copies its stored
-        // solution vectors whole, and those never exceed that size.
         let mut x = vec![0.0; self.max_cols.max(n)];
         let mut r = vec![0.0; self.max_rows.max(m)];
-        // SAFETY: valid instance; the buffers are at least as long as HiGHS's solution vectors;
-        // dual outputs are not requested (null).
+        self.solution_into(
+            Some(&mut x),
+            None,
+            Some(&mut r),
+            "no primal solution available",
+        )?;
+        x.truncate(n);
+        r.truncate(m);
+        Ok((x, r))
+    }
+
+    /// `Highs_getSolution` into the requested buffers (column values, column duals, row
+    /// activities; `None`: not requested). Column buffers must hold `max_cols` entries and the
+    /// row buffer `max_rows`: HiGHS copies its stored solution vectors whole, and those never
+    /// exceed the largest model this instance held. `missing` is the error text.
+    fn solution_into(
+        &self,
+        col_value: Option<&mut [f64]>,
+        col_dual: Option<&mut [f64]>,
+        row_value: Option<&mut [f64]>,
+        missing: &str,
+    ) -> Result<(), HighsError> {
+        const CALL: &str = "Highs_getSolution";
+        let cols = self.max_cols.max(self.num_cols());
+        let rows = self.max_rows.max(self.num_rows());
+        let fits = |b: &Option<&mut [f64]>, len: usize| b.as_ref().is_none_or(|b| b.len() >= len);
+        if !(fits(&col_value, cols) && fits(&col_dual, cols) && fits(&row_value, rows)) {
+            return Err(HighsError::new(CALL, "solution buffer too short"));
+        }
+        let ptr_of = |b: Option<&mut [f64]>| b.map_or(ptr::null_mut(), |b| b.as_mut_ptr());
+        // SAFETY: valid instance; every requested buffer is at least as long as the HiGHS
+        // solution vector it receives (checked above); the others are null (not requested).
         let s = unsafe {
             sys::Highs_getSolution(
                 self.raw(),
-                x.as_mut_ptr(),
-                ptr::null_mut(),
-                r.as_mut_ptr(),
+                ptr_of(col_value),
+                ptr_of(col_dual),
+                ptr_of(row_value),
                 ptr::null_mut(),
             )
         };
         self.check(CALL, s)
-            .map_err(|_| HighsError::new(CALL, "no primal solution available"))?;
-        x.truncate(n);
-        r.truncate(m);
-        Ok((x, r))
+            .map(|_| ())
+            .map_err(|_| HighsError::new(CALL, missing))
     }
 }

@@ -54,10 +54,15 @@
 //! `ObjectiveBound`), and an LP point at or above it ends the solve before any cut round or
 //! polish (cut rounds only raise the value). Either is `CutOff` with the proven bound.
 //!
-//! The LP runs with HiGHS's scaling off and Devex dual pricing. The defaults here were chosen by
-//! measurement on the planner's steps.json (solvers/BENCHMARKS.md): HiGHS's default scaling and
-//! dual steepest edge cost 1.5–2× the time; cut rounds at fractional points, or keeping their
-//! cuts, give fewer nodes but larger, slower LPs; aging at 20 took 4 plans from 1.8 s to 1.3 s.
+//! The LP runs with HiGHS's scaling off, Devex dual pricing, no cost perturbation in dual
+//! simplex (so no primal clean-up pass after it; `cost_perturbation` turns it back on) and no
+//! accuracy test of the kept factorisation at each rebuild (HiGHS still refactorises at its
+//! update limit and on numerical trouble). The defaults here were chosen by measurement on the
+//! planner's models (solvers/BENCHMARKS.md): HiGHS's default scaling and dual steepest edge cost
+//! 1.5–2× the time; the accuracy test 6 % of the instructions, the perturbation 3–23 % on the
+//! planner's scenarios (but it saved 10 % of the time on many-region terrains); cut rounds at
+//! fractional points, or keeping their cuts, give fewer nodes but larger, slower LPs; aging at
+//! 20 took 4 plans from 1.8 s to 1.3 s.
 
 use super::cut::Cut;
 use super::master::{append_cuts, linear_form, load_outer_lp};
@@ -105,6 +110,10 @@ pub struct OuterRelaxations {
     /// `integrality_tol` (which calls such a point integral and prunes its node). Default
     /// `1e-4` (branch-and-bound's default is `1e-6`).
     pub integrality_tol: f64,
+    /// Keep HiGHS's cost perturbation in dual simplex. Default `false`: without it the planner's
+    /// scenario models took 3–23 % fewer instructions, but the many-region stones and rubble
+    /// terrains 10 % more time (solvers/BENCHMARKS.md, "HiGHS's per-run work").
+    pub cost_perturbation: bool,
     /// The Clarabel relaxations of the first solve and of the exact fallback.
     pub clarabel: ClarabelRelaxations,
 }
@@ -119,6 +128,7 @@ impl Default for OuterRelaxations {
             integral_rounds: 20,
             pool_age: 20,
             integrality_tol: 1e-4,
+            cost_perturbation: false,
             clarabel: ClarabelRelaxations::default(),
         }
     }
@@ -163,6 +173,13 @@ impl RelaxationFactory for OuterRelaxations {
         // Tuning only (measured, module docs): an option this HiGHS lacks is not an error.
         let _ = h.set_int_option("simplex_scale_strategy", 0);
         let _ = h.set_int_option("simplex_dual_edge_weight_strategy", 1);
+        // No cost perturbation in dual simplex unless asked (so no primal clean-up pass after
+        // it), and no accuracy test of the kept factorisation at each rebuild (measured, module
+        // docs).
+        if !self.cost_perturbation {
+            let _ = h.set_double_option("dual_simplex_cost_perturbation_multiplier", 0.0);
+        }
+        let _ = h.set_double_option("rebuild_refactor_solution_error_tolerance", 0.0);
         // The initial cuts (the exact secants among them) are never dropped.
         append_cuts(&mut h, &nl.initial_cuts(AXIS_CUT_DIM), &col_lo, &col_hi)?;
         let total = h.num_cols();
@@ -373,6 +390,7 @@ impl OuterRelaxation {
             bound: value,
             almost: false,
             iterations: exact.iterations,
+            reduced_costs: Vec::new(),
         }
     }
 }
@@ -403,16 +421,7 @@ impl Relaxation for OuterRelaxation {
                 }
                 LpRun::CutOff => return RelaxResult::cut_off(self.cutoff, iterations),
                 LpRun::Point(x, v) => (x, v),
-                LpRun::Infeasible => {
-                    return RelaxResult {
-                        status: RelaxStatus::Infeasible,
-                        x: Vec::new(),
-                        objective: f64::INFINITY,
-                        bound: f64::INFINITY,
-                        almost: false,
-                        iterations,
-                    }
-                }
+                LpRun::Infeasible => return RelaxResult::infeasible(iterations),
                 LpRun::Failed => return self.solve_exact(lo, hi, iterations),
             };
             let (cuts, _) = self.nl.violated_cuts(&x, self.settings.cut_tol);
@@ -424,6 +433,9 @@ impl Relaxation for OuterRelaxation {
                 return self.polish(lo, hi, &x, value, iterations);
             }
             if cuts.is_empty() || stop_fractional {
+                // The LP's dual point, read before any row is added (which drops it).
+                let mut reduced_costs = self.h.reduced_costs().unwrap_or_default();
+                reduced_costs.truncate(self.n);
                 if self.settings.keep_fractional_cuts {
                     // Only later LPs gain from them; this bound is valid without them.
                     let _ = self.add_cuts(&cuts);
@@ -437,6 +449,7 @@ impl Relaxation for OuterRelaxation {
                     bound: value,
                     almost: false,
                     iterations,
+                    reduced_costs,
                 };
             }
             if integral && round >= self.settings.integral_rounds {
@@ -577,6 +590,103 @@ mod tests {
                         "box {k}: {got:?} vs {want:?}"
                     );
                 }
+            }
+        }
+        Ok(())
+    }
+
+    /// `min Σᵢ (xᵢ − tᵢ)² + wᵢzᵢ` with `0 ≤ xᵢ ≤ 4zᵢ`, `Σzᵢ ≤ 4`, six binaries: an LP
+    /// relaxation with binaries at both bounds.
+    fn facilities() -> Result<Lowered, Box<dyn std::error::Error>> {
+        let mut m = Model::new("facilities");
+        let targets = [3.5, 0.2, 2.8, 0.3, 3.9, 0.1];
+        let weights = [1.0, 2.5, 0.5, 4.0, 0.3, 3.0];
+        let mut objective = modeling::QuadExpr::default();
+        let mut open = modeling::LinExpr::default();
+        for (i, (&t, &w)) in targets.iter().zip(&weights).enumerate() {
+            let x = m.continuous(format!("x{i}"), 0.0, 4.0)?;
+            let z = m.binary(format!("z{i}"))?;
+            m.add_constraint(format!("link{i}"), (x - 4.0 * z).leq(0.0))?;
+            objective = objective + square(x - t) + w * z;
+            open += z;
+        }
+        m.add_constraint("count", open.leq(4.0))?;
+        m.minimize(objective)?;
+        Ok(modeling::lower(&m)?)
+    }
+
+    /// The reduced costs of an LP node are a valid Lagrangian bound: moving a binary off its
+    /// bound costs at least its reduced cost (checked against the LP and the exact relaxation of
+    /// the flipped box).
+    #[test]
+    fn reduced_costs_bound_the_flipped_nodes() -> Result<(), Box<dyn std::error::Error>> {
+        let l = facilities()?;
+        let (lo, hi) = bounds(&l);
+        let mut outer = OuterRelaxations::default().build(&l)?;
+        let mut exact = ClarabelRelaxations::default().build(&l)?;
+        assert_eq!(outer.solve(&lo, &hi).status, RelaxStatus::Optimal);
+        let node = outer.solve(&lo, &hi);
+        assert_eq!(node.status, RelaxStatus::Optimal);
+        assert_eq!(node.reduced_costs.len(), l.columns.len());
+        let mut checked = 0;
+        for (j, c) in l.columns.iter().enumerate() {
+            let d = node.reduced_costs[j];
+            let at_lo = (node.x[j] - lo[j]).abs() <= 1e-9 && d > 1e-6;
+            let at_hi = (node.x[j] - hi[j]).abs() <= 1e-9 && d < -1e-6;
+            if !c.kind.is_integral() || !(at_lo || at_hi) {
+                continue;
+            }
+            let v = if at_lo { hi[j] } else { lo[j] };
+            let (mut l2, mut h2) = (lo.clone(), hi.clone());
+            l2[j] = v;
+            h2[j] = v;
+            let promised = node.bound + d.abs();
+            let tol = 1e-6 * promised.abs().max(1.0);
+            for got in [outer.solve(&l2, &h2), exact.solve(&l2, &h2)] {
+                assert_eq!(got.status, RelaxStatus::Optimal, "column {j}");
+                assert!(
+                    got.bound >= promised - tol,
+                    "column {j}: {got:?} < {promised}"
+                );
+            }
+            checked += 1;
+        }
+        assert!(
+            checked >= 3,
+            "only {checked} binaries had a reduced cost: {node:?}"
+        );
+        Ok(())
+    }
+
+    /// With and without HiGHS's cost perturbation the LP bounds are valid (at most the exact
+    /// relaxation's value; the pools, and so the values, depend on the LP points seen).
+    #[test]
+    fn bounds_stay_valid_with_cost_perturbation() -> Result<(), Box<dyn std::error::Error>> {
+        let l = facilities()?;
+        let (lo, hi) = bounds(&l);
+        let perturbed = OuterRelaxations {
+            cost_perturbation: true,
+            ..OuterRelaxations::default()
+        };
+        let mut exact = ClarabelRelaxations::default().build(&l)?;
+        let mut outer = [OuterRelaxations::default().build(&l)?, perturbed.build(&l)?];
+        for k in 0..8 {
+            let (mut l2, mut h2) = (lo.clone(), hi.clone());
+            // Fix the k-th binary (columns alternate x, z) at k's parity.
+            let z = 2 * (k % 6) + 1;
+            let v = (k % 2) as f64;
+            l2[z] = v;
+            h2[z] = v;
+            let want = exact.solve(&l2, &h2);
+            assert_eq!(want.status, RelaxStatus::Optimal, "box {k}");
+            for r in outer.iter_mut() {
+                let got = r.solve(&l2, &h2);
+                assert_eq!(got.status, RelaxStatus::Optimal, "box {k}");
+                let tol = 1e-6 * want.objective.abs().max(1.0);
+                assert!(
+                    got.bound <= want.objective + tol,
+                    "box {k}: {got:?} vs {want:?}"
+                );
             }
         }
         Ok(())
