@@ -113,3 +113,62 @@ fn a_user_part_constrains_and_adds_to_the_objective() {
         / n as f64;
     assert!(y_base < 0.02, "the rule must bind: base trunk y {y_base}");
 }
+
+/// The convex-hull encoding of S13 (`RegionHullPart` in place of `regions`) is an exact
+/// reformulation: on tilted.json (steps with several reachable regions) it declares one copy of
+/// the foot per region; branch-and-bound finds the big-M model's optimum within the scenario's
+/// gap (1e-4), each model's proven bound is at most the other's optimum, and every foothold is
+/// inside its region and on its plane.
+#[test]
+fn the_convex_hull_regions_give_the_big_m_optimum() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../scenarios/tilted.json");
+    let mut s = Scenario::from_file(path).unwrap();
+    s.set_horizon(Horizon { steps: 8, plans: 1 }).unwrap();
+    let bnb = solvers::BranchAndBound::lp_nlp();
+    let hull = ContactParts::from_formulation(&Default::default())
+        .replace("regions", planner::contact::parts::RegionHullPart)
+        .unwrap();
+    let input = ContactPlanner::new(&bnb).first_input(&s);
+    let cm = hull.build(&input).unwrap();
+    assert!(
+        cm.region.iter().any(|h| h.len() >= 2),
+        "no step has a choice"
+    );
+    assert!(
+        cm.model.dump().contains("hull["),
+        "no region copies declared"
+    );
+    let base = ContactPlanner::new(&bnb).plan(&s).unwrap();
+    let custom = ContactPlanner::new(&bnb).with_parts(hull).plan(&s).unwrap();
+    let (a, b) = (&base.solves[0], &custom.solves[0]);
+    let tol = 1e-4 * a.objective.abs();
+    assert!(
+        (a.objective - b.objective).abs() <= tol,
+        "big-M {a:?} vs hull {b:?}"
+    );
+    let slack = 1e-9 * a.objective.abs();
+    assert!(
+        a.best_bound <= b.objective + slack,
+        "big-M bound above the hull optimum: {a:?} {b:?}"
+    );
+    assert!(
+        b.best_bound <= a.objective + slack,
+        "hull bound above the big-M optimum: {a:?} {b:?}"
+    );
+    for f in &custom.footsteps {
+        let r = s
+            .regions()
+            .iter()
+            .find(|r| r.name() == f.region)
+            .unwrap_or_else(|| panic!("no region {}", f.region));
+        let [x, y, z] = f.position;
+        assert!(r.contains_xy(x, y), "{f:?} outside {}", f.region);
+        let nrm = r.normal();
+        let off = nrm[0] * x + nrm[1] * y + nrm[2] * z - r.plane_offset();
+        assert!(
+            off.abs() <= 1e-6,
+            "{f:?} off the plane of {} by {off}",
+            f.region
+        );
+    }
+}

@@ -235,3 +235,87 @@ fn unbounded_relaxation_of_an_infeasible_mip_is_infeasible() -> TestResult {
 }
 
 type TestResult = Result<(), Box<dyn std::error::Error>>;
+
+/// Guards a defect: nodes discarded because their bound was within the gap of the incumbent
+/// left the reported bound, so a search that stopped at a point inside the gap reported the
+/// point's value as its bound (gap 0) although a better point existed. With loose gaps the
+/// search stops at worse points; the reported bound must still cover the enumerated optimum.
+#[test]
+fn nodes_pruned_within_the_gap_stay_in_the_bound() -> TestResult {
+    let (m, _) = knapsack()?;
+    let opt = best(None);
+    let mut below = 0;
+    for rel_gap in [0.02, 0.05, 0.1, 0.2, 0.3] {
+        let options = Options {
+            rel_gap,
+            ..Options::default()
+        };
+        let settings = BnbSettings::default().presolve(false).diving(0, 0);
+        for engine in [
+            BranchAndBound::new().with_settings(settings.clone()),
+            BranchAndBound::lp_nlp().with_settings(settings.clone()),
+        ] {
+            let s = engine.solve(&m, &options)?;
+            assert_eq!(s.status, Status::Optimal, "gap {rel_gap}: {s:?}");
+            assert!(
+                s.best_bound >= opt - 1e-6,
+                "gap {rel_gap}, {}: bound {} below the optimum {opt} (objective {})",
+                engine.relaxation_name(),
+                s.best_bound,
+                s.objective
+            );
+            if s.objective < opt - 1e-6 {
+                below += 1;
+            }
+        }
+    }
+    assert!(
+        below > 0,
+        "no search stopped inside the gap: the test shows nothing"
+    );
+    Ok(())
+}
+
+/// The cutoff closes the gap in floating point with its incumbent and with every better
+/// incumbent above it (a relative tolerance shrinks as the incumbent improves; `inc − (inc − t)`
+/// may round above `t`).
+#[test]
+fn the_cutoff_closes_the_gap_for_every_later_incumbent() {
+    let gaps = [
+        (1e-4, 1e-6),
+        (0.3, 1e-6),
+        (1e-9, 1e-9),
+        (0.0, 0.5),
+        (1e-4, 0.0),
+    ];
+    let values = [
+        1.9493458680814824,
+        -5.61719999886372,
+        2817.4246715368654,
+        -2817.4246715368654,
+        1e-7,
+        -1e-7,
+        0.0,
+        0.4,
+        1e9,
+        -1e9,
+    ];
+    for (rel_gap, abs_gap) in gaps {
+        let options = Options {
+            rel_gap,
+            abs_gap,
+            ..Options::default()
+        };
+        for inc in values {
+            let c = super::search::pruning_cutoff(inc, &options);
+            assert!(c <= inc, "{inc}, {rel_gap}/{abs_gap}: cutoff {c} above");
+            for k in 0..=64 {
+                let later = c + (inc - c) * f64::from(k) / 64.0;
+                assert!(
+                    modeling::gap_closed(later, c, &options),
+                    "incumbent {later} (from {inc}), cutoff {c}, gaps {rel_gap}/{abs_gap}"
+                );
+            }
+        }
+    }
+}

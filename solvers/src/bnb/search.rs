@@ -20,11 +20,14 @@
 //! ```
 //!
 //! Pruning uses the workspace's one gap definition, `z_inc − z ≤ max(abs_gap,
-//! rel_gap·max(1, |z_inc|))` ([`modeling::gap_tolerance`]). A node's bound is its relaxation's
-//! `bound` (the dual objective — below the primal value after a reduced-accuracy solve), never
-//! less than its parent's. The returned `best_bound` is the smallest bound of any open or
-//! dropped node (or the incumbent when nothing is open), so the reported gap is honest also
-//! after a limit.
+//! rel_gap·max(1, |z_inc|))` ([`modeling::gap_tolerance`]), through one cutoff
+//! ([`pruning_cutoff`]: the tolerance where it is smallest between the cutoff and the
+//! incumbent, so the gap stays closed as the incumbent improves). A node's bound is its
+//! relaxation's `bound` (the dual objective — below the primal value after a reduced-accuracy
+//! solve), never less than its parent's. The returned `best_bound` is the smallest bound of any
+//! open or dropped node and of every part of the tree discarded by the cutoff (nodes, strong-
+//! branching children, reduced-cost fixings), capped by the incumbent, so the reported gap is
+//! honest also after a limit and when the search stopped at a point inside the gap.
 //!
 //! What is a proof and what is not:
 //!
@@ -83,6 +86,11 @@ struct Search<'a> {
     start: Instant,
     /// Smallest bound of the nodes dropped after numerical failures.
     dropped_bound: f64,
+    /// The smallest bound proven for a part of the tree discarded by the cutoff (a node, a
+    /// strong-branching child, a reduced-cost fixing): within the gap of an incumbent, so the
+    /// search need not look there, but its optimum may still be below the incumbent. Part of
+    /// the reported bound, never of the decision that the gap is closed.
+    pruned_bound: f64,
     /// Smallest bound of the nodes dropped as infeasible to reduced accuracy only.
     almost_bound: f64,
     /// True once a bound or a pruning decision rested on a reduced-accuracy solve.
@@ -155,6 +163,7 @@ pub(crate) fn solve(
         progress,
         start,
         dropped_bound: f64::INFINITY,
+        pruned_bound: f64::INFINITY,
         almost_bound: f64::INFINITY,
         uncertain: false,
         deadline,
@@ -311,6 +320,34 @@ fn settle_unbounded(
     Ok(sol)
 }
 
+/// The cutoff of incumbent value `inc`: a bound at or above it closes the gap
+/// ([`modeling::gap_closed`], checked in floating point) with `inc` and with every later,
+/// better incumbent that stays above the bound. The tolerance is
+/// [`modeling::gap_tolerance`] taken where it is smallest on `[inc − tol(inc), inc]` (at the
+/// value nearest zero), since a relative tolerance shrinks with the incumbent; so a part of the
+/// tree discarded at the cutoff keeps the reported gap closed however the incumbent improves.
+pub(crate) fn pruning_cutoff(inc: f64, options: &Options) -> f64 {
+    if !inc.is_finite() {
+        return inc;
+    }
+    let t = modeling::gap_tolerance(inc, options);
+    let lo = inc - t;
+    let safe = if lo <= 0.0 && inc >= 0.0 {
+        modeling::gap_tolerance(0.0, options)
+    } else {
+        t.min(modeling::gap_tolerance(lo, options))
+    };
+    let mut c = inc - safe;
+    // `inc − c` may round above the tolerance: step up to the first value that closes the gap.
+    for _ in 0..64 {
+        if modeling::gap_closed(inc, c, options) {
+            return c;
+        }
+        c = c.next_up();
+    }
+    inc
+}
+
 /// The loop's result: stopped by a limit, unbounded, or complete.
 enum Outcome {
     Complete,
@@ -324,23 +361,17 @@ impl Search<'_> {
         self.incumbents.to_model(v)
     }
 
-    /// The pruning tolerance at incumbent value `inc` ([`modeling::gap_tolerance`]).
-    fn gap_tol(&self, inc: f64) -> f64 {
-        modeling::gap_tolerance(inc, self.options)
-    }
-
-    /// True if a node with lower bound `bound` cannot improve the incumbent enough.
+    /// True if a node with lower bound `bound` cannot improve the incumbent enough: `bound` is
+    /// at or above the [cutoff](Self::cutoff).
     fn prunable(&self, bound: f64) -> bool {
-        match self.incumbents.best() {
-            Some(inc) => inc.obj - bound <= self.gap_tol(inc.obj),
-            None => false,
-        }
+        self.incumbents.best().is_some() && bound >= self.cutoff()
     }
 
-    /// Values below this can still improve the incumbent (+∞ without one).
+    /// Values below this can still improve the incumbent (+∞ without one): [`pruning_cutoff`]
+    /// of the incumbent's value.
     fn cutoff(&self) -> f64 {
         match self.incumbents.best() {
-            Some(inc) => inc.obj - self.gap_tol(inc.obj),
+            Some(inc) => pruning_cutoff(inc.obj, self.options),
             None => f64::INFINITY,
         }
     }
@@ -381,6 +412,12 @@ impl Search<'_> {
 
     /// The global lower bound: open nodes, dropped nodes and `extra` (a node in process).
     fn global_bound(&self, extra: f64) -> f64 {
+        self.tree_bound(extra).min(self.pruned_bound)
+    }
+
+    /// [`Self::global_bound`] without the parts discarded by the cutoff: what decides that the
+    /// gap is closed once the tree is exhausted.
+    fn tree_bound(&self, extra: f64) -> f64 {
         let b = self
             .open
             .min_bound()
@@ -388,6 +425,20 @@ impl Search<'_> {
             .min(self.almost_bound)
             .min(extra);
         b.min(self.incumbents.ub())
+    }
+
+    /// Records that a part of the tree with proven bound `bound` was discarded by the cutoff.
+    fn discard(&mut self, bound: f64) {
+        self.pruned_bound = self.pruned_bound.min(bound);
+    }
+
+    /// [`Self::prunable`], recording the discarded bound when it is.
+    fn discard_if_prunable(&mut self, bound: f64) -> bool {
+        let prune = self.prunable(bound);
+        if prune {
+            self.discard(bound);
+        }
+        prune
     }
 
     fn log(&mut self, force: bool, extra: f64) {
@@ -512,7 +563,7 @@ impl Search<'_> {
             .open
             .pop_plunging(self.settings.plunge_quotient, self.cutoff())
         {
-            if self.prunable(node.bound) {
+            if self.discard_if_prunable(node.bound) {
                 continue;
             }
             let stop = if self.options.interrupted() {
@@ -637,6 +688,7 @@ impl Search<'_> {
         if r.status == RelaxStatus::CutOff {
             // The proven bound is a lower estimate of the branching's gain.
             self.record_gain(&node, r.bound);
+            self.discard(r.bound.max(node.bound));
         }
         if r.status != RelaxStatus::Optimal {
             return self.not_optimal(node, link, lo, hi, &r.status);
@@ -661,7 +713,7 @@ impl Search<'_> {
             self.root_almost = r.almost;
         }
         self.record_gain(&node, r.objective);
-        if self.prunable(bound) {
+        if self.discard_if_prunable(bound) {
             return None;
         }
         let link = self.fix_by_reduced_costs(link, &r, lo, hi);
@@ -691,7 +743,7 @@ impl Search<'_> {
         }
         if dive {
             self.heuristics(lo, hi, &r.x, true);
-            if self.prunable(bound) {
+            if self.discard_if_prunable(bound) {
                 return None;
             }
         }
@@ -724,6 +776,10 @@ impl Search<'_> {
             hi,
         );
         self.counters.reduced_cost_fixed += changes.len() as u64;
+        if !changes.is_empty() {
+            // The boxes the fixings cut away are proven at or above the cutoff only.
+            self.discard(cutoff);
+        }
         tree::extend(&link, changes)
     }
 
@@ -754,6 +810,8 @@ impl Search<'_> {
         let relax = self.relax.as_mut();
         relax.set_cutoff(cutoff);
         let mut seen: Vec<(usize, bool, ChildProbe)> = Vec::new();
+        // The smallest bound of a child discarded by the cutoff.
+        let mut discarded = f64::INFINITY;
         let mut probe = |c: &Candidate, up: bool| {
             let raised = interrupt.as_ref().is_some_and(Interrupt::is_interrupted);
             if raised || deadline.is_some_and(|d| Instant::now() >= d) {
@@ -800,12 +858,14 @@ impl Search<'_> {
             let (answer, learnt) = match r.status {
                 RelaxStatus::Optimal if child >= cutoff => {
                     almost |= r.almost;
+                    discarded = discarded.min(child);
                     (Probe::Infeasible, ChildProbe::Pruned)
                 }
                 RelaxStatus::Optimal => (Probe::Objective(child), ChildProbe::Solved(Box::new(r))),
                 RelaxStatus::Infeasible => (Probe::Infeasible, ChildProbe::Pruned),
                 RelaxStatus::CutOff => {
                     cut_off += 1;
+                    discarded = discarded.min(child);
                     (Probe::Infeasible, ChildProbe::Pruned)
                 }
                 _ => {
@@ -828,9 +888,12 @@ impl Search<'_> {
             solves += 1;
             iters += r.iterations;
         }
+        self.discard(discarded);
         self.counters.pool_probes += pool_solves;
         self.counters.relaxations += solves;
         self.counters.iterations += iters;
+        self.counters.probe_iterations += iters;
+        self.counters.probes += solves;
         self.counters.failed += failed;
         self.counters.cut_off += cut_off;
         self.uncertain |= almost;
@@ -1017,7 +1080,7 @@ impl Search<'_> {
     ) -> Solution {
         self.log(true, f64::INFINITY);
         let bound = self.global_bound(f64::INFINITY);
-        let status = self.status(outcome, bound);
+        let status = self.status(outcome, self.tree_bound(f64::INFINITY));
         let mut sol = match (self.incumbents.best(), status) {
             (None, _) | (_, Status::InfeasibleOrUnbounded) => Solution::without_point(status, NAME),
             (Some(inc), _) => Solution {
@@ -1052,12 +1115,17 @@ impl Search<'_> {
         };
         let c = &self.counters;
         let msg = format!(
-            "{}: {} nodes, {} relaxations, {} incumbents, {} dives, {} pruned by propagation, \
+            "{}: {} nodes, {} relaxations ({} iterations; strong branching: {} solves, {} iterations), \
+             {} incumbents, \
+             {} dives, {} pruned by propagation, \
              {} strong-branching solves reused, {} children pruned by strong branching, \
              {} probes on {} threads, {} cut off, {} fixed by reduced costs, {} failed, {} almost, {} rejected, {:.3}s",
             status,
             c.nodes,
             c.relaxations,
+            c.iterations,
+            c.probes,
+            c.probe_iterations,
             c.incumbents,
             c.dives,
             c.propagation_pruned,

@@ -14,8 +14,12 @@ pub(crate) struct Counters {
     pub nodes: u64,
     /// Relaxations solved (nodes, strong branching, heuristics, repairs).
     pub relaxations: u64,
-    /// Interior-point iterations summed over all relaxations.
+    /// Solver iterations (interior-point or simplex) summed over all relaxations.
     pub iterations: u64,
+    /// Strong-branching solves (part of `relaxations`).
+    pub probes: u64,
+    /// Solver iterations of the strong-branching probes (part of `iterations`).
+    pub probe_iterations: u64,
     /// Nodes proven infeasible by propagation before any relaxation.
     pub propagation_pruned: u64,
     /// Relaxations that failed numerically.

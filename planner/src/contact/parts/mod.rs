@@ -17,7 +17,7 @@
 //! | `footholds` | [`FootholdPart`] | S1: foot variables and their bounds |
 //! | `trunk` | [`TrunkPart`] | S7: the trunk position `p_j` of every step (block centroids; no rows) |
 //! | `reach_shape` | [`ReachShapePart`] | S8 (`r_nom` from the trunk), S9, S10 |
-//! | `regions` | [`RegionPart`] | S13 (and the `region_box` valid rows) |
+//! | `regions` | [`RegionPart`] | S13 (and the `region_box` valid rows); [`RegionHullPart`] is S13 in the convex-hull encoding, an exact alternative |
 //! | `terrain` | [`TerrainPart`] | S12, S17: `dz`, up/down indicators, `δ` |
 //! | `height_links` | [`HeightLinkPart`] | the `height_link` valid rows |
 //! | `gait` | [`GaitPart`] | S14–S16, S18 and the terrain term of J₁ (matrix or patterns) |
@@ -33,6 +33,7 @@ mod footholds;
 pub(crate) mod gait;
 pub(crate) mod list;
 mod objective;
+mod region_hull;
 mod regions;
 mod terrain;
 mod yaw;
@@ -44,6 +45,7 @@ pub use footholds::{FootholdPart, ReachShapePart, ReachabilityPart, TrunkPart};
 pub use gait::GaitPart;
 pub use list::ContactParts;
 pub use objective::ObjectivePart;
+pub use region_hull::RegionHullPart;
 pub use regions::RegionPart;
 pub use terrain::{HeightLinkPart, TerrainPart};
 pub use yaw::{YawGridFn, YawPart};
