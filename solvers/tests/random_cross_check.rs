@@ -15,8 +15,9 @@
 //!
 //! Every answer to a feasible instance must be `Optimal` (or `AlmostOptimal`, when
 //! branch-and-bound solved a node only to reduced accuracy — honest, and its objective must agree
-//! all the same), satisfy the shared gap test `modeling::gap_closed` when `Optimal`, and pass
-//! `Model::check(&sol, 1e-6)`. A test collects all mismatches before failing, so its message
+//! all the same), satisfy the shared gap test `modeling::gap_closed` when `Optimal`, report a
+//! bound no higher than the enumerated optimum (MIQPs, MISOCPs: beyond the leaves' accuracy,
+//! `1e-5·s`), and pass `Model::check(&sol, 1e-6)`. A test collects all mismatches before failing, so its message
 //! lists every disagreeing instance.
 
 use crate::problems;
@@ -110,6 +111,17 @@ fn check_against(
             m.name(),
             sol.objective,
             sol.objective - reference
+        ));
+    }
+    // The bound is a proof: never above the enumerated optimum (beyond the leaves' accuracy).
+    let bound_holds = sol.best_bound <= reference + below * s;
+    if !bound_holds {
+        fails.push(format!(
+            "{} on {}: bound {} above the optimum {reference} (objective {})",
+            engine.name(),
+            m.name(),
+            sol.best_bound,
+            sol.objective
         ));
     }
     if sol.status == Status::Optimal
