@@ -7,6 +7,9 @@
 //!   continuous QP/SOCP solved by `Clarabel`. The engines stop at the default relative gap 1e-4,
 //!   so an answer must lie in `[ref − 1e-5·s, ref + 1e-4·s + 1e-6]`, `s = max(1, |ref|)` (the
 //!   lower slack covers the accuracy of the interior-point leaves).
+//! - 60 random MIQPs at a 5 % gap: every engine stops inside the gap on some of them, and its
+//!   bound must still be at most the enumerated optimum (a search that discards nodes within
+//!   the gap once reported the incumbent as its bound).
 //! - 200 random MILPs with general integers, binaries and continuous variables: `Highs`, `GoodLp`
 //!   and `BranchAndBound` must agree within the gap (`|a − highs| ≤ 1e-4·max(1, |highs|) + 1e-6`).
 //!
@@ -73,8 +76,8 @@ fn enumerate(inst: &Instance) -> Result<(f64, u64), String> {
     Ok((best, leaves))
 }
 
-/// Checks one engine's answer on `m` against the reference optimum: it must lie in
-/// `[reference − below·s, reference + GAP·s + 1e-6]`, `s = max(1, |reference|)`; pushes failures.
+/// Checks one engine's answer on `m` against the reference optimum at the default options: see
+/// [`check_with`].
 fn check_against(
     engine: &dyn Solver,
     m: &Model,
@@ -82,7 +85,22 @@ fn check_against(
     below: f64,
     fails: &mut Vec<String>,
 ) -> Option<Solution> {
-    let sol = match engine.solve(m, &Options::default()) {
+    check_with(engine, m, reference, below, &Options::default(), fails)
+}
+
+/// Checks one engine's answer on `m` under `options` against the reference optimum: it must lie
+/// in `[reference − below·s, reference + rel_gap·s + 1e-6]`, `s = max(1, |reference|)`, with a
+/// bound at most `reference + below·s`; pushes failures.
+fn check_with(
+    engine: &dyn Solver,
+    m: &Model,
+    reference: f64,
+    below: f64,
+    options: &Options,
+    fails: &mut Vec<String>,
+) -> Option<Solution> {
+    let gap = options.rel_gap;
+    let sol = match engine.solve(m, options) {
         Ok(s) => s,
         Err(e) => {
             fails.push(format!("{} on {}: error {e}", engine.name(), m.name()));
@@ -103,7 +121,7 @@ fn check_against(
         return Some(sol);
     }
     if !(sol.objective >= reference - below * s - 1e-6
-        && sol.objective <= reference + GAP * s + 1e-6)
+        && sol.objective <= reference + gap * s + 1e-6)
     {
         fails.push(format!(
             "{} on {}: objective {}, reference {reference} (difference {:.3e})",
@@ -125,7 +143,7 @@ fn check_against(
         ));
     }
     if sol.status == Status::Optimal
-        && !modeling::gap_closed(sol.objective, sol.best_bound, &Options::default())
+        && !modeling::gap_closed(sol.objective, sol.best_bound, options)
     {
         fails.push(format!(
             "{} on {}: optimal with an open gap (objective {}, bound {})",
@@ -214,6 +232,51 @@ fn mixed_integer_family(what: &str, instances: Vec<Instance>) {
             seconds[2],
             nodes[2]
         ),
+    );
+}
+
+/// At a loose gap (5 %) the engines discard much of the tree within the gap and stop at worse
+/// points; their bounds must still be proofs (at most the enumerated optimum) and close the gap.
+#[test]
+fn random_miqps_at_a_loose_gap_report_proven_bounds() {
+    let options = Options {
+        rel_gap: 0.05,
+        ..Options::default()
+    };
+    let bnb = solvers::BranchAndBound::new();
+    let oa = solvers::OuterApproximation::new();
+    let lp_bnb = solvers::BranchAndBound::lp_nlp();
+    let engines: [&dyn Solver; 3] = [&bnb, &oa, &lp_bnb];
+    let mut fails = Vec::new();
+    let (mut inside, mut answers) = (0, 0);
+    for i in 0..60u64 {
+        let inst = random::miqp(20_000 + i, 2 + (i % 4) as usize, 6 + (i % 5) as usize);
+        let (m, reference) = match (inst.model(None), enumerate(&inst)) {
+            (Ok(m), Ok((r, _))) => (m, r),
+            (Err(e), _) => {
+                fails.push(format!("{}: model: {e}", inst.name));
+                continue;
+            }
+            (_, Err(e)) => {
+                fails.push(format!("reference: {e}"));
+                continue;
+            }
+        };
+        for e in engines {
+            if let Some(sol) = check_with(e, &m, reference, 1e-5, &options, &mut fails) {
+                answers += 1;
+                inside += usize::from(sol.objective > reference + 1e-6 * reference.abs().max(1.0));
+            }
+        }
+    }
+    finish(
+        "60 random MIQPs at a 5 % gap",
+        &fails,
+        format!("{answers} answers, {inside} of them above the optimum (inside the gap)"),
+    );
+    assert!(
+        inside > 0,
+        "no answer inside the gap: the test shows nothing"
     );
 }
 
