@@ -21,6 +21,7 @@
 //! [`StepReach::boxes`]: crate::contact::StepReach::boxes
 
 use super::context::{ContactContext, ContactPart};
+use super::regions::{region_binaries, single_region_rows};
 use crate::contact::reachability::Interval;
 use crate::error::PlannerError;
 use crate::scenario::Region;
@@ -42,30 +43,6 @@ fn polygon_box(reg: &Region) -> [Interval; 3] {
         }
     }
     b
-}
-
-/// The rows of a step with one reachable region: the foot `[x, y, z]` in its polygon and on its
-/// plane (plain constraints, as in the big-M part).
-fn single_region(
-    m: &mut Model,
-    j: usize,
-    r: usize,
-    reg: &Region,
-    foot: [Var; 3],
-) -> Result<(), ModelError> {
-    let [x, y, z] = foot;
-    for (e, hs) in reg.halfspaces().iter().enumerate() {
-        m.add_constraint(
-            format!("region[{j},{r}].e[{e}]"),
-            (hs.a[0] * x + hs.a[1] * y).leq(hs.b),
-        )?;
-    }
-    let nrm = reg.normal();
-    m.add_constraint(
-        format!("region[{j},{r}].plane"),
-        (nrm[0] * x + nrm[1] * y + nrm[2] * z).equals(reg.plane_offset()),
-    )?;
-    Ok(())
 }
 
 /// Region `r`'s copy `(x_r, y_r, z_r)` of step `j`'s foot with its rows (module docs): the box
@@ -127,19 +104,12 @@ impl ContactPart for RegionHullPart {
             let foot = cx.foot_vars(i)?;
             let m = &mut cx.model;
             if ids.len() == 1 {
-                single_region(m, j, ids[0], &regions[ids[0]], foot)?;
+                single_region_rows(m, j, ids[0], &regions[ids[0]], foot)?;
                 cx.region.push(Vec::new());
                 cx.region_ids.push(ids);
                 continue;
             }
-            let h = ids
-                .iter()
-                .map(|r| m.binary(format!("H[{j},{r}]")))
-                .collect::<Result<Vec<_>, _>>()?;
-            m.add_constraint(
-                format!("region_one[{j}]"),
-                sum(h.iter().copied()).equals(1.0),
-            )?;
+            let h = region_binaries(m, j, &ids)?;
             let mut copies: Vec<[Var; 3]> = Vec::with_capacity(ids.len());
             for (k, &r) in ids.iter().enumerate() {
                 copies.push(region_copy(m, j, r, &regions[r], &boxes[k], h[k])?);
