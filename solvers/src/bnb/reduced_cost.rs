@@ -24,9 +24,20 @@ const STEP_SLACK: f64 = 1e-6;
 /// A column is at its bound when within this of it.
 const AT_BOUND: f64 = 1e-6;
 
+/// What [`fix`] did: the bound changes, and the smallest bound proven for the parts of the box
+/// they cut away (`z + |d_j|·(k_j + 1)` for a column kept within `k_j` steps of its bound; above
+/// the cutoff; `+∞` without changes).
+#[derive(Debug)]
+pub(crate) struct Fixings {
+    /// The bound changes, in column order.
+    pub changes: Vec<BoundChange>,
+    /// The smallest bound of what they cut away.
+    pub cut_away_bound: f64,
+}
+
 /// Tightens the integer columns `integer_cols` of the box `lo`, `hi` by the reduced costs
 /// `reduced` of a relaxation with bound `bound` at point `x`, for the cutoff `cutoff` (all in
-/// minimisation form); returns the changes (empty without a finite cutoff or reduced costs).
+/// minimisation form); no changes without a finite cutoff or reduced costs.
 pub(crate) fn fix(
     reduced: &[f64],
     x: &[f64],
@@ -35,12 +46,16 @@ pub(crate) fn fix(
     cutoff: f64,
     lo: &mut [f64],
     hi: &mut [f64],
-) -> Vec<BoundChange> {
+) -> Fixings {
+    let mut out = Fixings {
+        changes: Vec::new(),
+        cut_away_bound: f64::INFINITY,
+    };
     let room = cutoff - bound;
     if !(room.is_finite() && room > 0.0 && bound.is_finite()) {
-        return Vec::new();
+        return out;
     }
-    let mut changes = Vec::new();
+    let changes = &mut out.changes;
     for &j in integer_cols {
         let (Some(&d), Some(&v)) = (reduced.get(j), x.get(j)) else {
             continue;
@@ -49,6 +64,7 @@ pub(crate) fn fix(
             continue;
         }
         let steps = (room / d.abs() + STEP_SLACK).floor();
+        let before = changes.len();
         if d > 0.0 && lo[j].is_finite() && (v - lo[j]).abs() <= AT_BOUND {
             let new_hi = lo[j] + steps;
             if new_hi < hi[j] {
@@ -70,8 +86,11 @@ pub(crate) fn fix(
                 });
             }
         }
+        if changes.len() > before {
+            out.cut_away_bound = out.cut_away_bound.min(bound + d.abs() * (steps + 1.0));
+        }
     }
-    changes
+    out
 }
 
 #[cfg(test)]
@@ -86,11 +105,13 @@ mod tests {
         let reduced = [8.0, 2.0, -9.0, 0.0, 3.0, 50.0];
         let x = [0.0, 0.0, 1.0, 0.4, 0.0, 0.0];
         let (mut lo, mut hi) = (vec![0.0; 6], vec![1.0, 1.0, 1.0, 1.0, 10.0, 1.0]);
-        let changes = fix(&reduced, &x, &[0, 1, 2, 3, 4], 10.0, 17.0, &mut lo, &mut hi);
+        let f = fix(&reduced, &x, &[0, 1, 2, 3, 4], 10.0, 17.0, &mut lo, &mut hi);
         assert_eq!(hi, vec![0.0, 1.0, 1.0, 1.0, 2.0, 1.0]);
         assert_eq!(lo, vec![0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
-        let cols: Vec<usize> = changes.iter().map(|c| c.col).collect();
+        let cols: Vec<usize> = f.changes.iter().map(|c| c.col).collect();
         assert_eq!(cols, vec![0, 2, 4]);
+        // Cut away: column 0 at 1 (10 + 8), column 2 at 0 (10 + 9), column 4 from 3 on (10 + 9).
+        assert_eq!(f.cut_away_bound, 18.0);
     }
 
     #[test]
@@ -107,13 +128,20 @@ mod tests {
             &mut lo,
             &mut hi
         )
+        .changes
         .is_empty());
         // The bound already at the cutoff (the node is pruned elsewhere).
-        assert!(fix(&reduced, &[0.0], &[0], 17.0, 17.0, &mut lo, &mut hi).is_empty());
+        assert!(fix(&reduced, &[0.0], &[0], 17.0, 17.0, &mut lo, &mut hi)
+            .changes
+            .is_empty());
         // A point off the bound: the reduced cost is not that of a nonbasic column.
-        assert!(fix(&reduced, &[0.5], &[0], 10.0, 17.0, &mut lo, &mut hi).is_empty());
+        assert!(fix(&reduced, &[0.5], &[0], 10.0, 17.0, &mut lo, &mut hi)
+            .changes
+            .is_empty());
         // A step of exactly the room is kept (the safety margin).
-        assert!(fix(&[7.0], &[0.0], &[0], 10.0, 17.0, &mut lo, &mut hi).is_empty());
+        assert!(fix(&[7.0], &[0.0], &[0], 10.0, 17.0, &mut lo, &mut hi)
+            .changes
+            .is_empty());
         assert_eq!((lo, hi), (vec![0.0], vec![1.0]));
     }
 }

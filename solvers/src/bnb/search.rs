@@ -766,7 +766,7 @@ impl Search<'_> {
             return link;
         }
         let cutoff = self.cutoff();
-        let changes = reduced_cost::fix(
+        let fixed = reduced_cost::fix(
             &r.reduced_costs,
             &r.x,
             &self.integer_cols,
@@ -775,12 +775,10 @@ impl Search<'_> {
             lo,
             hi,
         );
-        self.counters.reduced_cost_fixed += changes.len() as u64;
-        if !changes.is_empty() {
-            // The boxes the fixings cut away are proven at or above the cutoff only.
-            self.discard(cutoff);
-        }
-        tree::extend(&link, changes)
+        self.counters.reduced_cost_fixed += fixed.changes.len() as u64;
+        // What the fixings cut away is proven above the cutoff.
+        self.discard(fixed.cut_away_bound);
+        tree::extend(&link, fixed.changes)
     }
 
     /// Selects the branching candidate (`None`: strong branching proved the node infeasible),
