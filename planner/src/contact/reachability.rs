@@ -106,6 +106,21 @@ impl Interval {
     }
 }
 
+/// The bounding box `[x, y, z]` of `points` (empty intervals, `lo = +∞`, without points).
+pub(crate) fn bounding_box<'a>(points: impl IntoIterator<Item = &'a [f64; 3]>) -> [Interval; 3] {
+    let mut b = [Interval {
+        lo: f64::INFINITY,
+        hi: f64::NEG_INFINITY,
+    }; 3];
+    for v in points {
+        for (axis, iv) in b.iter_mut().enumerate() {
+            iv.lo = iv.lo.min(v[axis]);
+            iv.hi = iv.hi.max(v[axis]);
+        }
+    }
+    b
+}
+
 /// Where one movable step can be in any feasible plan of the horizon.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StepReach {

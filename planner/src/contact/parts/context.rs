@@ -3,7 +3,7 @@
 
 use crate::contact::gait_vars::GaitVars;
 use crate::contact::input::PlanInput;
-use crate::contact::reachability::{Interval, Reachability};
+use crate::contact::reachability::{bounding_box, Interval, Reachability};
 use crate::contact::yaw::YawGrid;
 use crate::error::PlannerError;
 use modeling::{sum, LinExpr, Model, QuadExpr, Var};
@@ -62,19 +62,7 @@ impl<'i, 'a> ContactContext<'i, 'a> {
         // Honest bounds: every foot lies in some region, so in the regions' bounding box. The
         // start stance may sit a hair off its plane (explicit feet, or a previous plan's
         // solution): its heights join the height range so that `dz` can absorb it.
-        let empty = Interval {
-            lo: f64::INFINITY,
-            hi: f64::NEG_INFINITY,
-        };
-        let mut map = [empty; 3];
-        for r in input.regions {
-            for v in r.vertices() {
-                for a in 0..3 {
-                    map[a].lo = map[a].lo.min(v[a]);
-                    map[a].hi = map[a].hi.max(v[a]);
-                }
-            }
-        }
+        let mut map = bounding_box(input.regions.iter().flat_map(|r| r.vertices()));
         for p in &input.start {
             map[2].lo = map[2].lo.min(p[2]);
             map[2].hi = map[2].hi.max(p[2]);

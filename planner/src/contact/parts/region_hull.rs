@@ -22,28 +22,13 @@
 
 use super::context::{ContactContext, ContactPart};
 use super::regions::{region_binaries, single_region_rows};
-use crate::contact::reachability::Interval;
+use crate::contact::reachability::{bounding_box, Interval};
 use crate::error::PlannerError;
 use crate::scenario::Region;
 use modeling::{sum, LinExpr, Model, ModelError, Var};
 
 /// S13 in the convex-hull encoding (module docs).
 pub struct RegionHullPart;
-
-/// The box of region `reg`'s polygon (its vertices' coordinates).
-fn polygon_box(reg: &Region) -> [Interval; 3] {
-    let mut b = [Interval {
-        lo: f64::INFINITY,
-        hi: f64::NEG_INFINITY,
-    }; 3];
-    for v in reg.vertices() {
-        for (axis, iv) in b.iter_mut().enumerate() {
-            iv.lo = iv.lo.min(v[axis]);
-            iv.hi = iv.hi.max(v[axis]);
-        }
-    }
-    b
-}
 
 /// Region `r`'s copy `(x_r, y_r, z_r)` of step `j`'s foot with its rows (module docs): the box
 /// `b` scaled by `hk`, the polygon's edges and the plane scaled by `hk`.
@@ -98,7 +83,7 @@ impl ContactPart for RegionHullPart {
                 Some(rc) => (rc.steps[i].regions.clone(), rc.steps[i].boxes.clone()),
                 None => (
                     (0..regions.len()).collect(),
-                    regions.iter().map(polygon_box).collect(),
+                    regions.iter().map(|r| bounding_box(r.vertices())).collect(),
                 ),
             };
             let foot = cx.foot_vars(i)?;
