@@ -54,7 +54,10 @@
 //! - Canonical text dumps ([`Model::dump`], [`MilpForm::dump`], [`ConicForm::dump`]) for snapshot
 //!   tests; LP, MPS and CBF (Conic Benchmark Format) writers and readers ([`format`](mod@format)).
 //! - The backend contract: [`Solver`], [`Options`], [`Solution`], [`Status`], and
-//!   [`Model::check`], which re-evaluates a point in the original model.
+//!   [`Model::check`], which re-evaluates a point in the original model. [`Session`] solves a
+//!   sequence of models of one structure through one backend, which may keep what it built
+//!   between them ([`Solver::session`], [`SolveSession`]; a replanning loop's models differ in
+//!   bounds, right-hand sides and the objective only).
 //!
 //! Written by hand because no crate does this: the DSL, its reformulations, and the lowerings.
 //! (good_lp, the closest crate, has no cones, implications or provenance; see DESIGN.md.)
@@ -100,8 +103,8 @@ pub use reform::product::Product;
 pub use reform::segment::{Segment, SegmentFormulation, SegmentSelection};
 pub use reform::Reformulation;
 pub use solver::{
-    gap_closed, gap_tolerance, relative_gap, Capabilities, Interrupt, Options, Solution,
-    SolveError, Solver, Stats, Status,
+    gap_closed, gap_tolerance, relative_gap, Capabilities, Interrupt, Options, Session, Solution,
+    SolveError, SolveSession, Solver, Stats, Status,
 };
 pub use store::VarStore;
 pub use text::unique::UniqueNames;

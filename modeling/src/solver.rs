@@ -489,4 +489,55 @@ pub trait Solver {
     fn capabilities(&self) -> Capabilities;
     /// Solves `model`.
     fn solve(&self, model: &Model, options: &Options) -> Result<Solution, SolveError>;
+    /// A session of this backend that keeps what it built for one model (presolve, the
+    /// relaxation's factorisation structure) for the next model of the same structure, or
+    /// `None` (the default) when the backend keeps nothing; [`Session::open`] wraps either.
+    fn session(&self) -> Option<Box<dyn SolveSession + '_>> {
+        None
+    }
+}
+
+/// A sequence of solves through one backend that may keep state from one solve to the next.
+///
+/// For callers that solve many models of one structure — a replanning loop changes bounds,
+/// right-hand sides and the objective, not the sparsity — a session lets the backend keep what
+/// depends only on the structure. Every answer is that of [`Solver::solve`] on the same model up
+/// to the solver's tolerances; a model of another structure just costs a rebuild.
+pub trait SolveSession {
+    /// Solves `model`, reusing the state of earlier solves where the structure allows.
+    fn solve(&mut self, model: &Model, options: &Options) -> Result<Solution, SolveError>;
+    /// How many solves so far reused the kept state (statistics).
+    fn reuses(&self) -> u64;
+}
+
+/// A session on any backend: the backend's own [`Solver::session`] when it has one, else
+/// independent [`Solver::solve`] calls.
+pub struct Session<'s> {
+    solver: &'s dyn Solver,
+    kept: Option<Box<dyn SolveSession + 's>>,
+}
+
+impl<'s> Session<'s> {
+    /// Opens a session on `solver`.
+    pub fn open(solver: &'s dyn Solver) -> Self {
+        Session {
+            solver,
+            kept: solver.session(),
+        }
+    }
+    /// Solves `model` (see [`SolveSession::solve`]).
+    pub fn solve(&mut self, model: &Model, options: &Options) -> Result<Solution, SolveError> {
+        match self.kept.as_mut() {
+            Some(s) => s.solve(model, options),
+            None => self.solver.solve(model, options),
+        }
+    }
+    /// How many solves reused kept state (0 for a backend without sessions).
+    pub fn reuses(&self) -> u64 {
+        self.kept.as_ref().map_or(0, |s| s.reuses())
+    }
+    /// The backend.
+    pub fn solver(&self) -> &'s dyn Solver {
+        self.solver
+    }
 }

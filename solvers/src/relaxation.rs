@@ -118,6 +118,15 @@ pub trait Relaxation: Send {
     fn set_cutoff(&mut self, cutoff: f64) {
         let _ = cutoff;
     }
+    /// Takes `lowered` — another model of the same structure: same columns and kinds, same
+    /// rows, cones and objective sparsity; bounds, right-hand sides and coefficient values may
+    /// differ — as the model of later solves, keeping what was built, and returns `true`; or
+    /// returns `false` and changes nothing when the structure differs (then the caller builds a
+    /// new relaxation). The default keeps nothing.
+    fn reload(&mut self, lowered: &Lowered) -> bool {
+        let _ = lowered;
+        false
+    }
 }
 
 /// The cutoff a relaxation holds for `cutoff` as given to [`Relaxation::set_cutoff`]: NaN,

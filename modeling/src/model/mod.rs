@@ -205,7 +205,9 @@ impl Model {
     // ---------------- objective ----------------
 
     /// Sets the objective. The quadratic part must be convex (minimise) or concave (maximise);
-    /// this is checked with a cheap factorisation per connected block of variables.
+    /// this is checked with a cheap factorisation per connected block of variables, skipped
+    /// when sense and quadratic part are those of the current objective (only the linear part
+    /// or the constant changes, as when a replanning loop moves a goal).
     pub fn set_objective(
         &mut self,
         sense: ObjectiveSense,
@@ -213,7 +215,10 @@ impl Model {
     ) -> Result<()> {
         let expr = expr.into();
         self.vars.validate_quad("objective", &expr)?;
-        convexity::check_objective(&self.vars, sense, &expr)?;
+        let same_curvature = sense == self.objective.sense && expr.quad == self.objective.expr.quad;
+        if !same_curvature {
+            convexity::check_objective(&self.vars, sense, &expr)?;
+        }
         self.objective = Objective { sense, expr };
         Ok(())
     }

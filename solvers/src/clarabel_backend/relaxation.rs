@@ -28,6 +28,19 @@
 //! (the safe bound after a reduced-accuracy solve). Status mapping: see [`relax_status`]
 //! (`AlmostPrimalInfeasible` / `AlmostDualInfeasible` are never proofs). A deadline set with
 //! [`Relaxation::set_deadline`] becomes each solve's Clarabel time limit.
+//!
+//! A cutoff set with [`Relaxation::set_cutoff`] becomes Clarabel's termination callback: the
+//! solve stops with [`RelaxStatus::CutOff`] at the first iterate whose dual residual is within
+//! the feasibility tolerance and whose dual objective (plus the constant above) reaches the
+//! cutoff — by weak duality a lower bound of the node (`set_cutoff_callback`). On stage 1's
+//! replans the dual objective passes the cutoff two or three iterations before the end, but the
+//! residual test holds only at the last one or two, so it saves little there (measured: 2.2 →
+//! 2.1 ms per warm replan).
+//!
+//! [`Relaxation::reload`] takes another model of the same structure (a replanning loop's next
+//! model, through a branch-and-bound session): when its layout has the same sparsity pattern and
+//! cones, the solver is kept — its AMD ordering, symbolic factorisation and equilibration — and
+//! the next solve writes the new values in place, as for a node.
 
 use super::translate;
 use crate::relaxation::{RelaxResult, RelaxStatus, Relaxation, RelaxationFactory};
@@ -142,6 +155,19 @@ impl Layout {
             lo_row,
             hi_row,
         }
+    }
+}
+
+impl Layout {
+    /// Whether `other` has the sparsity of `A` and `P` and the cones of `self`: then a solver
+    /// built for one accepts the other's values in place.
+    fn same_pattern(&self, other: &Layout) -> bool {
+        self.a.m == other.a.m
+            && self.a.colptr == other.a.colptr
+            && self.a.rowval == other.a.rowval
+            && self.p.colptr == other.p.colptr
+            && self.p.rowval == other.p.rowval
+            && self.cones == other.cones
     }
 }
 
@@ -303,6 +329,8 @@ pub struct ClarabelRelaxation {
     fixed: Vec<Option<f64>>,
     /// Solves stop by this instant ([`Relaxation::set_deadline`]).
     deadline: Option<std::time::Instant>,
+    /// Solves stop once their dual bound reaches this value ([`Relaxation::set_cutoff`]).
+    cutoff: f64,
 }
 
 impl ClarabelRelaxation {
@@ -333,6 +361,7 @@ impl ClarabelRelaxation {
             p_vals: Vec::new(),
             fixed: Vec::new(),
             deadline: None,
+            cutoff: f64::INFINITY,
         };
         if !l.columns.is_empty() {
             r.solver = Some(r.make_solver()?);
@@ -616,12 +645,75 @@ impl Relaxation for ClarabelRelaxation {
         let Some(solver) = self.solver.as_mut() else {
             return Self::failed("no solver".into());
         };
+        // Clarabel's objective at the substituted problem's origin is 0: the model's objective
+        // there (fixed columns at their values, the rest 0) is the constant between the two.
+        let origin: Vec<f64> = self.fixed.iter().map(|f| f.unwrap_or(0.0)).collect();
+        let shift = self.lowered.objective.min_value(&origin);
+        set_cutoff_callback(solver, self.cutoff, shift, self.cfg.tolerance);
         solver.solve();
-        solved_result(&solver.solution, &self.fixed, &self.lowered)
+        let sol = &solver.solution;
+        if sol.status == SolverStatus::CallbackTerminated {
+            let bound = sol.obj_val_dual + shift;
+            return if bound >= self.cutoff {
+                RelaxResult::cut_off(bound, u64::from(sol.iterations))
+            } else {
+                Self::failed(format!(
+                    "clarabel stopped at bound {bound} below the cutoff"
+                ))
+            };
+        }
+        solved_result(sol, &self.fixed, &self.lowered)
     }
 
     fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {
         self.deadline = deadline;
+    }
+
+    fn set_cutoff(&mut self, cutoff: f64) {
+        self.cutoff = crate::relaxation::held_cutoff(cutoff);
+    }
+
+    /// Keeps the solver (its ordering, symbolic factorisation and equilibration) when `l` lays
+    /// out on the same sparsity pattern, bound rows included; see the module docs.
+    fn reload(&mut self, l: &Lowered) -> bool {
+        let n = l.columns.len();
+        if n == 0 || n != self.lowered.columns.len() || self.solver.is_none() {
+            return false;
+        }
+        let side = |had: &[bool], j: usize, v: f64| {
+            had[j] || v.is_finite() || l.columns[j].kind.is_integral()
+        };
+        let has_lo: Vec<bool> = (0..n)
+            .map(|j| side(&self.has_lo, j, l.columns[j].lo))
+            .collect();
+        let has_hi: Vec<bool> = (0..n)
+            .map(|j| side(&self.has_hi, j, l.columns[j].hi))
+            .collect();
+        let layout = Layout::new(l, &has_lo, &has_hi);
+        if !layout.same_pattern(&self.layout) {
+            return false;
+        }
+        self.lowered = l.clone();
+        self.has_lo = has_lo;
+        self.has_hi = has_hi;
+        self.layout = layout;
+        true
+    }
+}
+
+/// Stops `solver` once an iterate proves the relaxation's value at or above `cutoff` (no
+/// callback for an infinite cutoff). The proof is weak duality: an interior-point iterate's
+/// dual `z` lies in the dual cone, and when its dual residual `‖Px + Aᵀz + q‖` (Clarabel's
+/// relative `res_dual`) is within the feasibility tolerance `tol` — the test Clarabel applies
+/// before it reports `Solved` — its dual objective `−bᵀz − ½xᵀPx` is a lower bound of the
+/// substituted problem, and `shift` more of the model's.
+fn set_cutoff_callback(solver: &mut DefaultSolver<f64>, cutoff: f64, shift: f64, tol: f64) {
+    if cutoff.is_finite() && shift.is_finite() {
+        solver.set_termination_callback(move |info: &clarabel::solver::DefaultInfo<f64>| {
+            info.res_dual <= tol && info.cost_dual.is_finite() && info.cost_dual + shift >= cutoff
+        });
+    } else {
+        solver.unset_termination_callback();
     }
 }
 
@@ -809,6 +901,88 @@ mod tests {
         // An exact solve: the dual bound equals the primal objective to the tolerance.
         assert!(res.bound <= res.objective + 1e-12);
         assert!(res.objective - res.bound < 1e-6 * (1.0 + res.objective.abs()));
+        Ok(())
+    }
+
+    /// A cutoff above the relaxation's value stops the solve with a bound between the cutoff
+    /// and the value; one below it changes nothing; fixed columns (whose objective terms move
+    /// into the constant) keep the bound in the model's objective.
+    #[test]
+    fn a_cutoff_stops_the_solve_with_a_proven_bound() -> Result<(), ModelError> {
+        let l = lower(&model()?)?;
+        let mut r = ClarabelRelaxation::new(&l, ClarabelRelaxations::default()).expect("builds");
+        let mut lo: Vec<f64> = l.columns.iter().map(|c| c.lo).collect();
+        let mut hi: Vec<f64> = l.columns.iter().map(|c| c.hi).collect();
+        for fix in [None, Some(4)] {
+            if let Some(j) = fix {
+                (lo[j], hi[j]) = (1.0, 1.0);
+            }
+            let exact = r.solve(&lo, &hi);
+            assert_eq!(exact.status, RelaxStatus::Optimal);
+            let v = exact.objective;
+            r.set_cutoff(v - 0.5);
+            let cut = r.solve(&lo, &hi);
+            assert_eq!(cut.status, RelaxStatus::CutOff, "fix {fix:?}");
+            assert!(
+                cut.bound >= v - 0.5 && cut.bound <= v + 1e-6,
+                "{} vs {v}",
+                cut.bound
+            );
+            assert!(cut.iterations <= exact.iterations);
+            r.set_cutoff(v + 0.5);
+            let full = r.solve(&lo, &hi);
+            assert_eq!(full.status, RelaxStatus::Optimal);
+            assert!((full.objective - v).abs() < 1e-9 * (1.0 + v.abs()));
+            r.set_cutoff(f64::NAN);
+            assert_eq!(r.solve(&lo, &hi).status, RelaxStatus::Optimal);
+        }
+        Ok(())
+    }
+
+    /// A model with other bounds, right-hand sides and objective values on the same pattern
+    /// reloads in place and solves as a fresh relaxation would; another pattern is refused.
+    #[test]
+    fn a_model_of_the_same_structure_reloads_in_place() -> Result<(), ModelError> {
+        let m = model()?;
+        let l = lower(&m)?;
+        let mut r = ClarabelRelaxation::new(&l, ClarabelRelaxations::default()).expect("builds");
+        let bounds = |l: &Lowered| -> (Vec<f64>, Vec<f64>) {
+            (
+                l.columns.iter().map(|c| c.lo).collect(),
+                l.columns.iter().map(|c| c.hi).collect(),
+            )
+        };
+        let (lo, hi) = bounds(&l);
+        assert_eq!(r.solve(&lo, &hi).status, RelaxStatus::Optimal);
+        let mut other = l.clone();
+        other.objective.c.iter_mut().for_each(|c| *c += 0.3);
+        other.objective.offset += 2.0;
+        other.columns[0].lo = -4.0;
+        for row in &mut other.rows {
+            // Equalities stay equalities (a range would be another layout).
+            if row.hi.is_finite() && row.lo < row.hi {
+                row.hi += 0.25;
+            }
+        }
+        assert!(r.reload(&other));
+        let (lo, hi) = bounds(&other);
+        let got = r.solve(&lo, &hi);
+        let mut want =
+            ClarabelRelaxation::new(&other, ClarabelRelaxations::default()).expect("builds");
+        let want = want.solve(&lo, &hi);
+        assert_eq!(got.status, RelaxStatus::Optimal);
+        assert!(
+            (got.objective - want.objective).abs() < 1e-6 * (1.0 + want.objective.abs()),
+            "{} vs {}",
+            got.objective,
+            want.objective
+        );
+        assert_eq!(r.rebuilds(), 0);
+        // A row fewer: refused, and the relaxation still answers for its own model.
+        let mut smaller = other.clone();
+        smaller.rows.pop();
+        assert!(!r.reload(&smaller));
+        assert_eq!(r.solve(&lo, &hi).status, RelaxStatus::Optimal);
         Ok(())
     }
 }
