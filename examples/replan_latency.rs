@@ -4,8 +4,11 @@
 //! The goal starts 3 m ahead and moves 1 mm sideways per replan; every `advance` replans the
 //! robot "executes" the plan's first cycle (the stance becomes the plan's first block of four
 //! footsteps). Each backend runs with the replanner's warm start (every call starts from the
-//! previous answer) and, marked `cold`, without it. Prints the median, p90, p99 and largest latency per backend, and the share of a
-//! replan spent outside the backend's solve (validation, declaration, check).
+//! previous answer) and, marked `cold`, without it; every row keeps the model between calls with
+//! the same stance (the replanner's default) except those marked `declared` (every model declared
+//! anew, `Replanner::with_kept_model(false)`). Prints the median, p90, p99 and largest latency
+//! per backend, the share of a replan spent outside the backend's solve (validation, declaration
+//! or objective update, check), and how many calls kept the model.
 //!
 //! `cargo run --release --example replan_latency -- [REPLANS] [ADVANCE]` (defaults 1000, 50).
 
@@ -24,6 +27,8 @@ pub struct Latencies {
     pub solve: Vec<f64>,
     /// Objective of every replan.
     pub objective: Vec<f64>,
+    /// Calls that kept the previous model.
+    pub kept: usize,
 }
 
 /// The `q`-quantile (nearest rank) of `v`.
@@ -38,19 +43,21 @@ pub fn quantile(v: &[f64], q: f64) -> f64 {
 }
 
 /// Runs `replans` consecutive replans on `solver`, advancing the stance every `advance` calls,
-/// each call starting from the previous answer when `warm` ([`Replanner::with_warm_start`]).
+/// each call starting from the previous answer when `warm` ([`Replanner::with_warm_start`]) and
+/// keeping the model between calls of one stance when `keep` ([`Replanner::with_kept_model`]).
 pub fn run(
     solver: &dyn Solver,
     replans: usize,
     advance: usize,
-    warm: bool,
+    (warm, keep): (bool, bool),
 ) -> Result<Latencies, Box<dyn Error>> {
     let mut scenario =
         Scenario::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/flat.json"))?;
     scenario.set_horizon(Horizon { steps: 8, plans: 1 })?;
     let mut replanner: Replanner<'_> = ContactPlanner::new(solver)
         .replanner(&scenario)?
-        .with_warm_start(warm);
+        .with_warm_start(warm)
+        .with_kept_model(keep);
     let mut stance = scenario.start_stance();
     let mut yaw = scenario.start().pose.yaw;
     let legs = stance.len();
@@ -59,6 +66,7 @@ pub fn run(
         total: Vec::with_capacity(replans),
         solve: Vec::with_capacity(replans),
         objective: Vec::with_capacity(replans),
+        kept: 0,
     };
     for k in 0..replans {
         let trunk = planner::pipeline::trunk_of(&stance);
@@ -70,6 +78,7 @@ pub fn run(
         out.total.push(r.seconds);
         out.solve.push(r.solve_seconds);
         out.objective.push(r.plan.solves[0].objective);
+        out.kept += usize::from(r.kept_model);
         if advance > 0 && (k + 1) % advance == 0 {
             // Execute the first cycle: the footsteps after the start stance, first block.
             let first: Vec<_> = r.plan.footsteps[legs..2 * legs].to_vec();
@@ -108,25 +117,30 @@ fn main() -> Result<(), Box<dyn Error>> {
     let oa = solvers::OuterApproximation::new();
     println!("{replans} replans, flat.json, N_f = 8, stance advanced every {advance}");
     println!(
-        "{:<22} {:>9} {:>9} {:>9} {:>9} {:>12}",
-        "backend", "median ms", "p90 ms", "p99 ms", "max ms", "outside solve"
+        "{:<26} {:>9} {:>9} {:>9} {:>9} {:>13} {:>6}",
+        "backend", "median ms", "p90 ms", "p99 ms", "max ms", "outside solve", "kept"
     );
-    let runs: [(&str, &dyn Solver, bool); 12] = [
-        ("branch-and-bound", &bnb, true),
-        ("  cold", &bnb, false),
-        ("  no root bound", &bnb_fast, true),
-        ("  no root bound, cold", &bnb_fast, false),
-        ("  … and no presolve", &bnb_nopre, true),
-        ("  HiGHS nodes", &bnb_highs, true),
-        ("  HiGHS, no root bound", &bnb_highs_fast, true),
-        ("  HiGHS, … cold", &bnb_highs_fast, false),
-        ("lp-branch-and-bound", &bnb_lp, true),
-        ("  cold", &bnb_lp, false),
-        ("outer-approximation", &oa, true),
-        ("  cold", &oa, false),
+    let (warm, cold) = ((true, true), (false, true));
+    let declared = (true, false);
+    let runs: [(&str, &dyn Solver, (bool, bool)); 15] = [
+        ("branch-and-bound", &bnb, warm),
+        ("  cold", &bnb, cold),
+        ("  no root bound", &bnb_fast, warm),
+        ("  no root bound, cold", &bnb_fast, cold),
+        ("  no root bound, declared", &bnb_fast, declared),
+        ("  … and no presolve", &bnb_nopre, warm),
+        ("  HiGHS nodes", &bnb_highs, warm),
+        ("  HiGHS, no root bound", &bnb_highs_fast, warm),
+        ("  HiGHS, … cold", &bnb_highs_fast, cold),
+        ("lp-branch-and-bound", &bnb_lp, warm),
+        ("  cold", &bnb_lp, cold),
+        ("  declared", &bnb_lp, declared),
+        ("outer-approximation", &oa, warm),
+        ("  cold", &oa, cold),
+        ("  declared", &oa, declared),
     ];
-    for (label, solver, warm) in runs {
-        let mut l = run(solver, replans, advance, warm)?;
+    for (label, solver, mode) in runs {
+        let mut l = run(solver, replans, advance, mode)?;
         l.backend = label.to_string();
         let ms = |q: f64| 1e3 * quantile(&l.total, q);
         let outside: f64 = l
@@ -137,13 +151,14 @@ fn main() -> Result<(), Box<dyn Error>> {
             .sum::<f64>()
             / l.total.iter().sum::<f64>();
         println!(
-            "{:<22} {:>9.2} {:>9.2} {:>9.2} {:>9.2} {:>11.0} %",
+            "{:<26} {:>9.2} {:>9.2} {:>9.2} {:>9.2} {:>11.0} % {:>6}",
             l.backend,
             ms(0.5),
             ms(0.9),
             ms(0.99),
             ms(1.0),
-            100.0 * outside
+            100.0 * outside,
+            l.kept
         );
     }
     Ok(())

@@ -277,36 +277,41 @@ fn formulation_parts_replace_the_yaw_and_extend_the_gait() {
 mod replan_latency;
 
 /// The replanning benchmark's loop on three backends (branch-and-bound on Clarabel nodes and on
-/// HiGHS nodes, outer approximation), warm-started, and branch-and-bound cold: the same goals and
-/// stances give the same optima (to the 1e-4 gap), every latency is measured, the backend's solve
-/// is part of it.
+/// HiGHS nodes, outer approximation), warm-started, branch-and-bound cold, and branch-and-bound
+/// declaring every model: the same goals and stances give the same optima (to the 1e-4 gap),
+/// every latency is measured, the backend's solve is part of it; the kept-model loops keep the
+/// model on the calls that do not move the stance (3 of every 4).
 #[test]
 fn replan_latency_loops_agree_across_backends() {
     let bnb = solvers::BranchAndBound::new();
     let bnb_highs =
         solvers::BranchAndBound::with_relaxation(Box::new(solvers::highs::HighsRelaxations::new()));
     let oa = solvers::OuterApproximation::new();
-    let a = replan_latency::run(&bnb, 12, 4, true).expect("branch-and-bound loop");
-    let b = replan_latency::run(&oa, 12, 4, true).expect("outer-approximation loop");
-    let c = replan_latency::run(&bnb_highs, 12, 4, true).expect("branch-and-bound on HiGHS loop");
-    let d = replan_latency::run(&bnb, 12, 4, false).expect("cold branch-and-bound loop");
+    let a = replan_latency::run(&bnb, 12, 4, (true, true)).expect("branch-and-bound loop");
+    let b = replan_latency::run(&oa, 12, 4, (true, true)).expect("outer-approximation loop");
+    let c = replan_latency::run(&bnb_highs, 12, 4, (true, true))
+        .expect("branch-and-bound on HiGHS loop");
+    let d = replan_latency::run(&bnb, 12, 4, (false, true)).expect("cold branch-and-bound loop");
+    let e = replan_latency::run(&bnb, 12, 4, (true, false)).expect("declared branch-and-bound");
     assert_eq!(a.objective.len(), 12);
-    for (k, (((x, y), z), w)) in a
+    for (k, ((((x, y), z), w), v)) in a
         .objective
         .iter()
         .zip(&b.objective)
         .zip(&c.objective)
         .zip(&d.objective)
+        .zip(&e.objective)
         .enumerate()
     {
-        for other in [y, z, w] {
+        for other in [y, z, w, v] {
             assert!(
                 (x - other).abs() <= 2e-4 * x.abs().max(1.0),
                 "replan {k}: {x} vs {other}"
             );
         }
     }
-    for l in [&a, &b, &c, &d] {
+    assert_eq!((a.kept, b.kept, e.kept), (9, 9, 0));
+    for l in [&a, &b, &c, &d, &e] {
         assert!(l
             .total
             .iter()

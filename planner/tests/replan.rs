@@ -191,3 +191,106 @@ fn warm_replans_give_the_cold_answers() {
     }
     assert_eq!(warm.replans(), 5);
 }
+
+/// The lowered form of a model (for comparing a kept model with a declared one).
+fn lowered(m: &modeling::Model) -> modeling::Lowered {
+    modeling::lower(m).unwrap()
+}
+
+#[test]
+fn a_kept_model_is_the_declared_model_of_the_new_goal() {
+    // Same stance, goal moved: the replanner keeps its model and moves the goal term; the
+    // result must be the model declared for the new goal (same rows, bounds and cones; the
+    // objective's linear part and constant equal to rounding).
+    let s = flat(8);
+    let solver = bnb();
+    let mut r = ContactPlanner::new(&solver).replanner(&s).unwrap();
+    let stance = s.start_stance();
+    let g0 = TrunkPose {
+        position: [2.5, 0.05],
+        yaw: 0.0,
+    };
+    let g1 = TrunkPose {
+        position: [2.7, -0.08],
+        yaw: 0.2,
+    };
+    assert!(!r.replan(&stance, 0.0, g0).unwrap().kept_model);
+    let got = r.replan(&stance, 0.0, g1).unwrap();
+    assert!(got.kept_model);
+    let kept = lowered(&r.model().unwrap().model);
+    let start = Start {
+        pose: TrunkPose {
+            position: planner::pipeline::trunk_of(&stance),
+            yaw: 0.0,
+        },
+        feet: Some(stance.clone()),
+    };
+    let written = r.scenario().retarget(&start, &g1).unwrap();
+    let declared = lowered(
+        &ContactPlanner::new(&solver)
+            .first_model(&written)
+            .unwrap()
+            .model,
+    );
+    assert_eq!(kept.columns, declared.columns);
+    assert_eq!(kept.rows, declared.rows);
+    assert_eq!(kept.cones, declared.cones);
+    assert_eq!(kept.objective.q, declared.objective.q);
+    let (a, b) = (&kept.objective, &declared.objective);
+    for (j, (x, y)) in a.c.iter().zip(&b.c).enumerate() {
+        assert!(
+            (x - y).abs() <= 1e-9 * y.abs().max(1.0),
+            "c[{j}]: {x} vs {y}"
+        );
+    }
+    assert!((a.offset - b.offset).abs() <= 1e-9 * b.offset.abs().max(1.0));
+    // And its answer is the fresh plan's.
+    let fresh = ContactPlanner::new(&solver).plan(&written).unwrap();
+    let (x, y) = (got.plan.solves[0].objective, fresh.solves[0].objective);
+    assert!((x - y).abs() <= 2e-4 * y.abs().max(1.0), "{x} vs {y}");
+}
+
+#[test]
+fn kept_and_declared_models_give_the_same_replans() {
+    // A goal moving 1 cm per call, the stance moved at call 3, and at call 5 a goal on the start
+    // stance's mirror line, which adds the first-phase symmetry rule (a new model).
+    let s = flat(8);
+    let solver = bnb();
+    let mut kept = ContactPlanner::new(&solver).replanner(&s).unwrap();
+    let mut declared = ContactPlanner::new(&solver)
+        .replanner(&s)
+        .unwrap()
+        .with_kept_model(false);
+    let mut flags = Vec::new();
+    for k in 0..7 {
+        let stance: Vec<[f64; 3]> = s
+            .start_stance()
+            .iter()
+            .map(|p| [p[0] + if k >= 3 { 0.03 } else { 0.0 }, p[1], p[2]])
+            .collect();
+        let mirror_line = planner::pipeline::trunk_of(&stance)[1];
+        let y = if k == 5 {
+            mirror_line
+        } else {
+            mirror_line + 0.013 + 0.01 * k as f64
+        };
+        let goal = TrunkPose {
+            position: [3.0, y],
+            yaw: 0.0,
+        };
+        let a = kept.replan(&stance, 0.0, goal).unwrap();
+        let b = declared.replan(&stance, 0.0, goal).unwrap();
+        assert!(!b.kept_model);
+        flags.push(a.kept_model);
+        let (x, y) = (a.plan.solves[0].objective, b.plan.solves[0].objective);
+        assert!(
+            (x - y).abs() <= 2e-4 * y.abs().max(1.0),
+            "call {k}: {x} vs {y}"
+        );
+        assert_eq!(a.plan.solves[0].status, "optimal", "call {k}");
+    }
+    assert_eq!(flags, [false, true, true, false, true, false, false]);
+    assert_eq!(kept.kept_model_replans(), 3);
+    assert!(kept.solver_reuses() >= 3);
+    assert!(declared.model().is_none());
+}

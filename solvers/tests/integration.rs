@@ -11,5 +11,6 @@ mod interrupts;
 mod library;
 mod mps_round_trip;
 mod random_cross_check;
+mod sessions;
 mod start_values;
 mod time_limits;

@@ -11,7 +11,7 @@ use super::plan::{ContactPlan, ContactSolve, Footstep, Phase};
 use crate::error::PlannerError;
 use crate::scenario::Scenario;
 use indexmap::IndexMap;
-use modeling::{Options, Solution, Solver, Status};
+use modeling::{Model, Options, Solution, SolveError, Solver, Status};
 
 /// Tolerance of the independent check of every stage-1 solution.
 pub const CHECK_TOLERANCE: f64 = 1e-5;
@@ -110,7 +110,7 @@ impl<'s> ContactPlanner<'s> {
     ) -> Result<ContactModel, PlannerError> {
         let mut input = self.first_input(scenario);
         for p in 0..k {
-            let (cm, sol) = self.solve_one(&input, p, None)?;
+            let (cm, sol) = self.solve_one(&input, p)?;
             let (stance, yaw, swing) = last_stance(&cm, &sol);
             input.start = stance;
             input.start_yaw = yaw;
@@ -119,7 +119,11 @@ impl<'s> ContactPlanner<'s> {
         self.build(&input, k)
     }
 
-    fn build(&self, input: &PlanInput, plan: usize) -> Result<ContactModel, PlannerError> {
+    pub(super) fn build(
+        &self,
+        input: &PlanInput,
+        plan: usize,
+    ) -> Result<ContactModel, PlannerError> {
         // Bound the model before declaring it (planner::limits).
         let edges: Vec<usize> = input.regions.iter().map(|r| r.halfspaces().len()).collect();
         crate::estimate::ContactModelSize::estimate(
@@ -156,27 +160,31 @@ impl<'s> ContactPlanner<'s> {
         Ok(cm)
     }
 
-    /// Builds and solves receding plan `plan`; with `seed`, every variable named there starts
-    /// at that value (the backend checks or repairs the point, see `Model::set_start`). Names the
-    /// new model does not have (a region binary pruned away this time) are skipped.
+    /// Builds and solves receding plan `plan`.
     fn solve_one(
         &self,
         input: &PlanInput,
         plan: usize,
-        seed: Option<&StartValues>,
     ) -> Result<(ContactModel, Solution), PlannerError> {
-        let mut cm = self.build(input, plan)?;
-        if let Some(seed) = seed {
-            for (name, &value) in seed {
-                if let Ok(v) = cm.model.var_by_name(name) {
-                    cm.model.set_start(v, value)?;
-                }
-            }
-        }
+        let cm = self.build(input, plan)?;
+        let sol = self.solve_built(&cm, input, plan, &mut |m, o| self.solver.solve(m, o))?;
+        Ok((cm, sol))
+    }
+
+    /// Solves the declared model of receding plan `plan` through `solve` (the planner's backend
+    /// or a session of it) at the scenario's gap, and checks the answer in the model: an
+    /// unusable status or a failed check is an error naming the plan.
+    pub(super) fn solve_built(
+        &self,
+        cm: &ContactModel,
+        input: &PlanInput,
+        plan: usize,
+        solve: &mut dyn FnMut(&Model, &Options) -> Result<Solution, SolveError>,
+    ) -> Result<Solution, PlannerError> {
         // The relative gap is the scenario's `contact.mip_gap` (Decision 7: 1e-4 by default).
         let mut options = self.options.clone();
         options.rel_gap = input.settings.mip_gap;
-        let sol = self.solver.solve(&cm.model, &options)?;
+        let sol = solve(&cm.model, &options)?;
         let usable = matches!(sol.status, Status::Optimal | Status::AlmostOptimal)
             || (sol.status.is_limit() && sol.has_point());
         if !usable || !sol.has_point() {
@@ -201,7 +209,18 @@ impl<'s> ContactPlanner<'s> {
                 violations: text.join("; "),
             });
         }
-        Ok((cm, sol))
+        Ok(sol)
+    }
+
+    /// The backend.
+    pub fn solver(&self) -> &'s dyn Solver {
+        self.solver
+    }
+
+    /// Whether the planner declares the standard parts of its formulation (no
+    /// [`ContactPlanner::with_parts`]), whose only use of the goal is the objective's goal term.
+    pub(super) fn standard_parts(&self) -> bool {
+        self.parts.is_none()
     }
 
     /// Plans every receding plan of `scenario` and merges them.
@@ -217,19 +236,6 @@ impl<'s> ContactPlanner<'s> {
         scenario: &Scenario,
         keep_going: &mut dyn FnMut(usize, &[[f64; 3]]) -> bool,
     ) -> Result<ContactPlan, PlannerError> {
-        self.plan_seeded(scenario, keep_going, None)
-            .map(|(plan, _)| plan)
-    }
-
-    /// [`ContactPlanner::plan_until`] with `seed` as the start values of the first receding
-    /// plan's model; also returns the last solved plan's values by name.
-    pub(crate) fn plan_seeded(
-        &self,
-        scenario: &Scenario,
-        keep_going: &mut dyn FnMut(usize, &[[f64; 3]]) -> bool,
-        seed: Option<&StartValues>,
-    ) -> Result<(ContactPlan, StartValues), PlannerError> {
-        let mut last: Option<(ContactModel, Solution)> = None;
         let robot = scenario.robot();
         let legs: Vec<String> = robot.legs.iter().map(|l| l.name.clone()).collect();
         let mut footsteps = start_footsteps(scenario, &legs);
@@ -237,7 +243,7 @@ impl<'s> ContactPlanner<'s> {
         let mut solves = Vec::new();
         let mut input = self.first_input(scenario);
         for plan in 0..scenario.horizon().plans {
-            let (cm, sol) = self.solve_one(&input, plan, seed.filter(|_| plan == 0))?;
+            let (cm, sol) = self.solve_one(&input, plan)?;
             append_plan(
                 &cm,
                 &sol,
@@ -256,24 +262,47 @@ impl<'s> ContactPlanner<'s> {
             input.start = stance;
             input.start_yaw = yaw;
             input.last_swing = swing;
-            last = Some((cm, sol));
             if !more {
                 break;
             }
         }
-        let last_values = last.map_or_else(StartValues::new, |(cm, sol)| {
-            cm.model
-                .vars()
-                .map(|v| (cm.model.var_name(v).to_string(), sol.value(v)))
-                .collect()
-        });
-        let plan = ContactPlan {
+        Ok(ContactPlan {
             legs,
             footsteps,
             phases,
             solves,
-        };
-        Ok((plan, last_values))
+        })
+    }
+}
+
+/// Sets the start value of every variable of `cm` named in `seed` (names the model does not
+/// have are skipped).
+pub(super) fn seed_by_name(cm: &mut ContactModel, seed: &StartValues) -> Result<(), PlannerError> {
+    for (name, &value) in seed {
+        if let Ok(v) = cm.model.var_by_name(name) {
+            cm.model.set_start(v, value)?;
+        }
+    }
+    Ok(())
+}
+
+/// The one-plan [`ContactPlan`] of a solved model of `scenario`'s first receding plan: the
+/// start stance as phase 0, then the plan's footsteps and phases.
+pub(super) fn single_plan(scenario: &Scenario, cm: &ContactModel, sol: &Solution) -> ContactPlan {
+    let legs: Vec<String> = scenario
+        .robot()
+        .legs
+        .iter()
+        .map(|l| l.name.clone())
+        .collect();
+    let mut footsteps = start_footsteps(scenario, &legs);
+    let mut phases = Vec::new();
+    append_plan(cm, sol, 0, scenario, &legs, &mut phases, &mut footsteps);
+    ContactPlan {
+        legs,
+        footsteps,
+        phases,
+        solves: vec![solve_record(0, cm, sol)],
     }
 }
 

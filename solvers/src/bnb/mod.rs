@@ -70,7 +70,7 @@ pub const LP_NLP_NAME: &str = "lp-branch-and-bound";
 
 use crate::clarabel_backend::relaxation::ClarabelRelaxations;
 use crate::relaxation::RelaxationFactory;
-use modeling::{Capabilities, Model, Options, Solution, SolveError, Solver};
+use modeling::{Capabilities, Model, Options, Solution, SolveError, SolveSession, Solver};
 
 /// Branch-and-bound on continuous relaxations (name `branch-and-bound`).
 ///
@@ -173,5 +173,45 @@ impl Solver for BranchAndBound {
         let mut sol = search::solve(model, options, &self.settings, self.factory.as_ref())?;
         sol.backend = self.name.to_string();
         Ok(sol)
+    }
+
+    fn session(&self) -> Option<Box<dyn SolveSession + '_>> {
+        Some(Box::new(BnbSession {
+            bnb: self,
+            kept: None,
+            reuses: 0,
+        }))
+    }
+}
+
+/// A [`SolveSession`] of [`BranchAndBound`] ([`Solver::session`]): keeps the last model's
+/// presolve and relaxation. A model with the same constraints (columns, bounds, rows, cones;
+/// only the objective differs) skips presolve; a (presolved) model that lays out on the kept
+/// relaxation's sparsity reloads it in place ([`crate::relaxation::Relaxation::reload`]: on
+/// Clarabel the ordering, symbolic factorisation and equilibration are kept; other relaxations
+/// are rebuilt). The search itself starts afresh: answers are those of [`Solver::solve`] up to
+/// the relaxation's tolerances.
+pub struct BnbSession<'b> {
+    bnb: &'b BranchAndBound,
+    kept: Option<search::Kept>,
+    reuses: u64,
+}
+
+impl SolveSession for BnbSession<'_> {
+    fn solve(&mut self, model: &Model, options: &Options) -> Result<Solution, SolveError> {
+        let (mut sol, reused) = search::solve_kept(
+            model,
+            options,
+            &self.bnb.settings,
+            self.bnb.factory.as_ref(),
+            &mut self.kept,
+        )?;
+        self.reuses += u64::from(reused);
+        sol.backend = self.bnb.name.to_string();
+        Ok(sol)
+    }
+
+    fn reuses(&self) -> u64 {
+        self.reuses
     }
 }

@@ -102,6 +102,52 @@ struct Search<'a> {
     root_almost: bool,
 }
 
+/// What a branch-and-bound session keeps from one solve for the next
+/// ([`super::BnbSession`]): the last model as lowered, its presolved form, and the relaxation
+/// the search used.
+pub(crate) struct Kept {
+    original: Lowered,
+    work: Lowered,
+    /// Whether presolve ran and whether it changed anything.
+    presolve: (bool, bool),
+    relax: Box<dyn Relaxation>,
+}
+
+/// Whether `a` and `b` have the same columns (bounds and kinds), rows and cones, so that
+/// presolve — which reads neither objective — gives both the same presolved constraints.
+fn same_constraints(a: &Lowered, b: &Lowered) -> bool {
+    a.columns == b.columns
+        && a.rows == b.rows
+        && a.cones == b.cones
+        && a.objective.negated == b.objective.negated
+}
+
+/// The presolved model of `original` — the kept one with `original`'s objective when `earlier`
+/// had the same constraints, else a new presolve — with whether presolve ran and changed
+/// anything, and the kept relaxation (if any) to reload; `None` when presolve proves the model
+/// infeasible.
+type Presolved = (Lowered, bool, bool, Option<Box<dyn Relaxation>>);
+fn presolve_or_reuse(
+    original: &Lowered,
+    earlier: Option<Kept>,
+    settings: &BnbSettings,
+    progress: &Progress,
+) -> Option<Presolved> {
+    match earlier {
+        Some(k) if same_constraints(&k.original, original) => {
+            let mut work = k.work;
+            work.objective = original.objective.clone();
+            progress.message("presolve: constraints unchanged since the last solve, reused");
+            Some((work, k.presolve.0, k.presolve.1, Some(k.relax)))
+        }
+        other => {
+            let mut work = original.clone();
+            let (ran, changed) = root_presolve(&mut work, settings, progress)?;
+            Some((work, ran, changed, other.map(|k| k.relax)))
+        }
+    }
+}
+
 /// Solves `model` by branch-and-bound on relaxations built by `factory`.
 pub(crate) fn solve(
     model: &Model,
@@ -109,40 +155,51 @@ pub(crate) fn solve(
     settings: &BnbSettings,
     factory: &dyn RelaxationFactory,
 ) -> Result<Solution, SolveError> {
+    solve_kept(model, options, settings, factory, &mut None).map(|(sol, _)| sol)
+}
+
+/// [`solve`] with what an earlier solve left in `kept`: when `model` has the constraints of
+/// that solve's model, its presolve is reused (only the objective is new); when the
+/// (presolved) model lays out like the kept relaxation's, that relaxation is reloaded
+/// ([`Relaxation::reload`]) instead of built. Leaves this solve's state in `kept` and says
+/// whether the relaxation was reused.
+pub(crate) fn solve_kept(
+    model: &Model,
+    options: &Options,
+    settings: &BnbSettings,
+    factory: &dyn RelaxationFactory,
+    kept: &mut Option<Kept>,
+) -> Result<(Solution, bool), SolveError> {
     options.validate()?;
     settings.validate()?;
     let start = Instant::now();
     let original = modeling::lower(model)?;
-    let mut work = original.clone();
     let progress = Progress::new(start, settings.log_interval, options.verbose);
-    let Some((presolve_ran, presolve_changed)) = root_presolve(&mut work, settings, &progress)
+    let Some((work, presolve_ran, presolve_changed, old_relax)) =
+        presolve_or_reuse(&original, kept.take(), settings, &progress)
     else {
         let mut s = Solution::without_point(Status::Infeasible, NAME);
         s.stats.seconds = start.elapsed().as_secs_f64();
-        return Ok(s);
+        return Ok((s, false));
     };
     let deadline = options.time_limit.and_then(|t| start.checked_add(t));
-    let mut relax = factory.build(&work)?;
-    relax.set_deadline(deadline);
+    let (relax, reused) = relaxation_for(factory, &work, old_relax, deadline)?;
     let integer_cols = integer_columns(&work);
-    let pool = if integer_cols.is_empty() {
-        None
-    } else {
-        probe_pool(factory, &work, options, settings, deadline)?
-    };
-    let propagator = if settings.node_propagation && !integer_cols.is_empty() {
-        NodePropagator::new(&work, settings.propagation_rounds)
-    } else {
-        None
-    };
+    let (pool, propagator) = node_helpers(
+        factory,
+        &work,
+        options,
+        settings,
+        deadline,
+        !integer_cols.is_empty(),
+    )?;
     log_model(&progress, &work, integer_cols.len(), factory.name());
     let mut extra = Counters::default();
-    let unpresolved_root = if presolve_changed {
-        Some(unpresolved_root(
+    let unpresolved_root = match presolve_changed {
+        true => Some(unpresolved_root(
             factory, &original, settings, deadline, &mut extra,
-        )?)
-    } else {
-        None
+        )?),
+        false => None,
     };
     let n = work.columns.len();
     let incumbents = Incumbents::new(model, &original.objective, settings.check_tol);
@@ -174,10 +231,54 @@ pub(crate) fn solve(
     search.try_start(model);
     let outcome = search.run();
     let sol = search.finish(outcome, unpresolved_root, presolve_ran);
+    *kept = Some(Kept {
+        original: search.original,
+        work,
+        presolve: (presolve_ran, presolve_changed),
+        relax: search.relax,
+    });
     if sol.status == Status::InfeasibleOrUnbounded {
-        return settle_unbounded(sol, model, options, settings, factory, start, deadline);
+        let sol = settle_unbounded(sol, model, options, settings, factory, start, deadline)?;
+        return Ok((sol, reused));
     }
-    Ok(sol)
+    Ok((sol, reused))
+}
+
+/// The relaxation of `work`: `old` reloaded when it takes `work`'s structure
+/// ([`Relaxation::reload`]), else a new one from `factory`; and whether it was reused.
+fn relaxation_for(
+    factory: &dyn RelaxationFactory,
+    work: &Lowered,
+    old: Option<Box<dyn Relaxation>>,
+    deadline: Option<Instant>,
+) -> Result<(Box<dyn Relaxation>, bool), SolveError> {
+    let (mut relax, reused) = match old.map(|mut r| (r.reload(work), r)) {
+        Some((true, r)) => (r, true),
+        _ => (factory.build(work)?, false),
+    };
+    relax.set_deadline(deadline);
+    Ok((relax, reused))
+}
+
+/// The strong-branching probe pool and the node propagator of a search (none without
+/// integers).
+fn node_helpers(
+    factory: &dyn RelaxationFactory,
+    work: &Lowered,
+    options: &Options,
+    settings: &BnbSettings,
+    deadline: Option<Instant>,
+    integers: bool,
+) -> Result<(Option<ProbePool>, Option<NodePropagator>), SolveError> {
+    if !integers {
+        return Ok((None, None));
+    }
+    let pool = probe_pool(factory, work, options, settings, deadline)?;
+    let propagator = settings
+        .node_propagation
+        .then(|| NodePropagator::new(work, settings.propagation_rounds))
+        .flatten();
+    Ok((pool, propagator))
 }
 
 /// The probe pool of a search with integers, `options.threads` > 1 and strong branching: one

@@ -44,6 +44,7 @@ pub use context::{ContactContext, ContactPart};
 pub use footholds::{FootholdPart, ReachShapePart, ReachabilityPart, TrunkPart};
 pub use gait::GaitPart;
 pub use list::ContactParts;
+pub(crate) use objective::goal_term_shift;
 pub use objective::ObjectivePart;
 pub use region_hull::RegionHullPart;
 pub use regions::RegionPart;

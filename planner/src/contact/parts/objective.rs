@@ -51,3 +51,37 @@ impl ContactPart for ObjectivePart {
         Ok(())
     }
 }
+
+/// The change of [`ObjectivePart`]'s goal term when the goal moves from `from` to `to` (goal
+/// feet, one `[x, y, z]` per leg, and goal yaw) in a declared model `cm`: for each coordinate
+/// `w (v − g')² − w (v − g)² = −2w (g' − g) v + w (g'² − g²)`, a linear expression, so a kept
+/// model follows a moving goal without being declared again (the replanner's kept model).
+pub(crate) fn goal_term_shift(
+    cm: &crate::contact::model::ContactModel,
+    weights: [f64; 4],
+    from: (&[[f64; 3]], f64),
+    to: (&[[f64; 3]], f64),
+) -> Result<modeling::LinExpr, PlannerError> {
+    let n = cm.legs;
+    let blocks = cm.steps / n;
+    let shift = |v: modeling::Var, w: f64, g0: f64, g1: f64| {
+        modeling::LinExpr::from(v) * (-2.0 * w * (g1 - g0)) + w * (g1 * g1 - g0 * g0)
+    };
+    let missing = || PlannerError::InvalidField {
+        field: "goal".into(),
+        message: format!("the kept model has no goal term for {n} legs"),
+    };
+    if blocks == 0 || from.0.len() != n || to.0.len() != n {
+        return Err(missing());
+    }
+    let mut delta = modeling::LinExpr::new();
+    for l in 0..n {
+        let pos = cm.feet.get((blocks - 1) * n + l).ok_or_else(missing)?;
+        for k in 0..3 {
+            delta += shift(pos[k], weights[k], from.0[l][k], to.0[l][k]);
+        }
+        let yaw = *cm.yaw.get(blocks - 1).ok_or_else(missing)?;
+        delta += shift(yaw, weights[3], from.1, to.1);
+    }
+    Ok(delta)
+}
