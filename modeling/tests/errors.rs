@@ -571,6 +571,24 @@ fn non_convex_square_maximised() {
     m.maximize(-square(x) + x).unwrap();
 }
 
+/// The convexity check is skipped only when sense and quadratic part are unchanged: the same
+/// square with another linear part is accepted, a changed or re-signed quadratic part is checked.
+#[test]
+fn a_changed_quadratic_part_is_checked_again() {
+    let mut m = Model::new("t");
+    let x = m.continuous("x", -1.0, 1.0).unwrap();
+    let y = m.continuous("y", -1.0, 1.0).unwrap();
+    m.minimize(square(x) + square(y) + x).unwrap();
+    m.minimize(square(x) + square(y) - 3.0 * y + 2.0).unwrap();
+    assert_eq!(m.objective().expr.linear().constant_term(), 2.0);
+    let e = m.maximize(square(x) + square(y)).unwrap_err();
+    non_convex(&e, &["x"], "maximised");
+    let e = m.minimize(square(x) - square(y)).unwrap_err();
+    non_convex(&e, &["y"], "minimised");
+    // The rejected objectives left the last accepted one in place.
+    assert_eq!(m.objective().expr.linear().constant_term(), 2.0);
+}
+
 // ---------------------------------------------------------------- segment selection
 
 fn seg_model() -> (Model, modeling::Var, modeling::Var) {
