@@ -111,6 +111,26 @@ pub(crate) struct Kept {
     /// Whether presolve ran and whether it changed anything.
     presolve: (bool, bool),
     relax: Box<dyn Relaxation>,
+    /// The relaxation of the un-presolved model (`BnbSettings::root_bound_before_presolve`).
+    root: Option<Box<dyn Relaxation>>,
+}
+
+impl Kept {
+    fn new(
+        original: Lowered,
+        work: Lowered,
+        presolve: (bool, bool),
+        relax: Box<dyn Relaxation>,
+        root: Option<Box<dyn Relaxation>>,
+    ) -> Self {
+        Kept {
+            original,
+            work,
+            presolve,
+            relax,
+            root,
+        }
+    }
 }
 
 /// Whether `a` and `b` have the same columns (bounds and kinds), rows and cones, so that
@@ -175,35 +195,76 @@ pub(crate) fn solve_kept(
     let start = Instant::now();
     let original = modeling::lower(model)?;
     let progress = Progress::new(start, settings.log_interval, options.verbose);
+    let mut earlier = kept.take();
+    let mut root_relax = earlier.as_mut().and_then(|k| k.root.take());
     let Some((work, presolve_ran, presolve_changed, old_relax)) =
-        presolve_or_reuse(&original, kept.take(), settings, &progress)
+        presolve_or_reuse(&original, earlier, settings, &progress)
     else {
-        let mut s = Solution::without_point(Status::Infeasible, NAME);
-        s.stats.seconds = start.elapsed().as_secs_f64();
-        return Ok((s, false));
+        return Ok((infeasible_by_presolve(start), false));
     };
     let deadline = options.time_limit.and_then(|t| start.checked_add(t));
     let (relax, reused) = relaxation_for(factory, &work, old_relax, deadline)?;
-    let integer_cols = integer_columns(&work);
+    let mut extra = Counters::default();
+    let unpresolved_root = presolve_changed
+        .then(|| {
+            unpresolved_root(
+                factory,
+                (&original, &mut root_relax),
+                settings,
+                deadline,
+                &mut extra,
+            )
+        })
+        .transpose()?;
+    let mut search = new_search(
+        (options, settings),
+        factory,
+        model,
+        (original, &work),
+        relax,
+        (extra, progress),
+        (start, deadline),
+    )?;
+    search.try_start(model);
+    let outcome = search.run();
+    let sol = search.finish(outcome, unpresolved_root, presolve_ran);
+    let presolve = (presolve_ran, presolve_changed);
+    *kept = Some(Kept::new(
+        search.original,
+        work,
+        presolve,
+        search.relax,
+        root_relax,
+    ));
+    if sol.status == Status::InfeasibleOrUnbounded {
+        let sol = settle_unbounded(sol, model, options, settings, factory, start, deadline)?;
+        return Ok((sol, reused));
+    }
+    Ok((sol, reused))
+}
+
+/// The search of `work` (presolved from `original`) on `relax`, before its root.
+fn new_search<'a>(
+    (options, settings): (&'a Options, &'a BnbSettings),
+    factory: &dyn RelaxationFactory,
+    model: &'a Model,
+    (original, work): (Lowered, &Lowered),
+    relax: Box<dyn Relaxation>,
+    (counters, progress): (Counters, Progress),
+    (start, deadline): (Instant, Option<Instant>),
+) -> Result<Search<'a>, SolveError> {
+    let integer_cols = integer_columns(work);
     let (pool, propagator) = node_helpers(
         factory,
-        &work,
+        work,
         options,
         settings,
         deadline,
         !integer_cols.is_empty(),
     )?;
-    log_model(&progress, &work, integer_cols.len(), factory.name());
-    let mut extra = Counters::default();
-    let unpresolved_root = match presolve_changed {
-        true => Some(unpresolved_root(
-            factory, &original, settings, deadline, &mut extra,
-        )?),
-        false => None,
-    };
-    let n = work.columns.len();
+    log_model(&progress, work, integer_cols.len(), factory.name());
     let incumbents = Incumbents::new(model, &original.objective, settings.check_tol);
-    let mut search = Search {
+    Ok(Search {
         options,
         settings,
         root_lo: work.columns.iter().map(|c| c.lo).collect(),
@@ -213,10 +274,10 @@ pub(crate) fn solve_kept(
         relax,
         pool,
         propagator,
-        pc: Pseudocosts::new(n),
+        pc: Pseudocosts::new(work.columns.len()),
         incumbents,
         open: OpenNodes::default(),
-        counters: extra,
+        counters,
         progress,
         start,
         dropped_bound: f64::INFINITY,
@@ -227,21 +288,7 @@ pub(crate) fn solve_kept(
         next_id: 0,
         root_objective: None,
         root_almost: false,
-    };
-    search.try_start(model);
-    let outcome = search.run();
-    let sol = search.finish(outcome, unpresolved_root, presolve_ran);
-    *kept = Some(Kept {
-        original: search.original,
-        work,
-        presolve: (presolve_ran, presolve_changed),
-        relax: search.relax,
-    });
-    if sol.status == Status::InfeasibleOrUnbounded {
-        let sol = settle_unbounded(sol, model, options, settings, factory, start, deadline)?;
-        return Ok((sol, reused));
-    }
-    Ok((sol, reused))
+    })
 }
 
 /// The relaxation of `work`: `old` reloaded when it takes `work`'s structure
@@ -258,6 +305,13 @@ fn relaxation_for(
     };
     relax.set_deadline(deadline);
     Ok((relax, reused))
+}
+
+/// The answer when root presolve proves the model infeasible.
+fn infeasible_by_presolve(start: Instant) -> Solution {
+    let mut s = Solution::without_point(Status::Infeasible, NAME);
+    s.stats.seconds = start.elapsed().as_secs_f64();
+    s
 }
 
 /// The strong-branching probe pool and the node propagator of a search (none without
@@ -334,13 +388,13 @@ fn log_model(progress: &Progress, work: &Lowered, integers: usize, relaxation: &
 /// `None` when not solved or not optimal.
 fn unpresolved_root(
     factory: &dyn RelaxationFactory,
-    original: &Lowered,
+    (original, kept): (&Lowered, &mut Option<Box<dyn Relaxation>>),
     settings: &BnbSettings,
     deadline: Option<Instant>,
     counters: &mut Counters,
 ) -> Result<Option<f64>, SolveError> {
     if settings.root_bound_before_presolve {
-        root_bound(factory, original, deadline, counters)
+        root_bound(factory, (original, kept), deadline, counters)
     } else {
         Ok(None)
     }
@@ -369,15 +423,16 @@ fn root_presolve(
 }
 
 /// The root relaxation bound of the un-presolved `original` (for `Stats::root_bound`), `None`
-/// when that solve is not optimal; its solve is counted in `counters`.
+/// when that solve is not optimal; its solve is counted in `counters`. The relaxation is the
+/// one in `kept` when it reloads `original` ([`Relaxation::reload`]), and is left there.
 fn root_bound(
     factory: &dyn RelaxationFactory,
-    original: &Lowered,
+    (original, kept): (&Lowered, &mut Option<Box<dyn Relaxation>>),
     deadline: Option<Instant>,
     counters: &mut Counters,
 ) -> Result<Option<f64>, SolveError> {
-    let mut r = factory.build(original)?;
-    r.set_deadline(deadline);
+    let (r, _) = relaxation_for(factory, original, kept.take(), deadline)?;
+    let r = kept.insert(r);
     let lo: Vec<f64> = original.columns.iter().map(|c| c.lo).collect();
     let hi: Vec<f64> = original.columns.iter().map(|c| c.hi).collect();
     let res = r.solve(&lo, &hi);
