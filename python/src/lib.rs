@@ -2,7 +2,7 @@
 //!
 //! Bindings only (pyo3 + rust-numpy, hand-written because they are the thin glue between the
 //! crates' APIs and Python): the planner (`Scenario`, `plan`, `Plan`, `check`, `export`) in
-//! `planner_api.rs` and the modeling DSL (`Model`, `Var`, `Expr`, `Constraint`, `Solution`) in
+//! `planner_api.rs`, replanning (`Replanner`, `Replan`) in `replan_api.rs`, and the modeling DSL (`Model`, `Var`, `Expr`, `Constraint`, `Solution`) in
 //! `dsl.rs`. Every solve runs with the GIL released (`Python::allow_threads`), so other Python
 //! threads keep running. Errors of the crates become Python exceptions with the crates' messages:
 //! `ModelError` (modeling), `SolveError` (a backend), `PlannerError` (scenario, plan, stages),
@@ -14,6 +14,7 @@ mod backend;
 mod dsl;
 mod errors;
 mod planner_api;
+mod replan_api;
 
 use errors::{ModelError, PlannerError, SolveError, StriderError};
 
@@ -27,5 +28,6 @@ fn _strider(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("BACKENDS", backend::NAMES.to_vec())?;
     dsl::register(m)?;
     planner_api::register(m)?;
+    replan_api::register(m)?;
     Ok(())
 }

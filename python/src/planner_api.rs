@@ -161,7 +161,8 @@ pub struct Motion {
     seconds: f64,
 }
 
-fn rows3<'py>(py: Python<'py>, rows: Vec<[f64; 3]>) -> PyResult<Py<PyArray2<f64>>> {
+/// `rows` as an N×3 array.
+pub(crate) fn rows3<'py>(py: Python<'py>, rows: Vec<[f64; 3]>) -> PyResult<Py<PyArray2<f64>>> {
     let n = rows.len();
     let flat: Vec<f64> = rows.into_iter().flatten().collect();
     Ok(PyArray1::from_vec(py, flat).reshape([n, 3])?.unbind())

@@ -20,7 +20,14 @@ The modeling DSL::
     sol = m.solve(backend="branch-and-bound")
     sol.status, sol.objective, sol.value(x)
 
-Every solve releases the GIL. Errors are ``StriderError`` subclasses carrying the Rust messages.
+Replanning from the stance the robot measures (about a millisecond per call on flat ground; the
+model and the solver are kept while the stance stays the same)::
+
+    r = strider.Replanner(s.with_horizon(8, 1))
+    res = r.replan(stance, goal=(3.0, 0.1, 0.0), yaw=0.0)   # stance: one [x, y, z] per leg
+    res.positions, res.phases, res.objective, res.seconds, res.kept_model
+
+Every solve releases the GIL (a replan holds it). Errors are ``StriderError`` subclasses carrying the Rust messages.
 """
 
 from ._strider import (  # noqa: F401
@@ -35,6 +42,8 @@ from ._strider import (  # noqa: F401
     Motion,
     Plan,
     PlannerError,
+    Replan,
+    Replanner,
     Scenario,
     Solution,
     SolveError,
@@ -62,6 +71,8 @@ __all__ = [
     "Motion",
     "Plan",
     "PlannerError",
+    "Replan",
+    "Replanner",
     "Scenario",
     "Solution",
     "SolveError",

@@ -162,6 +162,49 @@ class Swing:
     t: npt.NDArray[np.float64]
     positions: npt.NDArray[np.float64]
 
+class Replan:
+    @property
+    def positions(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def legs(self) -> list[str]: ...
+    @property
+    def phases(self) -> list[int]: ...
+    @property
+    def yaw(self) -> list[float]: ...
+    @property
+    def objective(self) -> float: ...
+    @property
+    def status(self) -> str: ...
+    @property
+    def seconds(self) -> float: ...
+    @property
+    def solve_seconds(self) -> float: ...
+    @property
+    def kept_model(self) -> bool: ...
+
+class Replanner:
+    def __init__(
+        self,
+        scenario: Scenario,
+        backend: str = "branch-and-bound",
+        steps: Optional[int] = None,
+        time_limit: Optional[float] = None,
+        warm_start: bool = True,
+        keep_model: bool = True,
+    ) -> None: ...
+    def replan(
+        self,
+        stance: Sequence[Sequence[float]],
+        goal: Tuple[float, float, float],
+        yaw: float = 0.0,
+    ) -> Replan: ...
+    @property
+    def replans(self) -> int: ...
+    @property
+    def kept_model_replans(self) -> int: ...
+    @property
+    def legs(self) -> list[str]: ...
+
 class Plan:
     @staticmethod
     def from_json(text: str) -> Plan: ...
