@@ -75,7 +75,8 @@ pub enum CompareWith {
 /// Options shared by the commands that solve.
 #[derive(clap::Args, Clone, Debug)]
 pub struct SolveArgs {
-    /// Stage-1 backend (outer approximation is the fastest measured on the planner's models).
+    /// Stage-1 backend (outer approximation by default, ahead on the many-region grids;
+    /// `lp-branch-and-bound` is the fastest measured on the rough-terrain scenarios).
     #[arg(long, value_enum, default_value = "outer-approximation")]
     pub backend: Backend,
     /// Gait encoding of the stage-1 model.
