@@ -32,6 +32,9 @@
 //! - `reduced_cost.rs` — reduced-cost fixing from an LP relaxation's dual point.
 //! - `search.rs` — the loop; `stats.rs` — counters and the progress log.
 //!
+//! [`BnbSession`] ([`Solver::session`]) solves a sequence of models of one structure, keeping
+//! presolve and relaxations between them (`search::solve_kept`).
+//!
 //! The model's start values ([`Model::set_start`]) are tried before the root: the start point
 //! is checked (integers rounded) and, when it fails, repaired by fixing its integers and solving
 //! the continuous part; a point that passes is the first incumbent.
@@ -191,6 +194,26 @@ impl Solver for BranchAndBound {
 /// Clarabel the ordering, symbolic factorisation and equilibration are kept; other relaxations
 /// are rebuilt). The search itself starts afresh: answers are those of [`Solver::solve`] up to
 /// the relaxation's tolerances.
+///
+/// ```
+/// use modeling::{Model, Options, Session, Status};
+/// use solvers::BranchAndBound;
+/// # fn main() -> Result<(), Box<dyn std::error::Error>> {
+/// let bnb = BranchAndBound::new();
+/// let mut session = Session::open(&bnb);
+/// for target in [0.3, 1.7, 2.2] {
+///     // The same constraints every time; only the objective moves.
+///     let mut m = Model::new("sweep");
+///     let x = m.continuous("x", -5.0, 5.0)?;
+///     let k = m.integer("k", 0.0, 3.0)?;
+///     m.add_constraint("link", (x - k).leq(0.5))?;
+///     m.minimize(modeling::square(x - target) + 0.1 * k)?;
+///     let s = session.solve(&m, &Options::default())?;
+///     assert_eq!(s.status, Status::Optimal);
+/// }
+/// assert_eq!(session.reuses(), 2); // the second and third solves kept presolve and relaxation
+/// # Ok(()) }
+/// ```
 pub struct BnbSession<'b> {
     bnb: &'b BranchAndBound,
     kept: Option<search::Kept>,
