@@ -16,7 +16,8 @@
 //! backend's state between calls ([`modeling::SolveSession`]; branch-and-bound keeps its presolve
 //! when the constraints are unchanged and its Clarabel relaxation whenever the sparsity is). A
 //! customisation ([`ContactPlanner::with_customization`]) runs when a model is declared, so a kept
-//! model keeps what it added. [`Replanner::with_kept_model`] turns the kept model off.
+//! model keeps what it added; one that replaces or rescales the objective (rather than adding
+//! terms to it) needs [`Replanner::with_kept_model`]`(false)`, which turns the kept model off.
 //!
 //! Warm start: every call after the first gives the model the previous answer's values as start
 //! values (by variable, or by name in a new model: [`StartValues`], `modeling::Model::set_start`).

@@ -30,9 +30,11 @@
 //! [`Relaxation::set_deadline`] becomes each solve's Clarabel time limit.
 //!
 //! A cutoff set with [`Relaxation::set_cutoff`] becomes Clarabel's termination callback: the
-//! solve stops with [`RelaxStatus::CutOff`] at the first iterate whose dual residual is within
-//! the feasibility tolerance and whose dual objective (plus the constant above) reaches the
-//! cutoff — by weak duality a lower bound of the node (`set_cutoff_callback`). On stage 1's
+//! solve stops with [`RelaxStatus::CutOff`] at the first iterate that passes Clarabel's own test
+//! for `Solved` with the gap condition replaced by "the dual objective (plus the constant above)
+//! reaches the cutoff" — by weak duality a lower bound of the node (`set_cutoff_callback`; the
+//! `κ/τ ≤ 1` part keeps an unbounded relaxation, whose relative residuals vanish as `τ → 0`, from
+//! passing). On stage 1's
 //! replans the dual objective passes the cutoff two or three iterations before the end, but the
 //! residual test holds only at the last one or two, so it saves little there (measured: 2.2 →
 //! 2.1 ms per warm replan).
@@ -702,15 +704,22 @@ impl Relaxation for ClarabelRelaxation {
 }
 
 /// Stops `solver` once an iterate proves the relaxation's value at or above `cutoff` (no
-/// callback for an infinite cutoff). The proof is weak duality: an interior-point iterate's
-/// dual `z` lies in the dual cone, and when its dual residual `‖Px + Aᵀz + q‖` (Clarabel's
-/// relative `res_dual`) is within the feasibility tolerance `tol` — the test Clarabel applies
-/// before it reports `Solved` — its dual objective `−bᵀz − ½xᵀPx` is a lower bound of the
-/// substituted problem, and `shift` more of the model's.
+/// callback for an infinite cutoff). The test is Clarabel's own test for `Solved` with the gap
+/// condition replaced by the cutoff: `κ/τ ≤ 1` (the homogeneous embedding's `τ` has not
+/// collapsed, as it does towards an infeasibility or unboundedness certificate, where the relative
+/// residuals shrink with `1/τ` and the dual objective means nothing), primal and dual residuals
+/// within the feasibility tolerance `tol`, and the dual objective `−bᵀz − ½xᵀPx` of the
+/// substituted problem plus `shift` at or above the cutoff. The iterate's `z` lies in the dual
+/// cone, so by weak duality that value is a lower bound of the node, to the accuracy of
+/// Clarabel's own optimality test (the residual times the distance to the optimum).
 fn set_cutoff_callback(solver: &mut DefaultSolver<f64>, cutoff: f64, shift: f64, tol: f64) {
     if cutoff.is_finite() && shift.is_finite() {
         solver.set_termination_callback(move |info: &clarabel::solver::DefaultInfo<f64>| {
-            info.res_dual <= tol && info.cost_dual.is_finite() && info.cost_dual + shift >= cutoff
+            info.ktratio <= 1.0
+                && info.res_primal < tol
+                && info.res_dual < tol
+                && info.cost_dual.is_finite()
+                && info.cost_dual + shift >= cutoff
         });
     } else {
         solver.unset_termination_callback();
@@ -983,6 +992,30 @@ mod tests {
         smaller.rows.pop();
         assert!(!r.reload(&smaller));
         assert_eq!(r.solve(&lo, &hi).status, RelaxStatus::Optimal);
+        Ok(())
+    }
+
+    /// Guards: an unbounded relaxation must not stop at the cutoff. Its relative dual residual
+    /// vanishes as Clarabel's `τ → 0` while the dual objective stays finite; the first callback
+    /// (dual residual and dual objective only) stopped there with `CutOff`, and branch-and-bound
+    /// then reported a start point of this model as optimal (found in review).
+    #[test]
+    fn an_unbounded_relaxation_is_not_cut_off() -> Result<(), ModelError> {
+        let mut m = Model::new("unbounded");
+        let x = m.continuous("x", f64::NEG_INFINITY, f64::INFINITY)?;
+        let y = m.continuous("y", 0.0, f64::INFINITY)?;
+        m.add_constraint("row", (x - y).leq(1.0))?;
+        m.minimize(-1.0 * x)?;
+        let l = lower(&m)?;
+        let mut r = ClarabelRelaxation::new(&l, ClarabelRelaxations::default()).expect("builds");
+        let lo: Vec<f64> = l.columns.iter().map(|c| c.lo).collect();
+        let hi: Vec<f64> = l.columns.iter().map(|c| c.hi).collect();
+        r.set_cutoff(-10.0);
+        assert_eq!(r.solve(&lo, &hi).status, RelaxStatus::Unbounded);
+        m.set_start(x, 10.0)?;
+        m.set_start(y, 9.0)?;
+        let s = crate::BranchAndBound::new().solve(&m, &Options::default()).expect("solves");
+        assert_eq!(s.status, Status::Unbounded, "{s:?}");
         Ok(())
     }
 }
