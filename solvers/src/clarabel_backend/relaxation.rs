@@ -1014,7 +1014,9 @@ mod tests {
         assert_eq!(r.solve(&lo, &hi).status, RelaxStatus::Unbounded);
         m.set_start(x, 10.0)?;
         m.set_start(y, 9.0)?;
-        let s = crate::BranchAndBound::new().solve(&m, &Options::default()).expect("solves");
+        let s = crate::BranchAndBound::new()
+            .solve(&m, &Options::default())
+            .expect("solves");
         assert_eq!(s.status, Status::Unbounded, "{s:?}");
         Ok(())
     }
