@@ -185,6 +185,7 @@ fn formulation_parts_replace_the_yaw_and_extend_the_gait() {
             "regions",
             "terrain",
             "height_links",
+            "region_transitions",
             "gait",
             "objective"
         ]

@@ -335,3 +335,83 @@ fn a_step_reaching_no_region_is_an_error_naming_it() {
     input.formulation = formulation(false);
     assert!(ContactModel::build(&input).is_ok());
 }
+
+/// The root relaxation's objective of `cm` (integrality relaxed, Clarabel through OA).
+fn root_bound(cm: &ContactModel) -> f64 {
+    let o = Options::default().threads(1).relax_integrality(true);
+    let oa = solvers::OuterApproximation::new();
+    match oa.solve(&cm.model, &o) {
+        Ok(s) if s.has_point() => s.objective,
+        Ok(s) => panic!("relaxation: {}", s.status),
+        Err(e) => panic!("relaxation: {e}"),
+    }
+}
+
+/// The region-transition formulation is exact (same optimum as the default on every plan of
+/// two grids and steps.json plan 0, each solution checked in its own model) and its root
+/// relaxation is never weaker; on the grids it is much stronger.
+#[test]
+fn region_transitions_keep_the_optimum() {
+    let oa = solvers::OuterApproximation::new();
+    let mut steps = scenario("steps");
+    steps
+        .set_horizon(Horizon {
+            steps: 12,
+            plans: 1,
+        })
+        .expect("horizon");
+    let cases = [
+        (stone_grid(&ROWS_2, 20, 1, 8, 2), true),
+        (stone_grid(&ROWS_4, 20, 2, 8, 1), true),
+        (steps, false),
+    ];
+    for (s, grid) in cases {
+        let planner = ContactPlanner::new(&oa);
+        let mut input = planner.first_input(&s);
+        let gap = s.contact().mip_gap;
+        for k in 0..s.horizon().plans {
+            input.formulation = ContactFormulation::default();
+            let plain = ContactModel::build(&input).expect("default model");
+            input.formulation = ContactFormulation {
+                region_transitions: true,
+                ..ContactFormulation::default()
+            };
+            let strong = ContactModel::build(&input).expect("transitions model");
+            let added = strong.model.num_vars() - plain.model.num_vars();
+            let (sp, ss) = (solve(&plain, &oa, gap), solve(&strong, &oa, gap));
+            let (rp, rs) = (root_bound(&plain), root_bound(&strong));
+            eprintln!(
+                "{} plan {k}: J1 {:.6} / {:.6}, root {rp:.4} / {rs:.4}, nodes {} / {}, +{added} columns",
+                s.name(),
+                sp.objective,
+                ss.objective,
+                sp.stats.nodes,
+                ss.stats.nodes
+            );
+            let rel = (sp.objective - ss.objective).abs() / sp.objective.abs().max(1.0);
+            assert!(
+                rel <= 1e-6,
+                "{} plan {k}: {} vs {}",
+                s.name(),
+                sp.objective,
+                ss.objective
+            );
+            assert!(
+                rs >= rp - 1e-6 * rp.abs().max(1.0),
+                "{} plan {k}: root {rs} < {rp}",
+                s.name()
+            );
+            if grid {
+                // At least a fifth of the root gap closes on the grids (measured: 35-45 %).
+                assert!(
+                    rs - rp >= 0.2 * (sp.objective - rp),
+                    "{} plan {k}: root {rp} -> {rs}, optimum {}",
+                    s.name(),
+                    sp.objective
+                );
+                assert!(added > 0, "{}: no transition columns", s.name());
+            }
+            advance(&mut input, &plain, &sp);
+        }
+    }
+}

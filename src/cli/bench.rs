@@ -120,7 +120,8 @@ fn rubble(seed: u64) -> Result<Scenario, CliError> {
     terrain("rubble200", regions)
 }
 
-/// The many-region variants: the default formulation with and without region pruning.
+/// The many-region variants: the default formulation with and without region pruning and its
+/// valid rows, and with the region-transition formulation.
 fn pruning_variants() -> Vec<(&'static str, ContactFormulation)> {
     let strong = ContactFormulation::default();
     vec![
@@ -143,6 +144,13 @@ fn pruning_variants() -> Vec<(&'static str, ContactFormulation)> {
             "patterns, no pruning",
             ContactFormulation {
                 region_pruning: false,
+                ..strong
+            },
+        ),
+        (
+            "patterns, transitions",
+            ContactFormulation {
+                region_transitions: true,
                 ..strong
             },
         ),

@@ -37,6 +37,12 @@ pub struct ContactFormulation {
     /// leg's previous step whose heights can come within the S17 threshold of region `r`'s
     /// (valid: landing on `r` from any other region changes the height).
     pub height_links: bool,
+    /// With pruning, add the region-transition extended formulation
+    /// ([`RegionTransitionPart`](super::parts::RegionTransitionPart)): one continuous `y` per pair
+    /// of regions a leg can step between, transport rows, `δ_j ≥ Σ_{apart} y` and displacement
+    /// rows. Exact and much tighter on many-region terrains, but larger; off by default (measured
+    /// in solvers/BENCHMARKS.md, "Region transitions").
+    pub region_transitions: bool,
     /// Gait encoding: the paper's transition matrix or per-block swing patterns.
     pub gait: GaitEncoding,
     /// Which leg the first plan's first phase must contain: the valid mirror-symmetry row
@@ -82,6 +88,7 @@ impl Default for ContactFormulation {
             region_pruning: true,
             region_box_rows: true,
             height_links: true,
+            region_transitions: false,
             segments: SegmentFormulation::BigM,
             gait: GaitEncoding::Auto,
             first_swing: FirstSwing::Auto,
@@ -101,6 +108,7 @@ impl ContactFormulation {
             region_pruning: false,
             region_box_rows: false,
             height_links: false,
+            region_transitions: false,
             segments: SegmentFormulation::BigM,
             gait: GaitEncoding::Matrix,
             first_swing: FirstSwing::FirstLeg,

@@ -35,7 +35,10 @@
 //! bounded by the reachable regions clipped to the reach box, so every big-M shrinks with them.
 //! Two families of valid rows come with it: `region_box[j]` (`Σ_r H_r x_r^lo ≤ x_j ≤ Σ_r H_r
 //! x_r^hi`, also y and z) and `height_link[j,r]` (`δ_j ≥ H_{j,r} − Σ_{r'} H_{j−n,r'}` over the
-//! previous step's regions whose heights can come within the S17 threshold of `r`'s).
+//! previous step's regions whose heights can come within the S17 threshold of `r`'s). An exact
+//! extended formulation, off by default (`ContactFormulation::region_transitions`,
+//! `contact/parts/transitions.rs`), adds one continuous `y[j,r',r]` per pair of regions a leg can
+//! step between, transport rows, `δ_j ≥ Σ_{apart} y` and per-pair displacement bounds.
 //!
 //! The model is declared by named parts ([`ContactParts`], `contact/parts/`): one per group of
 //! rows above, each replaceable.

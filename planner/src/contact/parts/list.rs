@@ -7,6 +7,7 @@ use super::gait::GaitPart;
 use super::objective::ObjectivePart;
 use super::regions::RegionPart;
 use super::terrain::{HeightLinkPart, TerrainPart};
+use super::transitions::RegionTransitionPart;
 use super::yaw::YawPart;
 use crate::contact::formulation::ContactFormulation;
 use crate::contact::input::PlanInput;
@@ -44,6 +45,9 @@ impl ContactParts {
             Arc::new(TerrainPart),
             Arc::new(HeightLinkPart {
                 enabled: fm.height_links,
+            }),
+            Arc::new(RegionTransitionPart {
+                enabled: fm.region_transitions,
             }),
             Arc::new(GaitPart::from_formulation(fm)),
             Arc::new(ObjectivePart),

@@ -20,6 +20,7 @@
 //! | `regions` | [`RegionPart`] | S13 (and the `region_box` valid rows); [`RegionHullPart`] is S13 in the convex-hull encoding, an exact alternative |
 //! | `terrain` | [`TerrainPart`] | S12, S17: `dz`, up/down indicators, `δ` |
 //! | `height_links` | [`HeightLinkPart`] | the `height_link` valid rows |
+//! | `region_transitions` | [`RegionTransitionPart`] | the region-transition extended formulation (off by default) |
 //! | `gait` | [`GaitPart`] | S14–S16, S18 and the terrain term of J₁ (matrix or patterns) |
 //! | `objective` | [`ObjectivePart`] | J₁: goal, relative, `q_t Σ t`, the terrain term; minimise |
 //!
@@ -36,6 +37,7 @@ mod objective;
 mod region_hull;
 mod regions;
 mod terrain;
+mod transitions;
 mod yaw;
 
 pub use super::gait_vars::GaitVars;
@@ -49,4 +51,5 @@ pub use objective::ObjectivePart;
 pub use region_hull::RegionHullPart;
 pub use regions::RegionPart;
 pub use terrain::{HeightLinkPart, TerrainPart};
+pub use transitions::RegionTransitionPart;
 pub use yaw::{YawGridFn, YawPart};

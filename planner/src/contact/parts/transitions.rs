@@ -1,0 +1,237 @@
+//! The `region_transitions` part: an extended formulation of the region changes of each leg
+//! (with region pruning; off by default, `ContactFormulation::region_transitions`).
+//!
+//! For a movable step `j` and the same leg's previous step `j − n`, with kept regions `R_j`,
+//! `R_{j−n}` and their clipped boxes `B_r = X_r × Y_r × Z_r` ([`StepReach::boxes`]), a
+//! continuous `y[j,r',r] ∈ [0, 1]` stands for the product `H_{j−n,r'} H_{j,r}` on every pair the
+//! robot can make in one step:
+//!
+//! - `|x_j − x_{j−n}|, |y_j − y_{j−n}| ≤ l + d` (S9 of step `j − n` and S10 of step `j` share
+//!   `r^nom_{j−n}`) and `|z_j − z_{j−n}| ≤ Δz_max` (S12), so a pair whose boxes are farther
+//!   apart on an axis gets no `y`;
+//! - transport rows `Σ_r y[j,r',r] = H_{j−n,r'}` and `Σ_{r'} y[j,r',r] = H_{j,r}`;
+//! - `δ_j ≥ Σ_{(r',r) apart} y[j,r',r]` over the pairs whose heights are farther apart than the
+//!   S17 threshold (the same test as `height_link`);
+//! - displacement rows per axis `a ∈ {x, y, z}`:
+//!   `Σ y·max(−D_a, lo_a(r) − hi_a(r')) ≤ a_j − a_{j−n} ≤ Σ y·min(D_a, hi_a(r) − lo_a(r'))`.
+//!
+//! At an integer point exactly one `y` is 1 (the pair taken), so every row holds: the rows are
+//! valid and the optimum is unchanged (test `region_transitions_keep_the_optimum`). They imply the
+//! `height_link` rows and are much tighter on many-region terrains, where fractional region
+//! binaries otherwise split a foot between "stay on this stone" and "step to the next one"
+//! without paying the height change; the price is one column per pair (solvers/BENCHMARKS.md,
+//! "Region transitions"). A side with one region uses its constant `H = 1` and needs no `y`.
+//! For the first block (previous foot fixed in the start stance) only the aggregated
+//! `δ_j ≥ Σ_{r apart from the start foot} H_{j,r}` is added. Like region pruning, whose boxes it
+//! uses, it assumes S9, S10 and S12 stay in the model (a customisation removing them must leave
+//! it off).
+
+use super::context::{missing, ContactContext, ContactPart};
+use crate::contact::reachability::{Interval, REACH_TOL};
+use crate::error::PlannerError;
+use modeling::{sum, LinExpr, LinearConstraint};
+
+/// The `region_transitions` rows (module docs); `enabled = false` declares nothing.
+pub struct RegionTransitionPart {
+    /// Whether to add the rows (the formulation's `region_transitions`).
+    pub enabled: bool,
+}
+
+/// One side of a step pair: each kept region's `H` (a binary, or the constant 1 for a single
+/// region) and its clipped box.
+struct Side {
+    h: Vec<LinExpr>,
+    boxes: Vec<[Interval; 3]>,
+}
+
+/// A named row of the part.
+type Row = (String, LinearConstraint);
+
+/// The thresholds of the rows: the S17 height threshold and the one-step limits per axis.
+struct Limits {
+    height: f64,
+    step: [f64; 3],
+}
+
+impl Limits {
+    fn apart(&self, a: Interval, b: Interval) -> bool {
+        a.lo - b.hi > self.height || b.lo - a.hi > self.height
+    }
+}
+
+impl ContactPart for RegionTransitionPart {
+    fn name(&self) -> &str {
+        "region_transitions"
+    }
+
+    fn declare(&self, cx: &mut ContactContext) -> Result<(), PlannerError> {
+        if !self.enabled || cx.reach.is_none() {
+            return Ok(());
+        }
+        let (s, robot) = (cx.input.settings, cx.input.robot);
+        let reach = robot.reach_half_side + robot.shape_half_side + REACH_TOL;
+        let lim = Limits {
+            height: s.height_threshold / s.height_scale + REACH_TOL,
+            step: [reach, reach, robot.max_step_height_change + REACH_TOL],
+        };
+        let n = cx.legs();
+        let mut rows: Vec<Row> = Vec::new();
+        for i in 0..cx.steps() {
+            let cur = side(cx, i)?;
+            if i < n {
+                rows.extend(first_block_row(cx, i, &cur, &lim)?);
+                continue;
+            }
+            let prev = side(cx, i - n)?;
+            if prev.h.len() < 2 && cur.h.len() < 2 {
+                continue;
+            }
+            let pairs: Vec<(usize, usize)> = (0..prev.h.len())
+                .flat_map(|a| (0..cur.h.len()).map(move |b| (a, b)))
+                .filter(|&(a, b)| {
+                    (0..3).all(|ax| gap(prev.boxes[a][ax], cur.boxes[b][ax]) <= lim.step[ax])
+                })
+                .collect();
+            let y = pair_columns(cx, i, &prev, &cur, &pairs)?;
+            rows.extend(pair_rows(cx, i, [&prev, &cur], &pairs, &y, &lim)?);
+        }
+        for (name, row) in rows {
+            cx.model.add_constraint(name, row)?;
+        }
+        Ok(())
+    }
+}
+
+/// The regions of movable step `i` as a [`Side`].
+fn side(cx: &ContactContext, i: usize) -> Result<Side, PlannerError> {
+    let rc = cx
+        .reachability()
+        .ok_or_else(|| missing("region_transitions", "the reachability", "reachability"))?;
+    let (vars, _) = cx.regions_of(i)?;
+    let h = if vars.is_empty() {
+        vec![LinExpr::constant(1.0)]
+    } else {
+        vars.iter().map(|&v| LinExpr::from(v)).collect()
+    };
+    let boxes = rc
+        .steps
+        .get(i)
+        .map(|st| st.boxes.clone())
+        .unwrap_or_default();
+    Ok(Side { h, boxes })
+}
+
+/// First block (the previous foot fixed in the start stance): `δ_j ≥ Σ_{r apart} H_{j,r}`.
+fn first_block_row(
+    cx: &ContactContext,
+    i: usize,
+    cur: &Side,
+    lim: &Limits,
+) -> Result<Option<Row>, PlannerError> {
+    if cur.h.len() < 2 {
+        return Ok(None);
+    }
+    let z0 = cx.input.start[i][2];
+    let start = Interval { lo: z0, hi: z0 };
+    let changed = sum((0..cur.h.len())
+        .filter(|&k| lim.apart(cur.boxes[k][2], start))
+        .map(|k| cur.h[k].clone()));
+    if changed.is_empty() {
+        return Ok(None);
+    }
+    let j = cx.legs() + i;
+    let row = (LinExpr::from(cx.delta(i)?) - changed).geq(0.0);
+    Ok(Some((format!("transition_delta[{j}]"), row)))
+}
+
+/// The `y` of every pair: new columns when both sides have binaries, else the other side's `H`.
+fn pair_columns(
+    cx: &mut ContactContext,
+    i: usize,
+    prev: &Side,
+    cur: &Side,
+    pairs: &[(usize, usize)],
+) -> Result<Vec<LinExpr>, PlannerError> {
+    let n = cx.legs();
+    if prev.h.len() < 2 {
+        return Ok(pairs.iter().map(|&(_, b)| cur.h[b].clone()).collect());
+    }
+    if cur.h.len() < 2 {
+        return Ok(pairs.iter().map(|&(a, _)| prev.h[a].clone()).collect());
+    }
+    let names: Vec<String> = pairs
+        .iter()
+        .map(|&(a, b)| {
+            format!(
+                "y[{},{},{}]",
+                n + i,
+                cx.region_ids[i - n][a],
+                cx.region_ids[i][b]
+            )
+        })
+        .collect();
+    let mut y = Vec::with_capacity(pairs.len());
+    for name in names {
+        y.push(LinExpr::from(cx.model.continuous(name, 0.0, 1.0)?));
+    }
+    Ok(y)
+}
+
+/// The transport rows (both sides with binaries), the δ row and the displacement rows of step
+/// `i` and its previous step (`sides = [previous, current]`).
+fn pair_rows(
+    cx: &ContactContext,
+    i: usize,
+    sides: [&Side; 2],
+    pairs: &[(usize, usize)],
+    y: &[LinExpr],
+    lim: &Limits,
+) -> Result<Vec<Row>, PlannerError> {
+    let [prev, cur] = sides;
+    let n = cx.legs();
+    let j = n + i;
+    let mut rows = Vec::new();
+    let flow = |pick: &dyn Fn(&(usize, usize)) -> bool| {
+        sum(pairs
+            .iter()
+            .zip(y)
+            .filter(|(p, _)| pick(p))
+            .map(|(_, e)| e.clone()))
+    };
+    if prev.h.len() >= 2 && cur.h.len() >= 2 {
+        for (a, h) in prev.h.iter().enumerate() {
+            let r = cx.region_ids[i - n][a];
+            let row = (flow(&|p| p.0 == a) - h.clone()).equals(0.0);
+            rows.push((format!("transition_from[{j},{r}]"), row));
+        }
+        for (b, h) in cur.h.iter().enumerate() {
+            let r = cx.region_ids[i][b];
+            let row = (flow(&|p| p.1 == b) - h.clone()).equals(0.0);
+            rows.push((format!("transition_to[{j},{r}]"), row));
+        }
+    }
+    let changed = flow(&|p| lim.apart(prev.boxes[p.0][2], cur.boxes[p.1][2]));
+    if !changed.is_empty() {
+        let row = (LinExpr::from(cx.delta(i)?) - changed).geq(0.0);
+        rows.push((format!("transition_delta[{j}]"), row));
+    }
+    let (now, before) = (cx.foot(j)?, cx.foot(j - n)?);
+    for (ax, tag) in ["x", "y", "z"].into_iter().enumerate() {
+        let step = now[ax].clone() - before[ax].clone();
+        let (mut lo, mut hi) = (LinExpr::new(), LinExpr::new());
+        for (&(a, b), e) in pairs.iter().zip(y) {
+            let (p, c) = (prev.boxes[a][ax], cur.boxes[b][ax]);
+            lo += e.clone() * (c.lo - p.hi).max(-lim.step[ax]);
+            hi += e.clone() * (c.hi - p.lo).min(lim.step[ax]);
+        }
+        let name = format!("transition_step[{j}].{tag}");
+        rows.push((format!("{name}.lo"), (step.clone() - lo).geq(0.0)));
+        rows.push((format!("{name}.hi"), (step - hi).leq(0.0)));
+    }
+    Ok(rows)
+}
+
+/// The distance between two intervals (0 when they meet).
+fn gap(a: Interval, b: Interval) -> f64 {
+    (b.lo - a.hi).max(a.lo - b.hi).max(0.0)
+}
