@@ -1689,6 +1689,42 @@ fn help_for_every_command() {
     strider(["--version"]).expect_code(0);
 }
 
+/// `--region-transitions` adds the exact region-transition rows: the plan on steps.json (one
+/// plan of 12 steps, LP/NLP branch-and-bound) passes `strider check`, has the default run's
+/// plan-0 optimum and more columns.
+#[test]
+fn region_transitions_flag_plans_the_same_optimum() {
+    let steps = scenario_path("steps");
+    let p = plan_and_check(
+        "region-transitions",
+        &steps,
+        &[
+            "--plans",
+            "1",
+            "--backend",
+            "lp-branch-and-bound",
+            "--region-transitions",
+        ],
+    );
+    p.plan.expect_code(0);
+    p.check.as_ref().expect("check ran").expect_code(0);
+    let (with, default) = (p.plan_value(), planned("steps").plan_value());
+    let (a, b) = (&with["contact_solves"][0], &default["contact_solves"][0]);
+    let (oa, ob) = (
+        a["objective"].as_f64().unwrap(),
+        b["objective"].as_f64().unwrap(),
+    );
+    assert!(
+        (oa - ob).abs() <= 2e-4 * ob.abs(),
+        "J1 with transitions {oa}, default {ob}"
+    );
+    let (va, vb) = (
+        a["variables"].as_u64().unwrap(),
+        b["variables"].as_u64().unwrap(),
+    );
+    assert!(va > vb, "variables: {va} with transitions, {vb} without");
+}
+
 #[test]
 fn closed_stdout_does_not_panic() {
     let (reader, writer) = std::io::pipe().expect("pipe");

@@ -106,6 +106,11 @@ pub struct SolveArgs {
     /// (leg 0 swings in phase 1), `free` adds nothing.
     #[arg(long, value_enum, default_value = "auto")]
     pub first_swing: FirstSwingArg,
+    /// Add the region-transition rows to stage 1 (exact; a much tighter root on many-region
+    /// terrains, fewer nodes; fastest with the branch-and-bound backends, not with outer
+    /// approximation; README "Region pruning").
+    #[arg(long)]
+    pub region_transitions: bool,
     /// ZMP baseline(s): the tracking QP of FORMULATION §5, the ZMP kept in the shrunk support
     /// polygon, or both (plan.json's `zmp_baseline`, and `zmp_support_polygon` for both).
     #[arg(long, value_enum, default_value = "tracking")]

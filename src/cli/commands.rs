@@ -48,6 +48,7 @@ pub fn formulation(solve: &SolveArgs) -> ContactFormulation {
             GaitArg::Patterns => GaitEncoding::Patterns,
         },
         first_swing: solve.first_swing.into(),
+        region_transitions: solve.region_transitions,
         ..ContactFormulation::default()
     }
 }
