@@ -370,7 +370,7 @@ impl Plan {
     }
 }
 
-fn formulation(gait_encoding: &str) -> PyResult<ContactFormulation> {
+fn formulation(gait_encoding: &str, region_transitions: bool) -> PyResult<ContactFormulation> {
     let gait = match gait_encoding {
         "auto" => GaitEncoding::Auto,
         "patterns" => GaitEncoding::Patterns,
@@ -383,6 +383,7 @@ fn formulation(gait_encoding: &str) -> PyResult<ContactFormulation> {
     };
     Ok(ContactFormulation {
         gait,
+        region_transitions,
         ..ContactFormulation::default()
     })
 }
@@ -391,7 +392,8 @@ fn formulation(gait_encoding: &str) -> PyResult<ContactFormulation> {
 /// with the GIL released.
 #[pyfunction]
 #[pyo3(signature = (scenario, backend = "outer-approximation", time_limit = None, rel_gap = None,
-    threads = 1, gait_encoding = "auto", allow_partial = false, verbose = false, zmp = "tracking"))]
+    threads = 1, gait_encoding = "auto", allow_partial = false, verbose = false, zmp = "tracking",
+    region_transitions = false))]
 #[allow(clippy::too_many_arguments)]
 fn plan(
     py: Python<'_>,
@@ -404,10 +406,11 @@ fn plan(
     allow_partial: bool,
     verbose: bool,
     zmp: &str,
+    region_transitions: bool,
 ) -> PyResult<Plan> {
     backend::check_name(backend)?;
     let options = backend::options(time_limit, rel_gap, threads, verbose)?;
-    let formulation = formulation(gait_encoding)?;
+    let formulation = formulation(gait_encoding, region_transitions)?;
     let zmp = match zmp {
         "tracking" => planner::ZmpBaselines::Tracking,
         "support-polygon" => planner::ZmpBaselines::SupportPolygon,
@@ -499,7 +502,7 @@ fn check(scenario: &Scenario, plan: &Plan) -> Vec<String> {
 /// `format` is `lp`, `mps` or `text` (the declared model and its lowered form).
 #[pyfunction]
 #[pyo3(signature = (scenario, stage = "contact", plan_index = 0, format = "text",
-    backend = "outer-approximation", gait_encoding = "auto"))]
+    backend = "outer-approximation", gait_encoding = "auto", region_transitions = false))]
 fn export(
     py: Python<'_>,
     scenario: &Scenario,
@@ -508,9 +511,10 @@ fn export(
     format: &str,
     backend: &str,
     gait_encoding: &str,
+    region_transitions: bool,
 ) -> PyResult<String> {
     backend::check_name(backend)?;
-    let formulation = formulation(gait_encoding)?;
+    let formulation = formulation(gait_encoding, region_transitions)?;
     if !matches!(stage, "contact" | "motion") {
         return Err(PyValueError::new_err(format!(
             "stage: {stage:?}; expected \"contact\" or \"motion\""

@@ -181,3 +181,17 @@ def test_terrain_from_heightmap_bad_input_raises():
         strider.terrain_from_heightmap(np.full((20, 20), np.nan), 0.01)
     with pytest.raises(TypeError):
         strider.terrain_from_heightmap(np.zeros(10), 0.01)
+
+
+def test_region_transitions_are_exact(scenarios):
+    # The exact region-transition rows (README "Many regions"): more rows, the same stage-1 optimum.
+    s = strider.Scenario.from_file(str(scenarios / "steps.json")).with_horizon(8, 1)
+    plain = strider.export(s, "contact", 0, "lp")
+    strong = strider.export(s, "contact", 0, "lp", region_transitions=True)
+    assert "transition_" not in plain
+    assert "transition_delta" in strong and "transition_step" in strong
+    a = strider.plan(s, backend="lp-branch-and-bound")
+    b = strider.plan(s, backend="lp-branch-and-bound", region_transitions=True)
+    assert strider.check(s, b) == []
+    ja, jb = a.contact_objectives[0], b.contact_objectives[0]
+    assert abs(ja - jb) <= 2e-4 * abs(ja), (ja, jb)
