@@ -503,6 +503,7 @@ fn check(scenario: &Scenario, plan: &Plan) -> Vec<String> {
 #[pyfunction]
 #[pyo3(signature = (scenario, stage = "contact", plan_index = 0, format = "text",
     backend = "outer-approximation", gait_encoding = "auto", region_transitions = false))]
+#[allow(clippy::too_many_arguments)]
 fn export(
     py: Python<'_>,
     scenario: &Scenario,
