@@ -172,3 +172,54 @@ fn the_convex_hull_regions_give_the_big_m_optimum() {
         );
     }
 }
+
+/// A `regions` part that declares a binary for every region of the map, ignoring the pruned
+/// lists (and no rows): enough to show a layout the transition rows cannot use.
+struct EveryRegionBinaries;
+
+impl ContactPart for EveryRegionBinaries {
+    fn name(&self) -> &str {
+        "regions"
+    }
+    fn declare(&self, cx: &mut ContactContext) -> Result<(), PlannerError> {
+        let (n, count) = (cx.legs(), cx.input.regions.len());
+        let mut vars = Vec::new();
+        for i in 0..cx.steps() {
+            let h = (0..count)
+                .map(|r| cx.model.binary(format!("H[{},{r}]", n + i)))
+                .collect::<Result<Vec<_>, _>>()?;
+            vars.push(h);
+        }
+        let ids = vec![(0..count).collect(); cx.steps()];
+        cx.set_regions(vars, ids);
+        Ok(())
+    }
+}
+
+/// The region-transition rows refuse region binaries that are not the pruned lists: an error
+/// naming the part and the step, not a panic or silently misplaced rows.
+#[test]
+fn region_transitions_reject_a_foreign_region_layout() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../scenarios/tilted.json");
+    let mut s = Scenario::from_file(path).unwrap();
+    s.set_horizon(Horizon { steps: 8, plans: 1 }).unwrap();
+    let fm = planner::contact::ContactFormulation {
+        region_transitions: true,
+        height_links: false,
+        ..Default::default()
+    };
+    let parts = ContactParts::from_formulation(&fm)
+        .replace("regions", EveryRegionBinaries)
+        .unwrap();
+    let bnb = solvers::BranchAndBound::lp_nlp();
+    let mut input = ContactPlanner::new(&bnb).first_input(&s);
+    input.formulation = fm;
+    let msg = match parts.build(&input) {
+        Ok(_) => panic!("a foreign layout was accepted"),
+        Err(e) => e.to_string(),
+    };
+    assert!(
+        msg.contains("region_transitions") && msg.contains("movable step 0"),
+        "{msg}"
+    );
+}

@@ -415,3 +415,51 @@ fn region_transitions_keep_the_optimum() {
         }
     }
 }
+
+/// The transition rows imply the `height_link` rows: with the links off and the transitions on,
+/// steps.json (steps with one region next to steps with two, heights apart) and a stone grid keep
+/// the default optimum, including the steps where one side has a single region.
+#[test]
+fn region_transitions_replace_the_height_links() {
+    let oa = solvers::OuterApproximation::new();
+    let mut steps = scenario("steps");
+    steps
+        .set_horizon(Horizon {
+            steps: 12,
+            plans: 1,
+        })
+        .expect("horizon");
+    for s in [steps, stone_grid(&ROWS_2, 20, 4, 8, 1)] {
+        let mut input = ContactPlanner::new(&oa).first_input(&s);
+        let gap = s.contact().mip_gap;
+        input.formulation = ContactFormulation::default();
+        let plain = ContactModel::build(&input).expect("default model");
+        input.formulation = ContactFormulation {
+            region_transitions: true,
+            height_links: false,
+            ..ContactFormulation::default()
+        };
+        let strong = ContactModel::build(&input).expect("transitions model");
+        let dump = strong.model.dump();
+        assert!(
+            !dump.contains("height_link["),
+            "{}: links still declared",
+            s.name()
+        );
+        let (sp, ss) = (solve(&plain, &oa, gap), solve(&strong, &oa, gap));
+        let rel = (sp.objective - ss.objective).abs() / sp.objective.abs().max(1.0);
+        assert!(
+            rel <= 1e-6,
+            "{}: {} vs {}",
+            s.name(),
+            sp.objective,
+            ss.objective
+        );
+        let (rp, rs) = (root_bound(&plain), root_bound(&strong));
+        assert!(
+            rs >= rp - 1e-6 * rp.abs().max(1.0),
+            "{}: root {rs} < {rp}",
+            s.name()
+        );
+    }
+}

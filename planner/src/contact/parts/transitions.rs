@@ -12,7 +12,8 @@
 //! - transport rows `Σ_r y[j,r',r] = H_{j−n,r'}` and `Σ_{r'} y[j,r',r] = H_{j,r}`;
 //! - `δ_j ≥ Σ_{(r',r) apart} y[j,r',r]` over the pairs whose heights are farther apart than the
 //!   S17 threshold (the same test as `height_link`);
-//! - displacement rows per axis `a ∈ {x, y, z}`:
+//! - displacement rows per axis `a ∈ {x, y, z}`, with the one-step limits `D_x = D_y = l + d`
+//!   and `D_z = Δz_max`:
 //!   `Σ y·max(−D_a, lo_a(r) − hi_a(r')) ≤ a_j − a_{j−n} ≤ Σ y·min(D_a, hi_a(r) − lo_a(r'))`.
 //!
 //! At an integer point exactly one `y` is 1 (the pair taken), so every row holds: the rows are
@@ -20,11 +21,19 @@
 //! `height_link` rows and are much tighter on many-region terrains, where fractional region
 //! binaries otherwise split a foot between "stay on this stone" and "step to the next one"
 //! without paying the height change; the price is one column per pair (solvers/BENCHMARKS.md,
-//! "Region transitions"). A side with one region uses its constant `H = 1` and needs no `y`.
-//! For the first block (previous foot fixed in the start stance) only the aggregated
-//! `δ_j ≥ Σ_{r apart from the start foot} H_{j,r}` is added. Like region pruning, whose boxes it
-//! uses, it assumes S9, S10 and S12 stay in the model (a customisation removing them must leave
-//! it off).
+//! "Region transitions").
+//!
+//! A side with one region has the constant `H = 1`, so its pairs need no column (`y` is the other
+//! side's `H`), and the other side's regions that pair with nothing get `H = 0`
+//! (`transition_unreachable`); when both sides have one region only the δ row remains (`δ_j ≥ 1`
+//! when they are apart). For the first block (previous foot fixed in the start stance) the
+//! aggregated `δ_j ≥ Σ_{r apart from the start foot} H_{j,r}` is added, with no displacement rows
+//! (S9 does not hold for the start stance; the step's bounds already give them). A step pair with
+//! no admissible pair at all gets no rows: the model's own S9/S10 rows make it infeasible.
+//!
+//! Like region pruning, whose boxes it uses, the part assumes S7 and S9–S12 stay in the model (a
+//! customisation removing them must leave it off), and a `regions` part that declares the region
+//! binaries of the pruned lists; any other layout is an error naming the step, never a panic.
 
 use super::context::{missing, ContactContext, ContactPart};
 use crate::contact::reachability::{Interval, REACH_TOL};
@@ -83,15 +92,15 @@ impl ContactPart for RegionTransitionPart {
                 continue;
             }
             let prev = side(cx, i - n)?;
-            if prev.h.len() < 2 && cur.h.len() < 2 {
-                continue;
-            }
             let pairs: Vec<(usize, usize)> = (0..prev.h.len())
                 .flat_map(|a| (0..cur.h.len()).map(move |b| (a, b)))
                 .filter(|&(a, b)| {
                     (0..3).all(|ax| gap(prev.boxes[a][ax], cur.boxes[b][ax]) <= lim.step[ax])
                 })
                 .collect();
+            if pairs.is_empty() {
+                continue;
+            }
             let y = pair_columns(cx, i, &prev, &cur, &pairs)?;
             rows.extend(pair_rows(cx, i, [&prev, &cur], &pairs, &y, &lim)?);
         }
@@ -107,18 +116,35 @@ fn side(cx: &ContactContext, i: usize) -> Result<Side, PlannerError> {
     let rc = cx
         .reachability()
         .ok_or_else(|| missing("region_transitions", "the reachability", "reachability"))?;
-    let (vars, _) = cx.regions_of(i)?;
+    let (vars, ids) = cx.regions_of(i)?;
+    let layout = |message: String| PlannerError::InvalidField {
+        field: "formulation".into(),
+        message: format!(
+            "part `region_transitions`, movable step {i}: {message}; it needs the region \
+             binaries of the pruned region lists (the standard `regions` or `RegionHullPart`)"
+        ),
+    };
+    let st = rc
+        .steps
+        .get(i)
+        .ok_or_else(|| layout("the reachability has no entry for it".into()))?;
+    let binaries_fit = vars.len() == ids.len() || (vars.is_empty() && ids.len() == 1);
+    if st.regions != ids || st.boxes.len() != ids.len() || !binaries_fit {
+        return Err(layout(format!(
+            "{} binaries for the regions {ids:?}, reachability keeps {:?}",
+            vars.len(),
+            st.regions
+        )));
+    }
     let h = if vars.is_empty() {
         vec![LinExpr::constant(1.0)]
     } else {
         vars.iter().map(|&v| LinExpr::from(v)).collect()
     };
-    let boxes = rc
-        .steps
-        .get(i)
-        .map(|st| st.boxes.clone())
-        .unwrap_or_default();
-    Ok(Side { h, boxes })
+    Ok(Side {
+        h,
+        boxes: st.boxes.clone(),
+    })
 }
 
 /// First block (the previous foot fixed in the start stance): `δ_j ≥ Σ_{r apart} H_{j,r}`.
@@ -128,17 +154,15 @@ fn first_block_row(
     cur: &Side,
     lim: &Limits,
 ) -> Result<Option<Row>, PlannerError> {
-    if cur.h.len() < 2 {
-        return Ok(None);
-    }
     let z0 = cx.input.start[i][2];
     let start = Interval { lo: z0, hi: z0 };
-    let changed = sum((0..cur.h.len())
+    let apart: Vec<usize> = (0..cur.h.len())
         .filter(|&k| lim.apart(cur.boxes[k][2], start))
-        .map(|k| cur.h[k].clone()));
-    if changed.is_empty() {
+        .collect();
+    if apart.is_empty() {
         return Ok(None);
     }
+    let changed = sum(apart.into_iter().map(|k| cur.h[k].clone()));
     let j = cx.legs() + i;
     let row = (LinExpr::from(cx.delta(i)?) - changed).geq(0.0);
     Ok(Some((format!("transition_delta[{j}]"), row)))
@@ -198,7 +222,8 @@ fn pair_rows(
             .filter(|(p, _)| pick(p))
             .map(|(_, e)| e.clone()))
     };
-    if prev.h.len() >= 2 && cur.h.len() >= 2 {
+    let (multi_prev, multi_cur) = (prev.h.len() >= 2, cur.h.len() >= 2);
+    if multi_prev && multi_cur {
         for (a, h) in prev.h.iter().enumerate() {
             let r = cx.region_ids[i - n][a];
             let row = (flow(&|p| p.0 == a) - h.clone()).equals(0.0);
@@ -209,11 +234,27 @@ fn pair_rows(
             let row = (flow(&|p| p.1 == b) - h.clone()).equals(0.0);
             rows.push((format!("transition_to[{j},{r}]"), row));
         }
+    } else if multi_prev || multi_cur {
+        // The single side's H is 1: a region of the other side that pairs with nothing is out.
+        let (other, ids, of) = if multi_prev {
+            (prev, &cx.region_ids[i - n], 0)
+        } else {
+            (cur, &cx.region_ids[i], 1)
+        };
+        for (k, h) in other.h.iter().enumerate() {
+            if !pairs.iter().any(|p| [p.0, p.1][of] == k) {
+                let row = h.clone().equals(0.0);
+                rows.push((format!("transition_unreachable[{j},{}]", ids[k]), row));
+            }
+        }
     }
-    let changed = flow(&|p| lim.apart(prev.boxes[p.0][2], cur.boxes[p.1][2]));
-    if !changed.is_empty() {
-        let row = (LinExpr::from(cx.delta(i)?) - changed).geq(0.0);
+    let apart = |p: &(usize, usize)| lim.apart(prev.boxes[p.0][2], cur.boxes[p.1][2]);
+    if pairs.iter().any(apart) {
+        let row = (LinExpr::from(cx.delta(i)?) - flow(&apart)).geq(0.0);
         rows.push((format!("transition_delta[{j}]"), row));
+    }
+    if !multi_prev && !multi_cur {
+        return Ok(rows);
     }
     let (now, before) = (cx.foot(j)?, cx.foot(j - n)?);
     for (ax, tag) in ["x", "y", "z"].into_iter().enumerate() {
