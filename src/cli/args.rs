@@ -108,7 +108,7 @@ pub struct SolveArgs {
     pub first_swing: FirstSwingArg,
     /// Add the region-transition rows to stage 1 (exact; a much tighter root on many-region
     /// terrains, fewer nodes; fastest with the branch-and-bound backends, not with outer
-    /// approximation; README "Region pruning").
+    /// approximation; README "Many regions").
     #[arg(long)]
     pub region_transitions: bool,
     /// ZMP baseline(s): the tracking QP of FORMULATION §5, the ZMP kept in the shrunk support
