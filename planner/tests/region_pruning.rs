@@ -191,12 +191,7 @@ fn pruning_keeps_the_optimum_on_stone_grids() {
 
 #[test]
 fn pruning_keeps_the_steps_plan0_optimum() {
-    let mut s = scenario("steps");
-    s.set_horizon(Horizon {
-        steps: 12,
-        plans: 1,
-    })
-    .expect("horizon");
+    let s = steps_plan0();
     let oa = solvers::OuterApproximation::new();
     let res = compare(&s, &oa);
     assert!((res[0].0 - 2971.31).abs() < 0.01, "J1 = {}", res[0].0);
@@ -347,12 +342,8 @@ fn root_bound(cm: &ContactModel) -> f64 {
     }
 }
 
-/// The region-transition formulation is exact (same optimum as the default on every plan of
-/// two grids and steps.json plan 0, each solution checked in its own model) and its root
-/// relaxation is never weaker; on the grids it is much stronger.
-#[test]
-fn region_transitions_keep_the_optimum() {
-    let oa = solvers::OuterApproximation::new();
+/// steps.json with one plan of 12 movable steps.
+fn steps_plan0() -> Scenario {
     let mut steps = scenario("steps");
     steps
         .set_horizon(Horizon {
@@ -360,57 +351,70 @@ fn region_transitions_keep_the_optimum() {
             plans: 1,
         })
         .expect("horizon");
+    steps
+}
+
+/// One plan's default and `strong` models from `input`, solved and relaxed: asserts the same
+/// optimum (each solution checked in its own model) and a root at least the default's; returns
+/// (default solution, default root, strong root, added columns).
+fn same_optimum(
+    input: &mut PlanInput,
+    strong: ContactFormulation,
+    label: &str,
+) -> (Solution, f64, f64, usize) {
+    let oa = solvers::OuterApproximation::new();
+    let gap = input.settings.mip_gap;
+    input.formulation = ContactFormulation::default();
+    let plain = ContactModel::build(input).expect("default model");
+    input.formulation = strong;
+    let model = ContactModel::build(input).expect("strong model");
+    let added = model.model.num_vars() - plain.model.num_vars();
+    let (sp, ss) = (solve(&plain, &oa, gap), solve(&model, &oa, gap));
+    let (rp, rs) = (root_bound(&plain), root_bound(&model));
+    eprintln!(
+        "{label}: J1 {:.6} / {:.6}, root {rp:.4} / {rs:.4}, nodes {} / {}, +{added} columns",
+        sp.objective, ss.objective, sp.stats.nodes, ss.stats.nodes
+    );
+    let rel = (sp.objective - ss.objective).abs() / sp.objective.abs().max(1.0);
+    assert!(rel <= 1e-6, "{label}: {} vs {}", sp.objective, ss.objective);
+    assert!(
+        rs >= rp - 1e-6 * rp.abs().max(1.0),
+        "{label}: root {rs} < {rp}"
+    );
+    input.formulation = ContactFormulation::default();
+    (sp, rp, rs, added)
+}
+
+/// The region-transition formulation is exact (same optimum as the default on every plan of
+/// two grids and steps.json plan 0) and its root relaxation is never weaker; on the grids it is
+/// much stronger.
+#[test]
+fn region_transitions_keep_the_optimum() {
+    let oa = solvers::OuterApproximation::new();
     let cases = [
         (stone_grid(&ROWS_2, 20, 1, 8, 2), true),
         (stone_grid(&ROWS_4, 20, 2, 8, 1), true),
-        (steps, false),
+        (steps_plan0(), false),
     ];
+    let strong = ContactFormulation {
+        region_transitions: true,
+        ..ContactFormulation::default()
+    };
     for (s, grid) in cases {
-        let planner = ContactPlanner::new(&oa);
-        let mut input = planner.first_input(&s);
-        let gap = s.contact().mip_gap;
+        let mut input = ContactPlanner::new(&oa).first_input(&s);
         for k in 0..s.horizon().plans {
-            input.formulation = ContactFormulation::default();
-            let plain = ContactModel::build(&input).expect("default model");
-            input.formulation = ContactFormulation {
-                region_transitions: true,
-                ..ContactFormulation::default()
-            };
-            let strong = ContactModel::build(&input).expect("transitions model");
-            let added = strong.model.num_vars() - plain.model.num_vars();
-            let (sp, ss) = (solve(&plain, &oa, gap), solve(&strong, &oa, gap));
-            let (rp, rs) = (root_bound(&plain), root_bound(&strong));
-            eprintln!(
-                "{} plan {k}: J1 {:.6} / {:.6}, root {rp:.4} / {rs:.4}, nodes {} / {}, +{added} columns",
-                s.name(),
-                sp.objective,
-                ss.objective,
-                sp.stats.nodes,
-                ss.stats.nodes
-            );
-            let rel = (sp.objective - ss.objective).abs() / sp.objective.abs().max(1.0);
-            assert!(
-                rel <= 1e-6,
-                "{} plan {k}: {} vs {}",
-                s.name(),
-                sp.objective,
-                ss.objective
-            );
-            assert!(
-                rs >= rp - 1e-6 * rp.abs().max(1.0),
-                "{} plan {k}: root {rs} < {rp}",
-                s.name()
-            );
+            let label = format!("{} plan {k}", s.name());
+            let (sp, rp, rs, added) = same_optimum(&mut input, strong, &label);
             if grid {
-                // At least a fifth of the root gap closes on the grids (measured: 35-45 %).
+                // At least a fifth of the root gap closes on the grids (measured: 65-74 %).
                 assert!(
                     rs - rp >= 0.2 * (sp.objective - rp),
-                    "{} plan {k}: root {rp} -> {rs}, optimum {}",
-                    s.name(),
+                    "{label}: root {rp} -> {rs}, optimum {}",
                     sp.objective
                 );
-                assert!(added > 0, "{}: no transition columns", s.name());
+                assert!(added > 0, "{label}: no transition columns");
             }
+            let plain = ContactModel::build(&input).expect("default model");
             advance(&mut input, &plain, &sp);
         }
     }
@@ -418,48 +422,25 @@ fn region_transitions_keep_the_optimum() {
 
 /// The transition rows imply the `height_link` rows: with the links off and the transitions on,
 /// steps.json (steps with one region next to steps with two, heights apart) and a stone grid keep
-/// the default optimum, including the steps where one side has a single region.
+/// the default optimum and a root at least the default's, including the steps where one side
+/// has a single region.
 #[test]
 fn region_transitions_replace_the_height_links() {
     let oa = solvers::OuterApproximation::new();
-    let mut steps = scenario("steps");
-    steps
-        .set_horizon(Horizon {
-            steps: 12,
-            plans: 1,
-        })
-        .expect("horizon");
-    for s in [steps, stone_grid(&ROWS_2, 20, 4, 8, 1)] {
+    let strong = ContactFormulation {
+        region_transitions: true,
+        height_links: false,
+        ..ContactFormulation::default()
+    };
+    for s in [steps_plan0(), stone_grid(&ROWS_2, 20, 4, 8, 1)] {
         let mut input = ContactPlanner::new(&oa).first_input(&s);
-        let gap = s.contact().mip_gap;
-        input.formulation = ContactFormulation::default();
-        let plain = ContactModel::build(&input).expect("default model");
-        input.formulation = ContactFormulation {
-            region_transitions: true,
-            height_links: false,
-            ..ContactFormulation::default()
-        };
-        let strong = ContactModel::build(&input).expect("transitions model");
-        let dump = strong.model.dump();
+        input.formulation = strong;
+        let dump = ContactModel::build(&input).expect("model").model.dump();
         assert!(
             !dump.contains("height_link["),
             "{}: links still declared",
             s.name()
         );
-        let (sp, ss) = (solve(&plain, &oa, gap), solve(&strong, &oa, gap));
-        let rel = (sp.objective - ss.objective).abs() / sp.objective.abs().max(1.0);
-        assert!(
-            rel <= 1e-6,
-            "{}: {} vs {}",
-            s.name(),
-            sp.objective,
-            ss.objective
-        );
-        let (rp, rs) = (root_bound(&plain), root_bound(&strong));
-        assert!(
-            rs >= rp - 1e-6 * rp.abs().max(1.0),
-            "{}: root {rs} < {rp}",
-            s.name()
-        );
+        same_optimum(&mut input, strong, s.name());
     }
 }
