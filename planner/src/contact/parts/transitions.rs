@@ -2,7 +2,7 @@
 //! (with region pruning; off by default, `ContactFormulation::region_transitions`).
 //!
 //! For a movable step `j` and the same leg's previous step `j − n`, with kept regions `R_j`,
-//! `R_{j−n}` and their clipped boxes `B_r = X_r × Y_r × Z_r` ([`StepReach::boxes`]), a
+//! `R_{j−n}` and their clipped boxes `B_r = X_r × Y_r × Z_r` ([`StepReach::boxes`](crate::contact::StepReach::boxes)), a
 //! continuous `y[j,r',r] ∈ [0, 1]` stands for the product `H_{j−n,r'} H_{j,r}` on every pair the
 //! robot can make in one step:
 //!
