@@ -104,6 +104,10 @@ impl Interval {
     pub fn width(&self) -> f64 {
         self.hi - self.lo
     }
+    /// The distance between two intervals (0 when they meet).
+    pub fn gap(&self, o: Interval) -> f64 {
+        (o.lo - self.hi).max(self.lo - o.hi).max(0.0)
+    }
 }
 
 /// The bounding box `[x, y, z]` of `points` (empty intervals, `lo = +∞`, without points).

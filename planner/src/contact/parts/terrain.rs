@@ -5,7 +5,15 @@
 use super::context::{ContactContext, ContactPart};
 use crate::contact::reachability::{Interval, REACH_TOL};
 use crate::error::PlannerError;
+use crate::scenario::settings::ContactSettings;
 use modeling::{sum, Activation, LinExpr};
+
+/// Two height intervals farther apart than this (`γ_z / κ`, widened by [`REACH_TOL`]) change
+/// height by more than the S17 threshold wherever the feet are in them, so `δ = 1`: the test of
+/// the `height_link` and `region_transitions` rows.
+pub(super) fn heights_apart_beyond(s: &ContactSettings) -> f64 {
+    s.height_threshold / s.height_scale + REACH_TOL
+}
 
 /// S12 (`dz[j] = z_j − z_{j−n}` within the step height limit and the height ranges) and S17
 /// (`up`, `down` by implications on `κ·dz ≷ ±γ_z`, `δ = up + down`).
@@ -109,8 +117,8 @@ impl ContactPart for HeightLinkPart {
         };
         let s = cx.input.settings;
         let n = cx.legs();
-        let thr = s.height_threshold / s.height_scale + REACH_TOL;
-        let apart = |a: Interval, b: Interval| a.lo - b.hi > thr || b.lo - a.hi > thr;
+        let thr = heights_apart_beyond(s);
+        let apart = |a: Interval, b: Interval| a.gap(b) > thr;
         // H of movable step i's k-th region: its binary, or the constant 1 for a single region.
         let h_of = |i: usize, k: usize| -> LinExpr {
             match cx.region[i].get(k) {

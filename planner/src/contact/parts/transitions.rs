@@ -35,8 +35,9 @@
 //! customisation removing them must leave it off), and a `regions` part that declares the region
 //! binaries of the pruned lists; any other layout is an error naming the step, never a panic.
 
-use super::context::{missing, ContactContext, ContactPart};
-use crate::contact::reachability::{Interval, REACH_TOL};
+use super::context::{ContactContext, ContactPart};
+use super::terrain::heights_apart_beyond;
+use crate::contact::reachability::{Interval, Reachability, REACH_TOL};
 use crate::error::PlannerError;
 use modeling::{sum, LinExpr, LinearConstraint};
 
@@ -64,7 +65,7 @@ struct Limits {
 
 impl Limits {
     fn apart(&self, a: Interval, b: Interval) -> bool {
-        a.lo - b.hi > self.height || b.lo - a.hi > self.height
+        a.gap(b) > self.height
     }
 }
 
@@ -74,35 +75,37 @@ impl ContactPart for RegionTransitionPart {
     }
 
     fn declare(&self, cx: &mut ContactContext) -> Result<(), PlannerError> {
-        if !self.enabled || cx.reach.is_none() {
+        let Some(rc) = cx.reach.as_ref().filter(|_| self.enabled) else {
             return Ok(());
-        }
-        let (s, robot) = (cx.input.settings, cx.input.robot);
+        };
+        let sides = (0..cx.steps())
+            .map(|i| side(cx, rc, i))
+            .collect::<Result<Vec<_>, _>>()?;
+        let robot = cx.input.robot;
         let reach = robot.reach_half_side + robot.shape_half_side + REACH_TOL;
         let lim = Limits {
-            height: s.height_threshold / s.height_scale + REACH_TOL,
+            height: heights_apart_beyond(cx.input.settings),
             step: [reach, reach, robot.max_step_height_change + REACH_TOL],
         };
         let n = cx.legs();
         let mut rows: Vec<Row> = Vec::new();
-        for i in 0..cx.steps() {
-            let cur = side(cx, i)?;
+        for (i, cur) in sides.iter().enumerate() {
             if i < n {
-                rows.extend(first_block_row(cx, i, &cur, &lim)?);
+                rows.extend(first_block_row(cx, i, cur, &lim)?);
                 continue;
             }
-            let prev = side(cx, i - n)?;
+            let prev = &sides[i - n];
             let pairs: Vec<(usize, usize)> = (0..prev.h.len())
                 .flat_map(|a| (0..cur.h.len()).map(move |b| (a, b)))
                 .filter(|&(a, b)| {
-                    (0..3).all(|ax| gap(prev.boxes[a][ax], cur.boxes[b][ax]) <= lim.step[ax])
+                    (0..3).all(|ax| prev.boxes[a][ax].gap(cur.boxes[b][ax]) <= lim.step[ax])
                 })
                 .collect();
             if pairs.is_empty() {
                 continue;
             }
-            let y = pair_columns(cx, i, &prev, &cur, &pairs)?;
-            rows.extend(pair_rows(cx, i, [&prev, &cur], &pairs, &y, &lim)?);
+            let y = pair_columns(cx, i, prev, cur, &pairs)?;
+            rows.extend(pair_rows(cx, i, [prev, cur], &pairs, &y, &lim)?);
         }
         for (name, row) in rows {
             cx.model.add_constraint(name, row)?;
@@ -112,10 +115,7 @@ impl ContactPart for RegionTransitionPart {
 }
 
 /// The regions of movable step `i` as a [`Side`].
-fn side(cx: &ContactContext, i: usize) -> Result<Side, PlannerError> {
-    let rc = cx
-        .reachability()
-        .ok_or_else(|| missing("region_transitions", "the reachability", "reachability"))?;
+fn side(cx: &ContactContext, rc: &Reachability, i: usize) -> Result<Side, PlannerError> {
     let (vars, ids) = cx.regions_of(i)?;
     let layout = |message: String| PlannerError::InvalidField {
         field: "formulation".into(),
@@ -270,9 +270,4 @@ fn pair_rows(
         rows.push((format!("{name}.hi"), (step - hi).leq(0.0)));
     }
     Ok(rows)
-}
-
-/// The distance between two intervals (0 when they meet).
-fn gap(a: Interval, b: Interval) -> f64 {
-    (b.lo - a.hi).max(a.lo - b.hi).max(0.0)
 }
