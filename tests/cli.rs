@@ -418,7 +418,8 @@ fn check_accepts_plan_of_tilted() {
     assert_check_accepts("tilted");
 }
 
-/// The two stage-1 backends reach the same optimum on flat with 8 steps.
+/// The default stage-1 backend (`auto`: LP/NLP branch-and-bound on a model without region
+/// binaries) and branch-and-bound on Clarabel reach the same optimum on flat with 8 steps.
 #[test]
 fn backends_agree_on_flat_8_steps() {
     let flat = scenario_path("flat");
@@ -433,7 +434,7 @@ fn backends_agree_on_flat_8_steps() {
         p.check.as_ref().expect("check ran").expect_code(0);
     }
     let (a, b) = (default.plan_value(), bnb.plan_value());
-    assert_eq!(a["contact_solves"][0]["backend"], "outer-approximation");
+    assert_eq!(a["contact_solves"][0]["backend"], "lp-branch-and-bound");
     assert_eq!(b["contact_solves"][0]["backend"], "branch-and-bound");
     let sa = a["contact_solves"].as_array().unwrap();
     let sb = b["contact_solves"].as_array().unwrap();
@@ -446,7 +447,7 @@ fn backends_agree_on_flat_8_steps() {
         );
         assert!(
             (ox - oy).abs() <= 1e-4 * ox.abs().max(oy.abs()).max(1.0),
-            "stage-1 objectives differ: outer-approximation {ox}, branch-and-bound {oy}"
+            "stage-1 objectives differ: auto (lp-branch-and-bound) {ox}, branch-and-bound {oy}"
         );
         assert_eq!(x["status"], "optimal");
         assert_eq!(y["status"], "optimal");

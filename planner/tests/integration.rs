@@ -10,6 +10,7 @@ mod contact_parts;
 mod contact_plans;
 mod cwc_stances;
 mod degenerate;
+mod engine_choice;
 mod first_swing;
 mod generate;
 mod hexapod;

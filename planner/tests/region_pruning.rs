@@ -9,7 +9,7 @@ use planner::error::PlannerError;
 use planner::scenario::{Horizon, Region, Scenario};
 use serde_json::json;
 
-fn scenario(name: &str) -> Scenario {
+pub(crate) fn scenario(name: &str) -> Scenario {
     let path = format!("{}/../scenarios/{name}.json", env!("CARGO_MANIFEST_DIR"));
     match Scenario::from_file(&path) {
         Ok(s) => s,
@@ -32,7 +32,13 @@ impl Mix {
 
 /// A grid of 0.05 m square stones at 0.07 m pitch over the steps.json corridor: `cols` columns
 /// from x = −0.14 and one row per entry of `rows` (y of the row), heights jittered in [0, 1 cm].
-fn stone_grid(rows: &[f64], cols: usize, seed: u64, steps: usize, plans: usize) -> Scenario {
+pub(crate) fn stone_grid(
+    rows: &[f64],
+    cols: usize,
+    seed: u64,
+    steps: usize,
+    plans: usize,
+) -> Scenario {
     let mut rng = Mix(seed);
     let mut regions = Vec::new();
     for k in 0..cols {
@@ -62,9 +68,9 @@ fn stone_grid(rows: &[f64], cols: usize, seed: u64, steps: usize, plans: usize) 
     }
 }
 
-const ROWS_2: [f64; 2] = [-0.07, 0.07];
+pub(crate) const ROWS_2: [f64; 2] = [-0.07, 0.07];
 const ROWS_4: [f64; 4] = [-0.14, -0.07, 0.07, 0.14];
-const ROWS_8: [f64; 8] = [-0.28, -0.21, -0.14, -0.07, 0.07, 0.14, 0.21, 0.28];
+pub(crate) const ROWS_8: [f64; 8] = [-0.28, -0.21, -0.14, -0.07, 0.07, 0.14, 0.21, 0.28];
 
 fn formulation(pruning: bool) -> ContactFormulation {
     ContactFormulation {
@@ -343,7 +349,7 @@ fn root_bound(cm: &ContactModel) -> f64 {
 }
 
 /// steps.json with one plan of 12 movable steps.
-fn steps_plan0() -> Scenario {
+pub(crate) fn steps_plan0() -> Scenario {
     let mut steps = scenario("steps");
     steps
         .set_horizon(Horizon {

@@ -6,7 +6,8 @@ use pyo3::PyResult;
 use std::time::Duration;
 
 /// The backend names `solve(backend=...)` and `plan(backend=...)` accept.
-pub(crate) const NAMES: [&str; 7] = [
+pub(crate) const NAMES: [&str; 8] = [
+    "auto",
     "highs",
     "clarabel",
     "branch-and-bound",
@@ -19,6 +20,11 @@ pub(crate) const NAMES: [&str; 7] = [
 /// A backend by name; the error lists the names.
 pub(crate) fn make(name: &str) -> Result<Box<dyn Solver>, String> {
     Ok(match name {
+        // Stage 1's default: LP/NLP branch-and-bound, outer approximation on many-region models.
+        "auto" => Box::new(planner::contact::EngineByRegions::new(
+            Box::new(solvers::BranchAndBound::lp_nlp()),
+            Box::new(solvers::OuterApproximation::new()),
+        )),
         "highs" => Box::new(solvers::Highs::new()),
         "clarabel" => Box::new(solvers::Clarabel::new()),
         "branch-and-bound" => Box::new(solvers::BranchAndBound::new()),

@@ -391,7 +391,7 @@ fn formulation(gait_encoding: &str, region_transitions: bool) -> PyResult<Contac
 /// Plans a scenario end to end (stage 1 on `backend`, stage 2 and the ZMP baseline on Clarabel)
 /// with the GIL released.
 #[pyfunction]
-#[pyo3(signature = (scenario, backend = "outer-approximation", time_limit = None, rel_gap = None,
+#[pyo3(signature = (scenario, backend = "auto", time_limit = None, rel_gap = None,
     threads = 1, gait_encoding = "auto", allow_partial = false, verbose = false, zmp = "tracking",
     region_transitions = false))]
 #[allow(clippy::too_many_arguments)]
@@ -502,7 +502,7 @@ fn check(scenario: &Scenario, plan: &Plan) -> Vec<String> {
 /// `format` is `lp`, `mps` or `text` (the declared model and its lowered form).
 #[pyfunction]
 #[pyo3(signature = (scenario, stage = "contact", plan_index = 0, format = "text",
-    backend = "outer-approximation", gait_encoding = "auto", region_transitions = false))]
+    backend = "auto", gait_encoding = "auto", region_transitions = false))]
 #[allow(clippy::too_many_arguments)]
 fn export(
     py: Python<'_>,

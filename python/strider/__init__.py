@@ -4,7 +4,7 @@ The planner::
 
     import strider
     s = strider.Scenario.from_file("scenarios/steps.json")
-    plan = strider.plan(s, backend="outer-approximation", time_limit=60)
+    plan = strider.plan(s, time_limit=60)
     plan.footsteps.positions      # N x 3 NumPy array
     plan.motion.com               # samples x 3
     assert strider.check(s, plan) == []

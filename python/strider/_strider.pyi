@@ -240,7 +240,7 @@ class Plan:
     def goal_reached(self) -> bool: ...
 
 def plan(
-    scenario: Scenario, backend: str = "outer-approximation", time_limit: Optional[float] = None,
+    scenario: Scenario, backend: str = "auto", time_limit: Optional[float] = None,
     rel_gap: Optional[float] = None, threads: int = 1, gait_encoding: str = "auto",
     allow_partial: bool = False, verbose: bool = False, zmp: str = "tracking",
     region_transitions: bool = False,
@@ -248,7 +248,7 @@ def plan(
 def check(scenario: Scenario, plan: Plan) -> list[str]: ...
 def export(
     scenario: Scenario, stage: str = "contact", plan_index: int = 0, format: str = "text",
-    backend: str = "outer-approximation", gait_encoding: str = "auto",
+    backend: str = "auto", gait_encoding: str = "auto",
     region_transitions: bool = False,
 ) -> str: ...
 def generate(family: str, seed: int, *, robot: str = "littledog", **params: float) -> Scenario: ...

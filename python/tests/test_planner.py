@@ -195,3 +195,16 @@ def test_region_transitions_are_exact(scenarios):
     assert strider.check(s, b) == []
     ja, jb = a.contact_objectives[0], b.contact_objectives[0]
     assert abs(ja - jb) <= 2e-4 * abs(ja), (ja, jb)
+
+
+def test_auto_backend_is_the_default_and_records_its_engine(scenarios):
+    # backend="auto" (README "Backends"): LP/NLP branch-and-bound on steps.json's few regions,
+    # the same optimum as outer approximation; the chosen engine is named in plan.json.
+    assert "auto" in strider.BACKENDS
+    s = strider.Scenario.from_file(str(scenarios / "steps.json")).with_horizon(8, 1)
+    a = strider.plan(s)
+    b = strider.plan(s, backend="outer-approximation")
+    assert strider.check(s, a) == []
+    assert json.loads(a.to_json())["contact_solves"][0]["backend"] == "lp-branch-and-bound"
+    assert json.loads(b.to_json())["contact_solves"][0]["backend"] == "outer-approximation"
+    assert rel(a.contact_objectives[0], b.contact_objectives[0]) <= 1e-4

@@ -19,6 +19,9 @@ pub(super) struct Cli {
 /// Stage-1 (mixed-integer) backend.
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
 pub enum Backend {
+    /// LP/NLP branch-and-bound, or outer approximation on models with more than 5 region
+    /// binaries per movable step (`planner::contact::EngineByRegions`; README "Backends").
+    Auto,
     /// Our branch-and-bound on Clarabel relaxations.
     BranchAndBound,
     /// Our outer approximation: HiGHS MILP master, Clarabel subproblems.
@@ -75,9 +78,9 @@ pub enum CompareWith {
 /// Options shared by the commands that solve.
 #[derive(clap::Args, Clone, Debug)]
 pub struct SolveArgs {
-    /// Stage-1 backend (outer approximation by default, ahead on the many-region grids;
-    /// `lp-branch-and-bound` is the fastest measured on the rough-terrain scenarios).
-    #[arg(long, value_enum, default_value = "outer-approximation")]
+    /// Stage-1 backend (`auto` by default: LP/NLP branch-and-bound, the fastest measured where
+    /// steps have few regions, and outer approximation on many-region terrain).
+    #[arg(long, value_enum, default_value = "auto")]
     pub backend: Backend,
     /// Gait encoding of the stage-1 model.
     #[arg(long, value_enum, default_value = "auto")]

@@ -53,9 +53,19 @@ pub fn formulation(solve: &SolveArgs) -> ContactFormulation {
     }
 }
 
+/// The `auto` stage-1 backend: LP/NLP branch-and-bound where steps have few regions, outer
+/// approximation where they have many (`planner::contact::EngineByRegions`).
+pub fn auto_backend() -> planner::contact::EngineByRegions {
+    planner::contact::EngineByRegions::new(
+        Box::new(solvers::BranchAndBound::lp_nlp()),
+        Box::new(solvers::OuterApproximation::new()),
+    )
+}
+
 /// The stage-1 backend.
 pub fn contact_backend(b: Backend) -> Box<dyn Solver> {
     match b {
+        Backend::Auto => Box::new(auto_backend()),
         Backend::BranchAndBound => Box::new(solvers::BranchAndBound::new()),
         Backend::OuterApproximation => Box::new(solvers::OuterApproximation::new()),
         Backend::LpBranchAndBound => Box::new(solvers::BranchAndBound::lp_nlp()),

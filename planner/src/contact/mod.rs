@@ -5,6 +5,7 @@
 //! answer with `Model::check` in the original model, and merges the plans into a [`ContactPlan`]:
 //! each later plan starts from the last stance of the one before, with its yaw.
 
+mod engine;
 pub(crate) mod formulation;
 pub(crate) mod gait_vars;
 pub(crate) mod input;
@@ -18,6 +19,9 @@ mod replan;
 mod symmetry;
 mod yaw;
 
+pub use engine::{
+    EngineByRegions, RegionCount, MAX_REGIONS, MAX_REGION_BINARIES_PER_STEP, NAME as AUTO_BACKEND,
+};
 pub use formulation::{ContactFormulation, FirstSwing, GaitEncoding};
 pub use input::PlanInput;
 pub use model::ContactModel;
