@@ -20,7 +20,8 @@ pub(super) struct Cli {
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
 pub enum Backend {
     /// LP/NLP branch-and-bound, or outer approximation on models with more than 5 region
-    /// binaries per movable step (`planner::contact::EngineByRegions`; README "Backends").
+    /// binaries per movable step over more than 12 regions (`planner::contact::EngineByRegions`;
+    /// README "Backends").
     Auto,
     /// Our branch-and-bound on Clarabel relaxations.
     BranchAndBound,
