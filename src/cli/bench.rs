@@ -2,8 +2,10 @@
 //! several runs, one core). It measures; it never asserts on time.
 //!
 //! Besides the library scenarios it builds many-region terrains in code (issue 9, part 3): grids
-//! of 40 / 80 / 160 small stepping stones over the steps.json corridor and a 200-stone rubble
-//! field, each run with and without per-step region pruning. They are generated here with a
+//! of 40 / 80 / 160 small stepping stones over the steps.json corridor with jittered heights
+//! (`grid*`), the same counts of stones standing on steps.json's platforms (`platforms*`: heights
+//! change only between platforms) and a 200-stone rubble field, each run with and without
+//! per-step region pruning. They are generated here with a
 //! hand-written splitmix64 (a few lines, seeded) so the bench does not depend on the terrain
 //! generator module.
 //!
@@ -88,6 +90,47 @@ fn stone_grid(rows: usize, seed: u64) -> Result<Scenario, CliError> {
         }
     }
     terrain(&format!("grid{}", regions.len()), regions)
+}
+
+/// `rows` rows (2, 4 or 8) of 0.05 m square stones, 20 columns at the stance's pitch
+/// (0.0666 × 0.0734 m, so the start feet stand on stones), each at the height of the steps.json
+/// platform under its centre (the nearest platform in x for a centre over a gap): 40, 80 or 160
+/// stones over steps.json's corridor whose heights change only from platform to platform.
+fn platform_grid(rows: usize, steps: &Scenario) -> Result<Scenario, CliError> {
+    const PX: f64 = 0.0666;
+    const PY: f64 = 0.0734;
+    let ms: &[i32] = match rows {
+        2 => &[-1, 1],
+        4 => &[-3, -1, 1, 3],
+        _ => &[-3, -2, -1, 0, 1, 2, 3, 4],
+    };
+    let platform_height = |x: f64| {
+        let gap = |r: &planner::scenario::Region| {
+            let xs = r.vertices().iter().map(|v| v[0]);
+            let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+                (a.min(x), b.max(x))
+            });
+            (lo - x).max(x - hi).max(0.0)
+        };
+        steps
+            .regions()
+            .iter()
+            .min_by(|a, b| gap(a).total_cmp(&gap(b)))
+            .map_or(0.0, |r| r.height_at(x, 0.0))
+    };
+    let mut regions = Vec::new();
+    for k in 0..20 {
+        let cx = PX * (k as f64 - 1.0);
+        let z = platform_height(cx);
+        for (m, &row) in ms.iter().enumerate() {
+            let (cy, h) = (PY * f64::from(row), 0.025);
+            regions.push(json!({
+                "name": format!("stone_{k}_{m}"),
+                "vertices": [[cx - h, cy - h, z], [cx + h, cy - h, z], [cx + h, cy + h, z], [cx - h, cy + h, z]],
+            }));
+        }
+    }
+    terrain(&format!("platforms{}", regions.len()), regions)
 }
 
 /// 200 rubble stones: a 25 × 8 grid at the stance's half pitch (0.0667 × 0.0735 m) with each
@@ -308,7 +351,15 @@ fn cases(quick: bool, only: Option<&str>) -> Vec<Case> {
         steps: 12,
         plans: 1,
     });
-    for name in ["grid40", "grid80", "grid160", "rubble200"] {
+    for name in [
+        "grid40",
+        "grid80",
+        "grid160",
+        "platforms40",
+        "platforms80",
+        "platforms160",
+        "rubble200",
+    ] {
         cases.push(Case {
             label: name.into(),
             name,
@@ -329,6 +380,9 @@ fn case_scenario(case: &Case, dir: &Path) -> Result<Scenario, CliError> {
         "grid80" => stone_grid(4, 80)?,
         "grid160" => stone_grid(8, 160)?,
         "rubble200" => rubble(200)?,
+        "platforms40" => platform_grid(2, &load(dir, "steps")?)?,
+        "platforms80" => platform_grid(4, &load(dir, "steps")?)?,
+        "platforms160" => platform_grid(8, &load(dir, "steps")?)?,
         name => load(dir, name)?,
     };
     if let Some(h) = case.horizon {
