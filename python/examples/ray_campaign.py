@@ -121,7 +121,7 @@ def write_summary(rows: list[dict[str, Any]], out: str) -> None:
 
 def run_campaign(count: int, out: str, *, workers: Optional[int] = None,
                  address: Optional[str] = None, plans: int = 1, steps: int = 0,
-                 time_limit: Optional[float] = 20.0, backend: str = "outer-approximation",
+                 time_limit: Optional[float] = 20.0, backend: str = "auto",
                  families: Optional[list[str]] = None,
                  robots: Optional[list[str]] = None) -> dict[str, Any]:
     """Generates `count` scenarios, plans them on Ray, writes the summary; returns a report.
@@ -186,7 +186,7 @@ def main(argv: Optional[list[str]] = None) -> int:
     ap.add_argument("--plans", type=int, default=1, help="receding plans per scenario")
     ap.add_argument("--steps", type=int, default=0, help="steps per plan (0: the family's)")
     ap.add_argument("--time-limit", type=float, default=20.0, help="stage-1 limit per plan (s)")
-    ap.add_argument("--backend", default="outer-approximation", choices=strider.BACKENDS)
+    ap.add_argument("--backend", default="auto", choices=strider.BACKENDS)
     args = ap.parse_args(argv)
     report = run_campaign(args.count, args.out, workers=args.workers, address=args.address,
                           plans=args.plans, steps=args.steps, time_limit=args.time_limit,
