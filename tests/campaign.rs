@@ -2,7 +2,10 @@
 //! (LittleDog and the hexapod), planned by `strider batch` with one receding plan each (solves limited to 20 s). Every scenario must either be planned
 //! and pass the plan check with its motion (`planned`, or `stalled` with the partial plan
 //! checked), or end with no plan and a message naming the stage and the plan — never a panic, a
-//! rejected generated file or a failed check. The full campaign (208 scenarios) is
+//! rejected generated file or a failed check. Each planned scenario's stage-1 engine (plan.json)
+//! must be the one the default `auto` backend's rule picks from the exported model's counts (more
+//! than 5 region binaries `H[j,r]` per movable step over more than 12 regions → outer
+//! approximation, else LP/NLP branch-and-bound), and the subset must use both. The full campaign (208 scenarios) is
 //! `make campaign` (scripts/campaign.sh). Run with `cargo test --release --test integration campaign::`.
 
 use serde_json::Value;
@@ -18,6 +21,40 @@ fn run(args: &[&str]) -> (i32, String, String) {
         String::from_utf8_lossy(&out.stdout).to_string(),
         String::from_utf8_lossy(&out.stderr).to_string(),
     )
+}
+
+/// The engine the `auto` rule picks for plan 0 of `scenario`, from its exported text dump's
+/// variable lines (`  NAME KIND [lo, hi]`), counted independently of the planner's code.
+fn auto_engine(scenario: &std::path::Path, dump: &std::path::Path) -> &'static str {
+    let (code, _, stderr) = run(&[
+        "export",
+        scenario.to_str().expect("utf-8"),
+        "--format",
+        "text",
+        "-o",
+        dump.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(code, 0, "export {}: {stderr}", scenario.display());
+    let text = std::fs::read_to_string(dump).expect("dump");
+    let (mut binaries, mut steps) = (0usize, 0usize);
+    let mut regions = std::collections::BTreeSet::new();
+    for line in text.lines().filter(|l| l.starts_with("  ")) {
+        let mut it = line.split_whitespace();
+        let (Some(name), Some(kind)) = (it.next(), it.next()) else {
+            continue;
+        };
+        if kind == "B" && name.starts_with("H[") {
+            binaries += 1;
+            regions.insert(name.split(',').nth(1).unwrap_or("").to_string());
+        } else if kind == "C" && name.starts_with("f[") && name.ends_with("].x") {
+            steps += 1;
+        }
+    }
+    if steps > 0 && binaries > 5 * steps && regions.len() > 12 {
+        "outer-approximation"
+    } else {
+        "lp-branch-and-bound"
+    }
 }
 
 /// Every family `strider generate --list` names.
@@ -101,6 +138,33 @@ fn every_family_and_robot_is_planned_and_checked_or_fails_cleanly() {
         }
     }
     assert_eq!(code, 0, "{stdout}\n{stderr}");
+    // The default backend's engine per scenario, against the rule on the exported model.
+    let mut engines = std::collections::BTreeSet::new();
+    for entry in std::fs::read_dir(&scenarios).expect("scenarios") {
+        let file = entry.expect("entry").path();
+        let stem = file
+            .file_stem()
+            .expect("stem")
+            .to_string_lossy()
+            .to_string();
+        let Ok(text) = std::fs::read_to_string(out.join("plans").join(&stem).join("plan.json"))
+        else {
+            continue; // no plan: checked above
+        };
+        let plan: Value = serde_json::from_str(&text).expect("plan.json");
+        let used = plan["contact_solves"][0]["backend"]
+            .as_str()
+            .unwrap_or("")
+            .to_string();
+        let expected = auto_engine(&file, &dir.join(format!("{stem}.txt")));
+        assert_eq!(used, expected, "{stem}");
+        engines.insert(used);
+    }
+    assert_eq!(
+        engines.len(),
+        2,
+        "the subset should use both engines: {engines:?}"
+    );
     assert!(
         planned * 2 >= rows.len(),
         "only {planned} of {} planned:\n{stdout}",

@@ -1798,17 +1798,19 @@ fn infeasible_scenario_exits_1_naming_the_stage() {
     r.expect_code(1)
         .stderr_has(&["contact plan 0", "no plan", "infeasible", "reach"]);
     assert!(!out.join("plan.json").exists());
-    // Same with the other backend.
-    strider([
-        OsStr::new("plan"),
-        file.as_os_str(),
-        OsStr::new("--out"),
-        out.as_os_str(),
-        OsStr::new("--backend"),
-        OsStr::new("branch-and-bound"),
-    ])
-    .expect_code(1)
-    .stderr_has(&["contact plan 0", "no plan"]);
+    // Same with the other backends.
+    for backend in ["branch-and-bound", "outer-approximation"] {
+        strider([
+            OsStr::new("plan"),
+            file.as_os_str(),
+            OsStr::new("--out"),
+            out.as_os_str(),
+            OsStr::new("--backend"),
+            OsStr::new(backend),
+        ])
+        .expect_code(1)
+        .stderr_has(&["contact plan 0", "no plan"]);
+    }
     // `export` of stage 2 needs stage 1 first and fails the same way.
     let (r, _) = export(
         &tmp,

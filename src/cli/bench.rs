@@ -92,19 +92,21 @@ fn stone_grid(rows: usize, seed: u64) -> Result<Scenario, CliError> {
     terrain(&format!("grid{}", regions.len()), regions)
 }
 
-/// `rows` rows (2, 4 or 8) of 0.05 m square stones, 20 columns at the stance's pitch
-/// (0.0666 × 0.0734 m, so the start feet stand on stones), each at the height of the steps.json
-/// platform under its centre (the nearest platform in x for a centre over a gap): 40, 80 or 160
-/// stones over steps.json's corridor whose heights change only from platform to platform.
-fn platform_grid(rows: usize, steps: &Scenario) -> Result<Scenario, CliError> {
+/// Rows of [`platform_grid`] as multiples of 0.0734 m in y (the start feet stand at ±1).
+const PLATFORM_ROWS_2: [i32; 2] = [-1, 1];
+const PLATFORM_ROWS_4: [i32; 4] = [-3, -1, 1, 3];
+const PLATFORM_ROWS_8: [i32; 8] = [-3, -2, -1, 0, 1, 2, 3, 4];
+
+/// 0.05 m square stones in 20 columns at x = 0.0666·(k − 1) and one row per entry of `rows`
+/// (y = 0.0734·m: the stance's pitch, so the start feet stand on stones), each level at the
+/// height of the steps.json platform nearest in x to its centre (the one under it, or a
+/// neighbour for a centre over a gap): 40, 80 or 160 stones whose heights change only from
+/// platform to platform. The 8-row layout's last row (y = 0.294 m) lies beside the platforms'
+/// edge at 0.25 m, at their heights.
+fn platform_grid(rows: &[i32], steps: &Scenario) -> Result<Scenario, CliError> {
     const PX: f64 = 0.0666;
     const PY: f64 = 0.0734;
-    let ms: &[i32] = match rows {
-        2 => &[-1, 1],
-        4 => &[-3, -1, 1, 3],
-        _ => &[-3, -2, -1, 0, 1, 2, 3, 4],
-    };
-    let platform_height = |x: f64| {
+    let platform_height = |x: f64, y: f64| {
         let gap = |r: &planner::scenario::Region| {
             let xs = r.vertices().iter().map(|v| v[0]);
             let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
@@ -116,14 +118,14 @@ fn platform_grid(rows: usize, steps: &Scenario) -> Result<Scenario, CliError> {
             .regions()
             .iter()
             .min_by(|a, b| gap(a).total_cmp(&gap(b)))
-            .map_or(0.0, |r| r.height_at(x, 0.0))
+            .map_or(0.0, |r| r.height_at(x, y))
     };
     let mut regions = Vec::new();
     for k in 0..20 {
         let cx = PX * (k as f64 - 1.0);
-        let z = platform_height(cx);
-        for (m, &row) in ms.iter().enumerate() {
+        for (m, &row) in rows.iter().enumerate() {
             let (cy, h) = (PY * f64::from(row), 0.025);
+            let z = platform_height(cx, cy);
             regions.push(json!({
                 "name": format!("stone_{k}_{m}"),
                 "vertices": [[cx - h, cy - h, z], [cx + h, cy - h, z], [cx + h, cy + h, z], [cx - h, cy + h, z]],
@@ -380,9 +382,9 @@ fn case_scenario(case: &Case, dir: &Path) -> Result<Scenario, CliError> {
         "grid80" => stone_grid(4, 80)?,
         "grid160" => stone_grid(8, 160)?,
         "rubble200" => rubble(200)?,
-        "platforms40" => platform_grid(2, &load(dir, "steps")?)?,
-        "platforms80" => platform_grid(4, &load(dir, "steps")?)?,
-        "platforms160" => platform_grid(8, &load(dir, "steps")?)?,
+        "platforms40" => platform_grid(&PLATFORM_ROWS_2, &load(dir, "steps")?)?,
+        "platforms80" => platform_grid(&PLATFORM_ROWS_4, &load(dir, "steps")?)?,
+        "platforms160" => platform_grid(&PLATFORM_ROWS_8, &load(dir, "steps")?)?,
         name => load(dir, name)?,
     };
     if let Some(h) = case.horizon {

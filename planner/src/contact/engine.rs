@@ -182,3 +182,66 @@ impl SolveSession for EngineByRegionsSession<'_> {
             + self.many_regions.as_ref().map_or(0, |s| s.reuses())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A model named as stage 1 names its variables: `steps` movable feet `f[j].x` and
+    /// `binaries` region binaries `H[j,r]` spread over `regions` regions.
+    fn named(steps: usize, binaries: usize, regions: usize) -> Model {
+        let mut m = Model::new("named");
+        for j in 0..steps {
+            m.continuous(format!("f[{}].x", j + 4), -1.0, 1.0)
+                .expect("foot");
+        }
+        // Binary b is H[4 + b / regions, b % regions]: unique names, `regions` distinct r.
+        for b in 0..binaries {
+            m.binary(format!("H[{},{}]", 4 + b / regions, b % regions))
+                .expect("region binary");
+        }
+        m
+    }
+
+    /// Both counts must exceed their thresholds (strictly) for the many-regions engine.
+    #[test]
+    fn the_rule_needs_both_counts_above_their_thresholds() {
+        let choice = EngineByRegions::new(Box::new(Named("few")), Box::new(Named("many")));
+        let cases = [
+            (named(12, 61, 13), true),  // 5.08 per step over 13 regions
+            (named(12, 60, 13), false), // exactly 5 per step
+            (named(12, 61, 12), false), // exactly 12 regions
+            (named(12, 200, 5), false), // many binaries, few regions
+            (named(12, 24, 24), false), // many regions, 2 per step
+            (named(0, 61, 13), false),  // no movable steps
+        ];
+        for (k, (m, many)) in cases.iter().enumerate() {
+            let c = RegionCount::of(m);
+            assert_eq!(choice.takes_many_regions(m), *many, "case {k}: {c:?}");
+            let expected = if *many { "many" } else { "few" };
+            assert_eq!(choice.engine_for(m).name(), expected, "case {k}");
+        }
+        let c = RegionCount::of(&cases[0].0);
+        assert_eq!(
+            (c.region_binaries, c.regions, c.movable_steps),
+            (61, 13, 12)
+        );
+    }
+
+    /// A stand-in engine that only has a name (the rule never solves).
+    struct Named(&'static str);
+    impl Solver for Named {
+        fn name(&self) -> &str {
+            self.0
+        }
+        fn capabilities(&self) -> Capabilities {
+            Capabilities::all()
+        }
+        fn solve(&self, _: &Model, _: &Options) -> Result<Solution, SolveError> {
+            Err(SolveError::Backend {
+                backend: self.0.into(),
+                message: "a stand-in".into(),
+            })
+        }
+    }
+}
