@@ -2,6 +2,7 @@
 
 use super::args::{Backend, Format, GaitArg, SolveArgs, Stage};
 use super::error::CliError;
+use clap::ValueEnum;
 use modeling::{Options, Solver};
 use planner::contact::{ContactFormulation, ContactPlanner, ContactSolve, GaitEncoding};
 use planner::motion::MotionPlanner;
@@ -95,11 +96,14 @@ pub fn plan(
     let scenario = load_scenario(path, solve)?;
     let h = scenario.horizon();
     eprintln!(
-        "planning `{}`: {} plan(s) of {} movable steps, backend {:?}",
+        "planning `{}`: {} plan(s) of {} movable steps, backend {}",
         scenario.name(),
         h.plans,
         h.steps,
-        solve.backend
+        solve.backend.to_possible_value().map_or_else(
+            || format!("{:?}", solve.backend),
+            |v| v.get_name().to_string()
+        )
     );
     let contact_solver = contact_backend(solve.backend);
     let clarabel = solvers::Clarabel::new();
