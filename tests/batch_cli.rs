@@ -96,6 +96,8 @@ fn batch_summarises_planned_stalled_and_malformed_scenarios() {
     assert!(flat["min_zmp_tracking_margin"].as_f64().is_some());
     assert!(flat["min_zmp_support_margin"].as_f64().is_some());
     assert!(flat["stage1_seconds"].as_f64().is_some_and(|s| s > 0.0));
+    // The default `auto` backend's engine (flat ground has no region binaries).
+    assert_eq!(flat["backends"], "lp-branch-and-bound");
     let gap = by_file("b_gap.json");
     assert_eq!(gap["status"], "stalled", "{gap:#}");
     assert_eq!(gap["goal_reached"], false);
@@ -107,6 +109,7 @@ fn batch_summarises_planned_stalled_and_malformed_scenarios() {
     let csv = std::fs::read_to_string(out.join("summary.csv")).expect("summary.csv");
     let header = csv.lines().next().expect("header");
     assert!(header.starts_with("scenario,file,family,seed,robot,status,stage1_seconds"));
+    assert!(header.ends_with(",error,backends"), "{header}");
     assert_eq!(csv.lines().count(), 4);
     // Every planned plan passes `strider check` as a separate process.
     for (stem, row) in [("a_flat", flat), ("b_gap", gap)] {

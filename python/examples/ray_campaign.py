@@ -33,7 +33,7 @@ import strider
 COLUMNS = [
     "scenario", "file", "family", "seed", "robot", "status", "stage1_seconds", "stage2_seconds",
     "total_seconds", "nodes", "min_robust_margin", "min_zmp_tracking_margin",
-    "min_zmp_support_margin", "check", "goal_reached", "error",
+    "min_zmp_support_margin", "check", "goal_reached", "error", "backends",
 ]
 
 
@@ -83,6 +83,7 @@ def plan_row(scenario_dict: dict[str, Any], row: dict[str, Any], backend: str,
         min_zmp_support_margin=_min(support.cwc_margin) if support is not None else None,
         check="ok" if not violations else f"{len(violations)} violation(s): {violations[0]}",
         goal_reached=p.goal_reached,
+        backends="+".join(dict.fromkeys(p.contact_backends)),
     )
     if violations:
         row["status"] = "check-failed"

@@ -340,6 +340,16 @@ impl Plan {
     fn contact_objectives(&self) -> Vec<f64> {
         self.p.contact_solves.iter().map(|s| s.objective).collect()
     }
+    /// Stage-1 engine of each receding plan (with `backend="auto"`: `lp-branch-and-bound` or
+    /// `outer-approximation`, by the plan's region count).
+    #[getter]
+    fn contact_backends(&self) -> Vec<String> {
+        self.p
+            .contact_solves
+            .iter()
+            .map(|s| s.backend.clone())
+            .collect()
+    }
     /// Stage-1 solver status of each receding plan.
     #[getter]
     fn contact_statuses(&self) -> Vec<String> {

@@ -206,5 +206,6 @@ def test_auto_backend_is_the_default_and_records_its_engine(scenarios):
     b = strider.plan(s, backend="outer-approximation")
     assert strider.check(s, a) == []
     assert json.loads(a.to_json())["contact_solves"][0]["backend"] == "lp-branch-and-bound"
-    assert json.loads(b.to_json())["contact_solves"][0]["backend"] == "outer-approximation"
+    assert a.contact_backends == ["lp-branch-and-bound"]
+    assert b.contact_backends == ["outer-approximation"]
     assert rel(a.contact_objectives[0], b.contact_objectives[0]) <= 1e-4

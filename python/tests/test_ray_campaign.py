@@ -88,6 +88,6 @@ def test_same_rows_as_strider_batch(campaign, tmp_path):
     batch_rows = {d["file"]: d for d in json.loads((batch_out / "summary.json").read_text())}
     for r in picked:
         b = batch_rows[r["file"]]
-        assert (b["status"], b["family"], b["seed"], b["robot"]) == (
-            r["status"], r["family"], r["seed"], r["robot"])
+        assert (b["status"], b["family"], b["seed"], b["robot"], b["backends"]) == (
+            r["status"], r["family"], r["seed"], r["robot"], r["backends"])
         assert b["min_robust_margin"] == pytest.approx(r["min_robust_margin"], rel=1e-6, abs=1e-6)

@@ -57,6 +57,9 @@ pub struct BatchRow {
     pub goal_reached: Option<bool>,
     /// The error message, for `no-plan`, `bad-input` and `panic`.
     pub error: Option<String>,
+    /// The stage-1 engines that solved the receding plans, distinct, in plan order and joined by
+    /// `+` (with the default `auto` backend: `lp-branch-and-bound` and/or `outer-approximation`).
+    pub backends: Option<String>,
 }
 
 /// Expands files, directories (their `*.json`, sorted) and glob patterns into scenario files.
@@ -139,6 +142,7 @@ fn plan_one(file: &Path, out: &Path, solve: &SolveArgs) -> BatchRow {
         check: None,
         goal_reached: None,
         error: None,
+        backends: None,
     };
     let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         run_one(file, out, solve, &mut row)
@@ -185,6 +189,13 @@ fn run_one(
     row.stage1_seconds = Some(plan.contact_solves.iter().map(|s| s.seconds).sum());
     row.stage2_seconds = Some(plan.motion.seconds);
     row.nodes = Some(plan.contact_solves.iter().map(|s| s.nodes).sum());
+    let mut engines: Vec<&str> = Vec::new();
+    for s in &plan.contact_solves {
+        if !engines.contains(&s.backend.as_str()) {
+            engines.push(&s.backend);
+        }
+    }
+    row.backends = Some(engines.join("+"));
     row.min_robust_margin = min_margin(&plan.motion.samples);
     row.min_zmp_tracking_margin = min_margin(&plan.zmp_baseline.samples);
     row.min_zmp_support_margin = plan
@@ -274,7 +285,8 @@ fn opt<T: ToString>(v: &Option<T>) -> String {
 pub fn to_csv(rows: &[BatchRow]) -> String {
     let mut s = String::from(
         "scenario,file,family,seed,robot,status,stage1_seconds,stage2_seconds,total_seconds,nodes,\
-         min_robust_margin,min_zmp_tracking_margin,min_zmp_support_margin,check,goal_reached,error\n",
+         min_robust_margin,min_zmp_tracking_margin,min_zmp_support_margin,check,goal_reached,error,\
+         backends\n",
     );
     for r in rows {
         let fields = [
@@ -294,6 +306,7 @@ pub fn to_csv(rows: &[BatchRow]) -> String {
             opt(&r.check),
             opt(&r.goal_reached),
             opt(&r.error),
+            opt(&r.backends),
         ];
         let line: Vec<String> = fields.iter().map(|f| csv_field(f)).collect();
         s.push_str(&line.join(","));
@@ -458,6 +471,7 @@ mod tests {
             check: Some("ok".into()),
             goal_reached: Some(true),
             error: None,
+            backends: Some("lp-branch-and-bound".into()),
         }
     }
 
@@ -488,12 +502,13 @@ mod tests {
     fn csv_quotes_fields_with_commas_and_quotes() {
         let mut r = row("gap", "no-plan", 0.0, 0.0, 0.0, 1.0);
         r.error = Some("contact plan 0: \"x\", y".into());
+        r.backends = None;
         let csv = to_csv(&[r]);
         let line = csv.lines().nth(1).unwrap_or_default();
         assert!(
-            line.ends_with(",\"contact plan 0: \"\"x\"\", y\""),
+            line.ends_with(",\"contact plan 0: \"\"x\"\", y\","),
             "{line}"
         );
-        assert_eq!(csv.lines().next().map(|h| h.split(',').count()), Some(16));
+        assert_eq!(csv.lines().next().map(|h| h.split(',').count()), Some(17));
     }
 }
