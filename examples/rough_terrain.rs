@@ -4,14 +4,21 @@
 //!
 //! `cargo run --release --example rough_terrain`
 
+use planner::contact::EngineByRegions;
 use planner::scenario::Scenario;
 use planner::Pipeline;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let scenario =
         Scenario::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/steps.json"))?;
-    let (oa, clarabel) = (solvers::OuterApproximation::new(), solvers::Clarabel::new());
-    let plan = Pipeline::new(&oa, &clarabel).run(&scenario)?;
+    // The command line's default stage-1 backend `auto`: LP/NLP branch-and-bound, or outer
+    // approximation on models with many regions per step (here: LP/NLP on every plan).
+    let auto = EngineByRegions::new(
+        Box::new(solvers::BranchAndBound::lp_nlp()),
+        Box::new(solvers::OuterApproximation::new()),
+    );
+    let clarabel = solvers::Clarabel::new();
+    let plan = Pipeline::new(&auto, &clarabel).run(&scenario)?;
     for s in &plan.contact_solves {
         println!(
             "contact plan {}: {} {} objective {:.4} bound {:.4} nodes {} in {:.3} s",
