@@ -1,6 +1,7 @@
 //! Stage 1 on the scenario library: the outcomes of FORMULATION.md §10 and the acceptance tests
 //! of the stage-1 issue. Full runs are solved with `OuterApproximation` (one of the two engines
-//! of the `auto` default, and the fastest on these models when the test was written) once per test binary and shared through `OnceLock`; the cross-checks against
+//! of the `auto` default, and the fastest on these models when the test was written) once per
+//! test binary and shared through `OnceLock`; the cross-checks against
 //! `BranchAndBound`, both gait encodings and the plain formulation use small instances.
 
 use modeling::{Options, Solver};

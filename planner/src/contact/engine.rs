@@ -84,8 +84,8 @@ impl RegionCount {
 }
 
 /// A backend that solves each stage-1 model with one of two engines, chosen by the model's
-/// region binaries per movable step and its distinct regions (module docs). Answers carry the chosen engine's name in
-/// [`Solution::backend`].
+/// region binaries per movable step and its distinct regions (module docs). Answers carry the
+/// chosen engine's name in [`Solution::backend`].
 pub struct EngineByRegions {
     few_regions: Box<dyn Solver>,
     many_regions: Box<dyn Solver>,
