@@ -3,6 +3,7 @@
 //! Pipeline, checked by `Plan::validate`), errors that name a missing part, and the ZMP
 //! baselines' lists with one part replaced (the support margin, re-checked on the trajectory).
 
+use modeling::Solver;
 use planner::contact::ContactPlanner;
 use planner::motion::parts::ZmpSupportPart;
 use planner::motion::{MotionContext, MotionPart, MotionParts, SupportPolygonZmpPlanner};
@@ -108,6 +109,119 @@ fn a_missing_part_is_an_error_that_names_it() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("no part named `moment`"), "{e}");
+}
+
+/// §4.3's momentum bound as FORMULATION.md writes it: 8 cones of dimension 4 per sample,
+/// `ω_σ·(k_O − m r̄ × ṙ) + ‖m A_c (ω_σ × ṙ)‖ ≤ s_k`, with the variables `s[k]` declared where the
+/// standard part declares them (so both models have the same columns).
+struct FourDimensionalMomentumBound;
+
+impl MotionPart for FourDimensionalMomentumBound {
+    fn name(&self) -> &str {
+        "momentum_bound"
+    }
+    fn sample_vars(&self, cx: &mut MotionContext, k: usize) -> Result<(), PlannerError> {
+        cx.model.continuous(format!("s[{k}]"), 0.0, f64::INFINITY)?;
+        Ok(())
+    }
+    fn sample_rows(&self, cx: &mut MotionContext, k: usize) -> Result<(), PlannerError> {
+        use modeling::{sum, LinExpr};
+        let (mass, ac, w) = (
+            cx.scenario.robot().mass,
+            cx.scenario.motion().com_ellipsoid,
+            cx.scenario.motion().momentum_norm_weights,
+        );
+        let (_, rd, _) = cx.com(k)?;
+        let (ko, _) = cx.momentum(k)?;
+        let s = cx
+            .model
+            .var_by_name(&format!("s[{k}]"))
+            .expect("declared in sample_vars");
+        let rb = cx.schedule.samples[k].r_bar;
+        for (q, sx) in [1.0, -1.0].into_iter().enumerate() {
+            for (p, sy) in [1.0, -1.0].into_iter().enumerate() {
+                for (o, sz) in [1.0, -1.0].into_iter().enumerate() {
+                    let om = nalgebra::Vector3::new(w[0] * sx, w[1] * sy, w[2] * sz);
+                    let c = om.cross(&rb);
+                    let lin = s - sum((0..3).map(|a| om[a] * ko[a]))
+                        + mass * sum((0..3).map(|a| c[a] * rd[a]));
+                    let cross: [LinExpr; 3] = [
+                        om[1] * rd[2] - om[2] * rd[1],
+                        om[2] * rd[0] - om[0] * rd[2],
+                        om[0] * rd[1] - om[1] * rd[0],
+                    ];
+                    let entries = (0..3).map(|a| (mass * ac[a]) * cross[a].clone()).collect();
+                    cx.model
+                        .add_soc(format!("kG4[{k},{}]", 4 * q + 2 * p + o), lin, entries)?;
+                }
+            }
+        }
+        Ok(())
+    }
+    fn finish(&self, cx: &mut MotionContext) -> Result<(), PlannerError> {
+        let weight = cx.scenario.motion().momentum_weight;
+        let s: Vec<_> = (0..cx.samples())
+            .map(|k| cx.model.var_by_name(&format!("s[{k}]")).expect("declared"))
+            .collect();
+        cx.add_objective((weight * modeling::sum(s)).into());
+        Ok(())
+    }
+}
+
+/// The standard `momentum_bound` part writes each cone with the 2 × 3 factor of its rank-2 map
+/// (dimension 3); FORMULATION.md writes dimension 4. Same columns, same optimum, and each
+/// model's optimum is feasible in the other model.
+#[test]
+fn the_three_dimensional_momentum_cones_are_the_four_dimensional_ones() {
+    let s = flat();
+    let bnb = solvers::BranchAndBound::new();
+    let clarabel = solvers::Clarabel::new();
+    let contact = ContactPlanner::new(&bnb).plan(&s).unwrap();
+    let schedule = Schedule::new(&contact, &s).unwrap();
+    let planner = planner::motion::MotionPlanner::new(&clarabel);
+    let three = planner.model(&schedule, &s).unwrap();
+    let four = planner::motion::MotionPlanner::new(&clarabel)
+        .with_parts(
+            MotionParts::robust()
+                .replace("momentum_bound", FourDimensionalMomentumBound)
+                .unwrap(),
+        )
+        .model(&schedule, &s)
+        .unwrap();
+    assert_eq!(three.num_vars(), four.num_vars());
+    let n = schedule.samples.len();
+    let (c3, c4) = (
+        modeling::ConicForm::from_model(&three).unwrap(),
+        modeling::ConicForm::from_model(&four).unwrap(),
+    );
+    assert_eq!(
+        c4.a.nrows - c3.a.nrows,
+        8 * n,
+        "one cone row fewer per cone"
+    );
+    let options = modeling::Options::default();
+    let (x3, x4) = (
+        clarabel.solve(&three, &options).unwrap(),
+        clarabel.solve(&four, &options).unwrap(),
+    );
+    let gap = (x3.objective - x4.objective).abs();
+    assert!(
+        gap <= 1e-6 * (1.0 + x4.objective.abs()),
+        "{} vs {}",
+        x3.objective,
+        x4.objective
+    );
+    for (name, model, x) in [("four", &four, &x3), ("three", &three, &x4)] {
+        let v = model.check_point(&x.values, 1e-6);
+        assert!(
+            v.is_empty(),
+            "the other optimum in the {name}-dimensional model: {v:?}"
+        );
+    }
+    eprintln!(
+        "objectives {:.10} / {:.10}, rows {} / {}",
+        x3.objective, x4.objective, c3.a.nrows, c4.a.nrows
+    );
 }
 
 /// Inward distance of `z` from the boundary of the convex polygon `feet` (≥ 3 feet, in any

@@ -21,7 +21,7 @@
 //! | `ellipsoid` | [`EllipsoidPart`] | `‖A_c⁻¹(r_k − r̄_k)‖ ≤ 1` |
 //! | `momentum` | [`MomentumPart`] | `k_O, k̇_O` per sample, `k_{O,k+1} = k_{O,k} + Δt k̇_{O,k+1}` |
 //! | `margin` | [`MarginPart`] | `ε_k ≥ 0`, the CWC rows `a_i·w_k + ν_i ε_k ≤ 0`, `A_eq w_k = 0`; `−w_ε Σ_{k≥2} ε_k` |
-//! | `momentum_bound` | [`MomentumBoundPart`] | `s_k ≥ 0`, the k_G bound of §4.3 (8 cones); `w_s Σ s_k` |
+//! | `momentum_bound` | [`MomentumBoundPart`] | `s_k ≥ 0`, the k_G bound of §4.3 (8 cones of dimension 3); `w_s Σ s_k` |
 //! | `acceleration` | [`AccelerationPart`] | `‖(r̈_1, …, r̈_n)‖ ≤ a`; `w_a a` |
 //!
 //! The ZMP lists, with `z_k = r_{k,xy} − (h_c / g₀) r̈_{k,xy}` ([`MotionContext::zmp`]):
@@ -46,7 +46,7 @@ use crate::part_list::PartList;
 use crate::scenario::Scenario;
 use crate::schedule::Schedule;
 use modeling::{sum, LinExpr, Model, QuadExpr};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use std::sync::Arc;
 
 /// An ordered list of named stage-2 parts.
@@ -321,7 +321,35 @@ impl MotionPart for MarginPart {
 
 /// The convex bound of §4.3 on the centroidal momentum over the CoM ellipsoid, for the 8 sign
 /// vectors σ: `ω_σ·(k_O − m r̄ × ṙ) + m‖A_cᵀ(ω_σ × ṙ)‖ ≤ s_k`, and `w_s Σ s_k`.
+///
+/// Each cone has dimension 3, not 4: `M_σ = m A_cᵀ [ω_σ]×` has rank 2 (`ω_σ × ṙ ⟂ ω_σ`), so
+/// `‖M_σ ṙ‖ = ‖L_σ ṙ‖` with the 2 × 3 factor `L_σ` of [`momentum_norm_factor`] — the same
+/// cone, a quarter fewer cone rows (steps.json's stage 2: 16–17 % less time, four fewer
+/// interior-point iterations; solvers/BENCHMARKS.md, "Stage 2").
 pub struct MomentumBoundPart;
+
+/// Rows `l_i` with `‖M ṙ‖ = ‖(l_1·ṙ, l_2·ṙ, …)‖` for `M = m diag(A_c) [ω]×` and every `ṙ`: the
+/// eigenpairs `(λ_i, v_i)` of `MᵀM` with `λ_i > 10⁻¹² max λ`, `l_i = √λ_i v_i` (so `Σ l_i l_iᵀ =
+/// MᵀM`). Two rows for `ω ≠ 0` and a positive `A_c`, the rank of `[ω]×`; none for `ω = 0`.
+pub fn momentum_norm_factor(
+    mass: f64,
+    ellipsoid: [f64; 3],
+    omega: Vector3<f64>,
+) -> Vec<Vector3<f64>> {
+    let d = Matrix3::from_diagonal(&Vector3::from(ellipsoid).scale(mass));
+    let m = d * omega.cross_matrix();
+    let eig = (m.transpose() * m).symmetric_eigen();
+    let top = eig.eigenvalues.amax();
+    (0..3)
+        .filter(|&i| top > 0.0 && eig.eigenvalues[i] > 1e-12 * top)
+        .map(|i| {
+            eig.eigenvectors
+                .column(i)
+                .into_owned()
+                .scale(eig.eigenvalues[i].sqrt())
+        })
+        .collect()
+}
 
 impl MotionPart for MomentumBoundPart {
     fn name(&self) -> &str {
@@ -343,6 +371,13 @@ impl MotionPart for MomentumBoundPart {
         let (ko, _) = cx.momentum(k)?;
         let s = cx.momentum_bound(k)?;
         let rb = cx.schedule.samples[k].r_bar;
+        let factors: Vec<Vec<Vector3<f64>>> = SIGNS
+            .iter()
+            .map(|sigma| {
+                let om = Vector3::from(omega_w).component_mul(&Vector3::from(*sigma));
+                momentum_norm_factor(mass, ac, om)
+            })
+            .collect();
         for (q, sigma) in SIGNS.iter().enumerate() {
             let om = Vector3::new(
                 omega_w[0] * sigma[0],
@@ -353,16 +388,10 @@ impl MotionPart for MomentumBoundPart {
             let c = om.cross(&rb);
             let lin =
                 s - sum((0..3).map(|a| om[a] * ko[a])) + mass * sum((0..3).map(|a| c[a] * rd[a]));
-            // m A_cᵀ (ω × ṙ): rows of the skew matrix of ω, scaled by A_c (diagonal).
-            let cross = [
-                om[1] * rd[2] - om[2] * rd[1],
-                om[2] * rd[0] - om[0] * rd[2],
-                om[0] * rd[1] - om[1] * rd[0],
-            ];
-            let entries: Vec<LinExpr> = cross
-                .into_iter()
-                .enumerate()
-                .map(|(a, e)| (mass * ac[a]) * e)
+            // m‖A_cᵀ(ω × ṙ)‖ = ‖L_σ ṙ‖ (rank 2, see the struct docs).
+            let entries: Vec<LinExpr> = factors[q]
+                .iter()
+                .map(|l| sum((0..3).map(|a| l[a] * rd[a])))
                 .collect();
             cx.model.add_soc(format!("kG[{k},{q}]"), lin, entries)?;
         }
@@ -394,5 +423,37 @@ impl MotionPart for AccelerationPart {
         let w = cx.scenario.motion().acceleration_weight;
         cx.add_objective((w * a).into());
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{momentum_norm_factor, SIGNS};
+    use nalgebra::Vector3;
+
+    /// `‖L ṙ‖ = ‖m A_c (ω × ṙ)‖` for every sign vector, on a spread of velocities.
+    #[test]
+    fn the_factor_keeps_the_norm_with_two_rows() {
+        let (mass, ac, w) = (2.5, [0.01, 0.01, 0.005], [10.0, 20.0, 30.0]);
+        for sigma in SIGNS {
+            let om = Vector3::from(w).component_mul(&Vector3::from(sigma));
+            let rows = momentum_norm_factor(mass, ac, om);
+            assert_eq!(rows.len(), 2);
+            for i in 0..50 {
+                let t = i as f64;
+                let rd = Vector3::new((0.7 * t).sin(), (1.3 * t).cos() * 2.0, 0.1 * t - 2.5);
+                let c = om.cross(&rd);
+                let want = (0..3)
+                    .map(|a| (mass * ac[a] * c[a]).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                let got = rows.iter().map(|l| l.dot(&rd).powi(2)).sum::<f64>().sqrt();
+                assert!(
+                    (got - want).abs() <= 1e-12 * (1.0 + want),
+                    "{got} vs {want}"
+                );
+            }
+        }
+        assert!(momentum_norm_factor(mass, ac, Vector3::zeros()).is_empty());
     }
 }
