@@ -324,13 +324,15 @@ impl MotionPart for MarginPart {
 ///
 /// Each cone has dimension 3, not 4: `M_σ = m A_cᵀ [ω_σ]×` has rank 2 (`ω_σ × ṙ ⟂ ω_σ`), so
 /// `‖M_σ ṙ‖ = ‖L_σ ṙ‖` with the 2 × 3 factor `L_σ` of [`momentum_norm_factor`] — the same
-/// cone, a quarter fewer cone rows (steps.json's stage 2: 16–17 % less time, four fewer
+/// cone, a quarter fewer cone rows (steps.json's stage 2: 15–16 % less time, four fewer
 /// interior-point iterations; solvers/BENCHMARKS.md, "Stage 2").
 pub struct MomentumBoundPart;
 
 /// Rows `l_i` with `‖M ṙ‖ = ‖(l_1·ṙ, l_2·ṙ, …)‖` for `M = m diag(A_c) [ω]×` and every `ṙ`: the
 /// eigenpairs `(λ_i, v_i)` of `MᵀM` with `λ_i > 10⁻¹² max λ`, `l_i = √λ_i v_i` (so `Σ l_i l_iᵀ =
 /// MᵀM`). Two rows for `ω ≠ 0` and a positive `A_c`, the rank of `[ω]×`; none for `ω = 0`.
+/// Non-finite inputs (which the scenario loader rejects) give the three rows of `M` itself, so
+/// the model's own checks name the bad coefficient.
 pub fn momentum_norm_factor(
     mass: f64,
     ellipsoid: [f64; 3],
@@ -338,7 +340,13 @@ pub fn momentum_norm_factor(
 ) -> Vec<Vector3<f64>> {
     let d = Matrix3::from_diagonal(&Vector3::from(ellipsoid).scale(mass));
     let m = d * omega.cross_matrix();
-    let eig = (m.transpose() * m).symmetric_eigen();
+    let rows_of_m = || (0..3).map(|i| m.row(i).transpose()).collect();
+    if !m.iter().all(|v| v.is_finite()) {
+        return rows_of_m();
+    }
+    let Some(eig) = (m.transpose() * m).try_symmetric_eigen(f64::EPSILON, 1000) else {
+        return rows_of_m();
+    };
     let top = eig.eigenvalues.amax();
     (0..3)
         .filter(|&i| top > 0.0 && eig.eigenvalues[i] > 1e-12 * top)
@@ -455,5 +463,10 @@ mod tests {
             }
         }
         assert!(momentum_norm_factor(mass, ac, Vector3::zeros()).is_empty());
+        // A NaN (rejected by the loader) does not hang the eigen-solver: M's own rows come back.
+        assert_eq!(
+            momentum_norm_factor(f64::NAN, ac, Vector3::from(w)).len(),
+            3
+        );
     }
 }
