@@ -188,7 +188,16 @@ fn the_three_dimensional_momentum_cones_are_the_four_dimensional_ones() {
         )
         .model(&schedule, &s)
         .unwrap();
-    assert_eq!(three.num_vars(), four.num_vars());
+    let names = |m: &modeling::Model| {
+        m.vars()
+            .map(|v| m.var_name(v).to_string())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(
+        names(&three),
+        names(&four),
+        "the same columns in the same order"
+    );
     let n = schedule.samples.len();
     let (c3, c4) = (
         modeling::ConicForm::from_model(&three).unwrap(),

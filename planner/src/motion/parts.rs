@@ -328,11 +328,12 @@ impl MotionPart for MarginPart {
 /// interior-point iterations; solvers/BENCHMARKS.md, "Stage 2").
 pub struct MomentumBoundPart;
 
-/// Rows `l_i` with `‖M ṙ‖ = ‖(l_1·ṙ, l_2·ṙ, …)‖` for `M = m diag(A_c) [ω]×` and every `ṙ`: the
-/// eigenpairs `(λ_i, v_i)` of `MᵀM` with `λ_i > 10⁻¹² max λ`, `l_i = √λ_i v_i` (so `Σ l_i l_iᵀ =
-/// MᵀM`). Two rows for `ω ≠ 0` and a positive `A_c`, the rank of `[ω]×`; none for `ω = 0`.
-/// Non-finite inputs (which the scenario loader rejects) give the three rows of `M` itself, so
-/// the model's own checks name the bad coefficient.
+/// Rows `l_i` with `‖M ṙ‖ = ‖(l_1·ṙ, l_2·ṙ, …)‖` for `M = m diag(A_c) [ω]×` and every `ṙ`.
+/// For `ω ≠ 0` and a positive `A_c`, `M` has rank 2 and the rows are the two largest eigenpairs
+/// `(λ_i, v_i)` of `MᵀM`, `l_i = √λ_i v_i` (so `Σ l_i l_iᵀ = MᵀM`), computed on `M` scaled to a
+/// largest entry of 1. Otherwise — `ω = 0`, a second eigenvalue below `10⁻¹²` of the first, or
+/// non-finite inputs (which the scenario loader rejects) — the three rows of `M` itself, the
+/// cone as written in §4.3, so a bad coefficient is named by the model's own checks.
 pub fn momentum_norm_factor(
     mass: f64,
     ellipsoid: [f64; 3],
@@ -341,20 +342,27 @@ pub fn momentum_norm_factor(
     let d = Matrix3::from_diagonal(&Vector3::from(ellipsoid).scale(mass));
     let m = d * omega.cross_matrix();
     let rows_of_m = || (0..3).map(|i| m.row(i).transpose()).collect();
-    if !m.iter().all(|v| v.is_finite()) {
+    let scale = m.amax();
+    if !scale.is_finite() || scale <= 0.0 {
         return rows_of_m();
     }
-    let Some(eig) = (m.transpose() * m).try_symmetric_eigen(f64::EPSILON, 1000) else {
+    let unit = m.unscale(scale);
+    let Some(eig) = (unit.transpose() * unit).try_symmetric_eigen(f64::EPSILON, 1000) else {
         return rows_of_m();
     };
-    let top = eig.eigenvalues.amax();
-    (0..3)
-        .filter(|&i| top > 0.0 && eig.eigenvalues[i] > 1e-12 * top)
-        .map(|i| {
+    let mut order = [0, 1, 2];
+    order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
+    let (top, second) = (eig.eigenvalues[order[0]], eig.eigenvalues[order[1]]);
+    if !(second > 1e-12 * top) {
+        return rows_of_m();
+    }
+    order[..2]
+        .iter()
+        .map(|&i| {
             eig.eigenvectors
                 .column(i)
                 .into_owned()
-                .scale(eig.eigenvalues[i].sqrt())
+                .scale(scale * eig.eigenvalues[i].sqrt())
         })
         .collect()
 }
@@ -462,7 +470,31 @@ mod tests {
                 );
             }
         }
-        assert!(momentum_norm_factor(mass, ac, Vector3::zeros()).is_empty());
+        // ω = 0: M's own (zero) rows, a valid cone `lin ≥ 0` as the §4.3 form gives.
+        let zero = momentum_norm_factor(mass, ac, Vector3::zeros());
+        assert_eq!(zero.len(), 3);
+        assert!(zero.iter().all(|l| l.norm() == 0.0));
+        // Tiny and huge scales keep the two-row factor (M is scaled before the eigenpairs).
+        for scale in [1e-160, 1e160] {
+            let rows = momentum_norm_factor(mass, ac, Vector3::from(w).scale(scale));
+            assert_eq!(rows.len(), 2, "scale {scale}");
+            // Compared in units of `scale` (the squares themselves would under- or overflow).
+            let rd = Vector3::new(0.3, -1.1, 0.7);
+            let c = Vector3::from(w).cross(&rd);
+            let want = (0..3)
+                .map(|a| (mass * ac[a] * c[a]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            let got = rows
+                .iter()
+                .map(|l| (l.dot(&rd) / scale).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            assert!(
+                want > 0.0 && (got - want).abs() <= 1e-12 * want,
+                "scale {scale}: {got} vs {want}"
+            );
+        }
         // A NaN (rejected by the loader) does not hang the eigen-solver: M's own rows come back.
         assert_eq!(
             momentum_norm_factor(f64::NAN, ac, Vector3::from(w)).len(),
