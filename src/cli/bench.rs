@@ -69,6 +69,15 @@ fn terrain(name: &str, regions: Vec<serde_json::Value>) -> Result<Scenario, CliE
         .map_err(|e| CliError::failed(format!("bench terrain {name}: {e}")))
 }
 
+/// The level 0.05 m square stone `stone_{k}_{m}` centred at (`cx`, `cy`) at height `z`.
+fn square_stone(k: usize, m: usize, cx: f64, cy: f64, z: f64) -> serde_json::Value {
+    let h = 0.025;
+    json!({
+        "name": format!("stone_{k}_{m}"),
+        "vertices": [[cx - h, cy - h, z], [cx + h, cy - h, z], [cx + h, cy + h, z], [cx - h, cy + h, z]],
+    })
+}
+
 /// `rows` rows of 0.05 m square stones at 0.07 m pitch, 20 columns from x = −0.14 (the steps.json
 /// corridor), heights jittered in [0, 1 cm]: 2 rows give 40 stones, 4 rows 80, 8 rows 160.
 fn stone_grid(rows: usize, seed: u64) -> Result<Scenario, CliError> {
@@ -82,11 +91,8 @@ fn stone_grid(rows: usize, seed: u64) -> Result<Scenario, CliError> {
     for k in 0..20 {
         let cx = -0.14 + 0.07 * k as f64;
         for (m, &cy) in ys.iter().enumerate() {
-            let (z, h) = (0.01 * rng.unit(), 0.025);
-            regions.push(json!({
-                "name": format!("stone_{k}_{m}"),
-                "vertices": [[cx - h, cy - h, z], [cx + h, cy - h, z], [cx + h, cy + h, z], [cx - h, cy + h, z]],
-            }));
+            let z = 0.01 * rng.unit();
+            regions.push(square_stone(k, m, cx, cy, z));
         }
     }
     terrain(&format!("grid{}", regions.len()), regions)
@@ -124,12 +130,9 @@ fn platform_grid(rows: &[i32], steps: &Scenario) -> Result<Scenario, CliError> {
     for k in 0..20 {
         let cx = PX * (k as f64 - 1.0);
         for (m, &row) in rows.iter().enumerate() {
-            let (cy, h) = (PY * f64::from(row), 0.025);
+            let cy = PY * f64::from(row);
             let z = platform_height(cx, cy);
-            regions.push(json!({
-                "name": format!("stone_{k}_{m}"),
-                "vertices": [[cx - h, cy - h, z], [cx + h, cy - h, z], [cx + h, cy + h, z], [cx - h, cy + h, z]],
-            }));
+            regions.push(square_stone(k, m, cx, cy, z));
         }
     }
     terrain(&format!("platforms{}", regions.len()), regions)

@@ -387,25 +387,14 @@ impl MotionPart for MomentumBoundPart {
         let (ko, _) = cx.momentum(k)?;
         let s = cx.momentum_bound(k)?;
         let rb = cx.schedule.samples[k].r_bar;
-        let factors: Vec<Vec<Vector3<f64>>> = SIGNS
-            .iter()
-            .map(|sigma| {
-                let om = Vector3::from(omega_w).component_mul(&Vector3::from(*sigma));
-                momentum_norm_factor(mass, ac, om)
-            })
-            .collect();
         for (q, sigma) in SIGNS.iter().enumerate() {
-            let om = Vector3::new(
-                omega_w[0] * sigma[0],
-                omega_w[1] * sigma[1],
-                omega_w[2] * sigma[2],
-            );
+            let om = Vector3::from(omega_w).component_mul(&Vector3::from(*sigma));
             // ω·(m r̄ × ṙ) = m ṙ·(ω × r̄)
             let c = om.cross(&rb);
             let lin =
                 s - sum((0..3).map(|a| om[a] * ko[a])) + mass * sum((0..3).map(|a| c[a] * rd[a]));
             // m‖A_cᵀ(ω × ṙ)‖ = ‖L_σ ṙ‖ (rank 2, see the struct docs).
-            let entries: Vec<LinExpr> = factors[q]
+            let entries: Vec<LinExpr> = momentum_norm_factor(mass, ac, om)
                 .iter()
                 .map(|l| sum((0..3).map(|a| l[a] * rd[a])))
                 .collect();
